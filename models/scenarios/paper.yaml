@@ -34,3 +34,12 @@ control:
 simulation:
   settle_s: 1.0
   accuracy: 1.0e-4
+  integrator: cvode           # cvode (SUNDIALS BDF) | cpodes (Simbody BDF) | rk-merson (explicit)
+  contact:                    # Hunt-Crossley normal + bristle friction; models/contact.md argues each
+    sole_floor: {stiffness_N_per_m1_5: 2.0e6, dissipation_s_per_m: 1.0,
+                 tangential_stiffness_N_per_m: 2.0e5, tangential_damping_Ns_per_m: 1500.0}
+    box_floor:  {stiffness_N_per_m1_5: 1.0e6, dissipation_s_per_m: 1.0,
+                 tangential_stiffness_N_per_m: 1.0e5, tangential_damping_Ns_per_m: 300.0}
+    hand_box:   {stiffness_N_per_m1_5: 3.0e4, dissipation_s_per_m: 2.0,
+                 tangential_stiffness_N_per_m: 1.0e4, tangential_damping_Ns_per_m: 50.0}
+  sensor_noise: {wrist_force_N: 0.0, seed: 1}

@@ -175,13 +175,35 @@ class Reader {
       if (c.count("balance")) sc.control.balance = boolean(c["balance"], "control.balance");
     }
     if (top.count("simulation")) {
-      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy"});
+      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "contact", "sensor_noise"});
       if (s.count("settle_s"))
         sc.simulation.settle_s = non_negative(s["settle_s"], "simulation.settle_s", "time in seconds");
       if (s.count("accuracy")) {
         const double a = positive(s["accuracy"], "simulation.accuracy", "relative accuracy");
         if (a >= 1.0) fail(s["accuracy"], "simulation.accuracy", "expected a relative accuracy below 1, found " + fmt(a));
         sc.simulation.accuracy = a;
+      }
+      if (s.count("integrator")) {
+        const std::string k = text(s["integrator"], "simulation.integrator");
+        if (k == "cvode") sc.simulation.integrator = IntegratorKind::Cvode;
+        else if (k == "cpodes") sc.simulation.integrator = IntegratorKind::CPodes;
+        else if (k == "rk-merson") sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+        else fail(s["integrator"], "simulation.integrator", "expected cvode, cpodes or rk-merson, found '" + k + "'");
+      }
+      if (s.count("contact")) {
+        auto c = keys(s["contact"], "simulation.contact", {"sole_floor", "box_floor", "hand_box"});
+        for (const auto& [name, m] : {std::pair<const char*, ContactMaterial*>{"sole_floor", &sc.simulation.sole_floor},
+                                      {"box_floor", &sc.simulation.box_floor},
+                                      {"hand_box", &sc.simulation.hand_box}})
+          if (c.count(name)) material(c[name], std::string("simulation.contact.") + name, *m);
+      }
+      if (s.count("sensor_noise")) {
+        auto nz = keys(s["sensor_noise"], "simulation.sensor_noise", {"wrist_force_N", "seed"});
+        if (nz.count("wrist_force_N"))
+          sc.simulation.wrist_force_noise_N =
+              non_negative(nz["wrist_force_N"], "simulation.sensor_noise.wrist_force_N", "standard deviation in N");
+        if (nz.count("seed"))
+          sc.simulation.noise_seed = static_cast<unsigned>(integer(nz["seed"], "simulation.sensor_noise.seed", 0, 4294967295L));
       }
     }
     cross_check(root, sc);
@@ -193,6 +215,21 @@ class Reader {
   }
 
  private:
+  void material(const YAML::Node& n, const std::string& key, ContactMaterial& m) {
+    auto k = keys(n, key, {"stiffness_N_per_m1_5", "dissipation_s_per_m", "tangential_stiffness_N_per_m",
+                           "tangential_damping_Ns_per_m"});
+    if (k.count("stiffness_N_per_m1_5"))
+      m.stiffness_N_per_m1_5 = positive(k["stiffness_N_per_m1_5"], key + ".stiffness_N_per_m1_5", "stiffness");
+    if (k.count("dissipation_s_per_m"))
+      m.dissipation_s_per_m = non_negative(k["dissipation_s_per_m"], key + ".dissipation_s_per_m", "dissipation");
+    if (k.count("tangential_stiffness_N_per_m"))
+      m.tangential_stiffness_N_per_m =
+          positive(k["tangential_stiffness_N_per_m"], key + ".tangential_stiffness_N_per_m", "stiffness");
+    if (k.count("tangential_damping_Ns_per_m"))
+      m.tangential_damping_Ns_per_m =
+          non_negative(k["tangential_damping_Ns_per_m"], key + ".tangential_damping_Ns_per_m", "damping");
+  }
+
   void robot(const YAML::Node& n, RobotDescription& r) {
     auto k = keys(n, "robot", {"model", "mass_kg", "sole_m"});
     if (k.count("model")) {

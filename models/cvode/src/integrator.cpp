@@ -205,7 +205,7 @@ void Integrator::reset(double t0, const double* y0) {
   d.message.clear();
 }
 
-bool Integrator::advance(double t_out, double* y) {
+bool Integrator::advance(double t_out, double* y, bool stop_at_t_out) {
   Impl& d = *impl_;
   if (!d.started) {
     d.message = "pivotal::cvode: advance() called before reset()";
@@ -218,6 +218,7 @@ bool Integrator::advance(double t_out, double* y) {
     return true;
   }
   d.clear_messages();
+  if (stop_at_t_out) check(d, CVodeSetStopTime(d.cvode, t_out), "CVodeSetStopTime");
   sunrealtype t_reached = d.t;
   const int flag = CVode(d.cvode, t_out, d.y, &t_reached, CV_NORMAL);
   d.read_counters();

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <deque>
 #include <cmath>
+#include <random>
 
 #include "pivotal/models/constants.h"
 #include "pivotal/models/simulation.h"
@@ -22,28 +23,32 @@ using namespace SimTK;
 
 namespace {
 
-// Contact materials (models/contact.md argues each figure):
-ContactMaterial sole_floor_material(const Scenario& sc) {
-  // Rubber sole pads: ~1 mm penetration at a quarter of the robot's weight per pad.
-  return {2e6, 1.0, sc.floor.friction, 2e5, 1500.0};
-}
-ContactMaterial box_floor_material(const Scenario& sc) { return {1e6, 1.0, sc.floor.friction, 1e5, 300.0}; }
-ContactMaterial hand_box_material(const Scenario& sc) {
-  // Rubber palm pads on the box: ~0.5 mm at a quarter of the 25 N grip per pad.
-  return {5e5, 2.0, sc.grasp.friction, 5e4, 100.0};
+// Contact materials: the scenario's (models/contact.md argues the defaults), with the
+// friction coefficients of the floor and of the grasp.
+ContactMaterial with_friction(ContactMaterial m, double mu) {
+  m.friction = mu;
+  return m;
 }
 
-// Fall criteria: the base tilts more than this from vertical, or sinks below this share
-// of its standing height, or no sole touches the floor for this long.
+// Fall criteria: the base tilts more than this from vertical, or sinks this far below
+// where the controller holds it (a squat to reach is commanded; a collapse is not), or no
+// sole touches the floor for this long.
 constexpr double kFallTilt_deg = 30.0;
-constexpr double kFallHeightShare = 0.6;
+constexpr double kFallSink_m = 0.15;
 constexpr double kNoSupport_s = 0.25;
 
 struct Recorder {
   const sim::World& w;
   Trace trace;
   std::vector<double> row;
-  explicit Recorder(const sim::World& world, bool with_box) : w(world) {
+  bool with_refs = false;
+  std::array<Vec3, 2> hand_ref{Vec3(0), Vec3(0)};  // the commanded palm points (right, left)
+  Vec3 size{0};                                    // the box's
+  double noise_N = 0.0;                            // wrist force sensor noise (standard deviation)
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+  Recorder(const sim::World& world, bool with_box, bool refs, double noise, unsigned seed)
+      : w(world), with_refs(refs), noise_N(noise), rng(seed) {
     for (const char* c : {"t", "com_x", "com_y", "com_z", "lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y",
                           "rf_yaw", "rf_contact", "zmp_x", "zmp_y", "lf_fz", "rf_fz", "waist_x", "waist_y", "waist_z",
                           "waist_tilt_deg"})
@@ -53,6 +58,11 @@ struct Recorder {
                             "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx",
                             "fo_fy", "fo_fz", "vtx_x", "vtx_y", "vtx_z"})
         trace.add_column(c);
+    if (with_box && noise_N > 0)
+      for (const char* c : {"rh_true_fx", "rh_true_fy", "rh_true_fz", "lh_true_fx", "lh_true_fy", "lh_true_fz"})
+        trace.add_column(c);
+    if (with_refs)
+      for (const char* c : {"rh_ref_x", "rh_ref_y", "rh_ref_z", "lh_ref_x", "lh_ref_y", "lh_ref_z"}) trace.add_column(c);
     for (int link : w.joint_link) trace.add_column("q_" + w.robot.links[static_cast<std::size_t>(link)].joint);
   }
 
@@ -82,7 +92,9 @@ struct Recorder {
       const double yaw = std::atan2(X.R()[1][0], X.R()[0][0]);
       row.insert(row.end(), {X.p()[0], X.p()[1], yaw, touch[g] ? 1.0 : 0.0});
     }
-    const Vec3 cop = cop_den > 0 ? cop_num / cop_den : Vec3(NaN);
+    // The CoP is undefined with no sole force (lf_contact = rf_contact = 0 say so): the
+    // soles' midpoint is written then (a trace holds no NaN).
+    const Vec3 cop = cop_den > 0 ? cop_num / cop_den : 0.5 * (Vec3(row[4], row[5], 0) + Vec3(row[8], row[9], 0));
     row.insert(row.end(), {cop[0], cop[1], fz[0], fz[1]});
     const Transform Xb = w.matter.getMobilizedBody(w.base).getBodyTransform(s);
     row.insert(row.end(), {Xb.p()[0], Xb.p()[1], Xb.p()[2], std::acos(std::clamp(Xb.R()[2][2], -1.0, 1.0)) * 180 / M_PI});
@@ -107,7 +119,9 @@ struct Recorder {
         const Vec3 p = n[h] > 0 ? p_num[h] / n[h] : w.link_in_ground(s, h == 0 ? w.robot.r_hand : w.robot.l_hand).p();
         row.insert(row.end(), {p[0], p[1], p[2]});
       }
-      for (int h = 0; h < 2; ++h) row.insert(row.end(), {f[h][0], f[h][1], f[h][2]});
+      // What the wrist sensors read: the true force plus the scenario's noise.
+      for (int h = 0; h < 2; ++h)
+        for (int k = 0; k < 3; ++k) row.push_back(f[h][k] + (noise_N > 0 ? noise_N * normal(rng) : 0.0));
       Vec3 fo(0), vtx_num(0);
       double vtx_den = 0;
       for (std::size_t i = 0; i < floor.size(); ++i) {
@@ -116,9 +130,24 @@ struct Recorder {
         vtx_num += floor[i].force_G[2] * floor[i].point_G;
         vtx_den += floor[i].force_G[2];
       }
-      const Vec3 vtx = vtx_den > 0 ? vtx_num / vtx_den : Vec3(NaN);
+      // The box's point of contact with the floor (force-weighted); airborne, its lowest
+      // corner.
+      Vec3 vtx;
+      if (vtx_den > 0) {
+        vtx = vtx_num / vtx_den;
+      } else {
+        vtx = Vec3(0, 0, Infinity);
+        for (int c = 0; c < 8; ++c) {
+          const Vec3 p = Xo * Vec3((c & 1 ? 0.5 : -0.5) * size[0], (c & 2 ? 0.5 : -0.5) * size[1], c & 4 ? size[2] : 0.0);
+          if (p[2] < vtx[2]) vtx = p;
+        }
+      }
       row.insert(row.end(), {fo[0], fo[1], fo[2], vtx[0], vtx[1], vtx[2]});
+      if (noise_N > 0)
+        for (int h = 0; h < 2; ++h) row.insert(row.end(), {f[h][0], f[h][1], f[h][2]});
     }
+    if (with_refs)
+      for (const Vec3& p : hand_ref) row.insert(row.end(), {p[0], p[1], p[2]});
     for (double q : w.joint_angles(s)) row.push_back(q);
     trace.append_row(row);
   }
@@ -132,9 +161,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const bool with_box = opt.task != SimulationTask::Stand;
   sim::WorldOptions wo;
   wo.with_box = with_box;
-  wo.sole_floor = sole_floor_material(sc);
-  wo.box_floor = box_floor_material(sc);
-  wo.hand_box = hand_box_material(sc);
+  wo.sole_floor = with_friction(sc.simulation.sole_floor, sc.floor.friction);
+  wo.box_floor = with_friction(sc.simulation.box_floor, sc.floor.friction);
+  wo.hand_box = with_friction(sc.simulation.hand_box, sc.grasp.friction);
   sim::World w(robot, sc, wo);
   State s = w.system.getDefaultState();
 
@@ -152,7 +181,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     w.set_box(s, Transform(Rotation(pose.yaw_rad, ZAxis), Vec3(pose.x_m, pose.y_m, -0.0003)));
   }
   w.servo->q_ref() = q0;
-  const double standing_height = -sole_mid.z();
+  double commanded_base_z = -sole_mid.z() - kPreload_m;  // the IK's base height, once it runs
   w.system.realize(s, Stage::Position);
   const Transform X_lsole0 = w.link_in_ground(s, robot.l_sole), X_rsole0 = w.link_in_ground(s, robot.r_sole);
 
@@ -160,17 +189,21 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const bool pivot = opt.task == SimulationTask::Pivot;
   Plan plan;
   std::unique_ptr<sim::WholeBodyIk> ik;
-  constexpr double kApproach_s = 1.0;   // the position-controlled hand from 3 cm outside to its face
-  constexpr double kClose_s = 0.5;      // then the impedance-controlled hand closes the grip (eq. 1)
+  // Tracking mode (no force control): both hands are position-controlled. They come from
+  // 3 cm outside their faces to 5 mm outside over the approach, then close at a slow
+  // speed until each one's filtered normal force reaches the grip force; that depth into
+  // the face is then held for the settle time and the whole sequence.
+  constexpr double kApproach_s = 1.0;
+  constexpr double kClose_s = 1.5;        // budget for closing (5 mm + the squeeze at kCloseSpeed)
   constexpr double kPreGrasp_m = 0.03;
+  constexpr double kApproachEnd_m = 0.005;
+  constexpr double kCloseSpeed_mps = 0.01;
+  constexpr double kMaxSqueeze_m = 0.01;  // a hand that has not felt the face by then stops here
   constexpr double kHoldAfter_s = 1.0;
   double t_plan0 = 0.0;
-  std::array<Vec3, 2> filtered_force{Vec3(0), Vec3(0)};
-  // Grip (paper eq. 1): the impedance-controlled hand's depth into its face, x, with
-  // m x'' + c x' = f_d - f along the face normal (f: the filtered normal force); the other
-  // hand is held in position at the face.
-  const int imp_hand = sc.grasp.impedance.hand == Hand::Right ? 0 : 1;
-  double imp_x = -kPreGrasp_m, imp_v = 0.0;
+  std::array<Vec3, 2> filtered_force{Vec3(0), Vec3(0)};  // the wrist sensors, filtered
+  std::array<double, 2> depth{-kPreGrasp_m, -kPreGrasp_m};
+  std::array<bool, 2> closed{false, false};
   std::deque<std::array<Vec3, 2>> force_history;  // the last force_filter_samples readings
   const auto planned = [&](double tau, int hand, Vec3& p, UnitVec3& n) {
     // The plan sampled at tau (linear between its samples); the palm pushes into its face.
@@ -190,34 +223,21 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     sim::IkTargets tg;
     tg.X_G_lsole = X_lsole0;
     tg.X_G_rsole = X_rsole0;
-    // The position-controlled hand comes to the face surface over the approach; the
-    // impedance-controlled one goes where eq. (1) takes it.
-    const double tau = t < kApproach_s ? 0.0 : t - t_plan0;
-    const double position_depth = t < kApproach_s ? -kPreGrasp_m * (1.0 - step_profile(t / kApproach_s)) : 0.0;
+    const double tau = std::max(0.0, t - t_plan0);
     for (int h = 0; h < 2; ++h) {
       Vec3 p;
       UnitVec3 n;
       planned(tau, h, p, n);
-      const double depth = h == imp_hand ? imp_x : position_depth;
-      (h == 0 ? tg.p_rhand : tg.p_lhand) = p + depth * n.asVec3();
+      (h == 0 ? tg.p_rhand : tg.p_lhand) = p + depth[static_cast<std::size_t>(h)] * n.asVec3();
       (h == 0 ? tg.n_rhand : tg.n_lhand) = n;
     }
-    // Balance (paper, "Whole-body balancing"): the CoM where the static balancing point
-    // (derived form, analysis/balance.h) falls at the soles' midpoint, given the hands'
-    // filtered forces on the object f_i at p_i: x = [x_d (W + sum f_z) + sum z f_x - sum x f_z] / W.
-    const double W = robot.mass_kg * kStandardGravity_mps2;
-    Vec2 c(0, 0);
-    if (sc.control.balance && t >= kApproach_s) {
-      double nx = 0, ny = 0, fz = 0;
-      const Vec3 ph[2] = {tg.p_rhand, tg.p_lhand};
-      for (int h = 0; h < 2; ++h) {
-        const Vec3& f = filtered_force[static_cast<std::size_t>(h)];
-        nx += ph[h][2] * f[0] - ph[h][0] * f[2];
-        ny += ph[h][2] * f[1] - ph[h][1] * f[2];
-        fz += f[2];
-      }
-      c = Vec2((0.0 * (W + fz) + nx) / W, (0.0 * (W + fz) + ny) / W);
-    }
+    // Balance in tracking mode: the CoM held over the soles' midpoint. The paper's law
+    // (move the CoM so that the static balancing point, hand forces included, stays
+    // centred) is force feedback: with both hands position-controlled on a stiff grip it
+    // closes a loop of gain ~ z_hand k_t / W (0.62 m x 8e4 N/m / 569 N = 87 per metre of
+    // hand slip) and, in simulation, throws the robot over within a second of the grip.
+    // It belongs with the force-controlled grip (eq. 1), not here.
+    const Vec2 c(0, 0);
     tg.com_xy = c;
     return tg;
   };
@@ -247,13 +267,15 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     // The ready posture, before t = 0: hands 3 cm outside the faces.
     for (int k = 0; k < 10; ++k) ik->solve(targets_at(0.0), 10);
     w.set_robot(s, ik->base(), ik->joint_angles());
+    commanded_base_z = ik->base().p()[2];
     w.servo->q_ref() = ik->joint_angles();
   }
 
   SimulationResult res;
-  Recorder rec(w, with_box);
+  Recorder rec(w, with_box, pivot, sc.simulation.wrist_force_noise_N, sc.simulation.noise_seed);
+  rec.size = Vec3(sc.object.size_m.x(), sc.object.size_m.y(), sc.object.size_m.z());
   sim::StepperOptions so;
-  so.kind = opt.integrator;
+  so.kind = opt.integrator.value_or(sc.simulation.integrator);
   so.accuracy = opt.accuracy > 0 ? opt.accuracy : sc.simulation.accuracy;
   so.period_s = sc.control.period_s;
   so.end_s = opt.duration_s > 0 ? opt.duration_s : pivot ? t_plan0 + plan.duration_s + kHoldAfter_s : 10.0;
@@ -274,7 +296,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     if (support) no_support_since = -1.0;
     std::string why;
     if (tilt > kFallTilt_deg) why = "the base tilted " + std::to_string(tilt) + " deg from vertical";
-    else if (Xb.p()[2] < kFallHeightShare * standing_height) why = "the base sank to " + std::to_string(Xb.p()[2]) + " m";
+    else if (Xb.p()[2] < commanded_base_z - kFallSink_m)
+      why = "the base sank to " + std::to_string(Xb.p()[2]) + " m, " + std::to_string(commanded_base_z - Xb.p()[2]) +
+            " m below where the controller holds it";
     else if (no_support_since >= 0 && st.getTime() - no_support_since > kNoSupport_s) why = "no sole touched the floor";
     if (!why.empty()) {
       res.fell = true;
@@ -301,25 +325,24 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
             filtered_force = {Vec3(0), Vec3(0)};
             for (std::size_t k = force_history.size() - nf; k < force_history.size(); ++k)
               for (int h = 0; h < 2; ++h) filtered_force[static_cast<std::size_t>(h)] += force_history[k][static_cast<std::size_t>(h)] / static_cast<double>(nf);
-            if (st.getTime() >= kApproach_s) {  // eq. (1), semi-implicit Euler, on the filtered normal force
-              const double dt = sc.control.period_s, m = sc.grasp.impedance.mass_kg, c = sc.grasp.impedance.damping_Ns_per_m;
-              Vec3 p;
-              UnitVec3 n;
-              planned(std::max(0.0, st.getTime() - t_plan0), imp_hand, p, n);
-              // f: the normal force the hand exerts on the face, along the direction it pushes.
-              const double f = dot(filtered_force[static_cast<std::size_t>(imp_hand)], n.asVec3());
-              imp_v = (imp_v + dt * (sc.grasp.impedance.force_N - f) / m) / (1.0 + dt * c / m);
-              imp_x += dt * imp_v;
-              // Anti-windup: the hand never aims more than 1 cm into the face (no contact
-              // there means the face is out of reach, not that it is further in).
-              constexpr double kMaxImpedanceDepth_m = 0.01;
-              if (imp_x > kMaxImpedanceDepth_m) {
-                imp_x = kMaxImpedanceDepth_m;
-                imp_v = std::min(imp_v, 0.0);
+            const double t_next = st.getTime() + sc.control.period_s;
+            for (std::size_t h = 0; h < 2; ++h) {
+              if (t_next <= kApproach_s) {
+                depth[h] = -kPreGrasp_m + (kPreGrasp_m - kApproachEnd_m) * step_profile(t_next / kApproach_s);
+              } else if (!closed[h]) {
+                Vec3 p;
+                UnitVec3 n;
+                planned(0.0, static_cast<int>(h), p, n);
+                // The normal force the hand exerts on its face, along the direction it pushes.
+                const double f = dot(filtered_force[h], n.asVec3());
+                if (f >= sc.grasp.impedance.force_N || depth[h] >= kMaxSqueeze_m) closed[h] = true;
+                else depth[h] += kCloseSpeed_mps * sc.control.period_s;
               }
             }
             const sim::IkTargets tg = targets_at(st.getTime() + sc.control.period_s);
             ik->solve(tg, 2);
+            commanded_base_z = ik->base().p()[2];
+            rec.hand_ref = {tg.p_rhand, tg.p_lhand};
             w.servo->command(st.getTime(), ik->joint_angles(), sc.control.period_s);
           }
           return false;

@@ -47,7 +47,7 @@ StepperStats run_cvode(const MultibodySystem& system, State& state, const Steppe
   restart();
   for (long k = 1; k <= periods; ++k) {
     const double t_next = std::min(o.end_s, static_cast<double>(k) * o.period_s);
-    if (!cv.advance(t_next, y.data())) {
+    if (!cv.advance(t_next, y.data(), true)) {
       Vector& Y = state.updY();
       for (int i = 0; i < n; ++i) Y[i] = y[static_cast<std::size_t>(i)];
       state.setTime(cv.time());

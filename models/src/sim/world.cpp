@@ -13,18 +13,44 @@ Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 Transform transform(const Eigen::Isometry3d& X) { return Transform(rotation(X.linear()), simtk(X.translation())); }
 
-double JointServo::reference(std::size_t j, double t) const {
-  if (period_ <= 0.0) return q_ref_[j];
-  const double a = std::clamp((t - t_from_) / period_, 0.0, 1.0);
-  return q_from_[j] + a * (q_ref_[j] - q_from_[j]);
+void JointServo::reference(std::size_t j, double t, double& q, double& u) const {
+  if (period_ <= 0.0) {
+    q = q_ref_[j];
+    u = 0.0;
+    return;
+  }
+  // Cubic Hermite from (q0, u0) at t_from to (q_ref, u1) one period later; past that, on
+  // at u1 for another period (the integrator may step past the next control tick and
+  // interpolate back: a reference that stopped there would be a jump it has to resolve),
+  // then held.
+  const double T = period_, s = std::clamp((t - t_from_) / T, 0.0, 1.0);
+  if (t - t_from_ >= T) {
+    const double dt = std::min(t - t_from_ - T, T);
+    q = q_ref_[j] + dt * u_ref_[j];
+    u = t - t_from_ < 2 * T ? u_ref_[j] : 0.0;
+    return;
+  }
+  const double s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
+  q = h00 * q_from_[j] + h10 * T * u_from_[j] + h01 * q_ref_[j] + h11 * T * u_ref_[j];
+  u = (d00 * q_from_[j] + d10 * T * u_from_[j] + d01 * q_ref_[j] + d11 * T * u_ref_[j]) / T;
 }
 
 void JointServo::command(double t, const std::vector<double>& q, double period) {
-  for (std::size_t j = 0; j < joints_.size(); ++j) q_from_[j] = reference(j, t);
+  // The reference's position and velocity are continuous across commands (so are the
+  // servo torques): the integrator needs no restart at each control period.
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    double qj, uj;
+    reference(j, t, qj, uj);
+    q_from_[j] = qj;
+    u_from_[j] = uj;
+    // It arrives with the velocity of the last command step (one period of latency).
+    u_ref_[j] = (q[j] - q_ref_[j]) / period;
+  }
   q_ref_ = q;
   t_from_ = t;
   period_ = period;
-  for (std::size_t j = 0; j < joints_.size(); ++j) u_ref_[j] = (q_ref_[j] - q_from_[j]) / period;
 }
 
 void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const {
@@ -39,12 +65,12 @@ void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
   Vector gravity;
   matter_.multiplyBySystemJacobianTranspose(s, weight, gravity);
   const double t = s.getTime();
-  const bool holding = period_ > 0.0 && t - t_from_ >= period_;
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const MobilizedBody& mb = matter_.getMobilizedBody(joints_[j].body);
     const double q = mb.getOneQ(s, 0), u = mb.getOneU(s, 0);
-    const double u_ref = holding ? 0.0 : u_ref_[j];
-    double tau = joints_[j].gains.kp_Nm_per_rad * (reference(j, t) - q) + joints_[j].gains.kd_Nms_per_rad * (u_ref - u) -
+    double q_r, u_r;
+    reference(j, t, q_r, u_r);
+    double tau = joints_[j].gains.kp_Nm_per_rad * (q_r - q) + joints_[j].gains.kd_Nms_per_rad * (u_r - u) -
                  gravity[mb.getFirstUIndex(s)];
     const double lim = joints_[j].effort_Nm;
     if (lim > 0.0) tau = std::clamp(tau, -lim, lim);

@@ -33,9 +33,10 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   JointServo(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints,
              std::vector<SimTK::MobilizedBodyIndex> robot_bodies, double g)
       : matter_(matter), robot_bodies_(std::move(robot_bodies)), g_(g), joints_(std::move(joints)), q_ref_(joints_.size(), 0.0), u_ref_(joints_.size(), 0.0),
-        q_from_(joints_.size(), 0.0) {}
-  /// First-order hold: from time t the reference moves linearly from where it is to q over
-  /// one period (a command latency of one period, and no jump for the integrator).
+        q_from_(joints_.size(), 0.0), u_from_(joints_.size(), 0.0) {}
+  /// From time t the reference moves from where it is, at the speed it has, to q over one
+  /// period on a cubic (a command latency of one period; reference position and velocity
+  /// continuous, so no jump for the integrator), arriving at the speed of the step.
   void command(double t, const std::vector<double>& q, double period);
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override;
@@ -50,9 +51,9 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   double g_;
   std::vector<Joint> joints_;
   std::vector<double> q_ref_, u_ref_;
-  std::vector<double> q_from_;
+  std::vector<double> q_from_, u_from_;
   double t_from_ = 0.0, period_ = 0.0;
-  double reference(std::size_t j, double t) const;
+  void reference(std::size_t j, double t, double& q, double& u) const;
 };
 
 struct WorldOptions {

@@ -3,6 +3,8 @@
 // file"). SI units and radians inside; the YAML speaks degrees where a person writes.
 #pragma once
 
+#include "pivotal/models/contact_model.h"
+
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
@@ -81,9 +83,20 @@ struct ControlSettings {
   bool balance = true;
 };
 
+enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode };
+std::string_view to_string(IntegratorKind k);
+
 struct SimulationSettings {
   double settle_s = 0.0;
   double accuracy = 0.0;
+  IntegratorKind integrator = IntegratorKind::Cvode;
+  // Contact materials (models/contact.md argues the defaults); their friction coefficients
+  // are floor.friction (soles and box on the floor) and grasp.friction (palms on the box).
+  ContactMaterial sole_floor, box_floor, hand_box;
+  // Sensor noise: Gaussian, independent per sample and axis, on the wrist force readings
+  // (the rh_f*, lh_f* columns; the true forces go to rh_true_f*, lh_true_f*). 0: none.
+  double wrist_force_noise_N = 0.0;
+  unsigned noise_seed = 1;
 };
 
 struct Scenario {

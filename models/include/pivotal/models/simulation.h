@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,6 @@
 #include "pivotal/models/trace.h"
 
 namespace pivotal::models {
-
-enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode };
-std::string_view to_string(IntegratorKind k);
 
 /// A numerical failure of the simulation (exit 3): what failed and when.
 class SimulationError : public std::runtime_error {
@@ -65,7 +63,7 @@ enum class SimulationTask {
 
 struct SimulationOptions {
   SimulationTask task = SimulationTask::Pivot;
-  IntegratorKind integrator = IntegratorKind::CPodes;
+  std::optional<IntegratorKind> integrator;  // unset: the scenario's simulation.integrator
   double accuracy = 0.0;       // 0: the scenario's simulation.accuracy
   double duration_s = 0.0;     // Stand tasks: how long; Pivot: 0 means the whole sequence
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second

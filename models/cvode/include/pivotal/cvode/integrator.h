@@ -54,11 +54,12 @@ class PIVOTAL_CVODE_API Integrator {
   void reset(double t0, const double* y0);
 
   /// Integrates to t_out (CV_NORMAL: internal steps may pass t_out, the output is
-  /// interpolated). Writes the state at the time reached into y (size() values): y(t_out) on
+  /// interpolated; with stop_at_t_out, none passes it: use that when the right-hand side
+  /// changes at t_out, e.g. a controller acting there). Writes the state at the time reached into y (size() values): y(t_out) on
   /// success, the last successful internal step on failure. Returns false on failure, with
   /// message() saying why (CVODE's flag name and text); reset() before integrating again.
   /// On success message() is empty, or holds a CVODE warning issued during the call.
-  bool advance(double t_out, double* y);
+  bool advance(double t_out, double* y, bool stop_at_t_out = false);
 
   /// The time reached by the last advance(), or t0 after reset().
   double time() const;
