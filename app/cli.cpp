@@ -14,7 +14,7 @@ namespace {
 
 int not_built(const std::string& command) {
   std::cerr << "pivotal: error: '" << command
-            << "' is not implemented yet in this version (built so far: plan, margins, identify, inspect; run runs the planner)\n";
+            << "' is not implemented yet in this version (built so far: plan, simulate, margins, identify, inspect)\n";
   return kBadInput;
 }
 
@@ -40,7 +40,8 @@ int cli_main(int argc, char** argv) {
   plan->add_option("SCENARIO", scenario, "built-in scenario name (paper) or a scenario YAML file")->required();
   plan->add_option("--out", out_dir, "output directory (created if missing)")->required();
 
-  auto* simulate = app.add_subcommand("simulate", "Dynamics of the robot-box-floor system (not built yet).");
+  auto* simulate = app.add_subcommand("simulate", "Dynamics of the robot-box-floor system with the controllers in the "
+                                                  "loop (tracking mode): trace.csv, summary.json, report.html.");
   simulate->add_option("SCENARIO", scenario, "built-in scenario name or YAML file")->required();
   simulate->add_option("--out", out_dir, "output directory")->required();
 
@@ -89,7 +90,7 @@ int cli_main(int argc, char** argv) {
     if (*run) return run_command(scenario, out_dir);
     if (*plan) return plan_command(scenario, out_dir);
     if (*inspect) return inspect_command(trace, require);
-    if (*simulate) return not_built("simulate");
+    if (*simulate) return simulate_command(scenario, out_dir);
     if (*margins) return margins_command(trace, scenario_opt, out_dir);
     if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, out_dir);
     if (*validate) return not_built("validate");

@@ -21,6 +21,8 @@
 #include "pivotal/reports/margins_report.h"
 #include "pivotal/reports/plan_report.h"
 #include "pivotal/reports/report.h"
+#include "pivotal/reports/simulate_report.h"
+#include "pivotal/models/simulation.h"
 
 namespace pivotal::app {
 
@@ -80,6 +82,53 @@ int run_command(const std::string& scenario, const std::string& out_dir) {
   std::cerr << "pivotal run: this version runs the planner only: simulate and validate are not built yet, and "
                "margins and identify (built: run them on a trace or hardware log) wait for the simulated trace\n";
   return rc;
+}
+
+int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {
+  const auto t0 = Clock::now();
+  const models::Scenario sc = models::load_scenario(scenario_arg);
+  const models::Plan plan = models::plan_pivot(sc);
+  if (!all_passed(plan.checks)) {
+    report_failed_checks("simulate", plan.checks);
+    std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated\n";
+    return kCheckFailed;
+  }
+  const std::filesystem::path out(out_dir);
+  ensure_output_dir(out);
+  models::SimulationOptions opt;
+  opt.task = models::SimulationTask::Pivot;
+  opt.progress = [](double sim_s, double wall_s) {
+    char line[160];
+    std::snprintf(line, sizeof line, "pivotal simulate: t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
+                  wall_s > 0 ? sim_s / wall_s : 0.0);
+    std::cerr << line;
+  };
+  const models::SimulationResult r = models::simulate(sc, opt);
+  // Everything computed is written, also after a numerical failure (exit 3).
+  models::write_trace_file(out / "trace.csv", r.trace);
+  analysis::MarginsSummary m;
+  if (r.trace.rows() > 0) m = analysis::compute_margins(r.trace, sc);
+  const reports::SimulateFigures f = reports::simulate_figures(sc, plan, r, m);
+  nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
+  summary["wall_s"] = seconds_since(t0);
+  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, m, summary)));
+  reports::write_json_file(out / "summary.json", summary);
+  std::size_t passed = 0;
+  for (const auto& c : f.checks) passed += c.passed ? 1 : 0;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "pivotal simulate: %s: %.2f s simulated (%.2fx real time); object moved (%.4f, %.4f) m, planned (%.4f, %.4f); "
+                "robot %s; %zu/%zu checks passed",
+                sc.name.c_str(), r.sim_s, r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, f.displacement_m.x(), f.displacement_m.y(),
+                f.planned_displacement_m.x(), f.planned_displacement_m.y(), r.fell ? "FELL" : "stayed up", passed, f.checks.size());
+  std::cerr << line << "; wrote " << (out / "summary.json").string() << ", trace.csv, report.html\n";
+  if (r.failed) {
+    std::cerr << "pivotal simulate: numerical failure at t = " << r.failure_t_s << " s: " << r.failure
+              << " (the trace holds everything up to then)\n";
+    return kNumericalFailure;
+  }
+  report_failed_checks("simulate", f.checks);
+  return all_passed(f.checks) ? kOk : kCheckFailed;
 }
 
 int margins_command(const std::string& trace_path, const std::string& scenario_arg, const std::string& out_dir) {

@@ -10,6 +10,7 @@ namespace pivotal::app {
 enum Exit : int { kOk = 0, kCheckFailed = 1, kBadInput = 2, kNumericalFailure = 3 };
 
 int plan_command(const std::string& scenario, const std::string& out_dir);
+int simulate_command(const std::string& scenario, const std::string& out_dir);
 int run_command(const std::string& scenario, const std::string& out_dir);
 int margins_command(const std::string& trace, const std::string& scenario, const std::string& out_dir);
 int identify_command(const std::string& log, const std::string& scenario, const std::string& mass_prior, bool hand_bias,

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <Eigen/Geometry>
 
 #include "pivotal/models/trace.h"
 #include "support.h"
@@ -208,6 +209,66 @@ TEST(Cli, CommandsNotBuiltYetSaySo) {
     EXPECT_EQ(r.exit_code, 2) << args[0];
     EXPECT_NE(r.err.find("not implemented yet"), std::string::npos) << r.err;
   }
+}
+
+}  // namespace
+}  // namespace pivotal
+
+namespace pivotal {
+namespace {
+
+// `pivotal simulate paper` (issue 5, acceptance 4): the whole Table 2 sequence in tracking
+// mode, the robot up at the end, a trace the foundation's reader takes.
+TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
+  // The plan assumes rigid, non-slipping contacts; 3 cm is the gap between the plan and
+  // the paper's own simulated result (0.091 vs 0.073 m).
+  constexpr double kPlanAgreement_m = 0.03;
+  constexpr double kFallTilt_deg = 30.0;  // a base tilted further is a fall by any account
+  testing::ScratchDir d;
+  const auto out = d.path() / "sim";
+  const auto r = testing::run_pivotal({"simulate", "paper", "--out", out.string()});
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // checks may fail; input and numerics may not
+  EXPECT_NE(r.err.find("real time"), std::string::npos) << "progress on stderr";
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  EXPECT_EQ(s["command"], "simulate");
+  EXPECT_FALSE(s["robot"]["fell"].get<bool>()) << s["robot"].dump();
+  for (const char* k : {"displacement_m", "planned_displacement_m"}) ASSERT_EQ(s["object"][k].size(), 2u);
+  for (const char* k : {"mean", "min", "max"}) ASSERT_EQ(s["grasp"]["force_N"][k].size(), 2u);
+  for (const char* k : {"min_margin_m", "t_min_margin_s", "waist_shift_m"}) EXPECT_TRUE(s["balance"].contains(k));
+  for (const char* k : {"max_force_residual_N", "max_moment_residual_Nm"}) EXPECT_TRUE(s["equilibrium"].contains(k));
+  for (const char* k : {"sim_s", "wall_s", "realtime_factor"}) EXPECT_TRUE(s["performance"][k].is_number());
+  // The trace passes the reader with every column the analyses need.
+  models::TraceReadOptions opt;
+  for (const auto* g : {&models::kObjectPoseColumns, &models::kHandPointColumns, &models::kHandForceColumns,
+                        &models::kFloorForceColumns, &models::kRobotComColumns, &models::kFootColumns, &models::kZmpColumns})
+    opt.required.insert(opt.required.end(), g->begin(), g->end());
+  const auto tr = models::read_trace_file(out / "trace.csv", opt);
+  // The whole sequence: approach, grip and settle, the plan's 10 s, then a hold.
+  EXPECT_GE(tr.column("t").back(), s["grasp"]["sequence_start_s"].get<double>() + 10.0);
+  for (double tilt : tr.column("waist_tilt_deg")) ASSERT_LT(tilt, kFallTilt_deg);
+  // The summary's displacement, recomputed here from the trace's pose columns.
+  const auto com_xy = [&](std::size_t i) {
+    const Eigen::Quaterniond q(tr.column("obj_qw")[i], tr.column("obj_qx")[i], tr.column("obj_qy")[i], tr.column("obj_qz")[i]);
+    const Eigen::Vector3d c = Eigen::Vector3d(tr.column("obj_x")[i], tr.column("obj_y")[i], tr.column("obj_z")[i]) +
+                              q.normalized() * Eigen::Vector3d(0.0, 0.0, 0.6);
+    return Eigen::Vector2d(c.x(), c.y());
+  };
+  const Eigen::Vector2d moved = com_xy(tr.rows() - 1) - com_xy(0);
+  EXPECT_NEAR(moved.x(), s["object"]["displacement_m"][0].get<double>(), 1e-9);
+  EXPECT_NEAR(moved.y(), s["object"]["displacement_m"][1].get<double>(), 1e-9);
+  // Where the physics took the box, against the kinematic plan (0.0906, -0.0119) m.
+  EXPECT_NEAR(moved.x(), 0.0906, kPlanAgreement_m);
+  EXPECT_NEAR(moved.y(), -0.0119, kPlanAgreement_m);
+}
+
+TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
+  testing::ScratchDir d;
+  const auto sc = d.write("s.yaml", "version: 1\nsimulation:\n  integrator: euler\n");
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("s.yaml:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected cvode, cpodes or rk-merson"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ struct IkWeights {  // relative weights of the tasks
   // against them, the waist's uprightness and the posture give way first.
   double soles = 1000.0, hand_position = 1000.0, palm_normal = 1.0, com = 300.0, waist_upright = 30.0;
   double damping = 1e-3;   // Levenberg-Marquardt damping on every velocity
-  double posture = 1e-2;   // pull of the joints towards their nominal angles
+  double posture = 1.0;    // pull of the joints towards their nominal angles (1e-2 let the robot squat 20 cm to reach)
 };
 
 class WholeBodyIk {

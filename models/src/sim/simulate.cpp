@@ -266,8 +266,17 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     ik = std::make_unique<sim::WholeBodyIk>(w, s, qn);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
     for (int k = 0; k < 10; ++k) ik->solve(targets_at(0.0), 10);
-    w.set_robot(s, ik->base(), ik->joint_angles());
-    commanded_base_z = ik->base().p()[2];
+    // The IK holds the soles to its targets only as tightly as their weight: the base is
+    // shifted so that they start exactly at the preload depth (a few mm more would launch
+    // the robot off its pads).
+    Transform X_base = ik->base();
+    w.set_robot(s, X_base, ik->joint_angles());
+    w.system.realize(s, Stage::Position);
+    const double sole_z = 0.5 * (w.link_in_ground(s, robot.l_sole).p()[2] + w.link_in_ground(s, robot.r_sole).p()[2]);
+    X_base.updP()[2] += 0.5 * (X_lsole0.p()[2] + X_rsole0.p()[2]) - sole_z;
+    w.set_robot(s, X_base, ik->joint_angles());
+    ik->set(X_base, ik->joint_angles());
+    commanded_base_z = X_base.p()[2];
     w.servo->q_ref() = ik->joint_angles();
   }
 

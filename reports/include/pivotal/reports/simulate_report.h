@@ -1,0 +1,42 @@
+// summary.json and report.html of `pivotal simulate`.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "pivotal/analysis/margins.h"
+#include "pivotal/models/check.h"
+#include "pivotal/models/planner.h"
+#include "pivotal/models/scenario.h"
+#include "pivotal/models/simulation.h"
+#include "pivotal/reports/report.h"
+
+namespace pivotal::reports {
+
+/// What a simulated run amounts to, from its trace (m: the margins of that trace).
+struct SimulateFigures {
+  Eigen::Vector2d displacement_m = Eigen::Vector2d::Zero();          // object CoM on the floor, end - start
+  Eigen::Vector2d planned_displacement_m = Eigen::Vector2d::Zero();
+  std::array<double, 2> grip_mean_N{}, grip_min_N{}, grip_max_N{};  // right, left; over the tracked sequence
+  double waist_shift_m = 0.0;  // largest horizontal waist excursion from where it was at the sequence start
+  std::vector<Check> checks;
+};
+
+// Tolerances of the checks, each with its reason:
+// The plan assumes rigid, non-slipping contacts; the paper's own simulation moved the box
+// 0.073 m where this plan says 0.091 m (2 cm): a tracked run within 3 cm ends where intended.
+inline constexpr double kDisplacementTolerance_m = 0.03;
+// A hand whose normal force falls below this has let go of its face.
+inline constexpr double kMinGrip_N = 1.0;
+
+SimulateFigures simulate_figures(const models::Scenario& scenario, const models::Plan& plan,
+                                 const models::SimulationResult& result, const analysis::MarginsSummary& m);
+
+nlohmann::json simulate_summary(const models::Scenario& scenario, const models::SimulationResult& result,
+                                const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& inputs,
+                                double wall_s);
+
+/// The margins view of the simulated trace, with the simulation's summary.
+Page simulate_page(const models::Scenario& scenario, const analysis::MarginsSummary& m, const nlohmann::json& summary);
+
+}  // namespace pivotal::reports

@@ -1,0 +1,106 @@
+#include "pivotal/reports/simulate_report.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pivotal/reports/margins_report.h"
+
+namespace pivotal::reports {
+
+namespace {
+
+Eigen::Vector2d object_com_xy(const models::Trace& t, std::size_t i, const Eigen::Vector3d& c_O) {
+  const Eigen::Quaterniond q(t.column("obj_qw")[i], t.column("obj_qx")[i], t.column("obj_qy")[i], t.column("obj_qz")[i]);
+  const Eigen::Vector3d p(t.column("obj_x")[i], t.column("obj_y")[i], t.column("obj_z")[i]);
+  const Eigen::Vector3d c = p + q.normalized() * c_O;
+  return c.head<2>();
+}
+
+}  // namespace
+
+SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan& plan, const models::SimulationResult& r,
+                                 const analysis::MarginsSummary& m) {
+  SimulateFigures f;
+  const models::Trace& t = r.trace;
+  f.planned_displacement_m = plan.displacement_m;
+  const std::size_t n = t.rows();
+  if (n > 0 && t.find("obj_qw") >= 0)
+    f.displacement_m = object_com_xy(t, n - 1, sc.object.p_OOcm_O) - object_com_xy(t, 0, sc.object.p_OOcm_O);
+  // The tracked sequence: from the plan's start on.
+  const auto& ts = t.column("t");
+  const std::size_t i0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), r.grasp_start_s) - ts.begin());
+  for (std::size_t h = 0; h < 2; ++h) {
+    double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::size_t k = 0;
+    for (std::size_t i = i0; i < n && i < m.series.grip_normal_N[h].size(); ++i) {
+      const double v = m.series.grip_normal_N[h][i];
+      if (std::isnan(v)) continue;
+      sum += v, lo = std::min(lo, v), hi = std::max(hi, v), ++k;
+    }
+    f.grip_mean_N[h] = k ? sum / static_cast<double>(k) : std::numeric_limits<double>::quiet_NaN();
+    f.grip_min_N[h] = k ? lo : std::numeric_limits<double>::quiet_NaN();
+    f.grip_max_N[h] = k ? hi : std::numeric_limits<double>::quiet_NaN();
+  }
+  if (i0 < n && t.find("waist_x") >= 0) {
+    const auto& wx = t.column("waist_x");
+    const auto& wy = t.column("waist_y");
+    for (std::size_t i = i0; i < n; ++i) f.waist_shift_m = std::max(f.waist_shift_m, std::hypot(wx[i] - wx[i0], wy[i] - wy[i0]));
+  }
+  using R = Check::Relation;
+  f.checks.push_back(make_check("robot stays up", r.fell ? 1.0 : 0.0, R::AtMost, 0.0, "falls",
+                                r.fell ? "the robot fell at t = " + std::to_string(r.fell_t_s) + " s: " + r.fell_reason
+                                       : "no fall: base upright, soles on the floor, base where the controller holds it"));
+  f.checks.push_back(make_check("integration completed", r.failed ? 1.0 : 0.0, R::AtMost, 0.0, "failures",
+                                r.failed ? r.failure : "the integrator reached the end of the sequence"));
+  const double err = (f.displacement_m - f.planned_displacement_m).norm();
+  f.checks.push_back(make_check("object ends where planned", err, R::AtMost, kDisplacementTolerance_m, "m",
+                                "|simulated - planned| CoM displacement on the floor"));
+  for (std::size_t h = 0; h < 2; ++h)
+    f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand keeps its grip", f.grip_min_N[h], R::AtLeast,
+                                  kMinGrip_N, "N", "least normal force on its face during the sequence"));
+  for (const Check& c : m.checks) {
+    Check k = c;
+    k.name = "margins: " + c.name;
+    f.checks.push_back(k);
+  }
+  return f;
+}
+
+nlohmann::json simulate_summary(const models::Scenario& sc, const models::SimulationResult& r,
+                                const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& inputs,
+                                double wall_s) {
+  nlohmann::json s = summary_base("simulate", sc.name, inputs, f.checks, wall_s);
+  const auto pair = [](const std::array<double, 2>& a) { return nlohmann::json::array({json_number(a[0]), json_number(a[1])}); };
+  s["object"] = {{"displacement_m", {f.displacement_m.x(), f.displacement_m.y()}},
+                 {"planned_displacement_m", {f.planned_displacement_m.x(), f.planned_displacement_m.y()}}};
+  s["robot"] = {{"fell", r.fell}};
+  if (r.fell) s["robot"]["fell_reason"] = r.fell_reason, s["robot"]["fell_t_s"] = r.fell_t_s;
+  s["grasp"] = {{"force_N", {{"mean", pair(f.grip_mean_N)}, {"min", pair(f.grip_min_N)}, {"max", pair(f.grip_max_N)}}},
+                {"sequence_start_s", r.grasp_start_s}};
+  s["balance"] = {{"min_margin_m", json_number(m.margin.value)},
+                  {"t_min_margin_s", json_number(m.margin.t_s)},
+                  {"waist_shift_m", f.waist_shift_m},
+                  {"max_ps_minus_cop_m", json_number(m.max_ps_minus_cop_m)},
+                  {"rms_ps_minus_cop_m", json_number(m.rms_ps_minus_cop_m)}};
+  s["equilibrium"] = {{"max_force_residual_N", json_number(m.max_force_residual_N)},
+                      {"max_moment_residual_Nm", json_number(m.max_moment_residual_Nm)}};
+  s["performance"] = {{"sim_s", r.sim_s},
+                      {"wall_s", r.wall_s},
+                      {"realtime_factor", json_number(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0)},
+                      {"integrator", std::string(models::to_string(sc.simulation.integrator))},
+                      {"accuracy", sc.simulation.accuracy},
+                      {"steps", r.steps},
+                      {"rhs_evaluations", r.rhs_evaluations}};
+  if (r.failed) s["numerical_failure"] = {{"what", r.failure}, {"t_s", r.failure_t_s}};
+  return s;
+}
+
+Page simulate_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary) {
+  Page page = margins_page(sc, m, summary);
+  page.title = "Simulation — " + sc.name;
+  return page;
+}
+
+}  // namespace pivotal::reports
