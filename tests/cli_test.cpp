@@ -203,8 +203,7 @@ TEST(Cli, HelpOnEveryCommandAndVersion) {
 TEST(Cli, CommandsNotBuiltYetSaySo) {
   ScratchDir d;
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"simulate", "paper", "--out", "o"},
-           {"validate", "t.csv", "--reference", "r", "--out", "o"}}) {
+           {"validate", "t.csv", "--reference", "r", "--out", (d.path() / "o").string()}}) {
     const auto r = run_pivotal(args);
     EXPECT_EQ(r.exit_code, 2) << args[0];
     EXPECT_NE(r.err.find("not implemented yet"), std::string::npos) << r.err;
