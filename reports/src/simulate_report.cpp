@@ -48,6 +48,26 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     const auto& wy = t.column("waist_y");
     for (std::size_t i = i0; i < n; ++i) f.waist_shift_m = std::max(f.waist_shift_m, std::hypot(wx[i] - wx[i0], wy[i] - wy[i0]));
   }
+  // The pivot vertex of each step, from the simulated pose, against where it was at the
+  // step's start.
+  if (n > 0 && t.find("obj_qw") >= 0) {
+    for (const auto& st : plan.steps) {
+      const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
+      const auto at = [&](std::size_t i) {
+        const Eigen::Quaterniond q(t.column("obj_qw")[i], t.column("obj_qx")[i], t.column("obj_qy")[i], t.column("obj_qz")[i]);
+        const Eigen::Vector3d p(t.column("obj_x")[i], t.column("obj_y")[i], t.column("obj_z")[i]);
+        return Eigen::Vector2d((p + q.normalized() * v_O).head<2>());
+      };
+      const double a = r.grasp_start_s + st.t_start_s, b = r.grasp_start_s + st.t_end_s;
+      const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), a) - ts.begin());
+      if (k0 >= n) break;
+      const Eigen::Vector2d v0 = at(k0);
+      for (std::size_t k = k0; k < n && ts[k] <= b; ++k) {
+        const double d = (at(k) - v0).norm();
+        if (d > f.max_vertex_slip_m) f.max_vertex_slip_m = d, f.slip_step = st.index, f.t_max_slip_s = ts[k];
+      }
+    }
+  }
   using R = Check::Relation;
   f.checks.push_back(make_check("robot stays up", r.fell ? 1.0 : 0.0, R::AtMost, 0.0, "falls",
                                 r.fell ? "the robot fell at t = " + std::to_string(r.fell_t_s) + " s: " + r.fell_reason
@@ -60,7 +80,21 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   for (std::size_t h = 0; h < 2; ++h)
     f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand keeps its grip", f.grip_min_N[h], R::AtLeast,
                                   kMinGrip_N, "N", "least normal force on its face during the sequence"));
+  f.checks.push_back(make_check("object does not slip on the floor", f.max_vertex_slip_m, R::AtMost, kMaxVertexSlip_m, "m",
+                                "largest drift of the pivot vertex during its step: step " + std::to_string(f.slip_step) +
+                                    " at t = " + std::to_string(f.t_max_slip_s) + " s"));
+  // The hands' friction from the sequence's start on: while they close on the faces they
+  // slide into place.
+  for (std::size_t h = 0; h < 2; ++h) {
+    double lo = std::numeric_limits<double>::infinity(), t_lo = 0.0;
+    for (std::size_t i = i0; i < n && i < m.series.grip_margin_N[h].size(); ++i)
+      if (m.series.grip_margin_N[h][i] < lo) lo = m.series.grip_margin_N[h][i], t_lo = ts[i];
+    if (std::isinf(lo)) lo = std::numeric_limits<double>::quiet_NaN();
+    f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand does not slip on its face", lo, R::AtLeast,
+                                  0.0, "N", "least mu f_n - |f_t| during the sequence, at t = " + std::to_string(t_lo) + " s"));
+  }
   for (const Check& c : m.checks) {
+    if (c.name.rfind("grip friction", 0) == 0) continue;  // replaced by the sequence-only checks above
     Check k = c;
     k.name = "margins: " + c.name;
     f.checks.push_back(k);
@@ -74,7 +108,10 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const models::Simula
   nlohmann::json s = summary_base("simulate", sc.name, inputs, f.checks, wall_s);
   const auto pair = [](const std::array<double, 2>& a) { return nlohmann::json::array({json_number(a[0]), json_number(a[1])}); };
   s["object"] = {{"displacement_m", {f.displacement_m.x(), f.displacement_m.y()}},
-                 {"planned_displacement_m", {f.planned_displacement_m.x(), f.planned_displacement_m.y()}}};
+                 {"planned_displacement_m", {f.planned_displacement_m.x(), f.planned_displacement_m.y()}},
+                 {"max_vertex_slip_m", f.max_vertex_slip_m},
+                 {"slip_step", f.slip_step},
+                 {"t_max_slip_s", f.t_max_slip_s}};
   s["robot"] = {{"fell", r.fell}};
   if (r.fell) s["robot"]["fell_reason"] = r.fell_reason, s["robot"]["fell_t_s"] = r.fell_t_s;
   s["grasp"] = {{"force_N", {{"mean", pair(f.grip_mean_N)}, {"min", pair(f.grip_min_N)}, {"max", pair(f.grip_max_N)}}},

@@ -85,6 +85,9 @@ StepperStats run(const MultibodySystem& system, State& state, const StepperOptio
   integ->setAccuracy(o.accuracy);
   integ->setConstraintTolerance(o.accuracy);
   integ->setReturnEveryInternalStep(false);
+  // The controller changes the forces at each tick: no step may pass a tick and be
+  // interpolated back.
+  integ->setAllowInterpolation(false);
   system.realize(state, Stage::Acceleration);
   integ->initialize(state);
   const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));

@@ -13,40 +13,55 @@ Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 Transform transform(const Eigen::Isometry3d& X) { return Transform(rotation(X.linear()), simtk(X.translation())); }
 
-void JointServo::reference(std::size_t j, double t, double& q, double& u) const {
+void JointServo::reference(std::size_t j, double t, double& q, double& u, double& a) const {
   if (period_ <= 0.0) {
     q = q_ref_[j];
-    u = 0.0;
+    u = a = 0.0;
     return;
   }
-  // Cubic Hermite from (q0, u0) at t_from to (q_ref, u1) one period later; past that, on
-  // at u1 for another period (the integrator may step past the next control tick and
-  // interpolate back: a reference that stopped there would be a jump it has to resolve),
-  // then held.
-  const double T = period_, s = std::clamp((t - t_from_) / T, 0.0, 1.0);
+  // Quintic Hermite from (q0, u0, a0) at t_from to (q_ref, u1, a1) one period later: the
+  // reference, its speed and its acceleration continuous, so the servo torques are
+  // continuous with a continuous derivative (a BDF integrator keeps its order across
+  // control ticks). Past the period, on at (u1, a1) for another period (an integrator may
+  // step past the next tick and interpolate back), then held.
+  const double T = period_;
   if (t - t_from_ >= T) {
     const double dt = std::min(t - t_from_ - T, T);
-    q = q_ref_[j] + dt * u_ref_[j];
-    u = t - t_from_ < 2 * T ? u_ref_[j] : 0.0;
+    const bool on = t - t_from_ < 2 * T;
+    q = q_ref_[j] + dt * u_ref_[j] + 0.5 * dt * dt * a_ref_[j];
+    u = on ? u_ref_[j] + dt * a_ref_[j] : 0.0;
+    a = on ? a_ref_[j] : 0.0;
     return;
   }
-  const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
-  q = h00 * q_from_[j] + h10 * T * u_from_[j] + h01 * q_ref_[j] + h11 * T * u_ref_[j];
-  u = (d00 * q_from_[j] + d10 * T * u_from_[j] + d01 * q_ref_[j] + d11 * T * u_ref_[j]) / T;
+  const double s1 = std::clamp((t - t_from_) / T, 0.0, 1.0), s2 = s1 * s1, s3 = s2 * s1, s4 = s3 * s1, s5 = s4 * s1;
+  const double c[6] = {q_from_[j], T * u_from_[j], T * T * a_from_[j], T * T * a_ref_[j], T * u_ref_[j], q_ref_[j]};
+  const double h[6] = {1 - 10 * s3 + 15 * s4 - 6 * s5,           s1 - 6 * s3 + 8 * s4 - 3 * s5,
+                       0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5, 0.5 * s3 - s4 + 0.5 * s5,
+                       -4 * s3 + 7 * s4 - 3 * s5,                 10 * s3 - 15 * s4 + 6 * s5};
+  const double d[6] = {-30 * s2 + 60 * s3 - 30 * s4,        1 - 18 * s2 + 32 * s3 - 15 * s4,
+                       s1 - 4.5 * s2 + 6 * s3 - 2.5 * s4,   1.5 * s2 - 4 * s3 + 2.5 * s4,
+                       -12 * s2 + 28 * s3 - 15 * s4,        30 * s2 - 60 * s3 + 30 * s4};
+  const double dd[6] = {-60 * s1 + 180 * s2 - 120 * s3, -36 * s1 + 96 * s2 - 60 * s3,
+                        1 - 9 * s1 + 18 * s2 - 10 * s3, 3 * s1 - 12 * s2 + 10 * s3,
+                        -24 * s1 + 84 * s2 - 60 * s3,   60 * s1 - 180 * s2 + 120 * s3};
+  q = u = a = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    q += h[k] * c[k];
+    u += d[k] * c[k];
+    a += dd[k] * c[k];
+  }
+  u /= T;
+  a /= T * T;
 }
 
 void JointServo::command(double t, const std::vector<double>& q, double period) {
-  // The reference's position and velocity are continuous across commands (so are the
-  // servo torques): the integrator needs no restart at each control period.
   for (std::size_t j = 0; j < joints_.size(); ++j) {
-    double qj, uj;
-    reference(j, t, qj, uj);
-    q_from_[j] = qj;
-    u_from_[j] = uj;
-    // It arrives with the velocity of the last command step (one period of latency).
-    u_ref_[j] = (q[j] - q_ref_[j]) / period;
+    reference(j, t, q_from_[j], u_from_[j], a_from_[j]);
+    // It arrives at the velocity of the last command step and at the change of that
+    // velocity over the step (one period of latency).
+    const double u1 = (q[j] - q_ref_[j]) / period;
+    a_ref_[j] = period_ > 0.0 ? (u1 - u_ref_[j]) / period : 0.0;
+    u_ref_[j] = u1;
   }
   q_ref_ = q;
   t_from_ = t;
@@ -68,8 +83,8 @@ void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const MobilizedBody& mb = matter_.getMobilizedBody(joints_[j].body);
     const double q = mb.getOneQ(s, 0), u = mb.getOneU(s, 0);
-    double q_r, u_r;
-    reference(j, t, q_r, u_r);
+    double q_r, u_r, a_r;
+    reference(j, t, q_r, u_r, a_r);
     double tau = joints_[j].gains.kp_Nm_per_rad * (q_r - q) + joints_[j].gains.kd_Nms_per_rad * (u_r - u) -
                  gravity[mb.getFirstUIndex(s)];
     const double lim = joints_[j].effort_Nm;

@@ -33,10 +33,10 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   JointServo(const SimTK::SimbodyMatterSubsystem& matter, std::vector<Joint> joints,
              std::vector<SimTK::MobilizedBodyIndex> robot_bodies, double g)
       : matter_(matter), robot_bodies_(std::move(robot_bodies)), g_(g), joints_(std::move(joints)), q_ref_(joints_.size(), 0.0), u_ref_(joints_.size(), 0.0),
-        q_from_(joints_.size(), 0.0), u_from_(joints_.size(), 0.0) {}
-  /// From time t the reference moves from where it is, at the speed it has, to q over one
-  /// period on a cubic (a command latency of one period; reference position and velocity
-  /// continuous, so no jump for the integrator), arriving at the speed of the step.
+        a_ref_(joints_.size(), 0.0), q_from_(joints_.size(), 0.0), u_from_(joints_.size(), 0.0), a_from_(joints_.size(), 0.0) {}
+  /// From time t the reference moves from where it is, at the speed and acceleration it
+  /// has, to q over one period on a quintic (a command latency of one period; reference
+  /// position, velocity and acceleration continuous, so no jump for the integrator).
   void command(double t, const std::vector<double>& q, double period);
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override;
@@ -51,9 +51,10 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   double g_;
   std::vector<Joint> joints_;
   std::vector<double> q_ref_, u_ref_;
-  std::vector<double> q_from_, u_from_;
+  std::vector<double> a_ref_;
+  std::vector<double> q_from_, u_from_, a_from_;
   double t_from_ = 0.0, period_ = 0.0;
-  void reference(std::size_t j, double t, double& q, double& u) const;
+  void reference(std::size_t j, double t, double& q, double& u, double& a) const;
 };
 
 struct WorldOptions {

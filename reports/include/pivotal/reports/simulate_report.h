@@ -19,6 +19,11 @@ struct SimulateFigures {
   Eigen::Vector2d planned_displacement_m = Eigen::Vector2d::Zero();
   std::array<double, 2> grip_mean_N{}, grip_min_N{}, grip_max_N{};  // right, left; over the tracked sequence
   double waist_shift_m = 0.0;  // largest horizontal waist excursion from where it was at the sequence start
+  // The pivot vertex on the floor: how far it moved during its step (the plan keeps it
+  // fixed; more is slip), the worst step, and when.
+  double max_vertex_slip_m = 0.0;
+  int slip_step = 0;
+  double t_max_slip_s = 0.0;
   std::vector<Check> checks;
 };
 
@@ -26,6 +31,9 @@ struct SimulateFigures {
 // The plan assumes rigid, non-slipping contacts; the paper's own simulation moved the box
 // 0.073 m where this plan says 0.091 m (2 cm): a tracked run within 3 cm ends where intended.
 inline constexpr double kDisplacementTolerance_m = 0.03;
+// The object "does not slip": its pivot vertex stays within 1 mm of where its step found
+// it (the corner spheres' rolling moves it by under 0.1 mm over 5 degrees).
+inline constexpr double kMaxVertexSlip_m = 0.001;
 // A hand whose normal force falls below this has let go of its face.
 inline constexpr double kMinGrip_N = 1.0;
 
