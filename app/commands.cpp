@@ -111,7 +111,7 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   const reports::SimulateFigures f = reports::simulate_figures(sc, plan, r, m);
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, m, summary)));
+  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));
   reports::write_json_file(out / "summary.json", summary);
   std::size_t passed = 0;
   for (const auto& c : f.checks) passed += c.passed ? 1 : 0;

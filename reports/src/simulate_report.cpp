@@ -134,9 +134,45 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const models::Simula
   return s;
 }
 
-Page simulate_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary) {
-  Page page = margins_page(sc, m, summary);
+Page simulate_page(const models::Scenario& sc, const models::SimulationResult& r, const analysis::MarginsSummary& m,
+                   const SimulateFigures& f, const nlohmann::json& summary) {
+  // The margins view of the simulated trace (its own summary beside the simulation's).
+  Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0));
   page.title = "Simulation — " + sc.name;
+  page.view = "simulate";
+  page.data["margins_summary"] = page.data["summary"];
+  page.data["summary"] = summary;
+  page.data["figures"] = {{"vertex_slip_step", f.slip_step}};
+  // What the simulation knows besides: forces, the object's motion, the waist.
+  const models::Trace& t = r.trace;
+  const std::size_t n = t.rows();
+  constexpr std::size_t kMaxSimPlotSamples = 6000;
+  const std::vector<std::size_t> rows = plot_rows(n, kMaxSimPlotSamples);
+  nlohmann::json ts = nlohmann::json::object();
+  const auto column = [&](const char* out, const char* name) {
+    if (t.find(name) < 0) return;
+    const auto& c = t.column(name);
+    nlohmann::json a = nlohmann::json::array();
+    for (std::size_t i : rows) a.push_back(json_number(c[i]));
+    ts[out] = a;
+  };
+  const auto series = [&](const char* out, const std::vector<double>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (std::size_t i : rows) a.push_back(json_number(i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN()));
+    ts[out] = a;
+  };
+  column("t", "t");
+  series("grip_right_N", m.series.grip_normal_N[0]);
+  series("grip_left_N", m.series.grip_normal_N[1]);
+  series("floor_normal_N", m.series.floor_normal_N);
+  column("lf_fz", "lf_fz");
+  column("rf_fz", "rf_fz");
+  column("waist_z", "waist_z");
+  column("waist_tilt_deg", "waist_tilt_deg");
+  column("obj_x", "obj_x");
+  column("obj_y", "obj_y");
+  column("obj_z", "obj_z");
+  page.data["sim_series"] = ts;
   return page;
 }
 

@@ -3,7 +3,8 @@
 (function () {
   "use strict";
   const doc = JSON.parse(document.getElementById("pivotal-data").textContent);
-  const data = doc.data, summary = data.summary;
+  const data = doc.data;
+  let summary = data.summary;  // the simulate view shows its trace's margins summary too
   const el = (tag, attrs, ...kids) => {
     const e = document.createElement(tag);
     for (const [k, v] of Object.entries(attrs || {})) {
@@ -169,7 +170,7 @@
         : `The object's CoM never moves D = ${data.step_threshold_m} m between robot steps: the robot does not need to step.`));
   };
 
-  views.margins = function () {
+  views.margins = function (withChecks = true) {
     const S = summary, ts = data.series, w = data.worst;
     const f = S.friction, eq = S.equilibrium, bp = S.balancing_point;
     const firstNeg = e => e.first_negative_t_s === null ? "never" : `${fixed(e.first_negative_t_s, 3)} s`;
@@ -193,7 +194,7 @@
       ]),
       el("p", { class: "note" }, `${bp.note} ${eq.note}`),
       el("p", { class: "note" }, `Widened support: ${S.widened.assumption}.`));
-    checks();
+    if (withChecks) checks();
     const marks = [S.t_min_margin_s].filter(v => v !== null);
     const s1 = section("Static balancing point and centre of mass (cf. the paper's Fig. 10)");
     const cop = data.has_zmp;
@@ -233,6 +234,52 @@
         { label: "about the contact vertex / edge (N m)", values: ts.moment_residual_Nm, color: "#2f5fb3" },
         { label: "as printed, about the world origin (N m)", values: ts.printed_eq3_residual_Nm, color: "#8e44ad", dash: [5, 3] }], "N m");
     }
+  };
+
+  views.simulate = function () {
+    const S = summary, o = S.object, g = S.grasp.force_N, b = S.balance, p = S.performance, ts = data.sim_series;
+    const pair = a => `${fixed(a[0], 1)} / ${fixed(a[1], 1)}`;
+    section("Simulation (tracking mode)",
+      el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces, closes both position-controlled hands until each feels the grip force, holds for the settle time, then tracks the planner's hand trajectories; the CoM is held over the soles. Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
+      table(["quantity", "value"], [
+        ["object CoM displacement on the floor, simulated (m)", `(${fixed(o.displacement_m[0])}, ${fixed(o.displacement_m[1])})`],
+        ["the same, planned (m)", `(${fixed(o.planned_displacement_m[0])}, ${fixed(o.planned_displacement_m[1])})`],
+        ["pivot vertex slip, largest (m)", `${fixed(o.max_vertex_slip_m)} (step ${o.slip_step}, t = ${fixed(o.t_max_slip_s, 3)} s)`],
+        ["robot", S.robot.fell ? `FELL at t = ${fixed(S.robot.fell_t_s, 3)} s: ${S.robot.fell_reason}` : "stayed up"],
+        ["grip normal force right / left: mean (N)", pair(g.mean)],
+        ["grip normal force right / left: min (N)", pair(g.min)],
+        ["grip normal force right / left: max (N)", pair(g.max)],
+        ["balance margin, minimum (m)", `${fixed(b.min_margin_m)} at t = ${fixed(b.t_min_margin_s, 3)} s`],
+        ["p_s − simulated CoP: max / rms (m)", `${fixed(b.max_ps_minus_cop_m)} / ${fixed(b.rms_ps_minus_cop_m)}`],
+        ["waist shift, largest (m)", fixed(b.waist_shift_m)],
+        ["object equilibrium residuals: force (N) / moment (N m)", `${fixed(S.equilibrium.max_force_residual_N, 3)} / ${fixed(S.equilibrium.max_moment_residual_Nm, 3)}`],
+        ["integrator, accuracy", `${p.integrator}, ${p.accuracy}`],
+        ["simulated / wall (s), real-time factor", `${fixed(p.sim_s, 2)} / ${fixed(p.wall_s, 2)}, ${fixed(p.realtime_factor, 2)}×`],
+        ["sequence starts at (s)", fixed(S.grasp.sequence_start_s, 3)],
+      ]),
+      ...(S.numerical_failure ? [el("p", { class: "failtxt" }, `Numerical failure at t = ${fixed(S.numerical_failure.t_s, 4)} s: ${S.numerical_failure.what}`)] : []));
+    checks();
+    const marks = [S.grasp.sequence_start_s];
+    const s1 = section("Forces");
+    timePlot(s1, "grip: normal force of each hand on its face", ts.t, [
+      { label: "right (N)", values: ts.grip_right_N, color: "#2f5fb3" },
+      { label: "left (N)", values: ts.grip_left_N, color: "#d9822b" },
+      { label: "floor on the object, normal (N)", values: ts.floor_normal_N, color: "#1a7f37", dash: [5, 3] }], "N", marks);
+    timePlot(s1, "sole forces", ts.t, [
+      { label: "left sole f_z (N)", values: ts.lf_fz, color: "#2f5fb3" },
+      { label: "right sole f_z (N)", values: ts.rf_fz, color: "#d9822b" }], "N", marks);
+    const s2 = section("Object and waist");
+    timePlot(s2, "object frame origin", ts.t, [
+      { label: "x (m)", values: ts.obj_x, color: "#2f5fb3" },
+      { label: "y (m)", values: ts.obj_y, color: "#d9822b" },
+      { label: "z (m)", values: ts.obj_z, color: "#1a7f37" }], "m", marks);
+    timePlot(s2, "waist", ts.t, [
+      { label: "height (m)", values: ts.waist_z, color: "#2f5fb3" }], "m", marks);
+    s2.append(el("p", { class: "legend" }, "Dashed vertical line: the start of the planned sequence."));
+    const own = summary;
+    summary = data.margins_summary;
+    views.margins(false);
+    summary = own;
   };
 
   views.identify = function () {

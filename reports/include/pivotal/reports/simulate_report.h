@@ -44,7 +44,8 @@ nlohmann::json simulate_summary(const models::Scenario& scenario, const models::
                                 const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s);
 
-/// The margins view of the simulated trace, with the simulation's summary.
-Page simulate_page(const models::Scenario& scenario, const analysis::MarginsSummary& m, const nlohmann::json& summary);
+/// The simulation's figures and time series, then the margins view of its trace.
+Page simulate_page(const models::Scenario& scenario, const models::SimulationResult& result,
+                   const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& summary);
 
 }  // namespace pivotal::reports
