@@ -31,8 +31,8 @@ int cli_main(int argc, char** argv) {
   std::string scenario = "paper", out_dir, trace, reference, scenario_opt, mass_prior;
   std::vector<std::string> require;
 
-  auto* run = app.add_subcommand("run", "The main job: plan, simulate, analyse, identify, validate, report "
-                                        "(this version runs the planner and says what is not built yet).");
+  auto* run = app.add_subcommand("run", "The main job: plan, simulate, analyse, identify the object from the simulated "
+                                        "log, report (validate is not built yet).");
   run->add_option("SCENARIO", scenario, "built-in scenario name (paper) or a scenario YAML file")->capture_default_str();
   run->add_option("--out", out_dir, "output directory (created if missing)")->default_val("pivotal-out");
 

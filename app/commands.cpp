@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include <Eigen/Core>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -7,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <functional>
 #include <map>
 
 #include "pivotal/models/error.h"
@@ -40,14 +40,12 @@ void report_failed_checks(const std::string& command, const std::vector<Check>& 
 }
 
 // Plans and writes summary.json, plan.csv and report.html into `out`.
-int plan_into(const std::string& command, const std::string& scenario_arg, const std::filesystem::path& out,
-              const std::function<void(nlohmann::json&)>& extend) {
+int plan_into(const std::string& command, const std::string& scenario_arg, const std::filesystem::path& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
   ensure_output_dir(out);
   const models::Plan plan = models::plan_pivot(sc);
   nlohmann::json summary = reports::plan_summary(sc, plan, command, 0.0);
-  if (extend) extend(summary);
   models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
   summary["wall_s"] = seconds_since(t0);
   const auto page = reports::plan_page(sc, plan, summary);
@@ -68,20 +66,136 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
 }  // namespace
 
 int plan_command(const std::string& scenario, const std::string& out_dir) {
-  return plan_into("plan", scenario, out_dir, {});
+  return plan_into("plan", scenario, out_dir);
 }
 
-int run_command(const std::string& scenario, const std::string& out_dir) {
-  const int rc = plan_into("run", scenario, out_dir, [](nlohmann::json& s) {
-    s["stages"] = {{"plan", "ran"},
-                   {"simulate", "not built yet"},
-                   {"margins", "built; waits for the simulated trace"},
-                   {"identify", "built; waits for the simulated trace"},
-                   {"validate", "not built yet"}};
-  });
-  std::cerr << "pivotal run: this version runs the planner only: simulate and validate are not built yet, and "
-               "margins and identify (built: run them on a trace or hardware log) wait for the simulated trace\n";
-  return rc;
+namespace {
+
+// The identification of the simulated object against what was simulated: the issue-4
+// tolerances (mass within 3 %, CoM within 1 cm horizontally and 2 cm vertically).
+constexpr double kIdentifyMassShare = 0.03;
+constexpr double kIdentifyComHorizontal_m = 0.01;
+constexpr double kIdentifyComVertical_m = 0.02;
+
+std::vector<Check> prefixed(const std::string& stage, const std::vector<Check>& checks) {
+  std::vector<Check> out;
+  for (Check c : checks) {
+    c.name = stage + ": " + c.name;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_command(const std::string& scenario_arg, const std::string& out_dir) {
+  const auto t0 = Clock::now();
+  const models::Scenario sc = models::load_scenario(scenario_arg);
+  const std::filesystem::path out(out_dir);
+  ensure_output_dir(out);
+  const nlohmann::json inputs = {{"scenario", sc.source}};
+  std::vector<Check> checks;
+  nlohmann::json stages = nlohmann::json::object(), parts = nlohmann::json::object();
+  nlohmann::json summary;
+  int rc = kOk;
+  const auto finish = [&](int code) {
+    nlohmann::json s = reports::summary_base("run", sc.name, inputs, checks, seconds_since(t0));
+    for (const auto& [k, v] : summary.items()) s[k] = v;
+    s["stages"] = stages;
+    reports::Page page;
+    page.title = "Pivotal run — " + sc.name;
+    page.view = "run";
+    page.data["summary"] = s;
+    page.data["pages"] = parts;
+    write_file_atomic(out / "report.html", reports::render_html(page));
+    reports::write_json_file(out / "summary.json", s);
+    std::size_t passed = 0;
+    for (const auto& c : checks) passed += c.passed ? 1 : 0;
+    std::cerr << "pivotal run: " << sc.name << ": " << passed << "/" << checks.size() << " checks passed; wrote "
+              << (out / "summary.json").string() << ", report.html and the stages' files\n";
+    report_failed_checks("run", checks);
+    return code != kOk ? code : all_passed(checks) ? kOk : kCheckFailed;
+  };
+
+  // 1. Plan.
+  const models::Plan plan = models::plan_pivot(sc);
+  models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
+  nlohmann::json plan_s = reports::plan_summary(sc, plan, "plan", 0.0);
+  parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
+  summary["plan"] = plan_s;
+  for (const Check& c : prefixed("plan", plan.checks)) checks.push_back(c);
+  stages["plan"] = "ran: plan.csv";
+  std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
+  if (!all_passed(plan.checks)) {
+    stages["simulate"] = "not run: the plan failed a check";
+    return finish(kCheckFailed);
+  }
+
+  // 2. Simulate, and the margins of its trace.
+  models::SimulationOptions opt;
+  opt.task = models::SimulationTask::Pivot;
+  opt.progress = [](double sim_s, double wall_s) {
+    char line[160];
+    std::snprintf(line, sizeof line, "pivotal run: simulate: t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
+                  wall_s > 0 ? sim_s / wall_s : 0.0);
+    std::cerr << line;
+  };
+  const models::SimulationResult r = models::simulate(sc, opt);
+  models::write_trace_file(out / "trace.csv", r.trace);
+  analysis::MarginsSummary m;
+  if (r.trace.rows() > 0) m = analysis::compute_margins(r.trace, sc);
+  write_file_atomic(out / "margins.csv", reports::margins_csv(m));
+  const reports::SimulateFigures f = reports::simulate_figures(sc, plan, r, m);
+  nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
+  parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
+  summary["simulate"] = sim_s;
+  // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
+  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) summary[k] = sim_s[k];
+  for (const Check& c : prefixed("simulate", f.checks)) checks.push_back(c);
+  stages["simulate"] = "ran: trace.csv, margins.csv";
+  char line[256];
+  std::snprintf(line, sizeof line, "pivotal run: simulate: object moved (%.4f, %.4f) m, planned (%.4f, %.4f); robot %s\n",
+                f.displacement_m.x(), f.displacement_m.y(), f.planned_displacement_m.x(), f.planned_displacement_m.y(),
+                r.fell ? "FELL" : "stayed up");
+  std::cerr << line;
+  if (r.failed) {
+    std::cerr << "pivotal run: simulate: numerical failure at t = " << r.failure_t_s << " s: " << r.failure << "\n";
+    stages["identify"] = "not run: the simulation failed";
+    return finish(kNumericalFailure);
+  }
+
+  // 3. Identify the object from the simulated log, against what was simulated.
+  try {
+    const estimation::IdentifySummary id = estimation::identify_object(r.trace, sc, {});
+    nlohmann::json id_s = reports::identify_summary(sc, id, {}, {{"log", (out / "trace.csv").string()}}, 0.0);
+    write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
+    parts["identify"] = reports::identify_page(sc, id, id_s).data;
+    summary["identify"] = id_s;
+    for (const Check& c : prefixed("identify", id.checks)) checks.push_back(c);
+    using R = Check::Relation;
+    const auto& est = id.robust;
+    const double M = sc.object.mass_kg;
+    if (est.mass.value)
+      checks.push_back(make_check("identify: mass against the simulated object", std::abs(*est.mass.value - M) / M, R::AtMost,
+                                  kIdentifyMassShare, "share", "|identified - simulated| / simulated mass"));
+    if (est.com.value[0] && est.com.value[1] && est.com.value[2]) {
+      const Eigen::Vector3d c(*est.com.value[0], *est.com.value[1], *est.com.value[2]);
+      const Eigen::Vector3d e = c - sc.object.p_OOcm_O;
+      checks.push_back(make_check("identify: CoM against the simulated object, horizontal", e.head<2>().norm(), R::AtMost,
+                                  kIdentifyComHorizontal_m, "m", "|identified - simulated| in the object's x-y"));
+      checks.push_back(make_check("identify: CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
+                                  kIdentifyComVertical_m, "m",
+                                  "|identified - simulated| in z_O (the pivot's 5 deg inclines leave z weakly determined)"));
+    }
+    stages["identify"] = "ran: residuals.csv";
+  } catch (const InputError& e) {
+    stages["identify"] = std::string("not run: ") + e.what();
+  } catch (const estimation::NumericalError& e) {
+    stages["identify"] = std::string("numerical failure: ") + e.what();
+    return finish(kNumericalFailure);
+  }
+  stages["validate"] = "not built yet";
+  return finish(rc);
 }
 
 int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {

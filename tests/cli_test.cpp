@@ -78,15 +78,28 @@ TEST(Cli, InfeasibleSequenceIsAFailedCheckNamingTheStep) {
       << r.err;
 }
 
-TEST(Cli, RunDefaultsToThePaperAndSaysWhatIsNotBuilt) {
+TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
+  // Issue 4's tolerance on the identified mass; the simulated object is the scenario's.
+  constexpr double kMassShare = 0.03;
   ScratchDir d;
-  const auto r = run_pivotal({"run", "--out", (d.path() / "o").string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto s = summary_of(d.path() / "o");
+  const auto out = d.path() / "o";
+  const auto r = run_pivotal({"run", "--out", out.string()});
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // checks may fail; input and numerics may not
+  EXPECT_EQ(files_in(out), (std::vector<std::string>{"margins.csv", "plan.csv", "report.html", "residuals.csv",
+                                                      "summary.json", "trace.csv"}));
+  const auto s = summary_of(out);
   expect_common_summary_keys(s, "run");
   EXPECT_EQ(s["scenario"], "paper");
-  EXPECT_EQ(s["stages"]["simulate"], "not built yet");
-  EXPECT_NE(r.err.find("not built yet"), std::string::npos);
+  for (const char* k : {"plan", "simulate", "identify"}) EXPECT_EQ(s["stages"][k].get<std::string>().rfind("ran", 0), 0u) << k;
+  EXPECT_EQ(s["stages"]["validate"], "not built yet");
+  // The plan stage is the plan command's (closed form checked in Independent/Sequences).
+  EXPECT_NEAR(s["plan"]["object"]["displacement_m"][0].get<double>(), 0.0906, 1e-4);
+  // `run` carries the simulate keys of SPEC.md at its top level.
+  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  // The object identified from the simulated log is the one that was simulated (3 kg).
+  EXPECT_NEAR(s["identify"]["mass_kg"]["value"].get<double>(), 3.0, kMassShare * 3.0);
+  EXPECT_NE(read_file(out / "report.html").find("\"view\":\"run\""), std::string::npos);
 }
 
 struct BadInput {

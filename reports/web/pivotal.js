@@ -3,7 +3,7 @@
 (function () {
   "use strict";
   const doc = JSON.parse(document.getElementById("pivotal-data").textContent);
-  const data = doc.data;
+  let data = doc.data;
   let summary = data.summary;  // the simulate view shows its trace's margins summary too
   const el = (tag, attrs, ...kids) => {
     const e = document.createElement(tag);
@@ -280,6 +280,25 @@
     summary = data.margins_summary;
     views.margins(false);
     summary = own;
+  };
+
+  // The main job: its stages one after another, each drawn by its own view.
+  views.run = function () {
+    const S = summary, pages = data.pages || {};
+    section("The run",
+      el("p", { class: "note" }, "plan → simulate (with the margins of its trace) → identify the object from the simulated log → validate. Each stage's files are in the output directory; its own report follows below."),
+      table(["stage", "status"], ["plan", "simulate", "identify", "validate"].filter(k => k in S.stages).map(k => [k, S.stages[k]])));
+    checks();
+    const own = { data, summary };
+    for (const k of ["plan", "simulate", "identify"]) {
+      if (!pages[k] || !views[k]) continue;
+      main.append(el("h1", { class: "stage" }, `Stage: ${k}`));
+      data = pages[k];
+      summary = data.summary;
+      views[k]();
+    }
+    data = own.data;
+    summary = own.summary;
   };
 
   views.identify = function () {

@@ -53,12 +53,10 @@ std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& options);
 enum class SimulationTask {
   Stand,          // the robot alone, holding its initial posture
   StandWithBox,   // the robot in its ready posture before the box, hands off it
-  Pivot,          // approach, grasp, settle, then the planned pivot sequence. IN DEVELOPMENT:
-                  // the ready posture (from HRP-2's half-sitting) is reached and held, and the
-                  // grip (one hand in position, the other by eq. (1)) is made, but it is not
-                  // stable yet: within ~1 s of contact the hand forces diverge (hundreds of N
-                  // on the position-controlled hand) and the box escapes; not exposed by
-                  // `pivotal simulate` yet.
+  Pivot,          // `pivotal simulate`, tracking mode: the hands from the ready posture onto the
+                  // side faces, closed in position until each feels the grip force, held for
+                  // settle_s, then the plan's hand trajectories tracked in position by the
+                  // whole-body IK (CoM held over the soles), then a 1 s hold.
 };
 
 struct SimulationOptions {
