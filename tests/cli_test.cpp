@@ -285,3 +285,29 @@ TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
 
 }  // namespace
 }  // namespace pivotal
+
+namespace pivotal {
+namespace {
+
+// A numerical failure (SPEC: exit 3) leaves what was computed up to then: here the
+// integrator may take only 3 internal steps per control period, which neither can.
+TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
+  for (const char* integrator : {"cvode", "cpodes"}) {
+    testing::ScratchDir d;
+    const auto sc = d.write("s.yaml", std::string("version: 1\nsimulation:\n  integrator: ") + integrator +
+                                          "\n  max_steps_per_period: 3\n");
+    const auto out = d.path() / "o";
+    const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 3) << integrator << ": " << r.err;
+    EXPECT_NE(r.err.find("numerical failure"), std::string::npos) << r.err;
+    const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+    EXPECT_FALSE(s["passed"].get<bool>());
+    EXPECT_TRUE(s["numerical_failure"]["t_s"].is_number()) << s.dump();
+    const auto tr = models::read_trace_file(out / "trace.csv");
+    EXPECT_GE(tr.rows(), 1u);
+    EXPECT_TRUE(std::filesystem::exists(out / "report.html"));
+  }
+}
+
+}  // namespace
+}  // namespace pivotal

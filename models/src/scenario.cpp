@@ -175,7 +175,7 @@ class Reader {
       if (c.count("balance")) sc.control.balance = boolean(c["balance"], "control.balance");
     }
     if (top.count("simulation")) {
-      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "contact", "sensor_noise"});
+      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "max_steps_per_period", "contact", "sensor_noise"});
       if (s.count("settle_s"))
         sc.simulation.settle_s = non_negative(s["settle_s"], "simulation.settle_s", "time in seconds");
       if (s.count("accuracy")) {
@@ -190,6 +190,9 @@ class Reader {
         else if (k == "rk-merson") sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
         else fail(s["integrator"], "simulation.integrator", "expected cvode, cpodes or rk-merson, found '" + k + "'");
       }
+      if (s.count("max_steps_per_period"))
+        sc.simulation.max_steps_per_period =
+            integer(s["max_steps_per_period"], "simulation.max_steps_per_period", 1, 1000000000L);
       if (s.count("contact")) {
         auto c = keys(s["contact"], "simulation.contact", {"sole_floor", "box_floor", "hand_box"});
         for (const auto& [name, m] : {std::pair<const char*, ContactMaterial*>{"sole_floor", &sc.simulation.sole_floor},

@@ -287,6 +287,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   so.kind = opt.integrator.value_or(sc.simulation.integrator);
   so.accuracy = opt.accuracy > 0 ? opt.accuracy : sc.simulation.accuracy;
   so.period_s = sc.control.period_s;
+  so.max_steps_per_period = sc.simulation.max_steps_per_period;
   so.end_s = opt.duration_s > 0 ? opt.duration_s : pivot ? t_plan0 + plan.duration_s + kHoldAfter_s : 10.0;
   res.grasp_start_s = t_plan0;
   double last_progress = 0.0, no_support_since = -1.0;

@@ -12,8 +12,9 @@ using namespace SimTK;
 namespace {
 
 // SUNDIALS CVODE (BDF, Newton, dense) on Simbody's right-hand side: y = (q, u, z) of
-// the State, ydot from realize(Acceleration) on a scratch copy. Restarted at every tick
-// (the controller's outputs are discontinuous there), quaternions renormalised then.
+// the State, ydot from realize(Acceleration) on a scratch copy. It stops at every tick
+// and restarts where a tick says the right-hand side jumped (quaternions renormalised
+// then).
 StepperStats run_cvode(const MultibodySystem& system, State& state, const StepperOptions& o,
                        const std::function<bool(State&)>& tick, const std::function<void(const State&)>& record) {
   StepperStats stats;
@@ -31,7 +32,7 @@ StepperStats run_cvode(const MultibodySystem& system, State& state, const Steppe
   cvode::Options co;
   co.relative_tolerance = o.accuracy;
   co.absolute_tolerance = o.accuracy * 1e-2;  // on m, rad, m/s, rad/s: 1e-6 at accuracy 1e-4
-  co.max_steps = 200000;
+  co.max_steps = o.max_steps_per_period;
   cvode::Integrator cv(static_cast<std::size_t>(n), rhs, co);
   std::vector<double> y(static_cast<std::size_t>(n));
   const auto restart = [&] {
@@ -88,6 +89,7 @@ StepperStats run(const MultibodySystem& system, State& state, const StepperOptio
   // The controller changes the forces at each tick: no step may pass a tick and be
   // interpolated back.
   integ->setAllowInterpolation(false);
+  integ->setInternalStepLimit(static_cast<int>(o.max_steps_per_period));
   system.realize(state, Stage::Acceleration);
   integ->initialize(state);
   const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));
@@ -104,6 +106,9 @@ StepperStats run(const MultibodySystem& system, State& state, const StepperOptio
       const double t_next = std::min(o.end_s, static_cast<double>(k) * o.period_s);
       while (integ->getTime() < t_next - 1e-12) {
         const Integrator::SuccessfulStepStatus st = integ->stepTo(t_next, t_next);
+        if (st == Integrator::ReachedStepLimit)
+          throw SimulationError(integ->getTime(), "the integrator took more than " + std::to_string(o.max_steps_per_period) +
+                                                      " internal steps in one control period (simulation.max_steps_per_period)");
         if (st == Integrator::EndOfSimulation || integ->isSimulationOver())
           throw SimulationError(integ->getTime(), std::string("the integrator stopped: ") +
                                                       Integrator::getTerminationReasonString(integ->getTerminationReason()));

@@ -15,6 +15,7 @@ struct StepperOptions {
   double accuracy = 1e-4;
   double period_s = 0.005;
   double end_s = 1.0;
+  long max_steps_per_period = 20000;  // more internal steps in one control period: a failure
 };
 
 struct StepperStats {

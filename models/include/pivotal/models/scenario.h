@@ -90,6 +90,7 @@ struct SimulationSettings {
   double settle_s = 0.0;
   double accuracy = 0.0;
   IntegratorKind integrator = IntegratorKind::Cvode;
+  long max_steps_per_period = 20000;  // the integrator gives up (exit 3) beyond this many steps in one control period
   // Contact materials (models/contact.md argues the defaults); their friction coefficients
   // are floor.friction (soles and box on the floor) and grasp.friction (palms on the box).
   ContactMaterial sole_floor, box_floor, hand_box;
