@@ -7,6 +7,12 @@
 #include "pivotal/models/constants.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/models/simulation.h"
+#include "support.h"
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
 
 namespace pivotal::models {
 namespace {
@@ -93,6 +99,63 @@ TEST(SimRobot, SimbodyAndCvodeAgreeOnARobotStandingBesideTheBox) {
   o.integrator = IntegratorKind::Cvode;
   const SimulationResult b2 = simulate(paper_scenario(), o);
   EXPECT_LT(max_difference(a2.trace, b2.trace, {"com_x", "com_y", "com_z"}), com);
+}
+
+}  // namespace
+}  // namespace pivotal::models
+
+namespace pivotal::models {
+namespace {
+
+// "Any humanoid URDF with the documented frames": the built-in file with every joint and
+// link renamed to a number (only the frame contract's names kept) and every mass and
+// inertia 1.2 times larger loads, weighs 1.2 x 58 kg and stands on its soles.
+TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
+  constexpr double kScale = 1.2;
+  std::ifstream in(testing::source_path("models/robots/hrp2_like.urdf"));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string urdf = buf.str();
+  const std::set<std::string> contract = {"r_sole", "l_sole", "r_hand_contact", "l_hand_contact",
+                                          "r_wrist_ft", "l_wrist_ft", "r_ankle_ft", "l_ankle_ft"};
+  std::vector<std::string> names;
+  const std::regex named(R"re(<(link|joint) name="([^"]+)")re");
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), named); it != std::sregex_iterator(); ++it)
+    if (!contract.count((*it)[2].str())) names.push_back((*it)[2].str());
+  for (std::size_t k = 0; k < names.size(); ++k)
+    urdf = std::regex_replace(urdf, std::regex("\"" + names[k] + "\""), "\"part_" + std::to_string(k) + "\"");
+  const std::regex scaled(R"re(((?:value|ixx|iyy|izz|ixy|ixz|iyz)=")([-0-9.eE+]+)")re");
+  std::string out;
+  auto last = urdf.cbegin();
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), scaled); it != std::sregex_iterator(); ++it) {
+    const bool mass_or_inertia = (*it)[1].str() != "value=\"" || urdf.compare(static_cast<std::size_t>(it->position()) - 6, 6, "<mass ") == 0;
+    out.append(last, urdf.cbegin() + it->position());
+    out += (*it)[1].str() + (mass_or_inertia ? std::to_string(std::stod((*it)[2].str()) * kScale) : (*it)[2].str()) + "\"";
+    last = urdf.cbegin() + it->position() + it->length();
+  }
+  out.append(last, urdf.cend());
+  testing::ScratchDir d;
+  const auto path = d.write("other.urdf", out);
+  const RobotModel other = load_robot_urdf(path.string());
+  EXPECT_EQ(other.actuated().size(), 30u);
+  EXPECT_NEAR(other.mass_kg, kScale * builtin_robot().mass_kg, 1e-3);
+  EXPECT_EQ(other.links[static_cast<std::size_t>(other.r_hand)].name, "r_hand_contact");
+  for (int j : other.actuated()) EXPECT_EQ(other.links[static_cast<std::size_t>(j)].joint.rfind("part_", 0), 0u);
+  Scenario sc = paper_scenario();
+  sc.robot.urdf_path = path.string();
+  SimulationOptions o;
+  o.task = SimulationTask::Stand;
+  o.duration_s = 3.0;
+  const SimulationResult r = simulate(sc, o);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_FALSE(r.fell) << r.fell_reason;
+  const Trace& t = r.trace;
+  const double weight = other.mass_kg * kStandardGravity_mps2;
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.rows(); ++i)
+    if (t.column("t")[i] >= 2.0) sum += t.column("lf_fz")[i] + t.column("rf_fz")[i], ++n;
+  EXPECT_NEAR(sum / n, weight, kWeightTolerance * weight);
 }
 
 }  // namespace
