@@ -155,12 +155,17 @@ struct Sample {
   std::array<int, 2> edge{-1, -1};
   Eigen::Matrix3d R;
   Eigen::Vector3d p_WO, u_r, u_l, f_r, f_l, f_o;
+  Eigen::Vector3d tau = Eigen::Vector3d::Zero();  // the palms' couples, when logged (rh_t*, lh_t*)
   bool plate = false;
   // Whitening of the moment residual: hand-force noise of covariance s^2 I gives the
   // moment about the contact the covariance s^2 C, C = sum_i [u_i]x [u_i]x^T; W = L^-1
   // with L L^T = C (3 x 3 at a vertex; 1 x 1, e^T C e, on an edge line).
   Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
 };
+
+// The hands' moment about the contact: their forces at their points, plus the couples the
+// palms exert beside them when the log has them.
+Eigen::Vector3d hand_moment(const Sample& s) { return s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau; }
 
 // Keeps C positive definite when both lever arms are (nearly) parallel: 1 mm^2.
 constexpr double kLeverRegularisation_m2 = 1e-6;
@@ -184,7 +189,7 @@ Rows rows_of(const Sample& s, const models::BoxObject& box, const Eigen::Vector3
     r.A.block<3, 3>(0, 1) = -G * s.R;          // (R h) x g
     r.A.block<3, 3>(0, 4) = -skew(s.u_r);      // -u_r x b_r
     r.A.block<3, 3>(0, 7) = -skew(s.u_l);
-    r.c.head<3>() = s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l);
+    r.c.head<3>() = hand_moment(s);
     r.A.topRows<3>() = s.W * r.A.topRows<3>();
     r.c.head<3>() = s.W * r.c.head<3>();
     r.moment_rows = 3;
@@ -196,7 +201,7 @@ Rows rows_of(const Sample& s, const models::BoxObject& box, const Eigen::Vector3
     r.A.block<1, 3>(0, 1) = -e * G * s.R;
     r.A.block<1, 3>(0, 4) = -e * skew(s.u_r);
     r.A.block<1, 3>(0, 7) = -e * skew(s.u_l);
-    r.c(0) = e * (s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l));
+    r.c(0) = e * (hand_moment(s));
     r.A.row(0) *= s.W(0, 0);
     r.c(0) *= s.W(0, 0);
     r.moment_rows = 1;
@@ -288,6 +293,14 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     fo[1] = col("fo_fy");
     fo[2] = col("fo_fz");
   }
+  // The palms' couples (the simulator logs them; a wrist F/T sensor gives them too).
+  out.hand_couples_logged = true;
+  for (const char* c : {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}) out.hand_couples_logged &= log.has(c);
+  const double* tq[6] = {};
+  if (out.hand_couples_logged) {
+    const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
+    for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
+  }
   std::vector<Sample> samples;
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
@@ -315,6 +328,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     s.u_l = Eigen::Vector3d(lx[i], ly[i], lz[i]) - v;
     s.f_r = {rfx[i], rfy[i], rfz[i]};
     s.f_l = {lfx[i], lfy[i], lfz[i]};
+    if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
     if (out.floor_force_logged) {
       s.plate = true;
       s.f_o = {fo[0][i], fo[1][i], fo[2][i]};
@@ -449,7 +463,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   for (const auto& s : samples) {
     if (s.mode == ContactMode::Vertex) {
       VertexMoment* f = new VertexMoment{s.W / sigma_m, s.R, models::vertex_position_O(box, static_cast<Vertex>(s.vertex)),
-                                         s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l), s.u_r, s.u_l, g};
+                                         hand_moment(s), s.u_r, s.u_l, g};
       if (bias)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VertexMoment, 3, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);
       else
@@ -457,7 +471,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     } else {
       const Eigen::Vector3d a_O = models::vertex_position_O(box, static_cast<Vertex>(s.edge[0]));
       const Eigen::Vector3d e = (s.R * (models::vertex_position_O(box, static_cast<Vertex>(s.edge[1])) - a_O)).normalized();
-      EdgeMoment* f = new EdgeMoment{s.R, a_O, e, s.u_r, s.u_l, g, e.dot(s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l)),
+      EdgeMoment* f = new EdgeMoment{s.R, a_O, e, s.u_r, s.u_l, g, e.dot(hand_moment(s)),
                                      s.W(0, 0) / sigma_m};
       if (bias)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeMoment, 1, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);

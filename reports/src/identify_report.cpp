@@ -73,6 +73,7 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                           {"null_space_dimension", r.null_space_dimension},
                           {"null_space", r.null_space_note},
                           {"floor_force_logged", r.floor_force_logged},
+                          {"hand_couples_logged", r.hand_couples_logged},
                           {"mass_prior", options.mass_prior ? nlohmann::json{options.mass_prior->mass_kg,
                                                                              options.mass_prior->sigma_kg}
                                                             : nlohmann::json(nullptr)},

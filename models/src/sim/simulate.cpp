@@ -58,6 +58,8 @@ struct Recorder {
                             "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx",
                             "fo_fy", "fo_fz", "vtx_x", "vtx_y", "vtx_z"})
         trace.add_column(c);
+    if (with_box)
+      for (const char* c : {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}) trace.add_column(c);
     if (with_box && noise_N > 0)
       for (const char* c : {"rh_true_fx", "rh_true_fy", "rh_true_fz", "lh_true_fx", "lh_true_fy", "lh_true_fz"})
         trace.add_column(c);
@@ -115,9 +117,17 @@ struct Recorder {
         p_num[h] += hands[i].normal_N * hands[i].point_G;
         n[h] += hands[i].normal_N;
       }
+      Vec3 p_hand[2];
       for (int h = 0; h < 2; ++h) {
-        const Vec3 p = n[h] > 0 ? p_num[h] / n[h] : w.link_in_ground(s, h == 0 ? w.robot.r_hand : w.robot.l_hand).p();
-        row.insert(row.end(), {p[0], p[1], p[2]});
+        p_hand[h] = n[h] > 0 ? p_num[h] / n[h] : w.link_in_ground(s, h == 0 ? w.robot.r_hand : w.robot.l_hand).p();
+        row.insert(row.end(), {p_hand[h][0], p_hand[h][1], p_hand[h][2]});
+      }
+      // The couple a palm exerts besides its force at that point (a palm is not a point
+      // contact): the moment of its pads' forces about the point.
+      Vec3 tau[2] = {Vec3(0), Vec3(0)};
+      for (std::size_t i = 0; i < hands.size(); ++i) {
+        const int h = hp[i].group == sim::kRightHand ? 0 : 1;
+        if (hands[i].in_contact) tau[h] += cross(hands[i].point_G - p_hand[h], -hands[i].force_G);
       }
       // What the wrist sensors read: the true force plus the scenario's noise.
       for (int h = 0; h < 2; ++h)
@@ -143,6 +153,7 @@ struct Recorder {
         }
       }
       row.insert(row.end(), {fo[0], fo[1], fo[2], vtx[0], vtx[1], vtx[2]});
+      for (int h = 0; h < 2; ++h) row.insert(row.end(), {tau[h][0], tau[h][1], tau[h][2]});
       if (noise_N > 0)
         for (int h = 0; h < 2; ++h) row.insert(row.end(), {f[h][0], f[h][1], f[h][2]});
     }
