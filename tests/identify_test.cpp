@@ -69,6 +69,29 @@ TEST(Identify, NoiseFreeLogIsExact) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(*r.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
 }
 
+TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
+  // Palms exert couples besides their forces: 0.15 N m each about the face normal, as the
+  // simulated palms do. Logged, the identification is exact again; left out, the CoM
+  // moves by more than the tolerance (so the columns are not decoration).
+  testing::SyntheticOptions o;
+  o.true_mass_kg = kTrueMass_kg;
+  o.true_com_O = kTrueCom_O;
+  o.couple_right_O = Eigen::Vector3d(0.0, -0.15, 0.0);
+  o.couple_left_O = Eigen::Vector3d(0.0, -0.15, 0.0);
+  o.log_couples = true;
+  const auto& sc = models::paper_scenario();
+  const IdentifySummary with = identify_object(paper_log(o), sc);
+  EXPECT_TRUE(with.hand_couples_logged);
+  EXPECT_NEAR(*with.robust.mass.value, kTrueMass_kg, 1e-8);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*with.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
+  o.log_couples = false;
+  const IdentifySummary without = identify_object(paper_log(o), sc);
+  EXPECT_FALSE(without.hand_couples_logged);
+  const double miss = std::hypot(horiz(without.robust) / kComHorizontal_m,
+                                 (*without.robust.com.value[2] - kTrueCom_O.z()) / kComVertical_m);
+  EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
+}
+
 models::Scenario one_vertex_scenario() {
   // Incline on near-right, turn, set down: one pivot vertex only.
   return models::parse_scenario(

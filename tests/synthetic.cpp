@@ -41,6 +41,7 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
     cols.insert(cols.end(), grp->begin(), grp->end());
   if (o.floor_force) cols.insert(cols.end(), models::kFloorForceColumns.begin(), models::kFloorForceColumns.end());
   if (o.zmp) cols.insert(cols.end(), models::kZmpColumns.begin(), models::kZmpColumns.end());
+  if (o.log_couples) cols.insert(cols.end(), {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"});
   for (auto& c : cols) tr.add_column(c);
   const Eigen::Vector2d sole_mid(0.0, 0.0);  // SPEC.md: the soles' midpoint at the world origin
   const double half = sc.robot.stance_width_m / 2;
@@ -62,11 +63,12 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
         vertex = v;
       }
     Eigen::Vector3d l = Eigen::Vector3d::Zero(), d = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d tR = R * o.couple_right_O, tL = R * o.couple_left_O;
     if (touching == 1) {
       const Eigen::Vector3d v = p + R * models::vertex_position_O(sc.object, static_cast<models::Vertex>(vertex));
       Eigen::Matrix<double, 3, 6> A;
       A << skew(pR + pL - 2 * v), skew(pR - pL);
-      const Eigen::Vector3d b = -(pg - v).cross(Mg);
+      const Eigen::Vector3d b = -(pg - v).cross(Mg) - tR - tL;
       const Eigen::Matrix<double, 6, 1> x = A.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV).solve(b);
       l = x.head<3>();
       d = x.tail<3>();
@@ -90,6 +92,7 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
       row.insert(row.end(), {fo.x(), fo.y(), fo.z()});
     }
     if (o.zmp) row.insert(row.end(), {sole_mid.x(), sole_mid.y()});
+    if (o.log_couples) row.insert(row.end(), {tR.x(), tR.y(), tR.z(), tL.x(), tL.y(), tL.z()});
     tr.append_row(row);
   }
   return tr;

@@ -32,6 +32,10 @@ struct SyntheticOptions {
   Eigen::Vector3d true_com_O = Eigen::Vector3d::Constant(std::nan(""));  // NaN: the scenario's
   // Constant sensor biases added to the logged hand forces (right, left).
   Eigen::Vector3d bias_right_N = Eigen::Vector3d::Zero(), bias_left_N = Eigen::Vector3d::Zero();
+  // Couples the palms exert besides their forces (object frame, N m), in the true
+  // equilibrium; logged as rh_t*, lh_t* (world) when log_couples.
+  Eigen::Vector3d couple_right_O = Eigen::Vector3d::Zero(), couple_left_O = Eigen::Vector3d::Zero();
+  bool log_couples = false;
 };
 
 models::Trace synthetic_trace(const models::Scenario& scenario, const models::Plan& plan, const SyntheticOptions& options);
