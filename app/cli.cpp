@@ -1,6 +1,8 @@
 // Command-line layer: parses the arguments, runs one command, and turns every user
 // error into one line `pivotal: error: ...` and exit 2 (the only place that does).
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <exception>
 #include <iostream>
 
@@ -51,12 +53,24 @@ int cli_main(int argc, char** argv) {
   margins->add_option("--out", out_dir, "output directory")->required();
 
   bool hand_bias = false;
+  double quasi_static = 0.0;
   auto* identify = app.add_subcommand("identify", "Object mass and centre of mass from force logs.");
   identify->add_option("LOG", trace, "log CSV (object pose, hand points and forces; fo_* if a force plate was used)")
       ->required();
   identify->add_option("--scenario", scenario_opt, "object geometry (default: paper)");
   identify->add_option("--mass-prior", mass_prior, "prior on the mass, KG:SIGMA (e.g. 3.0:0.2)");
   identify->add_flag("--hand-bias", hand_bias, "also estimate a constant bias per hand force sensor (world frame)");
+  identify->add_option("--quasi-static", quasi_static,
+                       "use only samples whose object angular acceleration (from the logged pose) is below this, rad/s^2")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            double x = 0.0;
+            const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+            return r.ec == std::errc() && r.ptr == v.data() + v.size() && x > 0.0 && std::isfinite(x)
+                       ? std::string()
+                       : "expected a positive angular acceleration in rad/s^2, found '" + v + "'";
+          },
+          "RAD/S2"));
   identify->add_option("--out", out_dir, "output directory")->required();
 
   auto* validate = app.add_subcommand("validate", "Compare a trace with a reference (not built yet).");
@@ -92,7 +106,7 @@ int cli_main(int argc, char** argv) {
     if (*inspect) return inspect_command(trace, require);
     if (*simulate) return simulate_command(scenario, out_dir);
     if (*margins) return margins_command(trace, scenario_opt, out_dir);
-    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, out_dir);
+    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, out_dir);
     if (*validate) return not_built("validate");
   } catch (const InputError& e) {
     std::cerr << "pivotal: error: " << e.what() << "\n";

@@ -76,6 +76,11 @@ namespace {
 constexpr double kIdentifyMassShare = 0.03;
 constexpr double kIdentifyComHorizontal_m = 0.01;
 constexpr double kIdentifyComVertical_m = 0.02;
+// The simulated log is dynamic (the inclines reach ~0.5 rad/s^2; with the box's ~1.4 kg m^2
+// about its vertex that is ~0.7 N m, where a 10 cm error in the CoM height is 0.26 N m over
+// 5 degrees): identify from the near-quasi-static samples only. The simulated pose is exact,
+// so its differences are usable.
+constexpr double kRunQuasiStatic_radps2 = 0.2;
 
 std::vector<Check> prefixed(const std::string& stage, const std::vector<Check>& checks) {
   std::vector<Check> out;
@@ -166,8 +171,10 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 3. Identify the object from the simulated log, against what was simulated.
   try {
-    const estimation::IdentifySummary id = estimation::identify_object(r.trace, sc, {});
-    nlohmann::json id_s = reports::identify_summary(sc, id, {}, {{"log", (out / "trace.csv").string()}}, 0.0);
+    estimation::IdentifyOptions id_opt;
+    id_opt.max_angular_acceleration_radps2 = kRunQuasiStatic_radps2;
+    const estimation::IdentifySummary id = estimation::identify_object(r.trace, sc, id_opt);
+    nlohmann::json id_s = reports::identify_summary(sc, id, id_opt, {{"log", (out / "trace.csv").string()}}, 0.0);
     write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
@@ -185,7 +192,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
                                   kIdentifyComHorizontal_m, "m", "|identified - simulated| in the object's x-y"));
       checks.push_back(make_check("identify: CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
                                   kIdentifyComVertical_m, "m",
-                                  "|identified - simulated| in z_O (the pivot's 5 deg inclines leave z weakly determined)"));
+                                  "|identified - simulated| in z_O"));
     }
     stages["identify"] = "ran: residuals.csv";
   } catch (const InputError& e) {
@@ -291,9 +298,10 @@ estimation::MassPrior parse_mass_prior(const std::string& text) {
 }  // namespace
 
 int identify_command(const std::string& log_path, const std::string& scenario_arg, const std::string& mass_prior,
-                     bool hand_bias, const std::string& out_dir) {
+                     bool hand_bias, double max_angular_acceleration_radps2, const std::string& out_dir) {
   const auto t0 = Clock::now();
   estimation::IdentifyOptions opt;
+  opt.max_angular_acceleration_radps2 = max_angular_acceleration_radps2;
   if (!mass_prior.empty()) opt.mass_prior = parse_mass_prior(mass_prior);
   opt.estimate_hand_bias = hand_bias;
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);

@@ -92,6 +92,44 @@ TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
 }
 
+TEST(Identify, QuasiStaticFilterLeavesOutWhatThePlanAccelerates) {
+  // The plan's angle profile is the quintic s(tau): the object's angular acceleration in a
+  // step of angle a and duration T is a s''(tau) / T^2, s'' = 60 tau - 180 tau^2 + 120 tau^3.
+  // The 5 deg, 1 s inclines peak at 0.50 rad/s^2, the 15 deg, 3 s rotations at 0.17: a
+  // limit of 0.25 leaves out the inclines' fast middles and no rotation sample.
+  constexpr double kLimit_radps2 = 0.25;
+  // Central differences of the sampled pose against the closed form: a sample either side
+  // of each crossing may go either way (4 crossings per incline).
+  constexpr std::size_t kBoundarySamples = 2;
+  const auto& sc = models::paper_scenario();
+  const models::Plan plan = models::plan_pivot(sc);
+  testing::SyntheticOptions o;
+  o.true_mass_kg = kTrueMass_kg;
+  o.true_com_O = kTrueCom_O;
+  const IdentifySummary all = identify_object(paper_log(o), sc);  // no filter: which samples are on a vertex or edge
+  EXPECT_EQ(all.excluded_dynamic, 0u);
+  std::size_t expected = 0, crossings = 0;
+  for (const auto& st : plan.steps) {
+    bool above = false;
+    for (std::size_t i = st.first_sample; i <= st.last_sample; ++i) {
+      const double tau = (plan.t_s[i] - st.t_start_s) / (st.t_end_s - st.t_start_s);
+      const double a = std::abs(st.step.angle_rad) * std::abs(60 * tau - 180 * tau * tau + 120 * tau * tau * tau) /
+                       std::pow(st.t_end_s - st.t_start_s, 2);
+      if (a > kLimit_radps2 && all.used[i]) ++expected;
+      if ((a > kLimit_radps2) != above) ++crossings, above = !above;
+    }
+  }
+  ASSERT_GT(expected, 0u);
+  IdentifyOptions opt;
+  opt.max_angular_acceleration_radps2 = kLimit_radps2;
+  const IdentifySummary r = identify_object(paper_log(o), sc, opt);
+  EXPECT_NEAR(static_cast<double>(r.excluded_dynamic), static_cast<double>(expected),
+              static_cast<double>(kBoundarySamples * crossings));
+  // What is left is still exact (the synthetic log is quasi-static by construction).
+  EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, 1e-8);
+  EXPECT_EQ(all.samples_used, r.samples_used + r.excluded_dynamic);
+}
+
 models::Scenario one_vertex_scenario() {
   // Incline on near-right, turn, set down: one pivot vertex only.
   return models::parse_scenario(
@@ -322,7 +360,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadCli{"prior_without_sigma", {"--mass-prior", "3.0"}, false, "expected KG:SIGMA"},
                       BadCli{"prior_negative_sigma", {"--mass-prior", "3.0:-1"}, false, "expected KG:SIGMA"},
                       BadCli{"prior_not_a_number", {"--mass-prior", "three:0.1"}, false, "expected KG:SIGMA"},
-                      BadCli{"too_few_usable_samples", {}, true, "samples have the object on a single vertex or an edge"}),
+                      BadCli{"too_few_usable_samples", {}, true, "samples have the object on a single vertex or an edge"},
+                      BadCli{"quasi_static_negative", {"--quasi-static", "-1"}, false, "expected a positive angular acceleration"},
+                      BadCli{"quasi_static_not_a_number", {"--quasi-static", "fast"}, false, "expected a positive angular acceleration"}),
     [](const ::testing::TestParamInfo<BadCli>& i) { return std::string(i.param.label); });
 
 }  // namespace

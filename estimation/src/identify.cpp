@@ -246,6 +246,7 @@ std::string IdentifyOptions::validate() const {
     return "the mass prior needs a positive mass and a positive sigma";
   if (!(huber_k > 0.0) || !(outlier_sigma > 0.0) || !(null_space_tolerance > 0.0)) return "tolerances must be positive";
   if (threads < 1) return "threads must be at least 1";
+  if (!(max_angular_acceleration_radps2 >= 0.0)) return "the angular acceleration limit must be 0 (off) or positive";
   return {};
 }
 
@@ -301,6 +302,21 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
     for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
   }
+  // The object's angular acceleration at each sample (world), from central differences of
+  // its rotation: omega on each interval, then its rate between interval midpoints.
+  std::vector<double> alpha(n, 0.0);
+  if (opt.max_angular_acceleration_radps2 > 0.0 && n >= 3) {
+    const auto& t = log.column("t");
+    const auto rot = [&](std::size_t i) { return Eigen::Quaterniond(qw[i], qx[i], qy[i], qz[i]).normalized(); };
+    std::vector<Eigen::Vector3d> omega(n - 1);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Eigen::AngleAxisd d(rot(i + 1) * rot(i).conjugate());
+      omega[i] = d.angle() * d.axis() / (t[i + 1] - t[i]);
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) alpha[i] = (omega[i] - omega[i - 1]).norm() / (0.5 * (t[i + 1] - t[i - 1]));
+    alpha[0] = alpha[1];
+    alpha[n - 1] = alpha[n - 2];
+  }
   std::vector<Sample> samples;
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
@@ -314,6 +330,10 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
       case ContactMode::Airborne: ++out.excluded_airborne; continue;
       case ContactMode::Penetrating: ++out.excluded_penetrating; continue;
       default: break;
+    }
+    if (opt.max_angular_acceleration_radps2 > 0.0 && alpha[i] > opt.max_angular_acceleration_radps2) {
+      ++out.excluded_dynamic;
+      continue;
     }
     Sample s;
     s.index = i;
@@ -358,7 +378,11 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
                          " samples have the object on a single vertex or an edge (expected at least " +
                          std::to_string(opt.min_samples) + "; face-contact samples: " +
                          std::to_string(out.excluded_face) + ", airborne: " + std::to_string(out.excluded_airborne) +
-                         ", below the floor: " + std::to_string(out.excluded_penetrating) + ")");
+                         ", below the floor: " + std::to_string(out.excluded_penetrating) +
+                         (opt.max_angular_acceleration_radps2 > 0.0
+                              ? ", accelerating too fast for the quasi-static balance: " + std::to_string(out.excluded_dynamic)
+                              : std::string()) +
+                         ")");
 
   out.timing.select_s = lap();
   const int p = opt.estimate_hand_bias ? 10 : 4;  // parameters used, of theta's 10

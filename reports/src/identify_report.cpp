@@ -66,7 +66,8 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
   s["samples"] = {{"total", r.samples_total},          {"used", r.samples_used},
                   {"vertex_contact", r.samples_vertex}, {"edge_contact", r.samples_edge},
                   {"excluded_face_contact", r.excluded_face}, {"excluded_airborne", r.excluded_airborne},
-                  {"excluded_below_floor", r.excluded_penetrating}, {"outliers", r.outliers}};
+                  {"excluded_below_floor", r.excluded_penetrating},
+                  {"excluded_accelerating", r.excluded_dynamic}, {"outliers", r.outliers}};
   s["noise_hand_force_N"] = r.noise_hand_force_N;
   if (r.floor_force_logged) s["noise_floor_force_N"] = r.noise_force_N;
   s["identifiability"] = {{"singular_values", r.singular_values},
@@ -77,7 +78,8 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                           {"mass_prior", options.mass_prior ? nlohmann::json{options.mass_prior->mass_kg,
                                                                              options.mass_prior->sigma_kg}
                                                             : nlohmann::json(nullptr)},
-                          {"hand_bias_estimated", options.estimate_hand_bias}};
+                          {"hand_bias_estimated", options.estimate_hand_bias},
+                          {"max_angular_acceleration_radps2", options.max_angular_acceleration_radps2}};
   s["timing_s"] = {{"select", r.timing.select_s}, {"closed_form", r.timing.closed_form_s},
                    {"ceres_solve", r.timing.ceres_solve_s}, {"covariance", r.timing.covariance_s}};
   s["solver"] = {{"iterations", r.iterations}, {"converged", r.converged}, {"message", r.solver_message},

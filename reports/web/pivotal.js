@@ -323,7 +323,7 @@
     const I = S.identifiability;
     section("What this log determines",
       table(["quantity", "identifiable", "why"], ident),
-      el("p", { class: "note" }, `Jacobian (columns scaled): singular values ${I.singular_values.map(v => v.toExponential(2)).join(", ")}; ${I.null_space}. Force plate logged: ${I.floor_force_logged ? "yes" : "no"}; palm couples logged (used in the moment balance): ${I.hand_couples_logged ? "yes" : "no"}; mass prior: ${I.mass_prior ? I.mass_prior[0] + " ± " + I.mass_prior[1] + " kg" : "none"}; hand-sensor biases estimated: ${I.hand_bias_estimated ? "yes" : "no"}.`),
+      el("p", { class: "note" }, `Jacobian (columns scaled): singular values ${I.singular_values.map(v => v.toExponential(2)).join(", ")}; ${I.null_space}. Force plate logged: ${I.floor_force_logged ? "yes" : "no"}; palm couples logged (used in the moment balance): ${I.hand_couples_logged ? "yes" : "no"}; mass prior: ${I.mass_prior ? I.mass_prior[0] + " ± " + I.mass_prior[1] + " kg" : "none"}; hand-sensor biases estimated: ${I.hand_bias_estimated ? "yes" : "no"}; quasi-static samples only: ${I.max_angular_acceleration_radps2 > 0 ? "below " + I.max_angular_acceleration_radps2 + " rad/s² of angular acceleration" : "no, every sample"}.`),
       table(["samples", "count"], Object.entries(S.samples).map(([k, v]) => [k.replaceAll("_", " "), v])),
       el("p", { class: "note" }, `Hand-force noise estimated from the data (MAD of the lever-whitened moment residuals): ${fixed(S.noise_hand_force_N, 3)} N. Residual rms: ${fixed(S.residual_rms, 3)} ${S.residual_rms_unit}.`));
     checks();

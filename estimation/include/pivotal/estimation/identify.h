@@ -38,6 +38,10 @@ struct IdentifyOptions {
   std::optional<MassPrior> mass_prior;
   bool estimate_hand_bias = false;       // constant world-frame bias per hand force sensor
   analysis::ContactOptions contact;      // which samples are single-vertex / edge contact
+  // Quasi-static samples only: above this angular acceleration of the object (rad/s^2,
+  // central differences of the logged pose) a sample is left out, since the balance has
+  // no inertial term. 0: every sample (a noisy pose makes the differences useless).
+  double max_angular_acceleration_radps2 = 0.0;
   double gravity_mps2 = kStandardGravity_mps2;
   std::size_t min_samples = 50;          // fewer usable samples: bad input
   double huber_k = 1.345;                // in units of the noise scale (95 % efficiency at Gaussian noise)
@@ -82,6 +86,7 @@ struct IdentifySummary {
   Solution closed_form;   // weighted linear least squares (Eigen), no robust loss
   std::size_t samples_total = 0, samples_used = 0, samples_vertex = 0, samples_edge = 0;
   std::size_t excluded_face = 0, excluded_airborne = 0, excluded_penetrating = 0;
+  std::size_t excluded_dynamic = 0;  // over max_angular_acceleration_radps2
   std::size_t outliers = 0;
   bool floor_force_logged = false;
   bool hand_couples_logged = false;  // rh_tx..lh_tz: the palms' couples, used in the moment balance
