@@ -63,6 +63,33 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
   return ok ? kOk : kCheckFailed;
 }
 
+// Simulates the pivot task with progress on stderr (`who` prefixes the lines), writes
+// trace.csv into `out` whatever happened (a numerical failure keeps what was computed),
+// and analyses the trace.
+struct SimulatedRun {
+  models::SimulationResult result;
+  analysis::MarginsSummary margins;
+  reports::SimulateFigures figures;
+};
+
+SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan,
+                           const std::filesystem::path& out) {
+  models::SimulationOptions opt;
+  opt.task = models::SimulationTask::Pivot;
+  opt.progress = [&who](double sim_s, double wall_s) {
+    char line[160];
+    std::snprintf(line, sizeof line, "t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
+                  wall_s > 0 ? sim_s / wall_s : 0.0);
+    std::cerr << who << ": " << line;
+  };
+  SimulatedRun run;
+  run.result = models::simulate(sc, opt);
+  models::write_trace_file(out / "trace.csv", run.result.trace);
+  if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
+  run.figures = reports::simulate_figures(sc, plan, run.result, run.margins);
+  return run;
+}
+
 }  // namespace
 
 int plan_command(const std::string& scenario, const std::string& out_dir) {
@@ -137,20 +164,11 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   }
 
   // 2. Simulate, and the margins of its trace.
-  models::SimulationOptions opt;
-  opt.task = models::SimulationTask::Pivot;
-  opt.progress = [](double sim_s, double wall_s) {
-    char line[160];
-    std::snprintf(line, sizeof line, "pivotal run: simulate: t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
-                  wall_s > 0 ? sim_s / wall_s : 0.0);
-    std::cerr << line;
-  };
-  const models::SimulationResult r = models::simulate(sc, opt);
-  models::write_trace_file(out / "trace.csv", r.trace);
-  analysis::MarginsSummary m;
-  if (r.trace.rows() > 0) m = analysis::compute_margins(r.trace, sc);
+  const SimulatedRun sim = simulate_into("pivotal run: simulate", sc, plan, out);
+  const models::SimulationResult& r = sim.result;
+  const analysis::MarginsSummary& m = sim.margins;
+  const reports::SimulateFigures& f = sim.figures;
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
-  const reports::SimulateFigures f = reports::simulate_figures(sc, plan, r, m);
   nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
   parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
@@ -216,20 +234,10 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   }
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
-  models::SimulationOptions opt;
-  opt.task = models::SimulationTask::Pivot;
-  opt.progress = [](double sim_s, double wall_s) {
-    char line[160];
-    std::snprintf(line, sizeof line, "pivotal simulate: t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
-                  wall_s > 0 ? sim_s / wall_s : 0.0);
-    std::cerr << line;
-  };
-  const models::SimulationResult r = models::simulate(sc, opt);
-  // Everything computed is written, also after a numerical failure (exit 3).
-  models::write_trace_file(out / "trace.csv", r.trace);
-  analysis::MarginsSummary m;
-  if (r.trace.rows() > 0) m = analysis::compute_margins(r.trace, sc);
-  const reports::SimulateFigures f = reports::simulate_figures(sc, plan, r, m);
+  const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
+  const models::SimulationResult& r = sim.result;
+  const analysis::MarginsSummary& m = sim.margins;
+  const reports::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
   write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));
