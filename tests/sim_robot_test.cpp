@@ -74,7 +74,8 @@ double max_difference(const Trace& a, const Trace& b, std::initializer_list<cons
 TEST(SimRobot, SimbodyAndCvodeAgreeOnARobotStandingBesideTheBox) {
   // Two independent error-controlled BDF codes, Simbody's CPodes and SUNDIALS' CVODE
   // (through the shim), on the same system for 2 s. Each keeps its local error within
-  // the accuracy (1e-4 relative, 1e-6 absolute); over a well-damped standing motion the
+  // the accuracy (1e-4 relative; absolute 1e-6 on positions, 1e-5 on velocities for
+  // CVODE, Simbody's own unit weights for CPodes); over a well-damped standing motion the
   // global difference stays within a few times the absolute tolerance on a 1 m scale:
   // 1e-5 m. At ten times tighter accuracy the difference must shrink (convergence).
   SimulationOptions o;
@@ -156,6 +157,32 @@ TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
   for (std::size_t i = 0; i < t.rows(); ++i)
     if (t.column("t")[i] >= 2.0) sum += t.column("lf_fz")[i] + t.column("rf_fz")[i], ++n;
   EXPECT_NEAR(sum / n, weight, kWeightTolerance * weight);
+}
+
+}  // namespace
+}  // namespace pivotal::models
+
+namespace pivotal::models {
+namespace {
+
+TEST(SimRobot, SimbodyAndCvodeAgreeOnThePivotTask) {
+  // The whole pivot task (contacts made and broken, the box on a vertex, the controller
+  // every 5 ms) by both BDF codes at accuracy 1e-4: the object must end in the same place.
+  // 1 mm: ten times the plan's own 0.1 mm planner tolerance would be too strict for two
+  // codes through a grip whose friction sticks and slips; 1 mm is what a user reads.
+  constexpr double kAgreement_m = 1e-3;
+  SimulationOptions o;
+  o.task = SimulationTask::Pivot;
+  o.integrator = IntegratorKind::CPodes;
+  const SimulationResult a = simulate(paper_scenario(), o);
+  o.integrator = IntegratorKind::Cvode;
+  const SimulationResult b = simulate(paper_scenario(), o);
+  ASSERT_FALSE(a.failed) << a.failure;
+  ASSERT_FALSE(b.failed) << b.failure;
+  EXPECT_FALSE(a.fell);
+  EXPECT_FALSE(b.fell);
+  const auto end = [](const SimulationResult& r, const char* c) { return r.trace.column(c).back(); };
+  for (const char* c : {"obj_x", "obj_y", "com_x", "com_y"}) EXPECT_NEAR(end(a, c), end(b, c), kAgreement_m) << c;
 }
 
 }  // namespace

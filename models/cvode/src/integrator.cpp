@@ -136,8 +136,15 @@ void validate(std::size_t n, const Integrator::Rhs& rhs, const Options& o) {
     fail("relative_tolerance must be >= 0, got " + str(o.relative_tolerance));
   if (!(o.absolute_tolerance >= 0.0))
     fail("absolute_tolerance must be >= 0, got " + str(o.absolute_tolerance));
-  if (o.relative_tolerance == 0.0 && o.absolute_tolerance == 0.0)
+  if (o.relative_tolerance == 0.0 && o.absolute_tolerance == 0.0 && o.absolute_tolerances.empty())
     fail("relative_tolerance and absolute_tolerance are both 0");
+  if (!o.absolute_tolerances.empty()) {
+    if (o.absolute_tolerances.size() != n)
+      fail("absolute_tolerances needs one value per component (" + std::to_string(n) + "), got " +
+           std::to_string(o.absolute_tolerances.size()));
+    for (double a : o.absolute_tolerances)
+      if (!(a >= 0.0)) fail("absolute_tolerances must be >= 0, got " + str(a));
+  }
   if (o.max_steps <= 0) fail("max_steps must be > 0, got " + std::to_string(o.max_steps));
   if (!(o.max_step_s >= 0.0)) fail("max_step_s must be >= 0 (0: no limit), got " + str(o.max_step_s));
   if (o.max_order < 1 || o.max_order > 5) fail("max_order must be in 1..5 (BDF), got " + std::to_string(o.max_order));
@@ -181,8 +188,16 @@ void Integrator::reset(double t0, const double* y0) {
   d.clear_messages();
   if (!d.initialized) {
     check(d, CVodeInit(d.cvode, rhs_trampoline, t0, d.y), "CVodeInit");
-    check(d, CVodeSStolerances(d.cvode, d.options.relative_tolerance, d.options.absolute_tolerance),
-          "CVodeSStolerances");
+    if (d.options.absolute_tolerances.empty()) {
+      check(d, CVodeSStolerances(d.cvode, d.options.relative_tolerance, d.options.absolute_tolerance),
+            "CVodeSStolerances");
+    } else {
+      N_Vector atol = N_VNew_Serial(static_cast<sunindextype>(d.n), d.context);
+      std::copy(d.options.absolute_tolerances.begin(), d.options.absolute_tolerances.end(), N_VGetArrayPointer(atol));
+      const int flag = CVodeSVtolerances(d.cvode, d.options.relative_tolerance, atol);  // CVODE keeps its own copy
+      N_VDestroy(atol);
+      check(d, flag, "CVodeSVtolerances");
+    }
     // Newton iteration (CVODE's default nonlinear solver) with a dense direct solve; no
     // Jacobian function: CVODE uses difference quotients.
     check(d, CVodeSetLinearSolver(d.cvode, d.linear_solver, d.jacobian), "CVodeSetLinearSolver",

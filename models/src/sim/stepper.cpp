@@ -31,7 +31,14 @@ StepperStats run_cvode(const MultibodySystem& system, State& state, const Steppe
   };
   cvode::Options co;
   co.relative_tolerance = o.accuracy;
-  co.absolute_tolerance = o.accuracy * 1e-2;  // on m, rad, m/s, rad/s: 1e-6 at accuracy 1e-4
+  // Absolute tolerances: accuracy x 1e-2 on the positions (q: m, rad; 1e-6 at accuracy
+  // 1e-4), and on the velocities that divided by a time scale (u: m/s, rad/s): a velocity
+  // error du moves a position by du T over the time scale T. Simbody weights u errors the
+  // same way with its default time scale, 0.1 s.
+  constexpr double T = 0.1;  // s
+  co.absolute_tolerances.assign(static_cast<std::size_t>(n), o.accuracy * 1e-2);
+  for (int i = state.getNQ(); i < state.getNQ() + state.getNU(); ++i)
+    co.absolute_tolerances[static_cast<std::size_t>(i)] = o.accuracy * 1e-2 / T;
   co.max_steps = o.max_steps_per_period;
   cvode::Integrator cv(static_cast<std::size_t>(n), rhs, co);
   std::vector<double> y(static_cast<std::size_t>(n));

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #if defined(__GNUC__)
 #define PIVOTAL_CVODE_API __attribute__((visibility("default")))
@@ -20,7 +21,8 @@ namespace pivotal::cvode {
 /// Checked by the Integrator constructor (std::invalid_argument saying which field is wrong).
 struct Options {
   double relative_tolerance = 1e-4;  // >= 0
-  double absolute_tolerance = 1e-6;  // >= 0, scalar, for every component
+  double absolute_tolerance = 1e-6;  // >= 0, scalar, for every component...
+  std::vector<double> absolute_tolerances;  // ...unless this holds one (>= 0) per component
   long max_steps = 100000;           // > 0, internal steps per advance() call
   double max_step_s = 0.0;           // >= 0; 0: no limit
   int max_order = 5;                 // BDF order, 1..5
