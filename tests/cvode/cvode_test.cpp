@@ -45,6 +45,33 @@ TEST(Cvode, ExponentialDecayMatchesTheClosedForm) {
   EXPECT_TRUE(integrator.message().empty()) << integrator.message();
 }
 
+TEST(Cvode, PerComponentAbsoluteTolerancesApplyToTheirComponents) {
+  // Pure absolute control (rtol 0) on y0' = -y0 (slow) and y1' = -50 y1 (fast transient).
+  // A loose tolerance on the fast component lets the step grow sooner: fewer steps than
+  // with both tight, and each component within a hundred times its own tolerance.
+  constexpr double kLoose = 1e-3, kTight = 1e-9, kGlobalFactor = 100.0;
+  const auto run = [&](double atol_fast, std::array<double, 2>& y) {
+    Options o;
+    o.relative_tolerance = 0.0;
+    o.absolute_tolerances = {kTight, atol_fast};
+    Integrator integrator(2, [](double, const double* x, double* xdot) {
+      xdot[0] = -x[0];
+      xdot[1] = -50.0 * x[1];
+      return 0;
+    }, o);
+    const std::array<double, 2> y0 = {1.0, 1.0};
+    integrator.reset(0.0, y0.data());
+    EXPECT_TRUE(integrator.advance(1.0, y.data())) << integrator.message();
+    return integrator.stats().steps;
+  };
+  std::array<double, 2> loose{}, tight{};
+  const long steps_loose = run(kLoose, loose), steps_tight = run(kTight, tight);
+  EXPECT_LT(steps_loose, steps_tight);
+  EXPECT_LT(std::abs(loose[0] - std::exp(-1.0)), kGlobalFactor * kTight);
+  EXPECT_LT(std::abs(loose[1] - std::exp(-50.0)), kGlobalFactor * kLoose);
+  EXPECT_LT(std::abs(tight[1] - std::exp(-50.0)), kGlobalFactor * kTight);
+}
+
 TEST(Cvode, DefaultOptionsMeetTheirLooserTolerance) {
   // Defaults: rtol 1e-4, atol 1e-6; allow a hundred times rtol as above.
   constexpr double kGlobalErrorDefault = 1e-2;
@@ -335,6 +362,11 @@ TEST(Cvode, InvalidArgumentsSayWhatIsWrong) {
   Options o;
   o.relative_tolerance = -1.0;
   EXPECT_NE(message_of(1, rhs, o).find("relative_tolerance must be >= 0, got -1"), std::string::npos);
+  o = {};
+  o.absolute_tolerances = {1e-6, 1e-6};
+  EXPECT_NE(message_of(1, rhs, o).find("one value per component (1), got 2"), std::string::npos);
+  o.absolute_tolerances = {-1e-6};
+  EXPECT_NE(message_of(1, rhs, o).find("absolute_tolerances must be >= 0"), std::string::npos);
   o = {};
   o.max_order = 6;
   EXPECT_NE(message_of(1, rhs, o).find("max_order must be in 1..5 (BDF), got 6"), std::string::npos);
