@@ -3,6 +3,7 @@
 // code path), and its trace passes the trace reader.
 #include <gtest/gtest.h>
 
+#include "pivotal/analysis/margins.h"
 #include "pivotal/analysis/support.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/robot_model.h"
@@ -165,24 +166,70 @@ TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
 namespace pivotal::models {
 namespace {
 
-TEST(SimRobot, SimbodyAndCvodeAgreeOnThePivotTask) {
-  // The whole pivot task (contacts made and broken, the box on a vertex, the controller
-  // every 5 ms) by both BDF codes at accuracy 1e-4: the object must end in the same place.
-  // 1 mm: ten times the plan's own 0.1 mm planner tolerance would be too strict for two
-  // codes through a grip whose friction sticks and slips; 1 mm is what a user reads.
+// The whole pivot task (contacts made and broken, the box on a vertex, the controller
+// every 5 ms), simulated once by each BDF code at accuracy 1e-4 for the tests below.
+class PivotTask : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    SimulationOptions o;
+    o.task = SimulationTask::Pivot;
+    o.integrator = IntegratorKind::CPodes;
+    cpodes_ = new SimulationResult(simulate(paper_scenario(), o));
+    o.integrator = IntegratorKind::Cvode;
+    cvode_ = new SimulationResult(simulate(paper_scenario(), o));
+  }
+  static void TearDownTestSuite() {
+    delete cpodes_;
+    delete cvode_;
+  }
+  static SimulationResult* cpodes_;
+  static SimulationResult* cvode_;
+};
+SimulationResult* PivotTask::cpodes_ = nullptr;
+SimulationResult* PivotTask::cvode_ = nullptr;
+
+TEST_F(PivotTask, SimbodyAndCvodeAgree) {
+  // 1 mm: what a user reads off a displacement, and far above either code's local
+  // error; two codes through a grip whose friction sticks and slips need not agree closer.
   constexpr double kAgreement_m = 1e-3;
-  SimulationOptions o;
-  o.task = SimulationTask::Pivot;
-  o.integrator = IntegratorKind::CPodes;
-  const SimulationResult a = simulate(paper_scenario(), o);
-  o.integrator = IntegratorKind::Cvode;
-  const SimulationResult b = simulate(paper_scenario(), o);
-  ASSERT_FALSE(a.failed) << a.failure;
-  ASSERT_FALSE(b.failed) << b.failure;
-  EXPECT_FALSE(a.fell);
-  EXPECT_FALSE(b.fell);
+  ASSERT_FALSE(cpodes_->failed) << cpodes_->failure;
+  ASSERT_FALSE(cvode_->failed) << cvode_->failure;
+  EXPECT_FALSE(cpodes_->fell);
+  EXPECT_FALSE(cvode_->fell);
   const auto end = [](const SimulationResult& r, const char* c) { return r.trace.column(c).back(); };
-  for (const char* c : {"obj_x", "obj_y", "com_x", "com_y"}) EXPECT_NEAR(end(a, c), end(b, c), kAgreement_m) << c;
+  for (const char* c : {"obj_x", "obj_y", "com_x", "com_y"})
+    EXPECT_NEAR(end(*cpodes_, c), end(*cvode_, c), kAgreement_m) << c;
+}
+
+TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
+  // The paper's claim, checked against the simulated physics: in the quasi-static hold
+  // before the sequence (the box gripped at ~27 N per hand) the static balancing point
+  // from the robot's CoM and the hand forces (derived eqs. 4-5, analysis/balance.h) is the
+  // centre of pressure of the simulated sole forces. 5 mm: the sole pads' compliance and
+  // the servos' residual sway (measured: 2.2 mm). Over the tracked sequence, which is not
+  // quasi-static, the derived form must still follow the CoP better than the printed one
+  // (opposite sign on the f^z term) by a factor of two in rms.
+  constexpr double kQuasiStatic_m = 0.005;
+  constexpr double kPrintedWorseFactor = 2.0;
+  const SimulationResult& r = *cvode_;
+  ASSERT_FALSE(r.failed) << r.failure;
+  const analysis::MarginsSummary m = analysis::compute_margins(r.trace, paper_scenario());
+  const auto& t = r.trace.column("t");
+  const auto& zx = r.trace.column("zmp_x");
+  const auto& zy = r.trace.column("zmp_y");
+  const double hold_from = r.grasp_start_s - 0.9 * paper_scenario().simulation.settle_s;
+  double worst_hold = 0, ss_derived = 0, ss_printed = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const Eigen::Vector2d cop(zx[i], zy[i]);
+    const double d = (m.series.p_s[i] - cop).norm(), p = (m.series.p_s_printed[i] - cop).norm();
+    if (t[i] >= hold_from && t[i] <= r.grasp_start_s) worst_hold = std::max(worst_hold, d);
+    if (t[i] > r.grasp_start_s) ss_derived += d * d, ss_printed += p * p, ++n;
+  }
+  EXPECT_LT(worst_hold, kQuasiStatic_m);
+  ASSERT_GT(n, 0u);
+  EXPECT_GT(std::sqrt(ss_printed / n), kPrintedWorseFactor * std::sqrt(ss_derived / n))
+      << "rms derived " << std::sqrt(ss_derived / n) << " m, printed " << std::sqrt(ss_printed / n) << " m";
 }
 
 }  // namespace
