@@ -92,6 +92,27 @@ TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
 }
 
+TEST(Identify, LoggedFloorContactPointIsTheMomentPoint) {
+  // A rounded corner touching 1 cm beside its geometric vertex: with the floor's contact
+  // point logged the identification is exact; without it, the CoM misses the tolerance.
+  testing::SyntheticOptions o;
+  o.true_mass_kg = kTrueMass_kg;
+  o.true_com_O = kTrueCom_O;
+  o.contact_offset_W = Eigen::Vector2d(0.01, -0.01);
+  o.log_contact_point = true;
+  const auto& sc = models::paper_scenario();
+  const IdentifySummary with = identify_object(paper_log(o), sc);
+  EXPECT_TRUE(with.contact_point_logged);
+  EXPECT_NEAR(*with.robust.mass.value, kTrueMass_kg, 1e-8);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*with.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
+  o.log_contact_point = false;
+  const IdentifySummary without = identify_object(paper_log(o), sc);
+  EXPECT_FALSE(without.contact_point_logged);
+  const double miss = std::hypot(horiz(without.robust) / kComHorizontal_m,
+                                 (*without.robust.com.value[2] - kTrueCom_O.z()) / kComVertical_m);
+  EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
+}
+
 TEST(Identify, QuasiStaticFilterLeavesOutWhatThePlanAccelerates) {
   // The plan's angle profile is the quintic s(tau): the object's angular acceleration in a
   // step of angle a and duration T is a s''(tau) / T^2, s'' = 60 tau - 180 tau^2 + 120 tau^3.

@@ -42,6 +42,7 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
   if (o.floor_force) cols.insert(cols.end(), models::kFloorForceColumns.begin(), models::kFloorForceColumns.end());
   if (o.zmp) cols.insert(cols.end(), models::kZmpColumns.begin(), models::kZmpColumns.end());
   if (o.log_couples) cols.insert(cols.end(), {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"});
+  if (o.log_contact_point) cols.insert(cols.end(), {"vtx_x", "vtx_y", "vtx_z"});
   for (auto& c : cols) tr.add_column(c);
   const Eigen::Vector2d sole_mid(0.0, 0.0);  // SPEC.md: the soles' midpoint at the world origin
   const double half = sc.robot.stance_width_m / 2;
@@ -64,8 +65,11 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
       }
     Eigen::Vector3d l = Eigen::Vector3d::Zero(), d = Eigen::Vector3d::Zero();
     const Eigen::Vector3d tR = R * o.couple_right_O, tL = R * o.couple_left_O;
+    Eigen::Vector3d contact = p;  // where the floor's reaction acts (face contact: not logged as such)
     if (touching == 1) {
-      const Eigen::Vector3d v = p + R * models::vertex_position_O(sc.object, static_cast<models::Vertex>(vertex));
+      const Eigen::Vector3d v = p + R * models::vertex_position_O(sc.object, static_cast<models::Vertex>(vertex)) +
+                                Eigen::Vector3d(o.contact_offset_W.x(), o.contact_offset_W.y(), 0.0);
+      contact = v;
       Eigen::Matrix<double, 3, 6> A;
       A << skew(pR + pL - 2 * v), skew(pR - pL);
       const Eigen::Vector3d b = -(pg - v).cross(Mg) - tR - tL;
@@ -93,6 +97,7 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
     }
     if (o.zmp) row.insert(row.end(), {sole_mid.x(), sole_mid.y()});
     if (o.log_couples) row.insert(row.end(), {tR.x(), tR.y(), tR.z(), tL.x(), tL.y(), tL.z()});
+    if (o.log_contact_point) row.insert(row.end(), {contact.x(), contact.y(), contact.z()});
     tr.append_row(row);
   }
   return tr;

@@ -36,6 +36,10 @@ struct SyntheticOptions {
   // equilibrium; logged as rh_t*, lh_t* (world) when log_couples.
   Eigen::Vector3d couple_right_O = Eigen::Vector3d::Zero(), couple_left_O = Eigen::Vector3d::Zero();
   bool log_couples = false;
+  // A rounded corner: on a single vertex the floor's reaction acts this far from the
+  // geometric vertex (world, horizontal); logged as vtx_* when log_contact_point.
+  Eigen::Vector2d contact_offset_W = Eigen::Vector2d::Zero();
+  bool log_contact_point = false;
 };
 
 models::Trace synthetic_trace(const models::Scenario& scenario, const models::Plan& plan, const SyntheticOptions& options);

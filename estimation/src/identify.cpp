@@ -156,6 +156,10 @@ struct Sample {
   Eigen::Matrix3d R;
   Eigen::Vector3d p_WO, u_r, u_l, f_r, f_l, f_o;
   Eigen::Vector3d tau = Eigen::Vector3d::Zero();  // the palms' couples, when logged (rh_t*, lh_t*)
+  // The moment point (object frame): the vertex, or a point of the edge line; the floor's
+  // logged contact point instead when there is one. Edge mode: the line's direction, world.
+  Eigen::Vector3d v_O = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e_W = Eigen::Vector3d::UnitX();
   bool plate = false;
   // Whitening of the moment residual: hand-force noise of covariance s^2 I gives the
   // moment about the contact the covariance s^2 C, C = sum_i [u_i]x [u_i]x^T; W = L^-1
@@ -178,13 +182,13 @@ struct Rows {
   int moment_rows = 0, force_rows = 0;
 };
 
-Rows rows_of(const Sample& s, const models::BoxObject& box, const Eigen::Vector3d& g) {
+Rows rows_of(const Sample& s, const Eigen::Vector3d& g) {
   Rows r;
   r.A.setZero();
   r.c.setZero();
   const Eigen::Matrix3d G = skew(g);  // a x g = -g x a = -G a
   if (s.mode == ContactMode::Vertex) {
-    const Eigen::Vector3d v_O = models::vertex_position_O(box, static_cast<Vertex>(s.vertex));
+    const Eigen::Vector3d& v_O = s.v_O;
     r.A.block<3, 1>(0, 0) = G * (s.R * v_O);   // -M (R v_O) x g
     r.A.block<3, 3>(0, 1) = -G * s.R;          // (R h) x g
     r.A.block<3, 3>(0, 4) = -skew(s.u_r);      // -u_r x b_r
@@ -194,9 +198,8 @@ Rows rows_of(const Sample& s, const models::BoxObject& box, const Eigen::Vector3
     r.c.head<3>() = s.W * r.c.head<3>();
     r.moment_rows = 3;
   } else {
-    const Eigen::Vector3d a_O = models::vertex_position_O(box, static_cast<Vertex>(s.edge[0]));
-    const Eigen::Vector3d b_O = models::vertex_position_O(box, static_cast<Vertex>(s.edge[1]));
-    const Eigen::RowVector3d e = (s.R * (b_O - a_O)).normalized().transpose();
+    const Eigen::Vector3d& a_O = s.v_O;
+    const Eigen::RowVector3d e = s.e_W.transpose();
     r.A.block<1, 1>(0, 0) = e * G * (s.R * a_O);
     r.A.block<1, 3>(0, 1) = -e * G * s.R;
     r.A.block<1, 3>(0, 4) = -e * skew(s.u_r);
@@ -317,6 +320,11 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     alpha[0] = alpha[1];
     alpha[n - 1] = alpha[n - 2];
   }
+  // The floor reaction's point of application (the simulator's vtx_*; a force plate's
+  // centre of pressure).
+  out.contact_point_logged = log.has("vtx_x") && log.has("vtx_y") && log.has("vtx_z");
+  const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr, *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
+               *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
   std::vector<Sample> samples;
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
@@ -343,7 +351,15 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     s.R = R;
     s.p_WO = p;
     const int anchor = cs.mode == ContactMode::Vertex ? cs.vertex : cs.edge[0];
-    const Eigen::Vector3d v = p + R * models::vertex_position_O(box, static_cast<Vertex>(anchor));
+    s.v_O = models::vertex_position_O(box, static_cast<Vertex>(anchor));
+    if (cs.mode == ContactMode::Edge)
+      s.e_W = (R * (models::vertex_position_O(box, static_cast<Vertex>(cs.edge[1])) - s.v_O)).normalized();
+    // Moments about where the floor's reaction acts when the log says so (on an edge, about
+    // the parallel line through it): a rounded corner touches beside its geometric vertex
+    // (2.8 mm for the simulated corner spheres).
+    if (out.contact_point_logged)
+      s.v_O = R.transpose() * (Eigen::Vector3d(cpx[i], cpy[i], cpz[i]) - p);
+    const Eigen::Vector3d v = p + R * s.v_O;
     s.u_r = Eigen::Vector3d(rx[i], ry[i], rz[i]) - v;
     s.u_l = Eigen::Vector3d(lx[i], ly[i], lz[i]) - v;
     s.f_r = {rfx[i], rfy[i], rfz[i]};
@@ -358,9 +374,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     if (cs.mode == ContactMode::Vertex) {
       s.W = Eigen::Matrix3d(C.llt().matrixL()).inverse();
     } else {
-      const Eigen::Vector3d a_O = models::vertex_position_O(box, static_cast<Vertex>(cs.edge[0]));
-      const Eigen::Vector3d e = (R * (models::vertex_position_O(box, static_cast<Vertex>(cs.edge[1])) - a_O)).normalized();
-      s.W = Eigen::Matrix3d::Identity() / std::sqrt(e.dot(C * e));
+      s.W = Eigen::Matrix3d::Identity() / std::sqrt(s.e_W.dot(C * s.e_W));
     }
     if (cs.mode == ContactMode::Vertex) {
       ++out.samples_vertex;
@@ -399,7 +413,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     AtA.setZero();
     Vec10 Atb = Vec10::Zero();
     for (const auto& s : samples) {
-      Rows r = rows_of(s, box, g);
+      Rows r = rows_of(s, g);
       const int m = r.moment_rows, f = r.force_rows;
       r.A.topRows(m) /= sigma_m;
       r.c.head(m) /= sigma_m;
@@ -446,7 +460,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     mom.clear();
     frc.clear();
     for (const auto& s : samples) {
-      const Rows r = rows_of(s, box, g);
+      const Rows r = rows_of(s, g);
       const int m = r.moment_rows, f = r.force_rows;
       const Eigen::VectorXd res = r.A.topRows(m + f) * th + r.c.head(m + f);
       for (int k = 0; k < m; ++k) mom.push_back(res(k));
@@ -486,16 +500,14 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   const bool bias = opt.estimate_hand_bias;
   for (const auto& s : samples) {
     if (s.mode == ContactMode::Vertex) {
-      VertexMoment* f = new VertexMoment{s.W / sigma_m, s.R, models::vertex_position_O(box, static_cast<Vertex>(s.vertex)),
+      VertexMoment* f = new VertexMoment{s.W / sigma_m, s.R, s.v_O,
                                          hand_moment(s), s.u_r, s.u_l, g};
       if (bias)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VertexMoment, 3, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);
       else
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VertexMoment, 3, 1, 3>(f), loss_m, &M, h);
     } else {
-      const Eigen::Vector3d a_O = models::vertex_position_O(box, static_cast<Vertex>(s.edge[0]));
-      const Eigen::Vector3d e = (s.R * (models::vertex_position_O(box, static_cast<Vertex>(s.edge[1])) - a_O)).normalized();
-      EdgeMoment* f = new EdgeMoment{s.R, a_O, e, s.u_r, s.u_l, g, e.dot(hand_moment(s)),
+      EdgeMoment* f = new EdgeMoment{s.R, s.v_O, s.e_W, s.u_r, s.u_l, g, s.e_W.dot(hand_moment(s)),
                                      s.W(0, 0) / sigma_m};
       if (bias)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeMoment, 1, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);

@@ -75,6 +75,7 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                           {"null_space", r.null_space_note},
                           {"floor_force_logged", r.floor_force_logged},
                           {"hand_couples_logged", r.hand_couples_logged},
+                          {"contact_point_logged", r.contact_point_logged},
                           {"mass_prior", options.mass_prior ? nlohmann::json{options.mass_prior->mass_kg,
                                                                              options.mass_prior->sigma_kg}
                                                             : nlohmann::json(nullptr)},

@@ -90,6 +90,7 @@ struct IdentifySummary {
   std::size_t outliers = 0;
   bool floor_force_logged = false;
   bool hand_couples_logged = false;  // rh_tx..lh_tz: the palms' couples, used in the moment balance
+  bool contact_point_logged = false;  // vtx_*: moments on a vertex about the logged floor contact point
   double noise_hand_force_N = 0.0;  // hand-force noise, MAD of the lever-whitened moment residuals
   double noise_force_N = 0.0;    // MAD scale of the force residuals (force plate)
   double residual_rms = 0.0;     // of the whitened moment residuals at the robust solution (N)
