@@ -1,6 +1,7 @@
 #include "commands.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -31,6 +32,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+std::size_t count_passed(const std::vector<Check>& checks) {
+  return static_cast<std::size_t>(std::count_if(checks.begin(), checks.end(), [](const Check& c) { return c.passed; }));
+}
+
 void report_failed_checks(const std::string& command, const std::vector<Check>& checks) {
   for (const auto& c : checks)
     if (!c.passed)
@@ -52,8 +57,7 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
   reports::write_json_file(out / "summary.json", summary);
   write_file_atomic(out / "report.html", reports::render_html(page));
   const bool ok = all_passed(plan.checks);
-  std::size_t passed = 0;
-  for (const auto& c : plan.checks) passed += c.passed ? 1 : 0;
+  const std::size_t passed = count_passed(plan.checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal %s: %s: CoM displacement (%.4f, %.4f) m, final yaw %.2f deg, %zu/%zu checks passed",
                 command.c_str(), sc.name.c_str(), plan.displacement_m.x(), plan.displacement_m.y(),
@@ -109,13 +113,12 @@ constexpr double kIdentifyComVertical_m = 0.02;
 // so its differences are usable.
 constexpr double kRunQuasiStatic_radps2 = 0.2;
 
-std::vector<Check> prefixed(const std::string& stage, const std::vector<Check>& checks) {
-  std::vector<Check> out;
+// Appends a stage's checks to the run's, their names prefixed with the stage.
+void append_prefixed(std::vector<Check>& to, const std::string& stage, const std::vector<Check>& checks) {
   for (Check c : checks) {
     c.name = stage + ": " + c.name;
-    out.push_back(c);
+    to.push_back(std::move(c));
   }
-  return out;
 }
 
 }  // namespace
@@ -129,7 +132,6 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   std::vector<Check> checks;
   nlohmann::json stages = nlohmann::json::object(), parts = nlohmann::json::object();
   nlohmann::json summary;
-  int rc = kOk;
   const auto finish = [&](int code) {
     nlohmann::json s = reports::summary_base("run", sc.name, inputs, checks, seconds_since(t0));
     for (const auto& [k, v] : summary.items()) s[k] = v;
@@ -141,8 +143,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     page.data["pages"] = parts;
     write_file_atomic(out / "report.html", reports::render_html(page));
     reports::write_json_file(out / "summary.json", s);
-    std::size_t passed = 0;
-    for (const auto& c : checks) passed += c.passed ? 1 : 0;
+    const std::size_t passed = count_passed(checks);
     std::cerr << "pivotal run: " << sc.name << ": " << passed << "/" << checks.size() << " checks passed; wrote "
               << (out / "summary.json").string() << ", report.html and the stages' files\n";
     report_failed_checks("run", checks);
@@ -155,7 +156,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   nlohmann::json plan_s = reports::plan_summary(sc, plan, "plan", 0.0);
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
-  for (const Check& c : prefixed("plan", plan.checks)) checks.push_back(c);
+  append_prefixed(checks, "plan", plan.checks);
   stages["plan"] = "ran: plan.csv";
   std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
   if (!all_passed(plan.checks)) {
@@ -174,7 +175,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
   for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) summary[k] = sim_s[k];
-  for (const Check& c : prefixed("simulate", f.checks)) checks.push_back(c);
+  append_prefixed(checks, "simulate", f.checks);
   stages["simulate"] = "ran: trace.csv, margins.csv";
   char line[256];
   std::snprintf(line, sizeof line, "pivotal run: simulate: object moved (%.4f, %.4f) m, planned (%.4f, %.4f); robot %s\n",
@@ -196,7 +197,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
-    for (const Check& c : prefixed("identify", id.checks)) checks.push_back(c);
+    append_prefixed(checks, "identify", id.checks);
     using R = Check::Relation;
     const auto& est = id.robust;
     const double M = sc.object.mass_kg;
@@ -220,7 +221,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     return finish(kNumericalFailure);
   }
   stages["validate"] = "not built yet";
-  return finish(rc);
+  return finish(kOk);
 }
 
 int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {
@@ -242,8 +243,7 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   summary["wall_s"] = seconds_since(t0);
   write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));
   reports::write_json_file(out / "summary.json", summary);
-  std::size_t passed = 0;
-  for (const auto& c : f.checks) passed += c.passed ? 1 : 0;
+  const std::size_t passed = count_passed(f.checks);
   char line[320];
   std::snprintf(line, sizeof line,
                 "pivotal simulate: %s: %.2f s simulated (%.2fx real time); object moved (%.4f, %.4f) m, planned (%.4f, %.4f); "
@@ -274,8 +274,7 @@ int margins_command(const std::string& trace_path, const std::string& scenario_a
   summary["wall_s"] = seconds_since(t0);
   write_file_atomic(out / "report.html", reports::render_html(reports::margins_page(sc, m, summary)));
   reports::write_json_file(out / "summary.json", summary);
-  std::size_t passed = 0;
-  for (const auto& c : m.checks) passed += c.passed ? 1 : 0;
+  const std::size_t passed = count_passed(m.checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal margins: %zu samples, minimum margin %.4f m at t = %.3f s, %zu outside, %zu/%zu checks passed",
                 m.samples, m.margin.value, m.margin.t_s, m.samples_outside, passed, m.checks.size());

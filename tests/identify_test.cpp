@@ -38,6 +38,17 @@ double horiz(const Solution& s) {
   return std::hypot(s.com.value[0].value() - kTrueCom_O.x(), s.com.value[1].value() - kTrueCom_O.y());
 }
 
+// The robust estimate is the truth to rounding (a noise-free, consistent log).
+void expect_exact(const Solution& s) {
+  EXPECT_NEAR(*s.mass.value, kTrueMass_kg, 1e-8);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*s.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
+}
+
+// How far the CoM estimate is outside the acceptance tolerances: above 1, it misses them.
+double tolerance_miss(const Solution& s) {
+  return std::hypot(horiz(s) / kComHorizontal_m, (*s.com.value[2] - kTrueCom_O.z()) / kComVertical_m);
+}
+
 TEST(Identify, PaperSequenceWithNoiseAndSpikes) {
   const auto& sc = models::paper_scenario();
   const IdentifySummary r = identify_object(paper_log(noisy(11)), sc);
@@ -64,9 +75,8 @@ TEST(Identify, NoiseFreeLogIsExact) {
   o.true_mass_kg = kTrueMass_kg;
   o.true_com_O = kTrueCom_O;
   const IdentifySummary r = identify_object(paper_log(o), models::paper_scenario());
-  EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, 1e-8);
+  expect_exact(r.robust);
   EXPECT_NEAR(*r.closed_form.mass.value, kTrueMass_kg, 1e-8);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*r.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
 }
 
 TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
@@ -82,14 +92,12 @@ TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   const auto& sc = models::paper_scenario();
   const IdentifySummary with = identify_object(paper_log(o), sc);
   EXPECT_TRUE(with.hand_couples_logged);
-  EXPECT_NEAR(*with.robust.mass.value, kTrueMass_kg, 1e-8);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*with.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
+  expect_exact(with.robust);
   o.log_couples = false;
   const IdentifySummary without = identify_object(paper_log(o), sc);
   EXPECT_FALSE(without.hand_couples_logged);
-  const double miss = std::hypot(horiz(without.robust) / kComHorizontal_m,
-                                 (*without.robust.com.value[2] - kTrueCom_O.z()) / kComVertical_m);
-  EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
+  EXPECT_GT(tolerance_miss(without.robust), 1.0)
+      << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
 }
 
 TEST(Identify, LoggedFloorContactPointIsTheMomentPoint) {
@@ -103,14 +111,12 @@ TEST(Identify, LoggedFloorContactPointIsTheMomentPoint) {
   const auto& sc = models::paper_scenario();
   const IdentifySummary with = identify_object(paper_log(o), sc);
   EXPECT_TRUE(with.contact_point_logged);
-  EXPECT_NEAR(*with.robust.mass.value, kTrueMass_kg, 1e-8);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(*with.robust.com.value[static_cast<std::size_t>(k)], kTrueCom_O[k], 1e-8);
+  expect_exact(with.robust);
   o.log_contact_point = false;
   const IdentifySummary without = identify_object(paper_log(o), sc);
   EXPECT_FALSE(without.contact_point_logged);
-  const double miss = std::hypot(horiz(without.robust) / kComHorizontal_m,
-                                 (*without.robust.com.value[2] - kTrueCom_O.z()) / kComVertical_m);
-  EXPECT_GT(miss, 1.0) << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
+  EXPECT_GT(tolerance_miss(without.robust), 1.0)
+      << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
 }
 
 TEST(Identify, QuasiStaticFilterLeavesOutWhatThePlanAccelerates) {

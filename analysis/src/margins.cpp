@@ -92,9 +92,8 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
     fo[1] = col("fo_fy");
     fo[2] = col("fo_fz");
   }
-  const std::vector<double>* pose[7] = {};
-  if (out.has_pose)
-    for (int k = 0; k < 7; ++k) pose[k] = &tr.column(models::kObjectPoseColumns[static_cast<std::size_t>(k)]);
+  std::optional<models::ObjectPoseColumns> pose;
+  if (out.has_pose) pose.emplace(tr);
   const auto& lfc = tr.column("lf_contact");
   const auto& rfc = tr.column("rf_contact");
   for (std::size_t i = 0; i < n; ++i)
@@ -192,9 +191,8 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
     std::optional<Eigen::Vector3d> f_floor;
     if (out.has_floor_force) f_floor = Eigen::Vector3d(fo[0][i], fo[1][i], fo[2][i]);
     if (out.has_pose) {
-      const Eigen::Quaterniond q((*pose[3])[i], (*pose[4])[i], (*pose[5])[i], (*pose[6])[i]);
-      const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-      const Eigen::Vector3d p((*pose[0])[i], (*pose[1])[i], (*pose[2])[i]);
+      const Eigen::Matrix3d R = pose->R_WO(i);
+      const Eigen::Vector3d p = pose->p_WO(i);
       const ObjectStatics st = object_statics(sc, R, p, hands, f_floor, opt.statics);
       s.contact[i] = st.contact.mode;
       s.floor_margin_N[i] = st.floor_friction_margin_N;

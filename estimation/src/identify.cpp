@@ -285,8 +285,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
 
   // ---- which samples the equations hold for ----
   const auto col = [&](const char* c) { return log.column(c).data(); };
-  const double *ox = col("obj_x"), *oy = col("obj_y"), *oz = col("obj_z"), *qw = col("obj_qw"), *qx = col("obj_qx"),
-               *qy = col("obj_qy"), *qz = col("obj_qz");
+  const models::ObjectPoseColumns pose(log);
   const double *rx = col("rh_x"), *ry = col("rh_y"), *rz = col("rh_z"), *lx = col("lh_x"), *ly = col("lh_y"),
                *lz = col("lh_z");
   const double *rfx = col("rh_fx"), *rfy = col("rh_fy"), *rfz = col("rh_fz"), *lfx = col("lh_fx"), *lfy = col("lh_fy"),
@@ -310,10 +309,9 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   std::vector<double> alpha(n, 0.0);
   if (opt.max_angular_acceleration_radps2 > 0.0 && n >= 3) {
     const auto& t = log.column("t");
-    const auto rot = [&](std::size_t i) { return Eigen::Quaterniond(qw[i], qx[i], qy[i], qz[i]).normalized(); };
     std::vector<Eigen::Vector3d> omega(n - 1);
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      const Eigen::AngleAxisd d(rot(i + 1) * rot(i).conjugate());
+      const Eigen::AngleAxisd d(Eigen::Matrix3d(pose.R_WO(i + 1) * pose.R_WO(i).transpose()));
       omega[i] = d.angle() * d.axis() / (t[i + 1] - t[i]);
     }
     for (std::size_t i = 1; i + 1 < n; ++i) alpha[i] = (omega[i] - omega[i - 1]).norm() / (0.5 * (t[i + 1] - t[i - 1]));
@@ -329,8 +327,8 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix3d R = Eigen::Quaterniond(qw[i], qx[i], qy[i], qz[i]).normalized().toRotationMatrix();
-    const Eigen::Vector3d p(ox[i], oy[i], oz[i]);
+    const Eigen::Matrix3d R = pose.R_WO(i);
+    const Eigen::Vector3d p = pose.p_WO(i);
     const analysis::ContactState cs = analysis::classify_contact(box, R, p, opt.contact);
     out.contact[i] = static_cast<int>(cs.mode);
     switch (cs.mode) {

@@ -1,5 +1,6 @@
 #include "pivotal/models/trace.h"
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cassert>
 #include <charconv>
@@ -270,5 +271,15 @@ std::string format_trace(const Trace& trace) {
 void write_trace_file(const std::filesystem::path& path, const Trace& trace) {
   write_file_atomic(path, format_trace(trace));
 }
+
+ObjectPoseColumns::ObjectPoseColumns(const Trace& trace) {
+  for (std::size_t k = 0; k < c_.size(); ++k) c_[k] = &trace.column(kObjectPoseColumns[k]);
+}
+
+Eigen::Matrix3d ObjectPoseColumns::R_WO(std::size_t i) const {
+  return Eigen::Quaterniond((*c_[3])[i], (*c_[4])[i], (*c_[5])[i], (*c_[6])[i]).normalized().toRotationMatrix();
+}
+
+Eigen::Vector3d ObjectPoseColumns::p_WO(std::size_t i) const { return {(*c_[0])[i], (*c_[1])[i], (*c_[2])[i]}; }
 
 }  // namespace pivotal::models

@@ -8,7 +8,6 @@ namespace pivotal::reports {
 namespace {
 
 constexpr double kZ95 = 1.959964;  // two-sided 95 % normal quantile
-constexpr std::size_t kMaxPlotSamples = 6000;
 
 nlohmann::json num(double v) { return json_number(v); }
 nlohmann::json opt(const std::optional<double>& v) { return v ? num(*v) : nlohmann::json(nullptr); }

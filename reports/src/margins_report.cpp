@@ -8,9 +8,6 @@ namespace pivotal::reports {
 
 namespace {
 
-// The report's time series are thinned to at most this many samples (the CSV keeps all).
-constexpr std::size_t kMaxPlotSamples = 6000;
-
 nlohmann::json num(double v) { return json_number(v); }
 
 nlohmann::json extremum(const analysis::Extremum& e) {

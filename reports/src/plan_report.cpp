@@ -8,9 +8,9 @@ namespace pivotal::reports {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-// The report's time series are thinned to at most this many samples: a browser plot
-// does not need more, and the page stays small for long sequences.
-constexpr std::size_t kMaxPlotSamples = 4000;
+// The plan's time series are thinned further than the other reports' (kMaxPlotSamples):
+// its page carries many of them.
+constexpr std::size_t kMaxPlanPlotSamples = 4000;
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -80,7 +80,7 @@ Page plan_page(const models::Scenario& sc, const models::Plan& plan, const nlohm
   const std::size_t n = plan.t_s.size();
   nlohmann::json t = nlohmann::json::array(), dx = t, dy = t, zs[4] = {t, t, t, t}, com_xy = t;
   const Eigen::Vector3d c0 = plan.p_WOcm.front();
-  const std::vector<std::size_t> rows = plot_rows(n, kMaxPlotSamples);
+  const std::vector<std::size_t> rows = plot_rows(n, kMaxPlanPlotSamples);
   for (const std::size_t i : rows) {
     t.push_back(plan.t_s[i]);
     dx.push_back(plan.p_WOcm[i].x() - c0.x());

@@ -1,9 +1,9 @@
 #include "pivotal/reports/simulate_report.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "pivotal/reports/margins_report.h"
 
@@ -11,11 +11,9 @@ namespace pivotal::reports {
 
 namespace {
 
-Eigen::Vector2d object_com_xy(const models::Trace& t, std::size_t i, const Eigen::Vector3d& c_O) {
-  const Eigen::Quaterniond q(t.column("obj_qw")[i], t.column("obj_qx")[i], t.column("obj_qy")[i], t.column("obj_qz")[i]);
-  const Eigen::Vector3d p(t.column("obj_x")[i], t.column("obj_y")[i], t.column("obj_z")[i]);
-  const Eigen::Vector3d c = p + q.normalized() * c_O;
-  return c.head<2>();
+// Where a point of the object (object frame) is on the floor at a row.
+Eigen::Vector2d on_floor(const models::ObjectPoseColumns& pose, std::size_t i, const Eigen::Vector3d& p_O) {
+  return (pose.p_WO(i) + pose.R_WO(i) * p_O).head<2>();
 }
 
 }  // namespace
@@ -26,8 +24,12 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   const models::Trace& t = r.trace;
   f.planned_displacement_m = plan.displacement_m;
   const std::size_t n = t.rows();
-  if (n > 0 && t.find("obj_qw") >= 0)
-    f.displacement_m = object_com_xy(t, n - 1, sc.object.p_OOcm_O) - object_com_xy(t, 0, sc.object.p_OOcm_O);
+  const bool has_pose = n > 0 && models::has_column_group(t, models::kObjectPoseColumns, "object pose");
+  std::optional<models::ObjectPoseColumns> pose;
+  if (has_pose) {
+    pose.emplace(t);
+    f.displacement_m = on_floor(*pose, n - 1, sc.object.p_OOcm_O) - on_floor(*pose, 0, sc.object.p_OOcm_O);
+  }
   // The tracked sequence: from the plan's start on.
   const auto& ts = t.column("t");
   const std::size_t i0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), r.grasp_start_s) - ts.begin());
@@ -50,14 +52,10 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   }
   // The pivot vertex of each step, from the simulated pose, against where it was at the
   // step's start.
-  if (n > 0 && t.find("obj_qw") >= 0) {
+  if (has_pose) {
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
-      const auto at = [&](std::size_t i) {
-        const Eigen::Quaterniond q(t.column("obj_qw")[i], t.column("obj_qx")[i], t.column("obj_qy")[i], t.column("obj_qz")[i]);
-        const Eigen::Vector3d p(t.column("obj_x")[i], t.column("obj_y")[i], t.column("obj_z")[i]);
-        return Eigen::Vector2d((p + q.normalized() * v_O).head<2>());
-      };
+      const auto at = [&](std::size_t i) { return on_floor(*pose, i, v_O); };
       const double a = r.grasp_start_s + st.t_start_s, b = r.grasp_start_s + st.t_end_s;
       const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), a) - ts.begin());
       if (k0 >= n) break;
@@ -145,33 +143,17 @@ Page simulate_page(const models::Scenario& sc, const models::SimulationResult& r
   page.data["figures"] = {{"vertex_slip_step", f.slip_step}};
   // What the simulation knows besides: forces, the object's motion, the waist.
   const models::Trace& t = r.trace;
-  const std::size_t n = t.rows();
-  constexpr std::size_t kMaxSimPlotSamples = 6000;
-  const std::vector<std::size_t> rows = plot_rows(n, kMaxSimPlotSamples);
+  const std::vector<std::size_t> rows = plot_rows(t.rows(), kMaxPlotSamples);
   nlohmann::json ts = nlohmann::json::object();
-  const auto column = [&](const char* out, const char* name) {
-    if (t.find(name) < 0) return;
-    const auto& c = t.column(name);
+  const auto series = [&](const char* name, const std::vector<double>& v) {
     nlohmann::json a = nlohmann::json::array();
-    for (std::size_t i : rows) a.push_back(json_number(c[i]));
-    ts[out] = a;
+    for (std::size_t i : rows) a.push_back(json_number(v[i]));
+    ts[name] = a;
   };
-  const auto series = [&](const char* out, const std::vector<double>& v) {
-    nlohmann::json a = nlohmann::json::array();
-    for (std::size_t i : rows) a.push_back(json_number(i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN()));
-    ts[out] = a;
-  };
-  column("t", "t");
+  for (const char* c : {"t", "lf_fz", "rf_fz", "waist_z", "waist_tilt_deg", "obj_x", "obj_y", "obj_z"}) series(c, t.column(c));
   series("grip_right_N", m.series.grip_normal_N[0]);
   series("grip_left_N", m.series.grip_normal_N[1]);
   series("floor_normal_N", m.series.floor_normal_N);
-  column("lf_fz", "lf_fz");
-  column("rf_fz", "rf_fz");
-  column("waist_z", "waist_z");
-  column("waist_tilt_deg", "waist_tilt_deg");
-  column("obj_x", "obj_x");
-  column("obj_y", "obj_y");
-  column("obj_z", "obj_z");
   page.data["sim_series"] = ts;
   return page;
 }

@@ -34,26 +34,27 @@ ContactMaterial with_friction(ContactMaterial m, double mu) {
 // where the controller holds it (a squat to reach is commanded; a collapse is not), or no
 // sole touches the floor for this long.
 constexpr double kFallTilt_deg = 30.0;
+constexpr double kFallSink_m = 0.15;
+constexpr double kNoSupport_s = 0.25;
+
 // One damped Gauss-Newton step of the IK per control tick: its damping persists across
 // ticks and the targets move under 1 mm per tick, so it tracks them; measured on the paper
 // task, the same trajectory as with 2 steps to 0.03 mm, with 40 % fewer integrator steps
 // (more iterations per tick make the joint commands sharper, not the tracking better).
 constexpr int kIkIterationsPerTick = 1;
-constexpr double kFallSink_m = 0.15;
-constexpr double kNoSupport_s = 0.25;
 
 struct Recorder {
   const sim::World& w;
   Trace trace;
   std::vector<double> row;
-  bool with_refs = false;
+  bool with_box = false, with_refs = false;
   std::array<Vec3, 2> hand_ref{Vec3(0), Vec3(0)};  // the commanded palm points (right, left)
   Vec3 size{0};                                    // the box's
   double noise_N = 0.0;                            // wrist force sensor noise (standard deviation)
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
-  Recorder(const sim::World& world, bool with_box, bool refs, double noise, unsigned seed)
-      : w(world), with_refs(refs), noise_N(noise), rng(seed) {
+  Recorder(const sim::World& world, bool box, bool refs, double noise, unsigned seed)
+      : w(world), with_box(box), with_refs(refs), noise_N(noise), rng(seed) {
     for (const char* c : {"t", "com_x", "com_y", "com_z", "lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y",
                           "rf_yaw", "rf_contact", "zmp_x", "zmp_y", "lf_fz", "rf_fz", "waist_x", "waist_y", "waist_z",
                           "waist_tilt_deg"})
@@ -73,7 +74,7 @@ struct Recorder {
     for (int link : w.joint_link) trace.add_column("q_" + w.robot.links[static_cast<std::size_t>(link)].joint);
   }
 
-  void record(const State& s, bool with_box) {
+  void record(const State& s) {
     w.system.realize(s, Stage::Velocity);
     row.clear();
     row.push_back(s.getTime());
@@ -384,7 +385,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
           return false;
         },
         [&](const State& st) {
-          rec.record(st, with_box);
+          rec.record(st);
           fall_check(st);
           const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
           if (opt.progress && wall - last_progress >= 1.0) {

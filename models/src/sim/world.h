@@ -42,7 +42,6 @@ class JointServo : public SimTK::Force::Custom::Implementation {
                  SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
   std::vector<double>& q_ref() { return q_ref_; }
-  std::vector<double>& u_ref() { return u_ref_; }
   const std::vector<Joint>& joints() const { return joints_; }
 
  private:

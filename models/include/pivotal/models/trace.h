@@ -2,6 +2,8 @@
 // real robot. Stored column-major, every column a double; extra columns are kept.
 #pragma once
 
+#include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <iterator>
@@ -58,6 +60,18 @@ struct TraceReadOptions {
 /// True when every column of an optional group is present, false when none is; an
 /// InputError (line 1, naming the first missing column) when only some are.
 bool has_column_group(const Trace& trace, const std::vector<std::string>& group, const std::string& what);
+
+/// The object pose columns (kObjectPoseColumns) of a trace, resolved once. The trace must
+/// have them and outlive this.
+class ObjectPoseColumns {
+ public:
+  explicit ObjectPoseColumns(const Trace& trace);
+  Eigen::Matrix3d R_WO(std::size_t row) const;  // from the renormalised quaternion
+  Eigen::Vector3d p_WO(std::size_t row) const;
+
+ private:
+  std::array<const std::vector<double>*, 7> c_{};
+};
 
 /// Reads a trace file, streaming it in blocks. Throws InputError with line and column.
 Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions& options = {});

@@ -35,6 +35,10 @@ nlohmann::json json_number(double v);
 /// Appends v to CSV text: shortest round-trip form; "nan" for a value that does not exist.
 void append_csv_number(std::string& out, double v);
 
+/// The reports' time series are thinned to at most this many samples (the CSV files keep
+/// them all): a browser plot does not need more, and the page stays small.
+inline constexpr std::size_t kMaxPlotSamples = 6000;
+
 /// The sample indices a report plots: every k-th of n so that at most `max_samples`
 /// remain, always the last, and every index in `keep` (outliers, the worst instant).
 std::vector<std::size_t> plot_rows(std::size_t n, std::size_t max_samples, const std::vector<std::size_t>& keep = {});
