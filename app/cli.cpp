@@ -52,7 +52,7 @@ int cli_main(int argc, char** argv) {
   margins->add_option("--scenario", scenario_opt, "robot and object description (default: paper)");
   margins->add_option("--out", out_dir, "output directory")->required();
 
-  bool hand_bias = false;
+  bool hand_bias = false, no_dynamics = false;
   double quasi_static = 0.0;
   auto* identify = app.add_subcommand("identify", "Object mass and centre of mass from force logs.");
   identify->add_option("LOG", trace, "log CSV (object pose, hand points and forces; fo_* if a force plate was used)")
@@ -60,6 +60,8 @@ int cli_main(int argc, char** argv) {
   identify->add_option("--scenario", scenario_opt, "object geometry (default: paper)");
   identify->add_option("--mass-prior", mass_prior, "prior on the mass, KG:SIGMA (e.g. 3.0:0.2)");
   identify->add_flag("--hand-bias", hand_bias, "also estimate a constant bias per hand force sensor (world frame)");
+  identify->add_flag("--no-dynamics", no_dynamics,
+                     "the quasi-static balance of eqs. 2-3 without the object's inertia (for logs made without it)");
   identify->add_option("--quasi-static", quasi_static,
                        "use only samples whose object angular acceleration (from the logged pose) is below this, rad/s^2")
       ->check(CLI::Validator(
@@ -106,7 +108,7 @@ int cli_main(int argc, char** argv) {
     if (*inspect) return inspect_command(trace, require);
     if (*simulate) return simulate_command(scenario, out_dir);
     if (*margins) return margins_command(trace, scenario_opt, out_dir);
-    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, out_dir);
+    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, out_dir);
     if (*validate) return not_built("validate");
   } catch (const InputError& e) {
     std::cerr << "pivotal: error: " << e.what() << "\n";

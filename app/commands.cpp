@@ -107,11 +107,6 @@ namespace {
 constexpr double kIdentifyMassShare = 0.03;
 constexpr double kIdentifyComHorizontal_m = 0.01;
 constexpr double kIdentifyComVertical_m = 0.02;
-// The simulated log is dynamic (the inclines reach ~0.5 rad/s^2; with the box's ~1.4 kg m^2
-// about its vertex that is ~0.7 N m, where a 10 cm error in the CoM height is 0.26 N m over
-// 5 degrees): identify from the near-quasi-static samples only. The simulated pose is exact,
-// so its differences are usable.
-constexpr double kRunQuasiStatic_radps2 = 0.2;
 
 // Appends a stage's checks to the run's, their names prefixed with the stage.
 void append_prefixed(std::vector<Check>& to, const std::string& stage, const std::vector<Check>& checks) {
@@ -190,8 +185,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 3. Identify the object from the simulated log, against what was simulated.
   try {
-    estimation::IdentifyOptions id_opt;
-    id_opt.max_angular_acceleration_radps2 = kRunQuasiStatic_radps2;
+    // Default options, as a user would run it: the dynamics are in the model.
+    const estimation::IdentifyOptions id_opt;
     const estimation::IdentifySummary id = estimation::identify_object(r.trace, sc, id_opt);
     nlohmann::json id_s = reports::identify_summary(sc, id, id_opt, {{"log", (out / "trace.csv").string()}}, 0.0);
     write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
@@ -305,10 +300,11 @@ estimation::MassPrior parse_mass_prior(const std::string& text) {
 }  // namespace
 
 int identify_command(const std::string& log_path, const std::string& scenario_arg, const std::string& mass_prior,
-                     bool hand_bias, double max_angular_acceleration_radps2, const std::string& out_dir) {
+                     bool hand_bias, double max_angular_acceleration_radps2, bool dynamics, const std::string& out_dir) {
   const auto t0 = Clock::now();
   estimation::IdentifyOptions opt;
   opt.max_angular_acceleration_radps2 = max_angular_acceleration_radps2;
+  opt.dynamics = dynamics;
   if (!mass_prior.empty()) opt.mass_prior = parse_mass_prior(mass_prior);
   opt.estimate_hand_bias = hand_bias;
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);

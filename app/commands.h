@@ -14,7 +14,7 @@ int simulate_command(const std::string& scenario, const std::string& out_dir);
 int run_command(const std::string& scenario, const std::string& out_dir);
 int margins_command(const std::string& trace, const std::string& scenario, const std::string& out_dir);
 int identify_command(const std::string& log, const std::string& scenario, const std::string& mass_prior, bool hand_bias,
-                     double max_angular_acceleration_radps2, const std::string& out_dir);
+                     double max_angular_acceleration_radps2, bool dynamics, const std::string& out_dir);
 int inspect_command(const std::string& trace, const std::vector<std::string>& require);
 
 }  // namespace pivotal::app

@@ -49,12 +49,50 @@ TEST(Contact, EdgeWhenTippedAboutAnEdge) {
 TEST(Contact, AirborneAndPenetrating) {
   const models::BoxObject box = models::paper_scenario().object;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  EXPECT_EQ(classify_contact(box, I, {0, 0, 0.01}).mode, ContactMode::Airborne);
-  EXPECT_EQ(classify_contact(box, I, {0, 0, -0.01}).mode, ContactMode::Penetrating);
-  // Just within the touch tolerance either way: face.
-  ContactOptions o;
-  EXPECT_EQ(classify_contact(box, I, {0, 0, 0.9 * o.touch_tolerance_m}, o).mode, ContactMode::Face);
-  EXPECT_EQ(classify_contact(box, I, {0, 0, -0.9 * o.touch_tolerance_m}, o).mode, ContactMode::Face);
+  const ContactOptions o;
+  EXPECT_EQ(classify_contact(box, I, {0, 0, 1.5 * o.airborne_clearance_m}).mode, ContactMode::Airborne);
+  EXPECT_EQ(classify_contact(box, I, {0, 0, -1.5 * o.penetration_limit_m}).mode, ContactMode::Penetrating);
+  // A compliant floor's sink, or a floor plane a few mm off: still a face, since contact
+  // is decided by the vertices' heights relative to the lowest.
+  EXPECT_EQ(classify_contact(box, I, {0, 0, -0.005}).mode, ContactMode::Face);
+  EXPECT_EQ(classify_contact(box, I, {0, 0, 0.005}).mode, ContactMode::Face);
+}
+
+TEST(Contact, SunkIntoACompliantFloorTheLowestVertexStillCounts) {
+  // The paper box tipped 5 deg about its near edge's right vertex direction and sunk 3 mm
+  // (a heavy box on the default floor): one vertex within tolerance, the others lifted.
+  const models::BoxObject box = models::paper_scenario().object;
+  const Eigen::Vector3d v_O = models::vertex_position_O(box, models::Vertex::NearRight);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Eigen::Vector3d(3, -1, 0).normalized()).toRotationMatrix();
+  const Eigen::Vector3d p = Eigen::Vector3d(0, 0, -0.003) + v_O - R * v_O;  // the vertex 3 mm below z = 0
+  const ContactState s = classify_contact(box, R, p);
+  EXPECT_EQ(s.mode, ContactMode::Vertex);
+  EXPECT_EQ(s.vertex, static_cast<int>(models::Vertex::NearRight));
+  EXPECT_GT(s.lift_m, ContactOptions{}.touch_tolerance_m);
+}
+
+TEST(Contact, MinimumDwellMarksFlickerAsTransition) {
+  // A face contact with a 2-sample vertex blip (noise) in the middle: the blip and the
+  // half dwell around it are not stable; the runs away from it are.
+  const models::BoxObject box = models::paper_scenario().object;
+  const Eigen::Vector3d v_O = models::vertex_position_O(box, models::Vertex::NearRight);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(5.0 * M_PI / 180.0, Eigen::Vector3d(3, -1, 0).normalized()).toRotationMatrix();
+  std::vector<double> t;
+  std::vector<Eigen::Matrix3d> Rs;
+  std::vector<Eigen::Vector3d> ps;
+  for (int i = 0; i < 100; ++i) {
+    t.push_back(0.005 * i);
+    const bool blip = i == 50 || i == 51;
+    Rs.push_back(blip ? R : Eigen::Matrix3d::Identity());
+    ps.push_back(blip ? Eigen::Vector3d(v_O - R * v_O) : Eigen::Vector3d::Zero());
+  }
+  const ContactSeries s = classify_contact_series(box, t, Rs, ps);
+  EXPECT_EQ(s.state[50].mode, ContactMode::Vertex);
+  EXPECT_FALSE(s.stable[50]);
+  EXPECT_FALSE(s.stable[51]);
+  EXPECT_FALSE(s.stable[47]);  // within 25 ms (half the 50 ms dwell) of the change
+  EXPECT_TRUE(s.stable[40]);
+  EXPECT_TRUE(s.stable[60]);
 }
 
 }  // namespace

@@ -4,13 +4,14 @@
 #include <ceres/ceres.h>
 #include <glog/logging.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <mutex>
-#include <set>
 #include <sstream>
 
 #include "pivotal/models/error.h"
@@ -24,11 +25,27 @@ using models::Vertex;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Noise scales never go below these, so that a noise-free synthetic log still has a
 // finite weight (its residuals are rounding, ~1e-13).
-constexpr double kMinNoiseHandForce_N = 1e-9;
-constexpr double kMinNoiseForce_N = 1e-9;
-// The gauge residual along null directions: any positive weight leaves the estimable
-// quantities unchanged; a small one keeps the solution near the closed form's.
-constexpr double kGaugeWeight = 1e-3;
+constexpr double kMinNoise_N = 1e-9;
+// Keeps the moment covariance positive definite when both lever arms are (nearly)
+// parallel: 1 mm^2.
+constexpr double kLeverRegularisation_m2 = 1e-6;
+// No wrist sensor of a humanoid reads 10 kN: beyond it a value is a spike whatever the
+// running median says (and its square is still far from overflow).
+constexpr double kMaxPlausibleForce_N = 1e4;
+// Weak priors that keep every direction of theta finite: the mass within 5 nominal
+// masses, the first moment h = M c within 5 nominal masses times 5 object sizes, a
+// hand-sensor bias within 50 N. A direction that only they determine has sigma far
+// above the identifiability threshold (half the physical scale).
+constexpr double kWeakMassPriorShare = 5.0;
+constexpr double kWeakComPriorSizes = 5.0;
+constexpr double kWeakBiasPrior_N = 50.0;
+// IRLS: Huber passes from the cleaned least squares, then Tukey passes; converged when
+// theta changes by less than this relative to its physical scale.
+constexpr int kHuberPasses = 4, kTukeyPasses = 4, kMaxExtraPasses = 16;
+constexpr double kConvergence = 1e-5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
+// Autocorrelation of the residuals: summed over the initial positive sequence, at most
+// this many lags (samples).
+constexpr std::size_t kMaxAutocorrelationLag = 2000;
 
 void init_logging() {
   static std::once_flag once;
@@ -38,186 +55,10 @@ void init_logging() {
   });
 }
 
-template <typename T>
-using V3 = Eigen::Matrix<T, 3, 1>;
-
-// ---- the Ceres cost functors (autodiff), written from the model, not from the rows ----
-
-// Moment about a contact vertex: c0 - sum u_i x b_i + (R (h - M v_O)) x g, scaled.
-struct VertexMoment {
-  Eigen::Matrix3d W;  // whitening, times 1 / sigma
-  Eigen::Matrix3d R;
-  Eigen::Vector3d v_O, c0, u_r, u_l, g;
-  template <typename T>
-  V3<T> moment(const T* M, const T* h) const {
-    const V3<T> hv(h[0] - M[0] * v_O.x(), h[1] - M[0] * v_O.y(), h[2] - M[0] * v_O.z());
-    const V3<T> a = R.cast<T>() * hv;
-    return c0.cast<T>() + a.cross(g.cast<T>());
-  }
-  template <typename T>
-  bool operator()(const T* M, const T* h, T* r) const {
-    Eigen::Map<V3<T>> out(r);
-    out = W.cast<T>() * moment(M, h);
-    return true;
-  }
-  template <typename T>
-  bool operator()(const T* M, const T* h, const T* br, const T* bl, T* r) const {
-    const V3<T> m = moment(M, h) - u_r.cast<T>().cross(Eigen::Map<const V3<T>>(br)) -
-                    u_l.cast<T>().cross(Eigen::Map<const V3<T>>(bl));
-    Eigen::Map<V3<T>> out(r);
-    out = W.cast<T>() * m;
-    return true;
-  }
-};
-
-// Moment about an edge line through a (object-frame a_O, unit direction e), scaled.
-struct EdgeMoment {
-  Eigen::Matrix3d R;
-  Eigen::Vector3d a_O, e, u_r, u_l, g;
-  double c0, inv_sigma;
-  template <typename T>
-  T moment(const T* M, const T* h) const {
-    const V3<T> hv(h[0] - M[0] * a_O.x(), h[1] - M[0] * a_O.y(), h[2] - M[0] * a_O.z());
-    return T(c0) + e.cast<T>().dot((R.cast<T>() * hv).cross(g.cast<T>()));
-  }
-  template <typename T>
-  bool operator()(const T* M, const T* h, T* r) const {
-    r[0] = moment(M, h) * T(inv_sigma);
-    return true;
-  }
-  template <typename T>
-  bool operator()(const T* M, const T* h, const T* br, const T* bl, T* r) const {
-    const T m = moment(M, h) - e.cast<T>().dot(u_r.cast<T>().cross(Eigen::Map<const V3<T>>(br))) -
-                e.cast<T>().dot(u_l.cast<T>().cross(Eigen::Map<const V3<T>>(bl)));
-    r[0] = m * T(inv_sigma);
-    return true;
-  }
-};
-
-// Force balance with a force plate: f_o + sum f_i - b_R - b_L + M g, scaled.
-struct ForceBalance {
-  Eigen::Vector3d s, g;
-  double inv_sigma;
-  template <typename T>
-  bool operator()(const T* M, T* r) const {
-    Eigen::Map<V3<T>> out(r);
-    out = (s.cast<T>() + g.cast<T>() * M[0]) * T(inv_sigma);
-    return true;
-  }
-  template <typename T>
-  bool operator()(const T* M, const T* br, const T* bl, T* r) const {
-    Eigen::Map<V3<T>> out(r);
-    out =
-        (s.cast<T>() + g.cast<T>() * M[0] - Eigen::Map<const V3<T>>(br) - Eigen::Map<const V3<T>>(bl)) * T(inv_sigma);
-    return true;
-  }
-};
-
-struct MassPriorResidual {
-  double m0, inv_sigma;
-  template <typename T>
-  bool operator()(const T* M, T* r) const {
-    r[0] = (M[0] - T(m0)) * T(inv_sigma);
-    return true;
-  }
-};
-
-// Weak pull along one null direction n of theta = (M, h, b_R, b_L).
-struct Gauge {
-  Eigen::Matrix<double, 10, 1> n, theta0;
-  template <typename T>
-  bool operator()(const T* M, const T* h, const T* br, const T* bl, T* r) const {
-    const T* blocks[4] = {M, h, br, bl};
-    const int sizes[4] = {1, 3, 3, 3};
-    T acc(0.0);
-    int k = 0;
-    for (int b = 0; b < 4; ++b)
-      for (int j = 0; j < sizes[b]; ++j, ++k) acc += T(n[k]) * (blocks[b][j] - T(theta0[k]));
-    r[0] = acc * T(kGaugeWeight);
-    return true;
-  }
-};
-
-// ---- the same model as linear rows A theta + c (closed form, identifiability) ----
-using Vec10 = Eigen::Matrix<double, 10, 1>;
-using Mat10 = Eigen::Matrix<double, 10, 10>;
-
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return S;
-}
-
-struct Sample {
-  std::size_t index;  // row in the log
-  ContactMode mode;
-  int vertex = -1;    // Vertex mode
-  std::array<int, 2> edge{-1, -1};
-  Eigen::Matrix3d R;
-  Eigen::Vector3d p_WO, u_r, u_l, f_r, f_l, f_o;
-  Eigen::Vector3d tau = Eigen::Vector3d::Zero();  // the palms' couples, when logged (rh_t*, lh_t*)
-  // The moment point (object frame): the vertex, or a point of the edge line; the floor's
-  // logged contact point instead when there is one. Edge mode: the line's direction, world.
-  Eigen::Vector3d v_O = Eigen::Vector3d::Zero();
-  Eigen::Vector3d e_W = Eigen::Vector3d::UnitX();
-  bool plate = false;
-  // Whitening of the moment residual: hand-force noise of covariance s^2 I gives the
-  // moment about the contact the covariance s^2 C, C = sum_i [u_i]x [u_i]x^T; W = L^-1
-  // with L L^T = C (3 x 3 at a vertex; 1 x 1, e^T C e, on an edge line).
-  Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
-};
-
-// The hands' moment about the contact: their forces at their points, plus the couples the
-// palms exert beside them when the log has them.
-Eigen::Vector3d hand_moment(const Sample& s) { return s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau; }
-
-// Keeps C positive definite when both lever arms are (nearly) parallel: 1 mm^2.
-constexpr double kLeverRegularisation_m2 = 1e-6;
-
-// Rows (3 for a vertex moment, 1 for an edge moment, 3 for a force balance) of
-// r = A theta + c, theta = (M, h, b_R, b_L) (10; the bias columns unused when not estimated).
-struct Rows {
-  Eigen::Matrix<double, 7, 10> A;
-  Eigen::Matrix<double, 7, 1> c;
-  int moment_rows = 0, force_rows = 0;
-};
-
-Rows rows_of(const Sample& s, const Eigen::Vector3d& g) {
-  Rows r;
-  r.A.setZero();
-  r.c.setZero();
-  const Eigen::Matrix3d G = skew(g);  // a x g = -g x a = -G a
-  if (s.mode == ContactMode::Vertex) {
-    const Eigen::Vector3d& v_O = s.v_O;
-    r.A.block<3, 1>(0, 0) = G * (s.R * v_O);   // -M (R v_O) x g
-    r.A.block<3, 3>(0, 1) = -G * s.R;          // (R h) x g
-    r.A.block<3, 3>(0, 4) = -skew(s.u_r);      // -u_r x b_r
-    r.A.block<3, 3>(0, 7) = -skew(s.u_l);
-    r.c.head<3>() = hand_moment(s);
-    r.A.topRows<3>() = s.W * r.A.topRows<3>();
-    r.c.head<3>() = s.W * r.c.head<3>();
-    r.moment_rows = 3;
-  } else {
-    const Eigen::Vector3d& a_O = s.v_O;
-    const Eigen::RowVector3d e = s.e_W.transpose();
-    r.A.block<1, 1>(0, 0) = e * G * (s.R * a_O);
-    r.A.block<1, 3>(0, 1) = -e * G * s.R;
-    r.A.block<1, 3>(0, 4) = -e * skew(s.u_r);
-    r.A.block<1, 3>(0, 7) = -e * skew(s.u_l);
-    r.c(0) = e * (hand_moment(s));
-    r.A.row(0) *= s.W(0, 0);
-    r.c(0) *= s.W(0, 0);
-    r.moment_rows = 1;
-  }
-  if (s.plate) {
-    const int k = r.moment_rows;
-    r.A.block<3, 1>(k, 0) = g;
-    r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity();
-    r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity();
-    r.c.segment<3>(k) = s.f_o + s.f_r + s.f_l;
-    r.force_rows = 3;
-  }
-  return r;
 }
 
 double mad_sigma(std::vector<double> v) {
@@ -230,6 +71,13 @@ double mad_sigma(std::vector<double> v) {
   return 1.4826 * *mid;  // Gaussian consistency factor
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string out;
   for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
@@ -238,18 +86,174 @@ std::string join(const std::vector<std::string>& v) {
 
 std::string fmt(double v) {
   std::ostringstream s;
+  s.precision(4);
   s << v;
   return s.str();
 }
+
+// Contact features, each with its own offset of the floor reaction when no contact point
+// is logged: the four vertices (models::Vertex order), then the four edges.
+constexpr int kFeatures = 8;
+constexpr std::array<std::array<int, 2>, 4> kEdges = {{{0, 1}, {2, 3}, {0, 2}, {1, 3}}};  // near, far, right, left
+int edge_feature(const std::array<int, 2>& e) {
+  for (int k = 0; k < 4; ++k)
+    if (kEdges[static_cast<std::size_t>(k)] == e) return 4 + k;
+  return -1;
+}
+std::string feature_name(int f) {
+  if (f < 4) return std::string(models::to_string(static_cast<Vertex>(f)));
+  const auto& e = kEdges[static_cast<std::size_t>(f - 4)];
+  return "edge " + std::string(models::to_string(static_cast<Vertex>(e[0]))) + "/" +
+         std::string(models::to_string(static_cast<Vertex>(e[1])));
+}
+
+// One usable sample: the smoothed pose and motion, the moment point, the forces.
+struct Sample {
+  std::size_t index = 0;
+  double t = 0.0;
+  int rows = 0;                       // moment rows: 3 (point), 2 (horizontal about a CoP), 1 (edge line), 0
+  Eigen::Matrix3d P = Eigen::Matrix3d::Identity();  // first `rows` rows: the projection of the moment
+  int feature = -1;                   // contact feature with an offset parameter, or -1
+  int vertex = -1;                    // Vertex mode: which (first moments)
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p_WO, w, al, a;
+  Eigen::Vector3d v;                  // moment point, world
+  Eigen::Vector3d u_r, u_l, f_r, f_l, tau = Eigen::Vector3d::Zero();
+  // The moment point in O unless it is a logged world point, an edge's direction in O, and
+  // whether the origin's acceleration follows from the rotation about the fixed contact.
+  bool v_in_O = false, rigid = false;
+  Eigen::Vector3d v_O = Eigen::Vector3d::Zero(), e_O = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_r = Eigen::Vector3d::Zero(), p_l = Eigen::Vector3d::Zero();
+  bool plate = false;
+  Eigen::Vector3d f_o = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d W = Eigen::Matrix3d::Identity();  // whitening of the projected moment rows (rows x rows)
+  double weight = 1.0;                // robust weight
+};
+
+// Parameter layout: M, h (3), then the biases (6) when estimated, then 3 per feature.
+struct Layout {
+  int p = 4;
+  int bias = -1;
+  std::array<int, kFeatures> feature{};
+};
+
+// The current estimate the linearisation holds fixed within one pass: the mass and CoM
+// for the inertia about the origin, and the floor reaction for the offsets' moments.
+struct Linearisation {
+  double M = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b_r = Eigen::Vector3d::Zero(), b_l = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J_unit_c = Eigen::Matrix3d::Zero();  // uniform box about its CoM, per kg, object frame
+};
+
+// The rows of one sample, r = A theta + c (A in local columns: M, h, b_r, b_l, delta),
+// scaled by the noise scales (moment rows: 1 / sigma_m after whitening; force rows: 1 / sigma_f).
+struct Rows {
+  Eigen::Matrix<double, 6, 13> A;
+  Eigen::Matrix<double, 6, 1> c;
+  int m = 0, f = 0;
+};
+
+Rows rows_of(const Sample& s, const Linearisation& lin, const Eigen::Vector3d& g, bool dynamics, double sigma_m,
+             double sigma_f) {
+  Rows r;
+  r.A.setZero();
+  r.c.setZero();
+  const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
+  const Eigen::Matrix3d Sw = skew(w);
+  const Eigen::Matrix3d K = (skew(al) + Sw * Sw) * s.R;  // alpha x R h + w x (w x R h) = K h
+  // Inertia about the origin per kg of mass, world: the uniform box about the current CoM
+  // shifted to the origin (parallel axes).
+  const Eigen::Vector3d c_O = lin.M > 0 ? Eigen::Vector3d(lin.h / lin.M) : Eigen::Vector3d::Zero();
+  const Eigen::Matrix3d J_O = lin.J_unit_c + (c_O.squaredNorm() * Eigen::Matrix3d::Identity() - c_O * c_O.transpose());
+  const Eigen::Matrix3d J_W = s.R * J_O * s.R.transpose();
+  const Eigen::Vector3d inert = J_W * al + w.cross(J_W * w);
+  if (s.rows > 0) {
+    const Eigen::Vector3d r0 = s.p_WO - s.v;
+    Eigen::Matrix<double, 3, 13> A = Eigen::Matrix<double, 3, 13>::Zero();
+    A.col(0) = -r0.cross(ag) - inert;
+    A.block<3, 3>(0, 1) = skew(ag) * s.R - skew(r0) * K;
+    A.block<3, 3>(0, 4) = -skew(s.u_r);
+    A.block<3, 3>(0, 7) = -skew(s.u_l);
+    if (s.feature >= 0) {
+      const Eigen::Vector3d f_o = s.plate ? s.f_o
+                                          : Eigen::Vector3d(lin.M * ag + K * lin.h - (s.f_r - lin.b_r) -
+                                                            (s.f_l - lin.b_l));
+      A.block<3, 3>(0, 10) = -skew(f_o) * s.R;
+    }
+    const Eigen::Vector3d c = s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau;
+    const int k = s.rows;
+    const Eigen::MatrixXd WP = s.W.topLeftCorner(k, k) * s.P.topRows(k) / sigma_m;
+    r.A.topRows(k) = WP * A;
+    r.c.head(k) = WP * c;
+    r.m = k;
+  }
+  if (s.plate) {
+    const int k = r.m;
+    r.A.block<3, 1>(k, 0) = -ag / sigma_f;
+    r.A.block<3, 3>(k, 1) = -K / sigma_f;
+    r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity() / sigma_f;
+    r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity() / sigma_f;
+    r.c.segment<3>(k) = (s.f_o + s.f_r + s.f_l) / sigma_f;
+    r.f = 3;
+  }
+  return r;
+}
+
+// Local column j of a sample's rows -> global column, or -1 (not a parameter).
+int global_col(int j, const Sample& s, const Layout& L) {
+  if (j < 4) return j;
+  if (j < 10) return L.bias >= 0 ? L.bias + (j - 4) : -1;
+  return s.feature >= 0 ? L.feature[static_cast<std::size_t>(s.feature)] + (j - 10) : -1;
+}
+
+// The geometry that follows from the pose: the moment point, an edge's direction, the levers.
+void set_geometry(Sample& s) {
+  if (s.v_in_O) s.v = s.p_WO + s.R * s.v_O;
+  if (s.rows == 1) s.P.row(0) = (s.R * s.e_O).transpose();
+  s.u_r = s.p_r - s.v;
+  s.u_l = s.p_l - s.v;
+  if (s.rigid) {
+    const Eigen::Vector3d r0 = s.p_WO - s.v;
+    s.a = s.al.cross(r0) + s.w.cross(s.w.cross(r0));
+  }
+}
+
+// The physically bounded answer: the Mahalanobis-nearest point of (M, c) to the
+// unconstrained estimate within M > 0 and the CoM box, by Ceres with bounds.
+struct Mahalanobis {
+  Eigen::Matrix4d L;  // information^(1/2)
+  Eigen::Vector4d x0;
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < 4; ++i) {
+      T acc(0.0);
+      for (int j = 0; j < 4; ++j) acc += T(L(i, j)) * (x[j] - T(x0(j)));
+      r[i] = acc;
+    }
+    return true;
+  }
+};
 
 }  // namespace
 
 std::string IdentifyOptions::validate() const {
   if (mass_prior && !(mass_prior->sigma_kg > 0.0 && mass_prior->mass_kg > 0.0))
     return "the mass prior needs a positive mass and a positive sigma";
-  if (!(huber_k > 0.0) || !(outlier_sigma > 0.0) || !(null_space_tolerance > 0.0)) return "tolerances must be positive";
+  if (!(huber_k > 0.0) || !(tukey_c > 0.0) || !(outlier_sigma > 0.0) || !(undetermined_share > 0.0) ||
+      !(constraint_sigma > 0.0) || !(hampel_k > 0.0) || !(hampel_floor_N >= 0.0))
+    return "tolerances must be positive";
+  if (hampel_half_window < 1) return "the spike filter needs a half window of at least 1 sample";
+  if (!(block_s > 0.0)) return "the sandwich block length must be positive";
+  if (!(contact_offset_sigma_m > 0.0)) return "the contact offset prior must be positive";
+  if (!(tare_clearance_m > 0.0)) return "the tare clearance must be positive";
+  if (!(com_margin_m >= 0.0)) return "the CoM margin must be 0 or positive";
   if (threads < 1) return "threads must be at least 1";
   if (!(max_angular_acceleration_radps2 >= 0.0)) return "the angular acceleration limit must be 0 (off) or positive";
+  if (const std::string e = contact.validate(); !e.empty()) return e;
+  if (const std::string e = motion.validate(); !e.empty()) return e;
   return {};
 }
 
@@ -260,7 +264,11 @@ std::vector<std::string> identify_required_columns() {
   return r;
 }
 
-IdentifySummary identify_object(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt) {
+namespace {
+
+IdentifySummary identify_core(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt,
+                              Eigen::Matrix4d& corr_x) {
+  corr_x.setIdentity();
   init_logging();
   using Clock = std::chrono::steady_clock;
   auto mark = Clock::now();
@@ -271,9 +279,15 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
     return s;
   };
   IdentifySummary out;
+  out.dynamics = opt.dynamics;
   const models::BoxObject& box = sc.object;
   const Eigen::Vector3d g(0, 0, -opt.gravity_mps2);
+  const double M_ref = box.mass_kg;
+  const double L_ref = box.size_m.maxCoeff();
   out.floor_force_logged = models::has_column_group(log, models::kFloorForceColumns, "floor force");
+  out.hand_couples_logged =
+      models::has_column_group(log, {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}, "palm couple");
+  out.contact_point_logged = models::has_column_group(log, {"vtx_x", "vtx_y", "vtx_z"}, "floor contact point");
   const std::size_t n = log.rows();
   out.samples_total = n;
   out.t_s = log.column("t");
@@ -282,317 +296,491 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   out.outlier.assign(n, false);
   out.residual.assign(n, kNaN);
   out.residual_closed_form.assign(n, kNaN);
-
-  // ---- which samples the equations hold for ----
+  const auto& t = log.column("t");
   const auto col = [&](const char* c) { return log.column(c).data(); };
-  const models::ObjectPoseColumns pose(log);
+
+  // ---- the object's motion and contact ----
+  const analysis::ObjectMotion motion = analysis::object_motion(log, opt.motion);
+  const analysis::ContactSeries contact =
+      analysis::classify_contact_series(box, t, motion.R_WO, motion.p_WO, opt.contact);
+
+  // ---- wrist-force spikes: a Hampel filter on every hand-force channel (and the plate) ----
+  const char* force_names[9] = {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx", "fo_fy", "fo_fz"};
+  const int n_force = out.floor_force_logged ? 9 : 6;
+  std::vector<bool> spike(n, false);
+  {
+    const std::size_t hw = static_cast<std::size_t>(opt.hampel_half_window);
+    std::vector<double> win, dev;
+    for (int c = 0; c < n_force; ++c) {
+      const double* x = col(force_names[c]);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(std::abs(x[i]) <= kMaxPlausibleForce_N)) {
+          spike[i] = true;
+          continue;
+        }
+        const std::size_t lo = i >= hw ? i - hw : 0, hi = std::min(n, i + hw + 1);
+        win.clear();
+        for (std::size_t j = lo; j < hi; ++j)
+          if (std::abs(x[j]) <= kMaxPlausibleForce_N) win.push_back(x[j]);
+        const double med = median(win);
+        dev.clear();
+        for (double v : win) dev.push_back(std::abs(v - med));
+        const double s = 1.4826 * median(dev);
+        if (std::abs(x[i] - med) > opt.hampel_k * s + opt.hampel_floor_N) spike[i] = true;
+      }
+    }
+  }
+
+  // ---- tare: the sensor offset of a hand clear of the object ----
   const double *rx = col("rh_x"), *ry = col("rh_y"), *rz = col("rh_z"), *lx = col("lh_x"), *ly = col("lh_y"),
                *lz = col("lh_z");
   const double *rfx = col("rh_fx"), *rfy = col("rh_fy"), *rfz = col("rh_fz"), *lfx = col("lh_fx"), *lfy = col("lh_fy"),
                *lfz = col("lh_fz");
-  const double* fo[3] = {nullptr, nullptr, nullptr};
-  if (out.floor_force_logged) {
-    fo[0] = col("fo_fx");
-    fo[1] = col("fo_fy");
-    fo[2] = col("fo_fz");
+  const auto hand_point = [&](int h, std::size_t i) {
+    return h == 0 ? Eigen::Vector3d(rx[i], ry[i], rz[i]) : Eigen::Vector3d(lx[i], ly[i], lz[i]);
+  };
+  const auto hand_force = [&](int h, std::size_t i) {
+    return h == 0 ? Eigen::Vector3d(rfx[i], rfy[i], rfz[i]) : Eigen::Vector3d(lfx[i], lfy[i], lfz[i]);
+  };
+  // Distance of a world point outside the object's box (0 inside).
+  const Eigen::Vector3d half(0.5 * box.size_m.x(), 0.5 * box.size_m.y(), 0.5 * box.size_m.z());
+  const auto outside_m = [&](const Eigen::Vector3d& p_W, std::size_t i) {
+    const Eigen::Vector3d p_O = motion.R_WO[i].transpose() * (p_W - motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
+    return (p_O.cwiseAbs() - half).cwiseMax(0.0).norm();
+  };
+  for (int h = 0; h < 2; ++h) {
+    IdentifySummary::Tare& tare = h == 0 ? out.tare_right : out.tare_left;
+    if (!opt.tare) continue;
+    std::array<std::vector<double>, 3> v;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (spike[i] || outside_m(hand_point(h, i), i) < opt.tare_clearance_m) continue;
+      const Eigen::Vector3d f = hand_force(h, i);
+      for (int k = 0; k < 3; ++k) v[static_cast<std::size_t>(k)].push_back(f[k]);
+    }
+    tare.samples = v[0].size();
+    if (tare.samples < opt.tare_min_samples) continue;
+    tare.applied = true;
+    double noise = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      tare.offset_N[k] = median(v[static_cast<std::size_t>(k)]);
+      noise += mad_sigma(v[static_cast<std::size_t>(k)]);
+    }
+    tare.noise_N = noise / 3.0;
   }
-  // The palms' couples (the simulator logs them; a wrist F/T sensor gives them too).
-  out.hand_couples_logged = true;
-  for (const char* c : {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}) out.hand_couples_logged &= log.has(c);
+
+  // ---- which samples the equations hold for ----
+  const double* fo[3] = {nullptr, nullptr, nullptr};
+  if (out.floor_force_logged)
+    for (int k = 0; k < 3; ++k) fo[k] = col(force_names[6 + k]);
   const double* tq[6] = {};
   if (out.hand_couples_logged) {
     const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
     for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
   }
-  // The object's angular acceleration at each sample (world), from central differences of
-  // its rotation: omega on each interval, then its rate between interval midpoints.
-  std::vector<double> alpha(n, 0.0);
-  if (opt.max_angular_acceleration_radps2 > 0.0 && n >= 3) {
-    const auto& t = log.column("t");
-    std::vector<Eigen::Vector3d> omega(n - 1);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      const Eigen::AngleAxisd d(Eigen::Matrix3d(pose.R_WO(i + 1) * pose.R_WO(i).transpose()));
-      omega[i] = d.angle() * d.axis() / (t[i + 1] - t[i]);
-    }
-    for (std::size_t i = 1; i + 1 < n; ++i) alpha[i] = (omega[i] - omega[i - 1]).norm() / (0.5 * (t[i + 1] - t[i - 1]));
-    alpha[0] = alpha[1];
-    alpha[n - 1] = alpha[n - 2];
-  }
-  // The floor reaction's point of application (the simulator's vtx_*; a force plate's
-  // centre of pressure).
-  out.contact_point_logged = log.has("vtx_x") && log.has("vtx_y") && log.has("vtx_z");
-  const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr, *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
+  const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
+               *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
   std::vector<Sample> samples;
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
+  std::array<std::size_t, kFeatures> feature_samples{};
+  const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix3d R = pose.R_WO(i);
-    const Eigen::Vector3d p = pose.p_WO(i);
-    const analysis::ContactState cs = analysis::classify_contact(box, R, p, opt.contact);
+    const analysis::ContactState& cs = contact.state[i];
     out.contact[i] = static_cast<int>(cs.mode);
-    switch (cs.mode) {
-      case ContactMode::Face: ++out.excluded_face; continue;
-      case ContactMode::Airborne: ++out.excluded_airborne; continue;
-      case ContactMode::Penetrating: ++out.excluded_penetrating; continue;
-      default: break;
+    if (cs.mode == ContactMode::Penetrating) {
+      ++out.excluded_penetrating;
+      continue;
     }
-    if (opt.max_angular_acceleration_radps2 > 0.0 && alpha[i] > opt.max_angular_acceleration_radps2) {
+    if (!motion.valid[i]) {
+      ++out.excluded_motion;
+      continue;
+    }
+    if (!contact.stable[i]) {
+      ++out.excluded_transition;
+      continue;
+    }
+    if (spike[i]) {
+      ++out.excluded_spikes;
+      continue;
+    }
+    if (opt.max_angular_acceleration_radps2 > 0.0 && motion.alpha_W[i].norm() > opt.max_angular_acceleration_radps2) {
       ++out.excluded_dynamic;
       continue;
     }
     Sample s;
     s.index = i;
-    s.mode = cs.mode;
-    s.vertex = cs.vertex;
-    s.edge = cs.edge;
-    s.R = R;
-    s.p_WO = p;
-    const int anchor = cs.mode == ContactMode::Vertex ? cs.vertex : cs.edge[0];
-    s.v_O = models::vertex_position_O(box, static_cast<Vertex>(anchor));
-    if (cs.mode == ContactMode::Edge)
-      s.e_W = (R * (models::vertex_position_O(box, static_cast<Vertex>(cs.edge[1])) - s.v_O)).normalized();
-    // Moments about where the floor's reaction acts when the log says so (on an edge, about
-    // the parallel line through it): a rounded corner touches beside its geometric vertex
-    // (2.8 mm for the simulated corner spheres).
-    if (out.contact_point_logged)
-      s.v_O = R.transpose() * (Eigen::Vector3d(cpx[i], cpy[i], cpz[i]) - p);
-    const Eigen::Vector3d v = p + R * s.v_O;
-    s.u_r = Eigen::Vector3d(rx[i], ry[i], rz[i]) - v;
-    s.u_l = Eigen::Vector3d(lx[i], ly[i], lz[i]) - v;
-    s.f_r = {rfx[i], rfy[i], rfz[i]};
-    s.f_l = {lfx[i], lfy[i], lfz[i]};
-    if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
-    if (out.floor_force_logged) {
-      s.plate = true;
-      s.f_o = {fo[0][i], fo[1][i], fo[2][i]};
-    }
-    const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
-                              kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
-    if (cs.mode == ContactMode::Vertex) {
-      s.W = Eigen::Matrix3d(C.llt().matrixL()).inverse();
+    s.t = t[i];
+    s.R = motion.R_WO[i];
+    s.p_WO = motion.p_WO[i];
+    s.w = motion.w_W[i];
+    s.al = motion.alpha_W[i];
+    s.a = motion.a_WO[i];
+    s.plate = out.floor_force_logged;
+    if (s.plate) s.f_o = {fo[0][i], fo[1][i], fo[2][i]};
+    // The moment point and the rows that hold about it.
+    const auto vertex_O = [&](int k) { return models::vertex_position_O(box, static_cast<Vertex>(k)); };
+    bool moments = true;
+    if (out.contact_point_logged && cs.mode != ContactMode::Airborne) {
+      // About the logged centre of pressure: a point contact transmits no moment; on an
+      // edge or a face the friction's moment about it is vertical only.
+      s.v = {cpx[i], cpy[i], cpz[i]};
+      s.rows = cs.mode == ContactMode::Vertex ? 3 : 2;
+      if (s.rows == 2) s.P = horizontal;
+    } else if (cs.mode == ContactMode::Vertex) {
+      s.v_in_O = true;
+      s.v_O = vertex_O(cs.vertex);
+      s.rows = 3;
+      s.feature = cs.vertex;
+    } else if (cs.mode == ContactMode::Edge) {
+      s.v_in_O = true;
+      s.v_O = vertex_O(cs.edge[0]);
+      s.e_O = (vertex_O(cs.edge[1]) - s.v_O).normalized();
+      s.rows = 1;
+      s.feature = edge_feature(cs.edge);
+    } else if (cs.mode == ContactMode::Airborne) {
+      // No floor force: the balance holds about any point; the lowest vertex.
+      int low = 0;
+      for (int k = 1; k < 4; ++k)
+        if (cs.height_m[static_cast<std::size_t>(k)] < cs.height_m[static_cast<std::size_t>(low)]) low = k;
+      s.v_in_O = true;
+      s.v_O = vertex_O(low);
+      s.rows = 3;
     } else {
-      s.W = Eigen::Matrix3d::Identity() / std::sqrt(s.e_W.dot(C * s.e_W));
+      moments = false;  // a face without a logged centre of pressure
     }
+    if (!moments && !s.plate) {
+      (cs.mode == ContactMode::Face ? out.excluded_face : out.excluded_airborne)++;
+      continue;
+    }
+    if (s.feature >= 0 && out.contact_point_logged) s.feature = -1;
     if (cs.mode == ContactMode::Vertex) {
-      ++out.samples_vertex;
+      s.vertex = cs.vertex;
       ++vertex_samples[cs.vertex];
-    } else {
-      ++out.samples_edge;
     }
+    // On the floor the contact does not move (slip is judged elsewhere): the origin's
+    // acceleration follows from the rotation about it, free of the position's noise (its
+    // second derivative is the noisiest regressor of a hardware log).
+    s.rigid = moments && cs.mode != ContactMode::Airborne;
+    s.p_r = hand_point(0, i);
+    s.p_l = hand_point(1, i);
+    set_geometry(s);
+    s.f_r = hand_force(0, i) - out.tare_right.offset_N;
+    s.f_l = hand_force(1, i) - out.tare_left.offset_N;
+    if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
+    if (s.rows > 0) {
+      // Whitening: hand-force noise of covariance s^2 I gives the moment the covariance
+      // s^2 C, C = sum_i [u_i]x [u_i]x^T; projected, P C P^T = L L^T, W = L^-1.
+      const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
+                                kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
+      const int k = s.rows;
+      const Eigen::MatrixXd Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
+      const Eigen::MatrixXd Lc = Cp.llt().matrixL();
+      s.W.topLeftCorner(k, k) = Lc.inverse();
+    }
+    switch (cs.mode) {
+      case ContactMode::Vertex: ++out.samples_vertex; break;
+      case ContactMode::Edge: ++out.samples_edge; break;
+      case ContactMode::Face: ++out.samples_face; break;
+      default: ++out.samples_airborne; break;
+    }
+    if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
     out.used[i] = true;
     samples.push_back(s);
   }
   out.samples_used = samples.size();
-  if (samples.size() < opt.min_samples)
-    throw InputError(log.source, 0, 0,
-                     "only " + std::to_string(samples.size()) + " of " + std::to_string(n) +
-                         " samples have the object on a single vertex or an edge (expected at least " +
-                         std::to_string(opt.min_samples) + "; face-contact samples: " +
-                         std::to_string(out.excluded_face) + ", airborne: " + std::to_string(out.excluded_airborne) +
-                         ", below the floor: " + std::to_string(out.excluded_penetrating) +
-                         (opt.max_angular_acceleration_radps2 > 0.0
-                              ? ", accelerating too fast for the quasi-static balance: " + std::to_string(out.excluded_dynamic)
-                              : std::string()) +
-                         ")");
-
   out.timing.select_s = lap();
-  const int p = opt.estimate_hand_bias ? 10 : 4;  // parameters used, of theta's 10
 
-  // ---- closed form: weighted linear least squares, two passes for the noise scales ----
+  // ---- parameters ----
+  Layout L;
+  if (opt.estimate_hand_bias) {
+    L.bias = L.p;
+    L.p += 6;
+  }
+  L.feature.fill(-1);
+  for (int f = 0; f < kFeatures; ++f)
+    if (feature_samples[static_cast<std::size_t>(f)] > 0) {
+      L.feature[static_cast<std::size_t>(f)] = L.p;
+      L.p += 3;
+    }
+  const int p = L.p;
+  // Physical scale of each parameter: the identifiability threshold and the conditioning.
+  Eigen::VectorXd scale(p);
+  scale(0) = M_ref;
+  scale.segment<3>(1).setConstant(M_ref * L_ref);
+  if (L.bias >= 0) scale.segment<6>(L.bias).setConstant(1.0);
+  for (int f = 0; f < kFeatures; ++f)
+    if (L.feature[static_cast<std::size_t>(f)] >= 0) scale.segment<3>(L.feature[static_cast<std::size_t>(f)]).setConstant(0.01);
+  // Priors: the weak ones, the user's mass prior, the offsets' prior. theta ~ N(mu, diag(1/prec)).
+  Eigen::VectorXd prior_mu = Eigen::VectorXd::Zero(p), prior_prec = Eigen::VectorXd::Zero(p);
+  prior_mu(0) = M_ref;
+  prior_prec(0) = 1.0 / std::pow(kWeakMassPriorShare * M_ref, 2);
+  prior_mu.segment<3>(1) = M_ref * box.p_OOcm_O;
+  prior_prec.segment<3>(1).setConstant(1.0 / std::pow(kWeakComPriorSizes * M_ref * L_ref, 2));
+  if (opt.mass_prior) {
+    const double pm = 1.0 / std::pow(opt.mass_prior->sigma_kg, 2);
+    prior_mu(0) = (prior_mu(0) * prior_prec(0) + opt.mass_prior->mass_kg * pm) / (prior_prec(0) + pm);
+    prior_prec(0) += pm;
+  }
+  if (L.bias >= 0) prior_prec.segment<6>(L.bias).setConstant(1.0 / std::pow(kWeakBiasPrior_N, 2));
+  for (int f = 0; f < kFeatures; ++f)
+    if (L.feature[static_cast<std::size_t>(f)] >= 0)
+      prior_prec.segment<3>(L.feature[static_cast<std::size_t>(f)]).setConstant(1.0 / std::pow(opt.contact_offset_sigma_m, 2));
+
+  Linearisation lin;
+  lin.M = M_ref;
+  lin.h = M_ref * box.p_OOcm_O;
+  {
+    const Eigen::Vector3d s2 = box.size_m.cwiseProduct(box.size_m);
+    lin.J_unit_c = Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()).asDiagonal();
+    lin.J_unit_c /= 12.0;
+  }
   double sigma_m = 1.0, sigma_f = 1.0;
-  Vec10 theta = Vec10::Zero();
-  Mat10 AtA;
-  Vec10 null_basis[10];
-  int null_dim = 0;
-  Eigen::VectorXd singular;
-  Mat10 pinv = Mat10::Zero();
-  const auto solve_pass = [&] {
-    AtA.setZero();
-    Vec10 Atb = Vec10::Zero();
+  // The priors enter in the scaled units of the rows: with rows divided by the noise
+  // scales, a prior precision is in 1 / (parameter unit)^2 directly.
+  Eigen::MatrixXd H(p, p);
+  Eigen::VectorXd theta = prior_mu;
+  const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
+    Hm.setZero();
+    bv.setZero();
     for (const auto& s : samples) {
-      Rows r = rows_of(s, g);
-      const int m = r.moment_rows, f = r.force_rows;
-      r.A.topRows(m) /= sigma_m;
-      r.c.head(m) /= sigma_m;
-      r.A.middleRows(m, f) /= sigma_f;
-      r.c.segment(m, f) /= sigma_f;
-      const auto A = r.A.topRows(m + f);
-      AtA.noalias() += A.transpose() * A;
-      Atb.noalias() -= A.transpose() * r.c.head(m + f);
-    }
-    if (opt.mass_prior) {
-      AtA(0, 0) += 1.0 / (opt.mass_prior->sigma_kg * opt.mass_prior->sigma_kg);
-      Atb(0) += opt.mass_prior->mass_kg / (opt.mass_prior->sigma_kg * opt.mass_prior->sigma_kg);
-    }
-    // Column scaling, then the eigen-decomposition of the scaled normal matrix: its
-    // eigenvalues are the squared singular values of the scaled Jacobian.
-    const Eigen::MatrixXd S0 = AtA.topLeftCorner(p, p);
-    Eigen::VectorXd D(p);
-    for (int j = 0; j < p; ++j) D(j) = S0(j, j) > 0.0 ? 1.0 / std::sqrt(S0(j, j)) : 1.0;
-    const Eigen::MatrixXd S = D.asDiagonal() * S0 * D.asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
-    const Eigen::VectorXd lam = es.eigenvalues().cwiseMax(0.0);
-    const double lmax = lam.maxCoeff();
-    singular = lam.reverse().cwiseSqrt();
-    null_dim = 0;
-    Eigen::MatrixXd P = Eigen::MatrixXd::Zero(p, p);
-    const double cut = opt.null_space_tolerance * opt.null_space_tolerance * lmax;
-    for (int k = 0; k < p; ++k) {
-      const Eigen::VectorXd vk = es.eigenvectors().col(k);
-      if (lam(k) <= cut) {
-        Vec10 nv = Vec10::Zero();
-        nv.head(p) = D.asDiagonal() * vk;
-        null_basis[null_dim++] = nv.normalized();
-      } else {
-        P += vk * vk.transpose() / lam(k);
+      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      const double wgt = weighted ? s.weight : 1.0;
+      if (wgt == 0.0) continue;
+      int gc[13];
+      for (int j = 0; j < 13; ++j) gc[j] = global_col(j, s, L);
+      const auto A = r.A.topRows(k);
+      const Eigen::Matrix<double, 13, 13> AtA = A.transpose() * A;
+      const Eigen::Matrix<double, 13, 1> Atc = A.transpose() * r.c.head(k);
+      for (int a = 0; a < 13; ++a) {
+        if (gc[a] < 0) continue;
+        bv(gc[a]) -= wgt * Atc(a);
+        for (int b = 0; b < 13; ++b)
+          if (gc[b] >= 0) Hm(gc[a], gc[b]) += wgt * AtA(a, b);
       }
     }
-    pinv.setZero();
-    pinv.topLeftCorner(p, p) = D.asDiagonal() * P * D.asDiagonal();
-    theta.setZero();
-    theta.head(p) = pinv.topLeftCorner(p, p) * Atb.head(p);
   };
-  const auto residual_components = [&](const Vec10& th, std::vector<double>& mom, std::vector<double>& frc,
-                                       std::vector<double>* norms) {
+  const auto solve = [&](const Eigen::MatrixXd& Hd, const Eigen::VectorXd& bd) {
+    const Eigen::MatrixXd Hp = Hd + Eigen::MatrixXd(prior_prec.asDiagonal());
+    const Eigen::VectorXd bp = bd + prior_prec.cwiseProduct(prior_mu);
+    const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
+    const Eigen::VectorXd xs = Hs.ldlt().solve(scale.cwiseProduct(bp));
+    return Eigen::VectorXd(scale.cwiseProduct(xs));
+  };
+  // Per-sample whitened residual vectors at theta.
+  const auto residuals = [&](const Eigen::VectorXd& th, std::vector<double>& mom, std::vector<double>& frc,
+                             std::vector<double>* norms, std::vector<double>* per_sample) {
     mom.clear();
     frc.clear();
-    for (const auto& s : samples) {
-      const Rows r = rows_of(s, g);
-      const int m = r.moment_rows, f = r.force_rows;
-      const Eigen::VectorXd res = r.A.topRows(m + f) * th + r.c.head(m + f);
-      for (int k = 0; k < m; ++k) mom.push_back(res(k));
-      for (int k = 0; k < f; ++k) frc.push_back(res(m + k));
-      if (norms) {
-        const double nm = std::sqrt(res.head(m).squaredNorm() / (sigma_m * sigma_m) +
-                                    (f ? res.segment(m, f).squaredNorm() / (sigma_f * sigma_f) : 0.0));
-        (*norms)[s.index] = nm;
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const Sample& s = samples[q];
+      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
+      for (int j = 0; j < 13; ++j) {
+        const int c = global_col(j, s, L);
+        if (c >= 0) x(j) = th(c);
       }
+      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
+      for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
+      for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
+      const double u = std::sqrt(res.squaredNorm() / std::max(1, k));
+      if (norms) (*norms)[s.index] = u;
+      if (per_sample) (*per_sample)[q] = u;
     }
   };
-  solve_pass();
-  std::vector<double> mom, frc;
-  residual_components(theta, mom, frc, nullptr);
-  sigma_m = std::max(mad_sigma(mom), kMinNoiseHandForce_N);
-  sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoiseForce_N);
-  solve_pass();
-  out.noise_hand_force_N = sigma_m;
-  out.noise_force_N = out.floor_force_logged ? sigma_f : 0.0;
-  const Vec10 theta_cf = theta;
-  const Mat10 cov_cf = pinv;  // unit-variance scaled rows: (A^T A)^+ is the covariance
-  residual_components(theta_cf, mom, frc, &out.residual_closed_form);
-  out.singular_values.assign(singular.data(), singular.data() + singular.size());
-  out.null_space_dimension = null_dim;
+  const auto update_lin = [&](const Eigen::VectorXd& th) {
+    // The fixed point's mass stays physical while the data have not determined it.
+    lin.M = th(0) > 0.05 * M_ref ? th(0) : M_ref;
+    lin.h = th.segment<3>(1);
+    if (L.bias >= 0) {
+      lin.b_r = th.segment<3>(L.bias);
+      lin.b_l = th.segment<3>(L.bias + 3);
+    }
+  };
 
+  if (samples.size() < opt.min_samples) {
+    const std::string why = "only " + std::to_string(samples.size()) + " of " + std::to_string(n) +
+                            " samples are usable (expected at least " + std::to_string(opt.min_samples) +
+                            "; face contact without a logged contact point or force plate: " +
+                            std::to_string(out.excluded_face) + ", below the floor: " +
+                            std::to_string(out.excluded_penetrating) + ", contact changing: " +
+                            std::to_string(out.excluded_transition) + ", spikes: " + std::to_string(out.excluded_spikes) +
+                            (opt.max_angular_acceleration_radps2 > 0.0
+                                 ? ", accelerating: " + std::to_string(out.excluded_dynamic)
+                                 : std::string()) +
+                            ")";
+    out.robust.mass.reason = out.robust.com.reason = why;
+    out.closed_form = out.robust;
+    out.checks.push_back(make_check("identify: enough usable samples", static_cast<double>(samples.size()),
+                                    Check::Relation::AtLeast, static_cast<double>(opt.min_samples), "samples", why));
+    out.solver_message = why;
+    return out;
+  }
+
+  // ---- closed form: weighted least squares on the cleaned samples, two passes for the scales ----
+  Eigen::VectorXd bvec(p);
+  std::vector<double> mom, frc;
+  for (int pass = 0; pass < 3; ++pass) {
+    accumulate(H, bvec, false);
+    theta = solve(H, bvec);
+    update_lin(theta);
+    residuals(theta, mom, frc, nullptr, nullptr);
+    sigma_m = std::max(mad_sigma(mom), kMinNoise_N);
+    sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
+  }
+  accumulate(H, bvec, false);
+  theta = solve(H, bvec);
+  const Eigen::VectorXd theta_cf = theta;
+  const Eigen::MatrixXd cov_cf = [&] {
+    const Eigen::MatrixXd Hs = scale.asDiagonal() * (H + Eigen::MatrixXd(prior_prec.asDiagonal())) * scale.asDiagonal();
+    return Eigen::MatrixXd(scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal());
+  }();
+  residuals(theta_cf, mom, frc, &out.residual_closed_form, nullptr);
   out.timing.closed_form_s = lap();
 
-  // ---- Ceres: the robust fit from the closed form ----
-  double M = theta_cf(0);
-  double h[3] = {theta_cf(1), theta_cf(2), theta_cf(3)};
-  double br[3] = {theta_cf(4), theta_cf(5), theta_cf(6)}, bl[3] = {theta_cf(7), theta_cf(8), theta_cf(9)};
-  ceres::Problem::Options popt;
-  popt.enable_fast_removal = false;
-  ceres::Problem problem(popt);
-  ceres::LossFunction* loss_m = new ceres::HuberLoss(opt.huber_k);
-  ceres::LossFunction* loss_f = new ceres::HuberLoss(opt.huber_k);
-  const bool bias = opt.estimate_hand_bias;
-  for (const auto& s : samples) {
-    if (s.mode == ContactMode::Vertex) {
-      VertexMoment* f = new VertexMoment{s.W / sigma_m, s.R, s.v_O,
-                                         hand_moment(s), s.u_r, s.u_l, g};
-      if (bias)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VertexMoment, 3, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);
-      else
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VertexMoment, 3, 1, 3>(f), loss_m, &M, h);
-    } else {
-      EdgeMoment* f = new EdgeMoment{s.R, s.v_O, s.e_W, s.u_r, s.u_l, g, s.e_W.dot(hand_moment(s)),
-                                     s.W(0, 0) / sigma_m};
-      if (bias)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeMoment, 1, 1, 3, 3, 3>(f), loss_m, &M, h, br, bl);
-      else
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeMoment, 1, 1, 3>(f), loss_m, &M, h);
+  // ---- robust: IRLS, Huber then Tukey ----
+  std::vector<double> u(samples.size());
+  int passes = 0;
+  bool converged = false;
+  for (int it = 0; it < kHuberPasses + kTukeyPasses + kMaxExtraPasses; ++it) {
+    const bool tukey = it >= kHuberPasses;
+    update_lin(theta);
+    if (!tukey) {
+      // The noise scales from the Huber passes; held fixed in the Tukey passes (as an
+      // MM-estimator holds its scale), or the weights can cycle.
+      residuals(theta, mom, frc, nullptr, &u);
+      sigma_m = std::max(mad_sigma(mom), kMinNoise_N);
+      sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
     }
-    if (s.plate) {
-      ForceBalance* f = new ForceBalance{s.f_o + s.f_r + s.f_l, g, 1.0 / sigma_f};
-      if (bias)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ForceBalance, 3, 1, 3, 3>(f), loss_f, &M, br, bl);
-      else
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ForceBalance, 3, 1>(f), loss_f, &M);
+    residuals(theta, mom, frc, nullptr, &u);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const double x = u[q];
+      samples[q].weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
+                                : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
+    }
+    accumulate(H, bvec, true);
+    const Eigen::VectorXd next = solve(H, bvec);
+    // Convergence on the quantities reported (M, h); the contact offsets converge
+    // linearly through the fixed point and need not be known to a micrometre.
+    const double change = ((next - theta).head<4>().cwiseQuotient(scale.head<4>())).cwiseAbs().maxCoeff();
+    theta = next;
+    ++passes;
+    if (!theta.allFinite()) throw NumericalError("the robust fit diverged (non-finite parameters)");
+    if (it >= kHuberPasses + kTukeyPasses - 1 && change < kConvergence) {
+      converged = true;
+      break;
     }
   }
-  if (opt.mass_prior)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<MassPriorResidual, 1, 1>(
-                                 new MassPriorResidual{opt.mass_prior->mass_kg, 1.0 / opt.mass_prior->sigma_kg}),
-                             nullptr, &M);
-  for (int k = 0; k < null_dim; ++k) {
-    if (!bias) {  // the gauge residual spans all of theta; the bias blocks stay fixed at zero
-      problem.AddParameterBlock(br, 3);
-      problem.AddParameterBlock(bl, 3);
-    }
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Gauge, 1, 1, 3, 3, 3>(new Gauge{null_basis[k], theta_cf}),
-                             nullptr, &M, h, br, bl);
-  }
-  if (!bias && problem.HasParameterBlock(br)) {
-    problem.SetParameterBlockConstant(br);
-    problem.SetParameterBlockConstant(bl);
-  }
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
-  so.num_threads = opt.threads;
-  so.max_num_iterations = 100;
-  // The estimates are needed to a small fraction of their standard deviation, which is
-  // ~1e-3 relative at best: relative changes of 1e-10 are far below it.
-  so.function_tolerance = 1e-10;
-  so.gradient_tolerance = 1e-12;
-  so.parameter_tolerance = 1e-10;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  out.iterations = static_cast<int>(summary.iterations.size());
-  out.converged = summary.termination_type == ceres::CONVERGENCE;
-  out.solver_message = summary.message;
-  if (!summary.IsSolutionUsable() || !std::isfinite(M))
-    throw NumericalError("the robust fit failed: " + summary.message);
-
+  out.iterations = passes;
+  out.converged = converged;
+  out.solver_message = converged ? "IRLS converged (Huber " + std::to_string(kHuberPasses) + " passes, then Tukey)"
+                                 : "IRLS stopped after " + std::to_string(passes) + " passes without converging";
+  update_lin(theta);
+  out.noise_hand_force_N = sigma_m;
+  out.noise_force_N = out.floor_force_logged ? sigma_f : 0.0;
   out.timing.ceres_solve_s = lap();
 
-  // ceres::Covariance of the blocks (full rank thanks to the gauge residuals).
-  ceres::Covariance::Options copt;
-  copt.num_threads = opt.threads;
-  // Dense SVD measured faster than SPARSE_QR for these tall, 4-column Jacobians (177 vs
-  // 258 ms at 1e5 samples); the gauge residuals keep it full rank.
-  copt.algorithm_type = ceres::DENSE_SVD;
-  ceres::Covariance covariance(copt);
-  std::vector<const double*> blocks = {&M, h};
-  if (bias) blocks.insert(blocks.end(), {br, bl});
-  std::vector<std::pair<const double*, const double*>> pairs;
-  for (auto* a : blocks)
-    for (auto* b : blocks) pairs.emplace_back(a, b);
-  Mat10 cov = Mat10::Zero();
-  if (!covariance.Compute(pairs, &problem))
-    throw NumericalError("the covariance of the robust fit could not be computed (the problem is rank deficient)");
+  // ---- covariance: least squares inflated by the autocorrelation time, and a block sandwich ----
+  accumulate(H, bvec, true);
+  const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
+  const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
+  const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
+  Eigen::MatrixXd meat = Eigen::MatrixXd(prior_prec.asDiagonal());
+  std::vector<double> series;  // the weighted whitened residual, first moment row of each sample (time order)
+  series.reserve(samples.size());
+  double chi2 = 0.0;
+  std::size_t nrows = 0;
   {
-    const int offs[4] = {0, 1, 4, 7}, sizes[4] = {1, 3, 3, 3};
-    for (std::size_t a = 0; a < blocks.size(); ++a)
-      for (std::size_t b = 0; b < blocks.size(); ++b) {
-        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> C(sizes[a], sizes[b]);
-        covariance.GetCovarianceBlock(blocks[a], blocks[b], C.data());
-        cov.block(offs[a], offs[b], sizes[a], sizes[b]) = C;
+    Eigen::VectorXd gb = Eigen::VectorXd::Zero(p);
+    long block = std::numeric_limits<long>::min();
+    const auto flush = [&] {
+      if (block != std::numeric_limits<long>::min()) {
+        meat.noalias() += gb * gb.transpose();
+        ++out.sandwich_blocks;
       }
+      gb.setZero();
+    };
+    for (const auto& s : samples) {
+      const long b = static_cast<long>(std::floor((s.t - t.front()) / opt.block_s));
+      if (b != block) {
+        flush();
+        block = b;
+      }
+      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
+      int gc[13];
+      for (int j = 0; j < 13; ++j) {
+        gc[j] = global_col(j, s, L);
+        if (gc[j] >= 0) x(j) = theta(gc[j]);
+      }
+      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
+      const Eigen::Matrix<double, 13, 1> score = s.weight * (r.A.topRows(k).transpose() * res);
+      for (int j = 0; j < 13; ++j)
+        if (gc[j] >= 0) gb(gc[j]) += score(j);
+      series.push_back(std::sqrt(s.weight) * res(0));
+      chi2 += s.weight * res.squaredNorm();
+      nrows += static_cast<std::size_t>(k);
+    }
+    flush();
+  }
+  out.chi2_per_dof = nrows > static_cast<std::size_t>(p) ? chi2 / static_cast<double>(nrows - static_cast<std::size_t>(p)) : kNaN;
+  {
+    const std::size_t m = series.size();
+    double mean = 0.0;
+    for (double v : series) mean += v;
+    mean /= static_cast<double>(m);
+    double c0 = 0.0;
+    for (double v : series) c0 += (v - mean) * (v - mean);
+    double tau = 1.0;
+    for (std::size_t lag = 1; lag < std::min(m, kMaxAutocorrelationLag); ++lag) {
+      double c = 0.0;
+      for (std::size_t i = lag; i < m; ++i) c += (series[i] - mean) * (series[i - lag] - mean);
+      const double rho = c0 > 0 ? c / c0 : 0.0;
+      if (lag == 1) out.residual_lag1_autocorrelation = rho;
+      if (rho <= 0.0) break;
+      tau += 2.0 * rho;
+    }
+    out.autocorrelation_time = tau;
+  }
+  const double G = static_cast<double>(out.sandwich_blocks);
+  const Eigen::MatrixXd cov_sandwich = Hinv * meat * Hinv * (G > 1 ? G / (G - 1) : 1.0);
+  const Eigen::MatrixXd cov_inflated = [&] {
+    const Eigen::MatrixXd Hi = H / out.autocorrelation_time + Eigen::MatrixXd(prior_prec.asDiagonal());
+    const Eigen::MatrixXd His = scale.asDiagonal() * Hi * scale.asDiagonal();
+    return Eigen::MatrixXd(scale.asDiagonal() * His.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal());
+  }();
+  // Identifiability: the scaled information of the data alone.
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(scale.asDiagonal() * H * scale.asDiagonal());
+    const Eigen::VectorXd lam = es.eigenvalues().cwiseMax(0.0);
+    out.singular_values.clear();
+    for (int k = p - 1; k >= 0; --k) out.singular_values.push_back(std::sqrt(lam(k)));
+    std::ostringstream note;
+    int weak = 0;
+    for (int k = 0; k < p; ++k) {
+      // A direction with scaled sigma (1 / sqrt(lambda)) above the threshold: the data
+      // pin it to no better than half its physical scale.
+      if (lam(k) * opt.undetermined_share * opt.undetermined_share < 1.0) {
+        if (weak++ < 3) {
+          note << (weak > 1 ? "; " : "") << "[";
+          for (int j = 0; j < std::min(p, 4); ++j) note << (j ? ", " : "") << std::round(es.eigenvectors()(j, k) * 1e3) / 1e3;
+          note << (p > 4 ? ", ..." : "") << "]";
+        }
+      }
+    }
+    out.null_space_dimension = weak;
+    out.null_space_note = weak == 0 ? "every direction of (M, Mc, ...) is determined by the data"
+                                    : std::to_string(weak) + " direction(s) of (M, Mc, ...) determined only by the weak priors: " + note.str();
   }
   out.timing.covariance_s = lap();
-  Vec10 theta_r = Vec10::Zero();
-  theta_r << M, h[0], h[1], h[2], br[0], br[1], br[2], bl[0], bl[1], bl[2];
-  if (!bias) theta_r.tail<6>().setZero();
-  residual_components(theta_r, mom, frc, &out.residual);
+  residuals(theta, mom, frc, &out.residual, nullptr);
   {
     double ss = 0;
-    std::size_t k = 0;
-    for (double r : mom) {
-      ss += r * r;
-      ++k;
-    }
-    out.residual_rms = k ? std::sqrt(ss / static_cast<double>(k)) : 0.0;
+    for (double r : mom) ss += r * r;
+    out.residual_rms = mom.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(mom.size()));
     for (std::size_t i = 0; i < n; ++i)
       if (out.used[i] && out.residual[i] > opt.outlier_sigma) {
         out.outlier[i] = true;
@@ -600,58 +788,68 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
       }
   }
 
-  // ---- the reported quantities, their standard deviations and identifiability ----
+  // ---- the reported quantities ----
   std::vector<std::string> vertex_names;
   for (const auto& [v, k] : vertex_samples) vertex_names.emplace_back(models::to_string(static_cast<Vertex>(v)));
-  const auto in_null = [&](const Vec10& grad) {
-    const double gn = grad.norm();
-    if (gn == 0.0) return false;
-    for (int k = 0; k < null_dim; ++k)
-      if (std::abs(grad.dot(null_basis[k])) > opt.null_space_tolerance * 1e3 * gn) return true;
-    return false;
-  };
   std::string mass_sources;
   {
     std::vector<std::string> src;
-    if (vertex_samples.size() >= 2) src.push_back("the moment balances about " + std::to_string(vertex_samples.size()) +
-                                                  " pivot vertices (" + join(vertex_names) + ")");
+    if (vertex_samples.size() >= 2)
+      src.push_back("the moment balances about " + std::to_string(vertex_samples.size()) + " pivot vertices (" +
+                    join(vertex_names) + ")");
     if (out.floor_force_logged) src.push_back("the force plate's vertical balance");
-    if (opt.mass_prior) src.push_back("the prior " + fmt(opt.mass_prior->mass_kg) + " +- " + fmt(opt.mass_prior->sigma_kg) + " kg");
+    if (opt.mass_prior)
+      src.push_back("the prior " + fmt(opt.mass_prior->mass_kg) + " +- " + fmt(opt.mass_prior->sigma_kg) + " kg");
+    if (src.empty()) src.push_back("the object's accelerations");
     mass_sources = join(src);
   }
-  const std::string mass_missing = bias ?
-      std::string("with the hand-sensor biases estimated, a constant vertical bias at a grasp point fixed on the object "
-                  "is indistinguishable from mass at that point: the mass needs a prior (--mass-prior)") :
-      "the log pivots on " + (vertex_names.empty() ? std::string("no single vertex") : join(vertex_names)) +
-      (vertex_names.size() == 1 ? " only" : "") +
-      ", with no force plate (fo_*) and no --mass-prior: the moment balance about one vertex determines M (c - v), "
-      "not M and c apart (the direction dM = 1, d(Mc) = v leaves it unchanged). A second pivot vertex, a force plate "
-      "or a prior determines M";
-
-  const auto fill = [&](Solution& sol, const Vec10& th, const Mat10& C) {
-    Vec10 gm = Vec10::Zero();
+  const std::string mass_missing =
+      opt.estimate_hand_bias
+          ? std::string("with the hand-sensor biases estimated, a constant vertical bias at a grasp point fixed on the "
+                        "object is indistinguishable from mass at that point: the mass needs a prior (--mass-prior)")
+          : "the log pivots on " + (vertex_names.empty() ? std::string("no single vertex") : join(vertex_names)) +
+                (vertex_names.size() == 1 ? " only" : "") +
+                ", with no force plate (fo_*) and no --mass-prior: the moment balance about one vertex determines "
+                "M (c - v), not M and c apart (the direction dM = 1, d(Mc) = v leaves it unchanged). A second pivot "
+                "vertex, a force plate or a prior determines M";
+  double inflation = 1.0;
+  // Variance of q = grad . theta: the larger of the two covariances.
+  const auto variance = [&](const Eigen::VectorXd& gr, const Eigen::MatrixXd* C_plain) {
+    if (C_plain) return double(gr.transpose() * (*C_plain) * gr);
+    const double vi = gr.transpose() * cov_inflated * gr, vs = gr.transpose() * cov_sandwich * gr;
+    const double vl = gr.transpose() * Hinv * gr;
+    if (vl > 0) inflation = std::max(inflation, std::sqrt(std::max(vi, vs) / vl));
+    return std::max(vi, vs);
+  };
+  const auto fill = [&](Solution& sol, const Eigen::VectorXd& th, const Eigen::MatrixXd* C_plain) {
+    Eigen::VectorXd gm = Eigen::VectorXd::Zero(p);
     gm(0) = 1.0;
-    sol.mass.identifiable = !in_null(gm);
-    sol.mass.std = std::sqrt(std::max(0.0, C(0, 0)));
+    sol.mass.std = std::sqrt(std::max(0.0, variance(gm, C_plain)));
+    sol.mass.identifiable = sol.mass.std < opt.undetermined_share * M_ref && th(0) > 0.0;
     if (sol.mass.identifiable) {
       sol.mass.value = th(0);
       sol.mass.reason = "determined by " + mass_sources;
     } else {
-      sol.mass.reason = mass_missing;
+      sol.mass.reason = th(0) > 0.0 ? mass_missing + " (sigma " + fmt(sol.mass.std) + " kg)"
+                                    : "the fit's mass is not positive: the model does not fit this log";
     }
-    // c = h / M (delta method for the covariance).
     sol.com.identifiable = true;
     for (int k = 0; k < 3; ++k) {
-      Vec10 gc = Vec10::Zero();
+      const auto kk = static_cast<std::size_t>(k);
+      Eigen::VectorXd gc = Eigen::VectorXd::Zero(p);
       gc(0) = -th(1 + k) / (th(0) * th(0));
       gc(1 + k) = 1.0 / th(0);
-      const bool ok = !in_null(gc) && th(0) > 0.0;
-      sol.com.component_identifiable[static_cast<std::size_t>(k)] = ok;
-      sol.com.std[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, double(gc.transpose() * C * gc)));
-      if (ok) sol.com.value[static_cast<std::size_t>(k)] = th(1 + k) / th(0);
+      sol.com.std[kk] = std::sqrt(std::max(0.0, variance(gc, C_plain)));
+      const bool ok = sol.mass.identifiable && sol.com.std[kk] < opt.undetermined_share * L_ref;
+      sol.com.component_identifiable[kk] = ok;
+      if (ok) sol.com.value[kk] = th(1 + k) / th(0);
       sol.com.identifiable = sol.com.identifiable && ok;
     }
-    sol.com.reason = sol.com.identifiable ? "c = (M c) / M, both determined" : "needs the mass: " + mass_missing;
+    sol.com.reason = sol.com.identifiable ? "c = (M c) / M, both determined"
+                     : !sol.mass.identifiable
+                         ? "needs the mass: " + sol.mass.reason
+                         : "a component leaves no moment in this log (the object was not turned about an axis that "
+                           "moves it): its sigma exceeds half the object's size";
     sol.first_moments.clear();
     for (const auto& [v, count] : vertex_samples) {
       FirstMoment fm;
@@ -660,13 +858,14 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
       const Eigen::Vector3d v_O = models::vertex_position_O(box, fm.vertex);
       fm.value.identifiable = true;
       for (int k = 0; k < 3; ++k) {
-        Vec10 gf = Vec10::Zero();
+        const auto kk = static_cast<std::size_t>(k);
+        Eigen::VectorXd gf = Eigen::VectorXd::Zero(p);
         gf(0) = -v_O(k);
         gf(1 + k) = 1.0;
-        const bool ok = !in_null(gf);
-        fm.value.component_identifiable[static_cast<std::size_t>(k)] = ok;
-        fm.value.std[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, double(gf.transpose() * C * gf)));
-        if (ok) fm.value.value[static_cast<std::size_t>(k)] = th(1 + k) - th(0) * v_O(k);
+        fm.value.std[kk] = std::sqrt(std::max(0.0, variance(gf, C_plain)));
+        const bool ok = fm.value.std[kk] < opt.undetermined_share * M_ref * L_ref;
+        fm.value.component_identifiable[kk] = ok;
+        if (ok) fm.value.value[kk] = th(1 + k) - th(0) * v_O(k);
         fm.value.identifiable = fm.value.identifiable && ok;
       }
       fm.value.reason = fm.value.identifiable
@@ -676,17 +875,19 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
                                   " in this log (the object was not turned enough about it)";
       sol.first_moments.push_back(fm);
     }
-    if (bias) {
+    if (L.bias >= 0) {
       for (int hnd = 0; hnd < 2; ++hnd) {
         VectorEstimate b;
         b.identifiable = true;
         for (int k = 0; k < 3; ++k) {
-          Vec10 gb = Vec10::Zero();
-          gb(4 + 3 * hnd + k) = 1.0;
-          const bool ok = !in_null(gb);
-          b.component_identifiable[static_cast<std::size_t>(k)] = ok;
-          b.std[static_cast<std::size_t>(k)] = std::sqrt(std::max(0.0, C(4 + 3 * hnd + k, 4 + 3 * hnd + k)));
-          if (ok) b.value[static_cast<std::size_t>(k)] = th(4 + 3 * hnd + k);
+          const auto kk = static_cast<std::size_t>(k);
+          Eigen::VectorXd gb = Eigen::VectorXd::Zero(p);
+          gb(L.bias + 3 * hnd + k) = 1.0;
+          b.std[kk] = std::sqrt(std::max(0.0, variance(gb, C_plain)));
+          // Determined: better than a tenth of the weak prior.
+          const bool ok = b.std[kk] < 0.1 * kWeakBiasPrior_N;
+          b.component_identifiable[kk] = ok;
+          if (ok) b.value[kk] = th(L.bias + 3 * hnd + k);
           b.identifiable = b.identifiable && ok;
         }
         b.reason = b.identifiable ? "the hand moments over the log's varying lever arms"
@@ -694,27 +895,163 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
         (hnd == 0 ? sol.bias_right : sol.bias_left) = b;
       }
     }
+    sol.contact_offsets.clear();
+    for (int f = 0; f < kFeatures; ++f) {
+      const int c0 = L.feature[static_cast<std::size_t>(f)];
+      if (c0 < 0) continue;
+      ContactOffset co;
+      co.feature = feature_name(f);
+      co.samples = feature_samples[static_cast<std::size_t>(f)];
+      for (int k = 0; k < 3; ++k) {
+        Eigen::VectorXd gd = Eigen::VectorXd::Zero(p);
+        gd(c0 + k) = 1.0;
+        co.value_m(k) = th(c0 + k);
+        co.std_m(k) = std::sqrt(std::max(0.0, variance(gd, C_plain)));
+      }
+      sol.contact_offsets.push_back(co);
+    }
   };
-  fill(out.robust, theta_r, cov);
-  fill(out.closed_form, theta_cf, cov_cf);
-  {
-    std::ostringstream s;
-    if (null_dim == 0) {
-      s << "full rank: every parameter is determined";
-    } else {
-      s << null_dim << " null direction" << (null_dim > 1 ? "s" : "") << " of (M, Mc";
-      if (bias) s << ", b_R, b_L";
-      s << "):";
-      for (int k = 0; k < null_dim; ++k) {
-        s << " [";
-        for (int j = 0; j < p; ++j) s << (j ? ", " : "") << std::round(null_basis[k](j) * 1e4) / 1e4;
-        s << "]";
+  fill(out.closed_form, theta_cf, &cov_cf);
+  fill(out.robust, theta, nullptr);
+  out.sigma_inflation = inflation;
+
+  // The correlation of x = (M, c) (delta method on the sandwich), for the bounds.
+  if (out.robust.mass.identifiable) {
+    Eigen::Matrix<double, 4, Eigen::Dynamic> Jx = Eigen::MatrixXd::Zero(4, p);
+    Jx(0, 0) = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      Jx(1 + k, 0) = -theta(1 + k) / (theta(0) * theta(0));
+      Jx(1 + k, 1 + k) = 1.0 / theta(0);
+    }
+    const Eigen::Matrix4d Cx = Jx * cov_sandwich * Jx.transpose();
+    const Eigen::Vector4d d = Cx.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    corr_x = d.asDiagonal() * Cx * d.asDiagonal();
+  }
+  out.orientation_noise_rad = motion.orientation_noise_rad;
+  return out;
+}
+
+// ---- physical consistency: M > 0 and the CoM inside the object's box ----
+void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, const models::BoxObject& box,
+                       const IdentifyOptions& opt) {
+  Solution& sol = out.robust;
+  const double M_ref = box.mass_kg;
+  const Eigen::Vector3d half(0.5 * box.size_m.x(), 0.5 * box.size_m.y(), 0.5 * box.size_m.z());
+  if (sol.mass.identifiable) {
+    Eigen::Vector4d sd(sol.mass.std, sol.com.std[0], sol.com.std[1], sol.com.std[2]);
+    sd = sd.cwiseMax(1e-300);
+    const Eigen::Matrix4d Cx = sd.asDiagonal() * corr_x * sd.asDiagonal();
+    Eigen::Vector4d x0(*sol.mass.value, 0, 0, 0);
+    for (int k = 0; k < 3; ++k) x0(1 + k) = sol.com.value[static_cast<std::size_t>(k)].value_or(0.0);
+    Eigen::Vector4d lo, hi;
+    lo << 1e-6 * M_ref, -half.x() - opt.com_margin_m, -half.y() - opt.com_margin_m, -opt.com_margin_m;
+    hi << std::numeric_limits<double>::infinity(), half.x() + opt.com_margin_m, half.y() + opt.com_margin_m,
+        box.size_m.z() + opt.com_margin_m;
+    double worst = 0.0;
+    int worst_k = -1;
+    for (int k = 0; k < 4; ++k) {
+      if (k > 0 && !sol.com.component_identifiable[static_cast<std::size_t>(k - 1)]) continue;
+      const double excess = std::max(lo(k) - x0(k), x0(k) - hi(k));
+      if (excess > 0 && excess / sd(k) > worst) {
+        worst = excess / sd(k);
+        worst_k = k;
       }
     }
-    out.null_space_note = s.str();
+    std::string detail = "the unconstrained estimate inside the bounds (M > 0, the CoM in the object's box)";
+    if (worst_k >= 0) {
+      // The bounded answer: the Mahalanobis-nearest (M, c) within the box (Ceres, bounds).
+      Eigen::Matrix4d info = Cx.ldlt().solve(Eigen::Matrix4d::Identity());
+      info = 0.5 * (info + info.transpose());
+      Mahalanobis* cost = new Mahalanobis{Eigen::Matrix4d(info.llt().matrixU()), x0};
+      double x[4] = {std::clamp(x0(0), lo(0), hi(0)), std::clamp(x0(1), lo(1), hi(1)), std::clamp(x0(2), lo(2), hi(2)),
+                     std::clamp(x0(3), lo(3), hi(3))};
+      ceres::Problem problem;
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Mahalanobis, 4, 4>(cost), nullptr, x);
+      for (int k = 0; k < 4; ++k) {
+        if (k > 0 && !sol.com.component_identifiable[static_cast<std::size_t>(k - 1)]) {
+          lo(k) = -std::numeric_limits<double>::infinity();
+          hi(k) = std::numeric_limits<double>::infinity();
+        }
+        if (std::isfinite(lo(k))) problem.SetParameterLowerBound(x, k, lo(k));
+        if (std::isfinite(hi(k))) problem.SetParameterUpperBound(x, k, hi(k));
+      }
+      ceres::Solver::Options so;
+      so.linear_solver_type = ceres::DENSE_QR;
+      so.logging_type = ceres::SILENT;
+      so.max_num_iterations = 200;
+      ceres::Solver::Summary summary;
+      ceres::Solve(so, &problem, &summary);
+      static const char* names[4] = {"M", "c_x", "c_y", "c_z"};
+      detail = std::string("the unconstrained ") + names[worst_k] + " = " + fmt(x0(worst_k)) + " is " + fmt(worst) +
+               " sigma outside its bound [" + fmt(lo(worst_k)) + ", " + fmt(hi(worst_k)) + "]";
+      if (worst <= opt.constraint_sigma && summary.IsSolutionUsable()) {
+        sol.mass.value = x[0];
+        for (int k = 0; k < 3; ++k)
+          if (sol.com.component_identifiable[static_cast<std::size_t>(k)]) sol.com.value[static_cast<std::size_t>(k)] = x[1 + k];
+        detail += "; within " + fmt(opt.constraint_sigma) + " sigma: reported the nearest physical answer";
+      } else {
+        const std::string why = "the log's forces put the unconstrained " + std::string(names[worst_k]) + " at " +
+                                fmt(x0(worst_k)) + ", " + fmt(worst) +
+                                " sigma outside the physical bounds: the model does not fit this log";
+        if (worst_k == 0) {
+          sol.mass.value.reset();
+          sol.mass.identifiable = false;
+          sol.mass.reason = why;
+        }
+        for (int k = 0; k < 3; ++k) {
+          sol.com.value[static_cast<std::size_t>(k)].reset();
+          sol.com.component_identifiable[static_cast<std::size_t>(k)] = false;
+        }
+        sol.com.identifiable = false;
+        sol.com.reason = why;
+      }
+    }
+    out.checks.push_back(make_check("identify: mass positive and CoM inside the object", worst, Check::Relation::AtMost,
+                                    opt.constraint_sigma, "sigma", detail));
   }
-  out.checks.push_back(make_check("robust fit converged", out.converged ? 1.0 : 0.0, Check::Relation::AtLeast, 1.0, "",
-                                  out.solver_message));
+  out.checks.push_back(make_check("identify: robust fit converged", out.converged ? 1.0 : 0.0, Check::Relation::AtLeast,
+                                  1.0, "", out.solver_message));
+}
+
+}  // namespace
+
+IdentifySummary identify_object(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt) {
+  init_logging();
+  if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
+  Eigen::Matrix4d corr = Eigen::Matrix4d::Identity();
+  IdentifySummary out = identify_core(log, sc, opt, corr);
+  // Errors in variables: the logged orientation enters the regressors (the gravity
+  // moment's lever, the rates), and its noise biases the fit far beyond its own sigma
+  // (measured on the simulated paper trace: 0.05 deg per sample pulls the CoM height
+  // down 2 sigma, 0.5 deg by 5 sigma and the mass by 7; SIMEX and a corrected score
+  // were tried and did not remove it). Above the level where the bias stays inside the
+  // reported sigma, the mass and the CoM are not reported: null, with the reason.
+  if (out.orientation_noise_rad > opt.max_orientation_noise_rad) {
+    const std::string why = "the logged orientation scatters by " + fmt(out.orientation_noise_rad * 1e3) +
+                            " mrad per sample about its smoothed path (more than the " +
+                            fmt(opt.max_orientation_noise_rad * 1e3) +
+                            " mrad this fit tolerates): the errors in variables bias the mass and CoM beyond their "
+                            "sigma. A smoother or faster pose log (or a fused estimate) is needed";
+    for (Solution* sol : {&out.robust, &out.closed_form}) {
+      sol->mass.value.reset();
+      sol->mass.identifiable = false;
+      sol->mass.reason = why;
+      for (auto& v : sol->com.value) v.reset();
+      sol->com.component_identifiable = {false, false, false};
+      sol->com.identifiable = false;
+      sol->com.reason = why;
+      for (auto& fm : sol->first_moments) {
+        for (auto& v : fm.value.value) v.reset();
+        fm.value.component_identifiable = {false, false, false};
+        fm.value.identifiable = false;
+        fm.value.reason = why;
+      }
+    }
+    out.checks.push_back(make_check("identify: orientation noise of the log within what the fit tolerates",
+                                    out.orientation_noise_rad, Check::Relation::AtMost, opt.max_orientation_noise_rad,
+                                    "rad", why));
+  }
+  apply_constraints(out, corr, sc.object, opt);
   return out;
 }
 

@@ -66,7 +66,37 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                   {"vertex_contact", r.samples_vertex}, {"edge_contact", r.samples_edge},
                   {"excluded_face_contact", r.excluded_face}, {"excluded_airborne", r.excluded_airborne},
                   {"excluded_below_floor", r.excluded_penetrating},
-                  {"excluded_accelerating", r.excluded_dynamic}, {"outliers", r.outliers}};
+                  {"excluded_accelerating", r.excluded_dynamic}, {"outliers", r.outliers},
+                  {"face_contact", r.samples_face}, {"airborne", r.samples_airborne},
+                  {"excluded_contact_changing", r.excluded_transition}, {"excluded_log_ends_or_gaps", r.excluded_motion},
+                  {"excluded_spikes", r.excluded_spikes}};
+  const auto tare = [](const estimation::IdentifySummary::Tare& t) {
+    return nlohmann::json{{"applied", t.applied}, {"samples", t.samples},
+                          {"offset_N", {num(t.offset_N.x()), num(t.offset_N.y()), num(t.offset_N.z())}},
+                          {"noise_N", num(t.noise_N)}};
+  };
+  s["tare"] = {{"right", tare(r.tare_right)}, {"left", tare(r.tare_left)}};
+  s["model"] = {{"dynamics", r.dynamics},
+                {"orientation_noise_rad", num(r.orientation_noise_rad)},
+                {"max_orientation_noise_rad", num(options.max_orientation_noise_rad)},
+                {"motion_half_window_s", options.motion.half_window_s},
+                {"rate_half_window_s", options.motion.rate_half_window_s}};
+  s["fit"] = {{"chi2_per_dof", num(r.chi2_per_dof)},
+              {"residual_lag1_autocorrelation", num(r.residual_lag1_autocorrelation)},
+              {"autocorrelation_time_samples", num(r.autocorrelation_time)},
+              {"sandwich_blocks", r.sandwich_blocks},
+              {"block_s", options.block_s},
+              {"sigma_inflation", num(r.sigma_inflation)},
+              {"sigma_rule", "the larger of the least-squares sigma inflated by the residuals' autocorrelation time and "
+                             "the block sandwich over block_s blocks"}};
+  {
+    nlohmann::json co = nlohmann::json::array();
+    for (const auto& c : r.robust.contact_offsets)
+      co.push_back({{"feature", c.feature}, {"samples", c.samples},
+                    {"value_m", {num(c.value_m.x()), num(c.value_m.y()), num(c.value_m.z())}},
+                    {"std_m", {num(c.std_m.x()), num(c.std_m.y()), num(c.std_m.z())}}});
+    s["contact_offsets"] = co;
+  }
   s["noise_hand_force_N"] = r.noise_hand_force_N;
   if (r.floor_force_logged) s["noise_floor_force_N"] = r.noise_force_N;
   s["identifiability"] = {{"singular_values", r.singular_values},
@@ -81,9 +111,10 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                           {"hand_bias_estimated", options.estimate_hand_bias},
                           {"max_angular_acceleration_radps2", options.max_angular_acceleration_radps2}};
   s["timing_s"] = {{"select", r.timing.select_s}, {"closed_form", r.timing.closed_form_s},
-                   {"ceres_solve", r.timing.ceres_solve_s}, {"covariance", r.timing.covariance_s}};
+                   {"robust", r.timing.ceres_solve_s}, {"covariance", r.timing.covariance_s}};
   s["solver"] = {{"iterations", r.iterations}, {"converged", r.converged}, {"message", r.solver_message},
-                 {"loss", "Huber, k = " + std::to_string(options.huber_k) + " noise scales (MAD)"}};
+                 {"loss", "Hampel spike filter, then IRLS: Huber (k = " + std::to_string(options.huber_k) +
+                           "), then Tukey (c = " + std::to_string(options.tukey_c) + ") noise scales (MAD)"}};
   return s;
 }
 

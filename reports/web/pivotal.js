@@ -315,7 +315,7 @@
       val(S.hand_bias_N[h].value[k]), val(S.hand_bias_N[h].std[k]), ci(S.hand_bias_N[h].interval_95_low[k], S.hand_bias_N[h].interval_95_high[k]),
       val(cf.hand_bias_N[h].value[k]), "0"])));
     section("Estimates",
-      el("p", { class: "note" }, "Quasi-static equilibrium of the object about its floor contact (single vertex, or the edge line), solved robustly with Ceres (Huber loss scaled by the noise level estimated from the data, standard deviations from ceres::Covariance) and, as a cross-check and starting point, by closed-form weighted linear least squares without a robust loss. Face-contact samples are never used."),
+      el("p", { class: "note" }, "The object's Newton-Euler balance about its floor contact (the logged contact point, a single vertex or the edge line), with its motion from a smoothing differentiator of the pose and its inertia from the nominal shape; wrist-force spikes removed by a Hampel filter, sensor offsets tared where a hand is clear of the object, then fitted by iteratively reweighted least squares (Huber, then Tukey). Sigma is the larger of the least-squares sigma inflated by the residuals' autocorrelation time and a block sandwich; the bounds (M > 0, the CoM inside the object) are applied with Ceres. Face-contact samples are used only through a logged contact point or force plate."),
       table(["quantity", "robust (Ceres)", "std", "95 % interval", "closed form (plain LS)", "scenario's nominal"], rows));
     const ident = [["mass", S.mass_kg.identifiable ? "yes" : "no", S.mass_kg.reason],
       ["centre of mass", S.com_m.identifiable ? "yes" : (S.com_m.components_identifiable.some(x => x) ? "partly" : "no"), S.com_m.reason],

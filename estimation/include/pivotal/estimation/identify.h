@@ -1,27 +1,52 @@
 // Identification of the object's mass and centre of mass from force logs.
 //
-// Model: quasi-static equilibrium of the object on its floor contact. About a contact
-// vertex v the moment balance is linear in theta = (M, h = M c) (and the hand-sensor
-// biases b_R, b_L, when estimated; constant in the world frame):
-//     sum_i (p_i - v) x (f_i - b_i) + (R (h - M v_O)) x g = 0,
-// in which gravity's cross product sees only the horizontal part of R m_v, with
-// m_v = M (c - v_O) the object's first moment about v (object frame). On an edge only
-// the component along the edge line holds. A force plate adds the force balance
-// f_o + sum_i (f_i - b_i) + M g = 0. Face-contact samples are never used.
+// Model: the object's Newton-Euler equations on its floor contact. About the point v
+// where the floor's reaction acts (the logged contact point, or the vertex / edge line
+// the pose says touches) the floor force has no moment, and the balance is linear in
+// theta = (M, h = M c) (and the hand-sensor biases, when estimated):
+//   sum_i (p_i - v) x (f_i - b_i) + tau = I_O alpha + w x I_O w + R h x (a_O - g)
+//                                     + (p_O - v) x [M (a_O - g) + alpha x R h + w x (w x R h)],
+// with the pose's motion (w, alpha, a_O) from a smoothing differentiator
+// (analysis/motion.h) and the inertia about the origin I_O from the nominal shape (a
+// uniform box about the current CoM estimate, scaled by the current mass: a fixed point,
+// two or three passes). On an edge only the component along the edge line holds; about a
+// logged centre of pressure on an edge or face, the horizontal components. A force plate
+// adds f_o + sum_i (f_i - b_i) = M (a_O - g) + alpha x R h + w x (w x R h) on every sample.
+// Without a logged contact point the reaction acts a few mm beside the geometric vertex
+// (rounded corners, floor sink): an offset delta per contact feature, prior N(0, s^2),
+// adds (R delta) x f_o to the moment, f_o from Newton at the current estimate; where the
+// log cannot separate it from the CoM, its prior carries into sigma.
+//
+// Robustness: wrist-force spikes are removed first by a Hampel filter on each channel
+// (running median and MAD), then an iteratively reweighted fit, Huber from the cleaned
+// least squares, then Tukey's biweight (redescending: a sample far off has no
+// influence). Sensor offsets are tared on the samples where a hand is clear of the object.
+//
+// Uncertainty: residuals of a log are correlated in time (force filters, unmodelled
+// dynamics) and not identically distributed, so the reported sigma is the larger of (a)
+// the whitened least-squares covariance inflated by the residuals' integrated
+// autocorrelation time (n / n_eff) and (b) a block sandwich (cluster-robust) covariance
+// over blocks of block_s seconds, which also covers heteroscedasticity and errors that
+// vary from phase to phase.
 //
 // What a log determines: about one vertex, the direction (dM = 1, dh = v_O) leaves m_v
-// unchanged, so only m_v is identifiable, not M and c apart; a second pivot vertex
-// gives M through m_1 - m_2 = M (v_2 - v_1); a force plate gives M through the vertical
-// force balance; a prior on M gives it directly. Identifiability is decided numerically
-// from the null space of the Jacobian (SVD), quantity by quantity.
+// unchanged, so only m_v is identifiable, not M and c apart; a second pivot vertex gives
+// M through m_1 - m_2 = M (v_2 - v_1); a force plate gives M through the vertical force
+// balance; a prior on M gives it directly. Weak priors (mass 5 x nominal, CoM 5 object
+// sizes) keep every direction finite; a quantity whose sigma exceeds half its physical
+// scale (half the nominal mass, half the object's largest size) is not identifiable:
+// its value is null, with the reason.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pivotal/analysis/contact.h"
+#include "pivotal/analysis/motion.h"
 #include "pivotal/models/check.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/scenario.h"
@@ -36,19 +61,45 @@ struct MassPrior {
 
 struct IdentifyOptions {
   std::optional<MassPrior> mass_prior;
-  bool estimate_hand_bias = false;       // constant world-frame bias per hand force sensor
+  bool estimate_hand_bias = false;       // constant world-frame bias per hand force sensor (weak prior)
   analysis::ContactOptions contact;      // which samples are single-vertex / edge contact
-  // Quasi-static samples only: above this angular acceleration of the object (rad/s^2,
-  // central differences of the logged pose) a sample is left out, since the balance has
-  // no inertial term. 0: every sample (a noisy pose makes the differences useless).
+  analysis::MotionOptions motion;        // the smoothing differentiator of the pose
+  bool dynamics = true;                  // Newton-Euler terms; false: the quasi-static balance
+  // Above this orientation noise of the log (rad per sample, estimated from the scatter
+  // about the pose fits) the mass and CoM are null: see identify.cpp. 0.3 mrad: a
+  // simulated pose scatters by ~1e-5 rad; at 0.87 mrad the bias already reaches 2 sigma.
+  double max_orientation_noise_rad = 3e-4;
+  // Optionally leave out samples whose object angular acceleration (smoothed pose) exceeds
+  // this (rad/s^2). 0: every sample (the dynamics are in the model).
   double max_angular_acceleration_radps2 = 0.0;
+  // Tare: a hand whose contact point is this far outside the object is not touching it,
+  // and its sensor reads its offset; with at least tare_min_samples such samples the
+  // median is subtracted from every sample of that hand.
+  bool tare = true;
+  double tare_clearance_m = 0.02;
+  std::size_t tare_min_samples = 20;
+  // Prior on the floor reaction's offset from the geometric vertex when no contact point
+  // is logged: rounded corners and the floor's sink, a few mm.
+  double contact_offset_sigma_m = 3e-3;
   double gravity_mps2 = kStandardGravity_mps2;
-  std::size_t min_samples = 50;          // fewer usable samples: bad input
-  double huber_k = 1.345;                // in units of the noise scale (95 % efficiency at Gaussian noise)
+  std::size_t min_samples = 50;          // fewer usable samples: nothing is identifiable (not an input error)
+  // Hampel filter on each hand-force channel: a sample further than k MAD-sigmas + floor
+  // from the running median of +-half_window rows is a spike. 6 sigma + 1 N: no false
+  // alarm on 0.5 N Gaussian noise over 10^6 samples, and a 15 N spike is caught.
+  int hampel_half_window = 5;
+  double hampel_k = 6.0;
+  double hampel_floor_N = 1.0;
+  double huber_k = 1.345;                // noise scales (95 % efficiency at Gaussian noise)
+  double tukey_c = 4.685;                // noise scales (95 % efficiency; zero weight beyond)
   double outlier_sigma = 4.0;            // a sample is reported as an outlier beyond this many noise scales
-  // A quantity is identifiable when its gradient has (relatively) less than this in the
-  // Jacobian's null space; null directions are those with sigma_i / sigma_max < 1e-6.
-  double null_space_tolerance = 1e-6;
+  double block_s = 1.0;                  // sandwich blocks: the phases of a pivot last 1-3 s
+  // Not identifiable: sigma above this share of the physical scale (nominal mass; the
+  // object's largest size).
+  double undetermined_share = 0.5;
+  // The CoM must lie in the object's box grown by this margin, and M > 0; the unconstrained
+  // estimate further out than constraint_sigma of its sigmas is a failed check and null.
+  double com_margin_m = 0.0;
+  double constraint_sigma = 3.0;
   int threads = 1;
   std::string validate() const;
 };
@@ -74,28 +125,54 @@ struct FirstMoment {
   VectorEstimate value;  // M (c - v), object frame, kg m
 };
 
+struct ContactOffset {  // the floor reaction's offset from a geometric vertex / edge, object frame
+  std::string feature;  // "near-right", "edge far-right/far-left", ...
+  std::size_t samples = 0;
+  Eigen::Vector3d value_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d std_m = Eigen::Vector3d::Zero();
+};
+
 struct Solution {  // one estimator's answer
   ScalarEstimate mass;
   VectorEstimate com;
   std::vector<FirstMoment> first_moments;
   std::optional<VectorEstimate> bias_right, bias_left;
+  std::vector<ContactOffset> contact_offsets;
 };
 
 struct IdentifySummary {
-  Solution robust;        // Ceres, robust loss, ceres::Covariance
-  Solution closed_form;   // weighted linear least squares (Eigen), no robust loss
+  Solution robust;        // Hampel-cleaned, IRLS Huber then Tukey, honest sigma, physical constraints
+  Solution closed_form;   // weighted linear least squares on the cleaned samples, no robust loss
   std::size_t samples_total = 0, samples_used = 0, samples_vertex = 0, samples_edge = 0;
+  std::size_t samples_face = 0, samples_airborne = 0;  // used through a logged contact point or a force plate
   std::size_t excluded_face = 0, excluded_airborne = 0, excluded_penetrating = 0;
-  std::size_t excluded_dynamic = 0;  // over max_angular_acceleration_radps2
+  std::size_t excluded_dynamic = 0;     // over max_angular_acceleration_radps2
+  std::size_t excluded_transition = 0;  // contact mode changing (minimum dwell)
+  std::size_t excluded_motion = 0;      // no full differentiator window (log ends, gaps)
+  std::size_t excluded_spikes = 0;      // Hampel filter on the hand forces
   std::size_t outliers = 0;
   bool floor_force_logged = false;
   bool hand_couples_logged = false;  // rh_tx..lh_tz: the palms' couples, used in the moment balance
-  bool contact_point_logged = false;  // vtx_*: moments on a vertex about the logged floor contact point
+  bool contact_point_logged = false;  // vtx_*: moments about the logged floor contact point
+  bool dynamics = true;
+  struct Tare {
+    bool applied = false;
+    std::size_t samples = 0;
+    Eigen::Vector3d offset_N = Eigen::Vector3d::Zero();
+    double noise_N = 0.0;  // MAD sigma of the free samples
+  } tare_right, tare_left;
   double noise_hand_force_N = 0.0;  // hand-force noise, MAD of the lever-whitened moment residuals
   double noise_force_N = 0.0;    // MAD scale of the force residuals (force plate)
   double residual_rms = 0.0;     // of the whitened moment residuals at the robust solution (N)
-  std::vector<double> singular_values;  // of the column-scaled Jacobian, descending
-  int null_space_dimension = 0;
+  // How well the model fits: the weighted chi^2 per degree of freedom (in MAD noise
+  // scales; ~1 when the residuals are the sensor noise), the residuals' lag-1
+  // autocorrelation and integrated autocorrelation time (samples; 1 = white).
+  double chi2_per_dof = 0.0, residual_lag1_autocorrelation = 0.0, autocorrelation_time = 1.0;
+  std::size_t sandwich_blocks = 0;
+  double sigma_inflation = 1.0;  // reported sigma / least-squares sigma, largest over the quantities
+  double orientation_noise_rad = 0.0;     // of the logged pose, per axis
+  std::vector<double> singular_values;  // of the physically scaled Jacobian (sqrt of the information), descending
+  int null_space_dimension = 0;        // directions determined only by the weak priors
   std::string null_space_note;
   struct Timing {  // wall seconds of each stage
     double select_s = 0, closed_form_s = 0, ceres_solve_s = 0, covariance_s = 0;
@@ -115,8 +192,9 @@ struct IdentifySummary {
 /// The columns a log must have (the floor force fo_* is optional).
 std::vector<std::string> identify_required_columns();
 
-/// Throws InputError when the log has too few usable samples or an incomplete floor
-/// force; NumericalError when the solver fails.
+/// Throws InputError for an incomplete optional column group (floor force, couples,
+/// contact point); a log with too few usable samples is no input error: nothing is
+/// identifiable and a check says why. NumericalError when the arithmetic fails.
 IdentifySummary identify_object(const models::Trace& log, const models::Scenario& scenario,
                                 const IdentifyOptions& options = {});
 

@@ -1,0 +1,55 @@
+// The object's motion from a logged pose: a smoothing differentiator (a local quadratic
+// least-squares fit in time, Savitzky-Golay on the actual timestamps, so jitter and
+// dropped rows are handled), giving a smoothed pose, the angular velocity and
+// acceleration and the acceleration of the object frame's origin. Central differences
+// of a noisy pose are useless: 0.5 deg of noise at 100 Hz gives a median angular
+// acceleration of ~700 rad/s^2 against the ~0.5 rad/s^2 of a pivot.
+//
+// Rotations are fitted as rotation vectors relative to the window's centre sample,
+// phi_j = log(R_i^T R_j) (body frame): at the centre, omega_B = phi'(0) and
+// alpha_B = phi''(0) exactly (the right Jacobian of exp is I at 0 and its rate times
+// phi' vanishes).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "pivotal/models/trace.h"
+
+namespace pivotal::analysis {
+
+struct MotionOptions {
+  // Half width of the fitting window. 0.15 s: the smoothing bias of a quadratic fit in
+  // the second derivative is 0.071 f'''' w^2, 0.05 rad/s^2 (10 %) at the peak of the
+  // paper's 1 s quintic incline, and its noise with 0.5 deg pose noise at 100 Hz is
+  // ~0.5 rad/s^2 per sample (white, so it averages out in a fit over thousands).
+  double half_window_s = 0.15;
+  // The rates (angular velocity and acceleration, the origin's acceleration) come from a
+  // wider quartic fit: a quartic is exact in the second derivative of the quintic step
+  // profiles (on a symmetric window the odd fifth-order term does not enter), and over
+  // +-0.4 s its noise is ~4x below the quadratic's over +-0.15 s. Noise in these
+  // regressors biases a fit (errors in variables), so they must be quiet.
+  double rate_half_window_s = 0.4;
+  // A fit needs at least this many samples on each side of its centre; fewer (the log's
+  // ends, a gap) and the sample's motion is not valid.
+  int min_samples_per_side = 2;
+  std::string validate() const;
+};
+
+struct ObjectMotion {
+  std::vector<Eigen::Matrix3d> R_WO;    // smoothed orientation
+  std::vector<Eigen::Vector3d> p_WO;    // smoothed origin (bottom-face centre), world
+  std::vector<Eigen::Vector3d> w_W;     // angular velocity, world (rad/s)
+  std::vector<Eigen::Vector3d> alpha_W; // angular acceleration, world (rad/s^2)
+  std::vector<Eigen::Vector3d> a_WO;    // acceleration of the origin, world (m/s^2)
+  std::vector<bool> valid;              // a full window around the sample
+  // Noise of the logged orientation (rad per axis): the scatter about the pose fits, a
+  // median over the log.
+  double orientation_noise_rad = 0.0;
+};
+
+/// The object's motion at every row of a trace with the object pose columns.
+ObjectMotion object_motion(const models::Trace& trace, const MotionOptions& options = {});
+
+}  // namespace pivotal::analysis
