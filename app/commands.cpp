@@ -88,6 +88,8 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   };
   SimulatedRun run;
   run.result = models::simulate(sc, opt);
+  // Messages about the trace (a check's first sample, identify's) name the file written.
+  run.result.trace.source = (out / "trace.csv").string();
   models::write_trace_file(out / "trace.csv", run.result.trace);
   if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
   run.figures = reports::simulate_figures(sc, plan, run.result, run.margins);

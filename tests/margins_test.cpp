@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <cmath>
+#include <map>
+#include <random>
 
 #include "pivotal/analysis/margins.h"
 #include "pivotal/models/error.h"
@@ -89,14 +92,141 @@ TEST(Margins, NoSoleInContactIsAFailedCheckNotACrash) {
 }
 
 TEST(Margins, GripTooWeakToHoldTheLoadSlips) {
-  // With a 2 N grip and mu = 1 the hands cannot carry the tangential load of the pivot.
+  // With a 2 N grip and mu = 1 the hands cannot carry the tangential load of the pivot:
+  // to hold the box they would have to pull on their faces (f_n down to -1.5 N with
+  // 2.3 N along them). Below the 5 N at which a grip is judged at the cone, such a force
+  // is still outside it by far more than the tolerance: a slip, not noise.
   const models::Scenario& sc = models::paper_scenario();
   const MarginsSummary m = compute_margins(testing::synthetic_trace(sc, models::plan_pivot(sc), {.grip_N = 2.0}), sc);
-  EXPECT_FALSE(check(m, "grip friction: right").passed);
-  EXPECT_TRUE(m.grip_right.first_negative_t_s.has_value());
+  const Check& c = check(m, "grip friction: right");
+  EXPECT_FALSE(c.passed);
+  EXPECT_EQ(c.unit, "s");
+  ASSERT_FALSE(m.grip_right_cone.intervals.empty());
+  EXPECT_EQ(m.grip_right_cone.outside_samples, m.grip_right_cone.at_cone_samples);
+  EXPECT_EQ(c.detail.rfind("outside the friction cone for ", 0), 0u) << c.detail;
   // With the paper's 25 N it holds.
   const MarginsSummary ok = compute_margins(testing::synthetic_trace(sc, models::plan_pivot(sc), {}), sc);
   EXPECT_TRUE(check(ok, "grip friction: right").passed) << check(ok, "grip friction: right").detail;
+  EXPECT_EQ(check(ok, "grip friction: right").value, 0.0);
+  EXPECT_EQ(check(ok, "grip friction: right").detail.rfind("inside the friction cone (sticking)", 0), 0u);
+}
+
+TEST(Margins, WristNoiseOnAHoldingGripIsNoSlip) {
+  // The synthetic pivot with 0.5 N of Gaussian noise on every force component (hands and
+  // a force plate), four seeds: the grip holds and the floor sticks, as without noise.
+  const models::Scenario& sc = models::paper_scenario();
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const MarginsSummary m = compute_margins(
+        testing::synthetic_trace(sc, models::plan_pivot(sc), {.force_noise_N = 0.5, .floor_force = true, .seed = seed}), sc);
+    for (const auto& c : m.checks) EXPECT_TRUE(c.passed) << "seed " << seed << ": " << c.name << ": " << c.detail;
+  }
+}
+
+// ---- friction_verdict on series with a known answer ----
+
+// A contact sampled at 200 Hz for 1 s with f_n = 10 N and mu = 1, sticking 5 N inside
+// its cone, then changed by the test.
+struct Contact {
+  std::vector<double> t, margin, normal, force;
+  Contact() {
+    for (int i = 0; i <= 200; ++i) {
+      t.push_back(0.005 * static_cast<double>(i));
+      margin.push_back(5.0);
+      normal.push_back(10.0);
+      force.push_back(std::hypot(10.0, 5.0));
+    }
+  }
+  void set(std::size_t from, std::size_t to, double m, double fn, double f) {
+    for (std::size_t i = from; i <= to; ++i) margin[i] = m, normal[i] = fn, force[i] = f;
+  }
+  FrictionVerdict verdict(double min_normal_N = 5.0) const { return friction_verdict(t, margin, normal, force, 1.0, min_normal_N, {}); }
+};
+
+// Interval ends are sample times: exact up to the rounding of 0.005 i.
+constexpr double kTime_s = 1e-12;
+
+TEST(FrictionVerdict, ASlideAtTheConeIsOneIntervalWithItsDuration) {
+  Contact c;
+  c.set(100, 129, -8.9e-16, 10.0, std::hypot(10.0, 10.0));  // the simulator's sliding contact, 30 samples
+  const FrictionVerdict v = c.verdict();
+  ASSERT_EQ(v.intervals.size(), 1u);
+  EXPECT_EQ(v.intervals[0].first, 100u);
+  EXPECT_EQ(v.intervals[0].last, 129u);
+  EXPECT_NEAR(v.intervals[0].t_first_s, 0.5, kTime_s);
+  EXPECT_NEAR(v.at_cone_s, 0.145, kTime_s);
+  EXPECT_EQ(v.at_cone_samples, 30u);
+  EXPECT_EQ(v.outside_samples, 0u);
+  EXPECT_EQ(v.judged_samples, 201u);
+}
+
+TEST(FrictionVerdict, ANoiseCrossingShorterThanTheMinimumDurationIsNoSlip) {
+  Contact c;
+  c.set(50, 53, -0.002, 10.0, 10.0);  // 4 samples, 15 ms < 20 ms
+  c.set(150, 150, -0.6, 10.0, 10.0);  // one sample
+  const FrictionVerdict v = c.verdict();
+  EXPECT_TRUE(v.intervals.empty());
+  EXPECT_EQ(v.at_cone_s, 0.0);
+  EXPECT_EQ(v.judged_margin.value, -0.6);  // the least margin is still reported
+  c.set(50, 54, -0.002, 10.0, 10.0);        // 5 samples: 20 ms counts
+  EXPECT_EQ(c.verdict().intervals.size(), 1u);
+}
+
+TEST(FrictionVerdict, TheToleranceIsAbsoluteOrAShareOfTheCone) {
+  const FrictionOptions o;
+  Contact c;
+  c.set(20, 60, 0.9 * o.at_cone_tolerance_N, 10.0, 14.0);  // within 1 N of the cone at 10 N: at it
+  c.set(100, 140, 1.1 * o.at_cone_tolerance_N, 10.0, 14.0);  // 1.1 N inside at 10 N: sticking
+  c.set(160, 200, 1.5, 100.0, 140.0);                        // 1.5 N inside at 100 N: within 2 % of mu f_n
+  const FrictionVerdict v = c.verdict();
+  ASSERT_EQ(v.intervals.size(), 2u);
+  EXPECT_EQ(v.intervals[0].first, 20u);
+  EXPECT_EQ(v.intervals[0].last, 60u);
+  EXPECT_EQ(v.intervals[1].first, 160u);
+  EXPECT_EQ(v.intervals[1].last, 200u);
+}
+
+TEST(FrictionVerdict, TooLittleNormalForceIsNotJudgedButAForceOutsideTheConeIs) {
+  Contact c;
+  // Hands approaching the box: no force yet, the margin at rounding (-2.8e-16 N), or
+  // 0.002 N of noise: not judged.
+  c.set(0, 200, -2.8e-16, 0.002, 0.003);
+  FrictionVerdict v = c.verdict();
+  EXPECT_EQ(v.judged_samples, 0u);
+  EXPECT_TRUE(v.intervals.empty());
+  // A hand pulling on its face with 2.3 N along it (|f| = 2.8 N): outside the cone at
+  // any normal force.
+  c.set(40, 80, -3.85, -1.5, 2.8);
+  v = c.verdict();
+  ASSERT_EQ(v.intervals.size(), 1u);
+  EXPECT_EQ(v.outside_samples, 41u);
+  EXPECT_EQ(v.at_cone_samples, 41u);
+  // The same below the measurable force (|f| < 2 N): noise in direction, not judged.
+  c.set(40, 80, -1.9, -0.5, 1.5);
+  EXPECT_TRUE(c.verdict().intervals.empty());
+}
+
+TEST(FrictionVerdict, NoMarginBreaksARun) {
+  Contact c;
+  c.set(10, 30, 0.0, 10.0, 14.0);
+  c.set(20, 20, std::nan(""), 10.0, 14.0);  // the contact lost for a sample (e.g. airborne)
+  const FrictionVerdict v = c.verdict();
+  ASSERT_EQ(v.intervals.size(), 2u);
+  EXPECT_EQ(v.intervals[0].last, 19u);
+  EXPECT_EQ(v.intervals[1].first, 21u);
+  EXPECT_EQ(v.margin_samples, 200u);
+}
+
+TEST(FrictionVerdict, OptionsSayWhatIsWrong) {
+  EXPECT_EQ(FrictionOptions{}.validate(), "");
+  FrictionOptions o;
+  o.min_grip_normal_N = 0.0;
+  EXPECT_NE(o.validate().find("min_grip_normal_N must be positive"), std::string::npos);
+  o = {};
+  o.at_cone_share = 1.0;
+  EXPECT_NE(o.validate().find("at_cone_share must be in [0, 1)"), std::string::npos);
+  MarginsOptions m;
+  m.friction.min_duration_s = -1.0;
+  EXPECT_NE(m.validate().find("min_duration_s"), std::string::npos);
 }
 
 TEST(Margins, WithoutPoseTheGripNormalIsTheHandsLine) {
@@ -236,6 +366,112 @@ INSTANTIATE_TEST_SUITE_P(
         CliCase{"no_support", with_row_changed(with_row_changed(trace_text(), 500, "lf_contact", "0"), 500, "rf_contact", "0"),
                 1, 0, "check failed: support: a sole in contact at every sample: 1 samples (limit <= 0 samples; samples at which neither sole is in contact; first at t = 2.49 s"}),
     [](const ::testing::TestParamInfo<CliCase>& i) { return std::string(i.param.label); });
+
+
+// ---- the simulated paper trace (issue: margins must judge physics, not rounding) ----
+
+nlohmann::json summary_at(const std::filesystem::path& dir) {
+  return nlohmann::json::parse(testing::read_file(dir / "summary.json"));
+}
+
+const nlohmann::json& check_named(const nlohmann::json& summary, const std::string& name) {
+  for (const auto& c : summary["checks"])
+    if (c["name"] == name) return c;
+  throw std::logic_error("no check " + name);
+}
+
+std::map<std::string, bool> verdicts(const nlohmann::json& summary) {
+  std::map<std::string, bool> v;
+  for (const auto& c : summary["checks"]) v[c["name"].get<std::string>()] = c["passed"].get<bool>();
+  return v;
+}
+
+// One test, so that the paper is simulated once (~10 s): the clean trace, the same trace
+// with wrist-sensor noise, and the simulate command's own verdict on it.
+TEST(MarginsPaperTrace, OnlyTheFloorSlideFailsWithOrWithoutSensorNoise) {
+  // Interval ends are pinned to two control periods (10 ms): the slide's onset moves with
+  // the integrator's rounding, not by whole periods.
+  constexpr double kIntervalEnd_s = 0.010;
+  // Noise on the forces of a real robot's wrist sensors, per component (the issue's figure).
+  constexpr double kWristNoise_N = 0.5;
+  testing::ScratchDir d;
+  const auto sim = d.path() / "sim";
+  const auto trace = sim / "trace.csv";
+  const auto r = testing::run_pivotal({"simulate", "paper", "--out", sim.string()});
+  ASSERT_EQ(r.exit_code, 1) << r.err;  // the pivot vertex slides 8.9 mm in step 4
+
+  // The clean trace: the hands grip (their force stays inside the cone once they press),
+  // the floor contact slides twice in step 4 while the hands carry the box.
+  const auto clean = testing::run_pivotal({"margins", trace.string(), "--out", (d.path() / "clean").string()});
+  EXPECT_EQ(clean.exit_code, 1) << clean.err;
+  const nlohmann::json s = summary_at(d.path() / "clean");
+  const std::map<std::string, bool> expected = {
+      {"balance: static balancing point inside the support polygon", true},
+      {"support: a sole in contact at every sample", true},
+      {"grip friction: right hand", true},
+      {"grip friction: left hand", true},
+      {"floor friction at the object's contact", false}};
+  EXPECT_EQ(verdicts(s), expected);
+  const auto& floor = s["friction"]["floor"];
+  ASSERT_EQ(floor["intervals"].size(), 2u) << floor.dump();
+  const std::array<std::array<double, 2>, 2> slides = {{{8.980, 9.125}, {9.500, 9.695}}};
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(floor["intervals"][k]["t_start_s"].get<double>(), slides[k][0], kIntervalEnd_s) << k;
+    EXPECT_NEAR(floor["intervals"][k]["t_end_s"].get<double>(), slides[k][1], kIntervalEnd_s) << k;
+  }
+  EXPECT_NEAR(floor["at_cone_s"].get<double>(), 0.34, 2 * kIntervalEnd_s);
+  const auto& fc = check_named(s, "floor friction at the object's contact");
+  EXPECT_EQ(fc["unit"], "s");
+  EXPECT_EQ(fc["value"], floor["at_cone_s"]);
+  const std::string detail = fc["detail"];
+  EXPECT_EQ(detail.rfind("at the friction cone (sliding) for ", 0), 0u) << detail;
+  EXPECT_NE(detail.find("(2 intervals; longest "), std::string::npos) << detail;
+  EXPECT_NE(detail.find(trace.string() + " line "), std::string::npos) << detail;
+  EXPECT_EQ(detail.find("e-16"), std::string::npos) << detail;  // no rounding-level number
+  // The least margins stay in the summary: at rounding (the slide), and the grip's least
+  // once it presses, 1.70 N (93 % of its cone) at t = 12.94 s.
+  EXPECT_LT(std::abs(floor["min_margin_N"].get<double>()), 1e-12);
+  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 1.70, 0.01);
+  for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
+
+  // `simulate` judged its trace with the same checks: the same verdicts, values, details.
+  const nlohmann::json sim_s = summary_at(sim);
+  for (const char* name : {"grip friction: right hand", "grip friction: left hand", "floor friction at the object's contact"}) {
+    const auto& a = check_named(s, name);
+    const auto& b = check_named(sim_s, std::string("margins: ") + name);
+    EXPECT_EQ(a["passed"], b["passed"]) << name;
+    EXPECT_EQ(a["value"], b["value"]) << name;
+    EXPECT_EQ(a["detail"], b["detail"]) << name;
+  }
+
+  // The same trace with 0.5 N of Gaussian noise on every force component of the hands and
+  // of the floor: the same verdicts, and the longest slide where the clean one found it.
+  models::Trace noisy = models::read_trace_file(trace);
+  std::mt19937_64 rng(2006);
+  std::normal_distribution<double> noise(0.0, kWristNoise_N);
+  std::size_t noisy_columns = 0;
+  for (std::size_t c = 0; c < noisy.names.size(); ++c) {
+    const std::string& n = noisy.names[c];
+    if (n.rfind("rh_f", 0) != 0 && n.rfind("lh_f", 0) != 0 && n.rfind("fo_f", 0) != 0) continue;
+    ++noisy_columns;
+    for (double& v : noisy.columns[c]) v += noise(rng);
+  }
+  ASSERT_EQ(noisy_columns, 9u);
+  const auto noisy_path = d.path() / "noisy.csv";
+  models::write_trace_file(noisy_path, noisy);
+  const auto nr = testing::run_pivotal({"margins", noisy_path.string(), "--out", (d.path() / "noisy").string()});
+  EXPECT_EQ(nr.exit_code, 1) << nr.err;
+  const nlohmann::json ns = summary_at(d.path() / "noisy");
+  EXPECT_EQ(verdicts(ns), expected);
+  const auto& nf = ns["friction"]["floor"];
+  ASSERT_FALSE(nf["intervals"].empty());
+  const auto longest = std::max_element(nf["intervals"].begin(), nf["intervals"].end(), [](const auto& a, const auto& b) {
+    return a["t_end_s"].template get<double>() - a["t_start_s"].template get<double>() <
+           b["t_end_s"].template get<double>() - b["t_start_s"].template get<double>();
+  });
+  const double a = (*longest)["t_start_s"], b = (*longest)["t_end_s"];
+  EXPECT_TRUE((a <= slides[0][1] && b >= slides[0][0]) || (a <= slides[1][1] && b >= slides[1][0])) << nf.dump();
+}
 
 }  // namespace
 }  // namespace pivotal::analysis

@@ -1,6 +1,6 @@
 // Developer tool: writes a synthetic log with known truth (tests/synthetic.h) for the
 // paper scenario, e.g. to look at the margins or identification report of a known case.
-//   synthetic_log OUT.csv [--noise N] [--spikes FRACTION] [--mass KG] [--floor] [--zmp] [--seed S]
+//   synthetic_log OUT.csv [--grip N] [--noise N] [--spikes FRACTION] [--mass KG] [--floor] [--zmp] [--seed S]
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -10,14 +10,15 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: synthetic_log OUT.csv [--noise N] [--spikes F] [--mass KG] [--floor] [--zmp] [--seed S]\n");
+    std::fprintf(stderr, "usage: synthetic_log OUT.csv [--grip N] [--noise N] [--spikes F] [--mass KG] [--floor] [--zmp] [--seed S]\n");
     return 2;
   }
   pivotal::testing::SyntheticOptions o;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&] { return i + 1 < argc ? std::stod(argv[++i]) : 0.0; };
-    if (a == "--noise") o.force_noise_N = next();
+    if (a == "--grip") o.grip_N = next();
+    else if (a == "--noise") o.force_noise_N = next();
     else if (a == "--spikes") o.spike_fraction = next();
     else if (a == "--mass") o.true_mass_kg = next();
     else if (a == "--seed") o.seed = static_cast<std::uint64_t>(next());

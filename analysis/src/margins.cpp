@@ -1,6 +1,7 @@
 #include "pivotal/analysis/margins.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <sstream>
@@ -41,12 +42,118 @@ Check extremum_check(const models::Trace& tr, const std::string& name, const Ext
   return c;
 }
 
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A friction check: the time spent at (or outside) the cone, limit 0 s.
+Check friction_check(const models::Trace& tr, const std::string& name, const FrictionVerdict& v,
+                     const FrictionOptions& o, const std::string& what) {
+  const std::string rule = "judged where f_n >= " + num(v.min_normal_N) + " N (" + std::to_string(v.judged_samples) +
+                           " samples), and outside the cone wherever |f| >= " + num(o.min_measured_force_N) +
+                           " N; at the cone: mu f_n - |f_t| <= max(" + num(o.at_cone_tolerance_N) + " N, " +
+                           num(100.0 * o.at_cone_share) + " % of mu f_n) for >= " + num(o.min_duration_s) + " s; " + what;
+  std::string detail;
+  if (!v.intervals.empty()) {
+    const ConeInterval first = v.intervals.front(), last = v.intervals.back(), longest = *v.longest();
+    const std::string where = v.outside_samples == v.at_cone_samples ? "outside the friction cone"
+                              : v.outside_samples                  ? "at or outside the friction cone (sliding)"
+                                                                   : "at the friction cone (sliding)";
+    detail = where + " for " + std::to_string(v.at_cone_samples) + " samples, from t = " +
+             num(first.t_first_s) + " to " + num(last.t_last_s) + " s (" + std::to_string(v.intervals.size()) +
+             (v.intervals.size() == 1 ? " interval" : " intervals") + "; longest " + num(longest.duration_s()) +
+             " s, from t = " + num(longest.t_first_s) + " to " + num(longest.t_last_s) + " s); first at " +
+             at(tr, first.t_first_s, first.first);
+    if (v.outside_samples && v.outside_samples < v.at_cone_samples)
+      detail += "; " + std::to_string(v.outside_samples) + " of them outside the cone by more than the tolerance";
+  } else if (v.margin_samples == 0) {
+    detail = "no margin at any sample (no contact, or its normal undetermined)";
+  } else if (v.judged_samples == 0) {
+    detail = "not judged: no sample carries f_n >= " + num(v.min_normal_N) + " N, and none is outside the cone";
+  } else {
+    detail = "inside the friction cone (sticking): no run at the cone lasts " + num(o.min_duration_s) +
+             " s; least judged margin " + num(v.judged_margin.value) + " N at " +
+             at(tr, v.judged_margin.t_s, v.judged_margin.index);
+  }
+  Check c = make_check(name, v.at_cone_s, Check::Relation::AtMost, 0.0, "s", detail + "; " + rule);
+  // Decided by the intervals, not by their total (a one-sample run lasts 0 s), and no
+  // margin at all is no verdict.
+  c.passed = v.intervals.empty() && v.margin_samples > 0;
+  return c;
+}
+
 }  // namespace
+
+std::string FrictionOptions::validate() const {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(min_grip_normal_N)) return "friction.min_grip_normal_N must be positive and finite";
+  if (!positive(min_floor_normal_N)) return "friction.min_floor_normal_N must be positive and finite";
+  if (!positive(min_measured_force_N)) return "friction.min_measured_force_N must be positive and finite";
+  if (!positive(at_cone_tolerance_N)) return "friction.at_cone_tolerance_N must be positive and finite";
+  if (!(at_cone_share >= 0.0 && at_cone_share < 1.0)) return "friction.at_cone_share must be in [0, 1)";
+  if (!(std::isfinite(min_duration_s) && min_duration_s >= 0.0)) return "friction.min_duration_s must be non-negative";
+  return {};
+}
 
 std::string MarginsOptions::validate() const {
   if (!(statics.contact.touch_tolerance_m > 0.0)) return "contact touch tolerance must be positive";
   if (!(statics.gravity_mps2 > 0.0)) return "gravity must be positive";
-  return {};
+  return friction.validate();
+}
+
+std::optional<ConeInterval> FrictionVerdict::longest() const {
+  if (intervals.empty()) return std::nullopt;
+  return *std::max_element(intervals.begin(), intervals.end(),
+                           [](const ConeInterval& a, const ConeInterval& b) { return a.duration_s() < b.duration_s(); });
+}
+
+FrictionVerdict friction_verdict(const std::vector<double>& t, const std::vector<double>& margin,
+                                 const std::vector<double>& normal, const std::vector<double>& force, double mu,
+                                 double min_normal_N, const FrictionOptions& o) {
+  assert(o.validate().empty());
+  assert(margin.size() == t.size() && normal.size() == t.size() && force.size() == t.size());
+  FrictionVerdict v;
+  v.mu = mu;
+  v.min_normal_N = min_normal_N;
+  std::optional<ConeInterval> run;
+  std::size_t run_outside = 0;
+  const auto close = [&] {
+    if (run && run->duration_s() >= o.min_duration_s) {
+      v.intervals.push_back(*run);
+      v.at_cone_samples += run->last - run->first + 1;
+      v.outside_samples += run_outside;
+      v.at_cone_s += run->duration_s();
+    }
+    run.reset();
+    run_outside = 0;
+  };
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double m = margin[i], fn = normal[i];
+    bool at_cone = false, outside = false;
+    if (!std::isnan(m)) {
+      ++v.margin_samples;
+      const double tol = std::max(o.at_cone_tolerance_N, o.at_cone_share * mu * std::max(fn, 0.0));
+      const bool judged = fn >= min_normal_N;
+      if (judged) {
+        ++v.judged_samples;
+        track(v.judged_margin, m, t[i], i);
+      }
+      outside = force[i] >= o.min_measured_force_N && m < -tol;
+      at_cone = (judged && m <= tol) || outside;
+    }
+    if (!at_cone) {
+      close();
+      continue;
+    }
+    if (!run) run = ConeInterval{i, i, t[i], t[i]};
+    run->last = i;
+    run->t_last_s = t[i];
+    if (outside) ++run_outside;
+  }
+  close();
+  return v;
 }
 
 std::string_view to_string(Support s) {
@@ -107,7 +214,8 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   s.t_s = t;
   for (auto* v : {&s.margin_m, &s.widened_margin_m, &s.floor_margin_N, &s.floor_normal_N, &s.moment_residual_Nm,
                   &s.force_residual_N, &s.printed_eq3_residual_Nm, &s.tipping_margin_m, &s.grip_margin_N[0],
-                  &s.grip_margin_N[1], &s.grip_normal_N[0], &s.grip_normal_N[1]})
+                  &s.grip_margin_N[1], &s.grip_normal_N[0], &s.grip_normal_N[1], &s.grip_force_N[0],
+                  &s.grip_force_N[1], &s.floor_force_N})
     v->assign(n, kNaN);
   s.p_s.assign(n, Eigen::Vector2d::Constant(kNaN));
   s.p_s_printed = s.p_s;
@@ -198,6 +306,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
       s.floor_margin_N[i] = st.floor_friction_margin_N;
       s.floor_normal_N[i] = st.floor_normal_N;
       s.f_floor_N[i] = st.f_floor_W;
+      s.floor_force_N[i] = st.f_floor_W.norm();
       s.moment_residual_Nm[i] = st.moment_residual_Nm;
       s.force_residual_N[i] = st.force_residual_N;
       s.printed_eq3_residual_Nm[i] = st.printed_eq3_residual_Nm;
@@ -229,6 +338,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
                                         : Eigen::Vector3d(-(hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)));
       s.floor_normal_N[i] = f.z();
       s.f_floor_N[i] = f;
+      s.floor_force_N[i] = f.norm();
       s.floor_margin_N[i] = friction_margin(f, Eigen::Vector3d::UnitZ(), sc.floor.friction);
       if (f_floor) s.force_residual_N[i] = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
       std::array<double, 2> normal{};
@@ -238,6 +348,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
         s.grip_normal_N[h][i] = normal[static_cast<std::size_t>(h)];
       }
     }
+    for (int h = 0; h < 2; ++h) s.grip_force_N[h][i] = hands[static_cast<std::size_t>(h)].f_W.norm();
     track(out.grip_right, s.grip_margin_N[0][i], t[i], i);
     track(out.grip_left, s.grip_margin_N[1][i], t[i], i);
     track(out.floor_friction, s.floor_margin_N[i], t[i], i);
@@ -269,14 +380,21 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
                                     static_cast<double>(out.samples_without_support), Check::Relation::AtMost, 0.0,
                                     "samples", d));
   }
-  const std::string grip_what = std::string("mu f_n - |f_t| of the hand force on its face (mu = ") +
-                                std::to_string(sc.grasp.friction) + (out.has_pose ? ")" : "; normal along the hands' line: no pose logged)");
-  out.checks.push_back(extremum_check(tr, "grip friction: right hand", out.grip_right, "N", grip_what));
-  out.checks.push_back(extremum_check(tr, "grip friction: left hand", out.grip_left, "N", grip_what));
-  out.checks.push_back(extremum_check(
-      tr, "floor friction at the object's contact", out.floor_friction, "N",
-      std::string("mu f_n - |f_t| of the floor reaction on the object (mu = ") + std::to_string(sc.floor.friction) +
-          (out.has_floor_force ? "; reaction logged)" : "; reaction implied by eq. (2))")));
+  const FrictionOptions& fr = opt.friction;
+  out.friction_options = fr;
+  out.grip_right_cone = friction_verdict(t, s.grip_margin_N[0], s.grip_normal_N[0], s.grip_force_N[0], sc.grasp.friction,
+                                         fr.min_grip_normal_N, fr);
+  out.grip_left_cone = friction_verdict(t, s.grip_margin_N[1], s.grip_normal_N[1], s.grip_force_N[1], sc.grasp.friction,
+                                        fr.min_grip_normal_N, fr);
+  out.floor_cone = friction_verdict(t, s.floor_margin_N, s.floor_normal_N, s.floor_force_N, sc.floor.friction,
+                                    fr.min_floor_normal_N, fr);
+  const std::string grip_what = "the hand's force on its face, mu = " + num(sc.grasp.friction) +
+                                (out.has_pose ? "" : ", normal along the hands' line: no pose logged");
+  out.checks.push_back(friction_check(tr, "grip friction: right hand", out.grip_right_cone, fr, grip_what));
+  out.checks.push_back(friction_check(tr, "grip friction: left hand", out.grip_left_cone, fr, grip_what));
+  out.checks.push_back(friction_check(tr, "floor friction at the object's contact", out.floor_cone, fr,
+                                      "the floor's reaction on the object, mu = " + num(sc.floor.friction) +
+                                          (out.has_floor_force ? ", logged" : ", implied by eq. (2)")));
   return out;
 }
 

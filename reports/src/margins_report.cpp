@@ -16,6 +16,24 @@ nlohmann::json extremum(const analysis::Extremum& e) {
   return j;
 }
 
+// The friction verdict: judged samples, the intervals at the cone, the least judged margin.
+nlohmann::json cone(const analysis::Extremum& all, const analysis::FrictionVerdict& v) {
+  nlohmann::json j = extremum(all);
+  nlohmann::json iv = nlohmann::json::array();
+  for (const auto& i : v.intervals)
+    iv.push_back({{"t_start_s", i.t_first_s}, {"t_end_s", i.t_last_s}, {"samples", i.last - i.first + 1}});
+  j["mu"] = v.mu;
+  j["min_normal_N"] = v.min_normal_N;
+  j["judged_samples"] = v.judged_samples;
+  j["at_cone_samples"] = v.at_cone_samples;
+  j["outside_samples"] = v.outside_samples;
+  j["at_cone_s"] = v.at_cone_s;
+  j["intervals"] = iv;
+  j["min_judged_margin_N"] = num(v.judged_margin.value);
+  j["t_min_judged_s"] = num(v.judged_margin.t_s);
+  return j;
+}
+
 nlohmann::json polygon(const analysis::Polygon& p) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& v : p.vertices) a.push_back({v.x(), v.y()});
@@ -36,9 +54,22 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
   s["samples_without_support"] = m.samples_without_support;
   s["samples_lifting_feet"] = m.samples_lifting_feet;
   s["logged"] = {{"object_pose", m.has_pose}, {"floor_force", m.has_floor_force}, {"zmp", m.has_zmp}};
-  s["friction"] = {{"grip_right", extremum(m.grip_right)},
-                   {"grip_left", extremum(m.grip_left)},
-                   {"floor", extremum(m.floor_friction)}};
+  const analysis::FrictionOptions& fo = m.friction_options;
+  s["friction"] = {{"grip_right", cone(m.grip_right, m.grip_right_cone)},
+                   {"grip_left", cone(m.grip_left, m.grip_left_cone)},
+                   {"floor", cone(m.floor_friction, m.floor_cone)},
+                   {"rule",
+                    {{"min_grip_normal_N", fo.min_grip_normal_N},
+                     {"min_floor_normal_N", fo.min_floor_normal_N},
+                     {"min_measured_force_N", fo.min_measured_force_N},
+                     {"at_cone_tolerance_N", fo.at_cone_tolerance_N},
+                     {"at_cone_share", fo.at_cone_share},
+                     {"min_duration_s", fo.min_duration_s},
+                     {"note",
+                      "a contact slides when its force is on the friction cone (mu f_n - |f_t| = 0); it is judged at "
+                      "the cone where f_n >= the minimum and the margin is within max(tolerance, share x mu f_n) of "
+                      "0, or outside it by more than that wherever |f| >= min_measured_force_N, for at least "
+                      "min_duration_s; min_margin_N is the least margin over every sample, judged or not"}}}};
   s["equilibrium"] = {
       {"max_force_residual_N", num(m.max_force_residual_N)},
       {"max_moment_residual_Nm", num(m.max_moment_residual_Nm)},

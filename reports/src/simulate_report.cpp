@@ -81,18 +81,10 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   f.checks.push_back(make_check("object does not slip on the floor", f.max_vertex_slip_m, R::AtMost, kMaxVertexSlip_m, "m",
                                 "largest drift of the pivot vertex during its step: step " + std::to_string(f.slip_step) +
                                     " at t = " + std::to_string(f.t_max_slip_s) + " s"));
-  // The hands' friction from the sequence's start on: while they close on the faces they
-  // slide into place.
-  for (std::size_t h = 0; h < 2; ++h) {
-    double lo = std::numeric_limits<double>::infinity(), t_lo = 0.0;
-    for (std::size_t i = i0; i < n && i < m.series.grip_margin_N[h].size(); ++i)
-      if (m.series.grip_margin_N[h][i] < lo) lo = m.series.grip_margin_N[h][i], t_lo = ts[i];
-    if (std::isinf(lo)) lo = std::numeric_limits<double>::quiet_NaN();
-    f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand does not slip on its face", lo, R::AtLeast,
-                                  0.0, "N", "least mu f_n - |f_t| during the sequence, at t = " + std::to_string(t_lo) + " s"));
-  }
+  // The margins' checks of the same trace, friction included: the same verdict as `pivotal
+  // margins trace.csv` (the grip is judged once it presses, so the hands closing on the
+  // faces before the sequence are not a slip).
   for (const Check& c : m.checks) {
-    if (c.name.rfind("grip friction", 0) == 0) continue;  // replaced by the sequence-only checks above
     Check k = c;
     k.name = "margins: " + c.name;
     f.checks.push_back(k);

@@ -173,15 +173,20 @@
   views.margins = function (withChecks = true) {
     const S = summary, ts = data.series, w = data.worst;
     const f = S.friction, eq = S.equilibrium, bp = S.balancing_point;
-    const firstNeg = e => e.first_negative_t_s === null ? "never" : `${fixed(e.first_negative_t_s, 3)} s`;
+    // A friction verdict: the intervals at the cone (sliding), or the judged samples all inside.
+    const cone = e => e.judged_samples === undefined ? "" : e.intervals.length
+      ? `at the cone ${fixed(e.at_cone_s, 3)} s in ${e.intervals.length} interval(s): ` +
+        e.intervals.slice(0, 4).map(i => `${fixed(i.t_start_s, 3)}–${fixed(i.t_end_s, 3)} s`).join(", ") + (e.intervals.length > 4 ? ", …" : "")
+      : e.judged_samples ? `inside the cone on all ${e.judged_samples} samples with f_n ≥ ${e.min_normal_N} N (least ${fixed(e.min_judged_margin_N, 2)} N)`
+      : `not judged: f_n < ${e.min_normal_N} N throughout`;
     section("Stability and friction margins",
       el("p", { class: "note" }, "The static balancing point p_s (the centre of pressure of the foot forces in quasi-static motion, from the robot's moment balance with the reactions of the hand forces) against the convex hull of the soles in contact; friction at both hands and at the object's floor contact."),
-      table(["quantity", "value", "at t (s)", "first below zero"], [
+      table(["quantity", "value", "at t (s)", "verdict"], [
         ["balance margin, minimum (m)", fixed(S.min_margin_m), fixed(S.t_min_margin_s, 3), `${S.samples_outside} of ${S.samples} samples outside`],
         ["widened margin (soles + object contact, combined CoM), minimum (m)", fixed(S.widened.min_margin_m), fixed(S.widened.t_min_margin_s, 3), ""],
-        ["grip friction margin, right hand (N)", fixed(f.grip_right.min_margin_N, 2), fixed(f.grip_right.t_min_s, 3), firstNeg(f.grip_right)],
-        ["grip friction margin, left hand (N)", fixed(f.grip_left.min_margin_N, 2), fixed(f.grip_left.t_min_s, 3), firstNeg(f.grip_left)],
-        ["floor friction margin at the object's contact (N)", fixed(f.floor.min_margin_N, 2), fixed(f.floor.t_min_s, 3), firstNeg(f.floor)],
+        ["grip friction margin, right hand, least over every sample (N)", fixed(f.grip_right.min_margin_N, 2), fixed(f.grip_right.t_min_s, 3), cone(f.grip_right)],
+        ["grip friction margin, left hand, least over every sample (N)", fixed(f.grip_left.min_margin_N, 2), fixed(f.grip_left.t_min_s, 3), cone(f.grip_left)],
+        ["floor friction margin at the object's contact, least over every sample (N)", fixed(f.floor.min_margin_N, 2), fixed(f.floor.t_min_s, 3), cone(f.floor)],
         ["object equilibrium: max moment residual about the contact (N m)", fixed(eq.max_moment_residual_Nm, 4), "", ""],
         ["object equilibrium: max force residual, eq. (2) (N)", fixed(eq.max_force_residual_N, 4), "", S.logged.floor_force ? "" : "floor force not logged"],
       ]),
@@ -223,11 +228,12 @@
         [Math.min(...xs) - 0.05, Math.max(...xs) + 0.05, Math.min(...ys) - 0.05, Math.max(...ys) + 0.05]);
       s3.append(el("p", { class: "legend" }, "Blue: the soles' convex hull; green: widened by the object's floor contact; red dot: p_s; orange dot: the robot's CoM on the floor. Wheel to zoom."));
     }
-    const s4 = section("Friction margins (μ f_n − |f_t|; negative: the contact slips)");
+    const s4 = section("Friction margins (μ f_n − |f_t|; 0: the contact slides on its cone)");
     timePlot(s4, "friction margins", ts.t, [
       { label: "grip, right hand (N)", values: ts.grip_right_N, color: "#2f5fb3" },
       { label: "grip, left hand (N)", values: ts.grip_left_N, color: "#d9822b" },
       { label: "floor at the object (N)", values: ts.floor_N, color: "#1a7f37" }], "N");
+    if (f.rule) s4.append(el("p", { class: "legend" }, `Verdict: ${f.rule.note} (f_n ≥ ${f.rule.min_grip_normal_N} N at the hands, ${f.rule.min_floor_normal_N} N at the floor; tolerance max(${f.rule.at_cone_tolerance_N} N, ${100 * f.rule.at_cone_share} % of μ f_n); ${f.rule.min_duration_s} s).`));
     if (data.has_pose) {
       const s5 = section("Object equilibrium residuals (eq. 3)");
       timePlot(s5, "moment residuals", ts.t, [

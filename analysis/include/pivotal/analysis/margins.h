@@ -16,8 +16,46 @@
 
 namespace pivotal::analysis {
 
+// Friction verdicts. A contact force on its friction cone (margin mu f_n - |f_t| = 0) is
+// a sliding contact; a sticking one is strictly inside. The verdict is "at the cone for a
+// while", not "the margin dipped below 0": a simulated sliding contact sits at the cone to
+// rounding (-9e-16 N), a real one within the sensor's noise.
+struct FrictionOptions {
+  // A grip is judged once its normal force reaches this: 20 % of the paper's 25 N grip and
+  // 10 times the ~0.5 N wrist-sensor noise of a real robot (the cone's direction is then
+  // known to ~0.1 rad). Below it the hand is still closing on its face and slides into
+  // place (the simulated hands do, up to ~2 N with the tangential force within 1 N of the
+  // cone up to ~4 N); below ~2 N the direction of the force is noise.
+  double min_grip_normal_N = 5.0;
+  // The floor contact is judged from 2 N: the hands carry the box in the paper's steps 4-6
+  // and the floor's normal force falls to 1-6 N while the pivot vertex slides there, so a
+  // higher threshold would hide that slide; 2 N is 4 times the 0.5 N noise (+-14 degrees
+  // in the force's direction), and the floor's normal is known exactly (the floor is flat).
+  double min_floor_normal_N = 2.0;
+  // A force outside its cone by more than the tolerance is no friction contact's (a hand
+  // pulling, slipping at a weak grip, a wrong mu) at any normal force, once the force is
+  // measured: |f| >= this (4 times the 0.5 N noise).
+  double min_measured_force_N = 2.0;
+  // "At the cone": margin <= max(tolerance, share x mu f_n). The absolute part covers
+  // 0.5 N of noise per force component, which puts ~0.65-0.7 N of noise on the margin
+  // (sqrt(1 + mu^2) x 0.5 N): 1 N keeps ~93 % of a sliding contact's samples at the cone,
+  // so a slide stays one interval, while a sticking grip 1.7 N inside (the paper run's
+  // closest, 93 % of the cone) reads at the cone for a sample in six. The share covers the
+  // force sensors' gain error (1-2 % of the reading) and the simulated bristle friction,
+  // which saturates within 0.5 % of the cone.
+  double at_cone_tolerance_N = 1.0;
+  double at_cone_share = 0.02;
+  // Only runs at the cone lasting at least this long count: a noise crossing is one sample
+  // (5 ms at the paper's 200 Hz), and a slide at the paper run's 6 cm/s moves the contact
+  // ~1 mm in 20 ms, the simulate command's slip limit.
+  double min_duration_s = 0.02;
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
+};
+
 struct MarginsOptions {
   StaticsOptions statics;
+  FrictionOptions friction;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -36,8 +74,8 @@ struct MarginsSeries {
   std::vector<Support> support;
   std::vector<double> widened_margin_m;      // combined CoM to the hull of soles + object contact
   std::vector<Eigen::Vector2d> cop;          // measured centre of pressure (zmp_*), if logged
-  std::array<std::vector<double>, 2> grip_margin_N, grip_normal_N;  // right, left
-  std::vector<double> floor_margin_N, floor_normal_N;
+  std::array<std::vector<double>, 2> grip_margin_N, grip_normal_N, grip_force_N;  // right, left; |f| last
+  std::vector<double> floor_margin_N, floor_normal_N, floor_force_N;
   std::vector<Eigen::Vector3d> f_floor_N;    // floor reaction on the object: logged, or implied by eq. (2)
   std::vector<ContactMode> contact;          // Airborne for every sample when the pose is not logged
   std::vector<double> moment_residual_Nm, force_residual_N, printed_eq3_residual_Nm, tipping_margin_m;
@@ -52,6 +90,33 @@ struct Extremum {
   bool valid() const { return !std::isnan(value); }
 };
 
+/// A run of consecutive samples at (or outside) a friction cone: rows first..last.
+struct ConeInterval {
+  std::size_t first = 0, last = 0;
+  double t_first_s = 0.0, t_last_s = 0.0;
+  double duration_s() const { return t_last_s - t_first_s; }
+};
+
+/// One contact's friction verdict over a trace.
+struct FrictionVerdict {
+  double mu = 0.0, min_normal_N = 0.0;
+  std::size_t margin_samples = 0;   // samples with a margin at all (contact exists, normal known)
+  std::size_t judged_samples = 0;   // f_n >= min_normal_N
+  std::vector<ConeInterval> intervals;  // runs at or outside the cone lasting >= min_duration_s
+  std::size_t at_cone_samples = 0;  // in those intervals
+  std::size_t outside_samples = 0;  // of those, outside the cone by more than the tolerance
+  double at_cone_s = 0.0;           // total duration of the intervals
+  Extremum judged_margin;           // least margin where f_n >= min_normal_N
+  std::optional<ConeInterval> longest() const;
+};
+
+/// The verdict from per-sample series (t, margin mu f_n - |f_t|, f_n, |f|; NaN margin:
+/// no contact there). A sample is at the cone when f_n >= min_normal_N and margin <=
+/// max(tolerance, share mu f_n), or when |f| >= min_measured_force_N and margin < -that.
+FrictionVerdict friction_verdict(const std::vector<double>& t_s, const std::vector<double>& margin_N,
+                                 const std::vector<double>& normal_N, const std::vector<double>& force_N, double mu,
+                                 double min_normal_N, const FrictionOptions& options);
+
 struct MarginsSummary {
   MarginsSeries series;
   bool has_pose = false, has_floor_force = false, has_zmp = false;
@@ -61,7 +126,9 @@ struct MarginsSummary {
   std::size_t samples_lifting_feet = 0;     // hand forces would lift the robot: no p_s
   std::optional<double> first_without_support_t_s;
   std::size_t first_without_support_index = 0;
-  Extremum margin, widened_margin, grip_right, grip_left, floor_friction;
+  Extremum margin, widened_margin, grip_right, grip_left, floor_friction;  // least margins over every sample
+  FrictionVerdict grip_right_cone, grip_left_cone, floor_cone;            // what the friction checks decide on
+  FrictionOptions friction_options;                                       // the rule they were judged by
   double max_force_residual_N = std::numeric_limits<double>::quiet_NaN();
   double max_moment_residual_Nm = std::numeric_limits<double>::quiet_NaN();
   double max_printed_eq3_residual_Nm = std::numeric_limits<double>::quiet_NaN();
