@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "pivotal/models/error.h"
@@ -22,6 +23,7 @@
 #include "pivotal/reports/margins_report.h"
 #include "pivotal/reports/plan_report.h"
 #include "pivotal/reports/report.h"
+#include "pivotal/reports/run_report.h"
 #include "pivotal/reports/simulate_report.h"
 #include "pivotal/models/simulation.h"
 
@@ -132,12 +134,17 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   ensure_output_dir(out);
   const nlohmann::json inputs = {{"scenario", sc.source}};
   std::vector<Check> checks;
-  nlohmann::json stages = nlohmann::json::object(), parts = nlohmann::json::object();
+  std::vector<reports::Stage> stages;
+  nlohmann::json parts = nlohmann::json::object();
   nlohmann::json summary;
-  const auto finish = [&](int code) {
+  // The one verdict: every stage ran and every check of every stage held (SPEC.md).
+  const auto finish = [&] {
+    const reports::RunVerdict v = reports::run_verdict(stages);
     nlohmann::json s = reports::summary_base("run", sc.name, inputs, checks, seconds_since(t0));
-    for (const auto& [k, v] : summary.items()) s[k] = v;
-    s["stages"] = stages;
+    for (const auto& [k, val] : summary.items()) s[k] = val;
+    s["stages"] = reports::stages_json(stages);
+    s["stages_not_built"] = {"validate"};
+    s["passed"] = v.passed && all_passed(checks);
     reports::Page page;
     page.title = "Pivotal run — " + sc.name;
     page.view = "run";
@@ -146,10 +153,13 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     write_file_atomic(out / "report.html", reports::render_html(page));
     reports::write_json_file(out / "summary.json", s);
     const std::size_t passed = count_passed(checks);
-    std::cerr << "pivotal run: " << sc.name << ": " << passed << "/" << checks.size() << " checks passed; wrote "
-              << (out / "summary.json").string() << ", report.html and the stages' files\n";
+    std::cerr << "pivotal run: " << sc.name << ": " << (s["passed"].get<bool>() ? "passed" : "FAILED") << ", " << passed
+              << "/" << checks.size() << " checks passed; wrote " << (out / "summary.json").string()
+              << ", report.html and the stages' files\n";
+    for (const reports::Stage* f : v.failed)
+      std::cerr << "pivotal run: stage " << f->name << (f->ran ? " failed: " : " did not run: ") << f->why << "\n";
     report_failed_checks("run", checks);
-    return code != kOk ? code : all_passed(checks) ? kOk : kCheckFailed;
+    return v.numerical_failure ? kNumericalFailure : s["passed"].get<bool>() ? kOk : kCheckFailed;
   };
 
   // 1. Plan.
@@ -159,11 +169,12 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
   append_prefixed(checks, "plan", plan.checks);
-  stages["plan"] = "ran: plan.csv";
+  stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan.checks));
   std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
-  if (!all_passed(plan.checks)) {
-    stages["simulate"] = "not run: the plan failed a check";
-    return finish(kCheckFailed);
+  if (!stages.back().passed) {
+    stages.push_back(reports::stage_not_run("simulate", "the plan failed a check: the sequence cannot be carried out"));
+    stages.push_back(reports::stage_not_run("identify", "nothing simulated to identify from"));
+    return finish();
   }
 
   // 2. Simulate, and the margins of its trace.
@@ -178,16 +189,21 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
   for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) summary[k] = sim_s[k];
   append_prefixed(checks, "simulate", f.checks);
-  stages["simulate"] = "ran: trace.csv, margins.csv";
+  stages.push_back(reports::stage_that_ran("simulate", {"trace.csv", "margins.csv"}, f.checks));
   char line[256];
   std::snprintf(line, sizeof line, "pivotal run: simulate: object moved (%.4f, %.4f) m, planned (%.4f, %.4f); robot %s\n",
                 f.displacement_m.x(), f.displacement_m.y(), f.planned_displacement_m.x(), f.planned_displacement_m.y(),
                 r.fell ? "FELL" : "stayed up");
   std::cerr << line;
   if (r.failed) {
-    std::cerr << "pivotal run: simulate: numerical failure at t = " << r.failure_t_s << " s: " << r.failure << "\n";
-    stages["identify"] = "not run: the simulation failed";
-    return finish(kNumericalFailure);
+    std::ostringstream why;
+    why << "numerical failure at t = " << r.failure_t_s << " s: " << r.failure;
+    std::cerr << "pivotal run: simulate: " << why.str() << "\n";
+    stages.back().passed = false;
+    stages.back().numerical_failure = true;
+    stages.back().why = why.str();
+    stages.push_back(reports::stage_not_run("identify", "the simulation failed numerically: no complete log to identify from"));
+    return finish();
   }
 
   // 3. Identify the object from the simulated log, against what was simulated.
@@ -199,31 +215,40 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
-    append_prefixed(checks, "identify", id.checks);
+    std::vector<Check> id_checks = id.checks;
+    // Against what was simulated. A quantity the log cannot determine is a failed check:
+    // the run's job is to identify the simulated object.
     using R = Check::Relation;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     const auto& est = id.robust;
     const double M = sc.object.mass_kg;
-    if (est.mass.value)
-      checks.push_back(make_check("identify: mass against the simulated object", std::abs(*est.mass.value - M) / M, R::AtMost,
-                                  kIdentifyMassShare, "share", "|identified - simulated| / simulated mass"));
-    if (est.com.value[0] && est.com.value[1] && est.com.value[2]) {
-      const Eigen::Vector3d c(*est.com.value[0], *est.com.value[1], *est.com.value[2]);
-      const Eigen::Vector3d e = c - sc.object.p_OOcm_O;
-      checks.push_back(make_check("identify: CoM against the simulated object, horizontal", e.head<2>().norm(), R::AtMost,
-                                  kIdentifyComHorizontal_m, "m", "|identified - simulated| in the object's x-y"));
-      checks.push_back(make_check("identify: CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
-                                  kIdentifyComVertical_m, "m",
-                                  "|identified - simulated| in z_O"));
-    }
-    stages["identify"] = "ran: residuals.csv";
+    id_checks.push_back(make_check("mass against the simulated object",
+                                   est.mass.value ? std::abs(*est.mass.value - M) / M : kNaN, R::AtMost, kIdentifyMassShare,
+                                   "share",
+                                   est.mass.value ? "|identified - simulated| / simulated mass"
+                                                  : "not identifiable from the simulated log: " + est.mass.reason));
+    const bool com_known = est.com.value[0] && est.com.value[1] && est.com.value[2];
+    Eigen::Vector3d e = Eigen::Vector3d::Constant(kNaN);
+    if (com_known) e = Eigen::Vector3d(*est.com.value[0], *est.com.value[1], *est.com.value[2]) - sc.object.p_OOcm_O;
+    const std::string unknown = "not identifiable from the simulated log: " + est.com.reason;
+    id_checks.push_back(make_check("CoM against the simulated object, horizontal", e.head<2>().norm(), R::AtMost,
+                                   kIdentifyComHorizontal_m, "m",
+                                   com_known ? "|identified - simulated| in the object's x-y" : unknown));
+    id_checks.push_back(make_check("CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
+                                   kIdentifyComVertical_m, "m", com_known ? "|identified - simulated| in z_O" : unknown));
+    append_prefixed(checks, "identify", id_checks);
+    stages.push_back(reports::stage_that_ran("identify", {"residuals.csv"}, id_checks));
   } catch (const InputError& e) {
-    stages["identify"] = std::string("not run: ") + e.what();
+    // The simulated log cannot be identified from (e.g. too few samples off the face):
+    // the stage could not run, a failed run (exit 1), not bad input of the user's.
+    stages.push_back(reports::stage_not_run("identify", std::string("the simulated log cannot be identified from: ") + e.what()));
   } catch (const estimation::NumericalError& e) {
-    stages["identify"] = std::string("numerical failure: ") + e.what();
-    return finish(kNumericalFailure);
+    reports::Stage s = reports::stage_not_run("identify", std::string("numerical failure: ") + e.what());
+    s.ran = true;
+    s.numerical_failure = true;
+    stages.push_back(s);
   }
-  stages["validate"] = "not built yet";
-  return finish(kOk);
+  return finish();
 }
 
 int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {

@@ -84,14 +84,26 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   ScratchDir d;
   const auto out = d.path() / "o";
   const auto r = run_pivotal({"run", "--out", out.string()});
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // checks may fail; input and numerics may not
+  // In tracking mode the pivot vertex slides in step 4 (README): a failed check of the
+  // simulate stage, so the run fails, and says so first.
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(files_in(out), (std::vector<std::string>{"margins.csv", "plan.csv", "report.html", "residuals.csv",
                                                       "summary.json", "trace.csv"}));
   const auto s = summary_of(out);
   expect_common_summary_keys(s, "run");
   EXPECT_EQ(s["scenario"], "paper");
-  for (const char* k : {"plan", "simulate", "identify"}) EXPECT_EQ(s["stages"][k].get<std::string>().rfind("ran", 0), 0u) << k;
-  EXPECT_EQ(s["stages"]["validate"], "not built yet");
+  EXPECT_FALSE(s["passed"].get<bool>());
+  for (const char* k : {"plan", "simulate", "identify"}) {
+    EXPECT_TRUE(s["stages"][k]["ran"].get<bool>()) << k;
+    for (const char* key : {"ran", "passed", "files"}) EXPECT_TRUE(s["stages"][k].contains(key)) << k << " " << key;
+  }
+  EXPECT_TRUE(s["stages"]["plan"]["passed"].get<bool>());
+  EXPECT_EQ(s["stages"]["plan"]["files"], nlohmann::json::array({"plan.csv"}));
+  EXPECT_FALSE(s["stages"]["simulate"]["passed"].get<bool>());
+  EXPECT_EQ(s["stages"]["simulate"]["why"],
+            "check failed: object does not slip on the floor; margins: floor friction at the object's contact");
+  EXPECT_EQ(s["stages_not_built"], nlohmann::json::array({"validate"}));
+  EXPECT_NE(r.err.find("pivotal run: stage simulate failed: check failed: object does not slip"), std::string::npos) << r.err;
   // The plan stage is the plan command's (closed form checked in Independent/Sequences).
   EXPECT_NEAR(s["plan"]["object"]["displacement_m"][0].get<double>(), 0.0906, 1e-4);
   // `run` carries the simulate keys of SPEC.md at its top level.
@@ -100,6 +112,61 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   // The object identified from the simulated log is the one that was simulated (3 kg).
   EXPECT_NEAR(s["identify"]["mass_kg"]["value"].get<double>(), 3.0, kMassShare * 3.0);
   EXPECT_NE(read_file(out / "report.html").find("\"view\":\"run\""), std::string::npos);
+}
+
+// A run whose identification cannot run is a failed run: before, its summary said
+// "passed": true and it exited 0, every check of the stages that ran having held. The
+// sequence tilts the box by 0.02 degrees (its far corners rise 0.07 mm, far below any
+// pose's accuracy), so it never leaves its bottom face, and about a face the moment
+// balance does not determine the centre of mass: no log of it identifies the object.
+TEST(Cli, RunWhoseIdentificationCannotRunFails) {
+  ScratchDir d;
+  const auto sc = d.write("on-its-face.yaml",
+                          "version: 1\nname: on-its-face\npivot:\n  steps:\n"
+                          "    - {type: incline, vertex: near-right, axis: [3, -1, 0], angle_deg: 0.02, duration_s: 0.2}\n"
+                          "    - {type: incline_back, vertex: near-right, angle_deg: -0.02, duration_s: 0.2}\n"
+                          "simulation:\n  settle_s: 0.2\n");
+  const auto out = d.path() / "o";
+  const auto r = run_pivotal({"run", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto s = summary_of(out);
+  expect_common_summary_keys(s, "run");
+  EXPECT_FALSE(s["passed"].get<bool>());
+  for (const auto& c : s["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["name"];  // what ran held
+  for (const char* k : {"plan", "simulate"}) {
+    EXPECT_TRUE(s["stages"][k]["ran"].get<bool>()) << k;
+    EXPECT_TRUE(s["stages"][k]["passed"].get<bool>()) << k;
+    EXPECT_FALSE(s["stages"][k].contains("why")) << k;
+  }
+  const auto& id = s["stages"]["identify"];
+  EXPECT_FALSE(id["ran"].get<bool>());
+  EXPECT_FALSE(id["passed"].get<bool>());
+  EXPECT_EQ(id["files"], nlohmann::json::array());
+  const std::string why = id["why"];
+  EXPECT_EQ(why.rfind("the simulated log cannot be identified from: " + (out / "trace.csv").string() + ": ", 0), 0u) << why;
+  EXPECT_FALSE(s.contains("identify"));
+  EXPECT_NE(r.err.find("pivotal run: stage identify did not run: " + why), std::string::npos) << r.err;
+  EXPECT_NE(read_file(out / "report.html").find("the simulated log cannot be identified from"), std::string::npos);
+}
+
+// A numerical failure of a stage (SPEC: exit 3): the integrator may take only 3 internal
+// steps per control period, which it cannot; the run says so and does not identify.
+TEST(Cli, RunWithANumericalFailureExitsThreeAndFails) {
+  ScratchDir d;
+  const auto sc = d.write("s.yaml", "version: 1\nsimulation:\n  max_steps_per_period: 3\n");
+  const auto out = d.path() / "o";
+  const auto r = run_pivotal({"run", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto s = summary_of(out);
+  EXPECT_FALSE(s["passed"].get<bool>());
+  const auto& sim = s["stages"]["simulate"];
+  EXPECT_TRUE(sim["ran"].get<bool>());
+  EXPECT_FALSE(sim["passed"].get<bool>());
+  EXPECT_TRUE(sim["numerical_failure"].get<bool>());
+  EXPECT_EQ(sim["why"].get<std::string>().rfind("numerical failure at t = ", 0), 0u) << sim["why"];
+  EXPECT_FALSE(s["stages"]["identify"]["ran"].get<bool>());
+  EXPECT_EQ(s["stages"]["identify"]["why"], "the simulation failed numerically: no complete log to identify from");
+  EXPECT_TRUE(std::filesystem::exists(out / "trace.csv"));
 }
 
 struct BadInput {

@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "pivotal/reports/report.h"
+#include "pivotal/reports/run_report.h"
 
 namespace pivotal::reports {
 namespace {
@@ -79,6 +80,58 @@ TEST(Report, PlotRowsThinKeepTheLastAndWhatIsAskedFor) {
   EXPECT_EQ(rows.size(), 1000u + 3u);  // 0, 10, ..., 9990; then 9999, 4321, 9995 (123456 is beyond n)
   EXPECT_EQ(plot_rows(5, 1000).size(), 5u);
   EXPECT_TRUE(plot_rows(0, 10).empty());
+}
+
+}  // namespace
+}  // namespace pivotal::reports
+
+namespace pivotal::reports {
+namespace {
+
+// `pivotal run`'s verdict from its stages (SPEC.md: "passed" only when every stage ran and
+// every check held; the exit code agrees). Before, a stage that did not run, or that
+// failed numerically, left "passed": true.
+TEST(RunVerdict, AStageThatDidNotRunOrFailedFailsTheRun) {
+  const std::vector<Check> held = {make_check("a", 1.0, Check::Relation::AtMost, 2.0, "m")};
+  const std::vector<Check> failed = {make_check("a", 1.0, Check::Relation::AtMost, 2.0, "m"),
+                                     make_check("b", 3.0, Check::Relation::AtMost, 2.0, "m"),
+                                     make_check("c", 3.0, Check::Relation::AtMost, 2.0, "m")};
+  const Stage plan = stage_that_ran("plan", {"plan.csv"}, held);
+  EXPECT_TRUE(plan.ran && plan.passed);
+  EXPECT_TRUE(run_verdict({plan}).passed);
+  EXPECT_FALSE(run_verdict({}).passed);  // nothing ran: nothing passed
+
+  const Stage sim = stage_that_ran("simulate", {"trace.csv"}, failed);
+  EXPECT_FALSE(sim.passed);
+  EXPECT_EQ(sim.why, "check failed: b; c");
+
+  const Stage not_run = stage_not_run("identify", "too few samples");
+  RunVerdict v = run_verdict({plan, not_run});
+  EXPECT_FALSE(v.passed);
+  EXPECT_FALSE(v.numerical_failure);
+  ASSERT_EQ(v.failed.size(), 1u);
+  EXPECT_EQ(v.failed[0]->name, "identify");
+
+  // The identification's solver gives up: the stage ran, failed, and the run is a
+  // numerical failure (exit 3) whatever else held.
+  Stage numerical = stage_not_run("identify", "numerical failure: Ceres did not converge");
+  numerical.ran = true;
+  numerical.numerical_failure = true;
+  v = run_verdict({plan, sim, numerical});
+  EXPECT_FALSE(v.passed);
+  EXPECT_TRUE(v.numerical_failure);
+  ASSERT_EQ(v.failed.size(), 2u);
+  EXPECT_EQ(v.failed[0]->name, "simulate");  // in the order the stages ran
+
+  nlohmann::json j = stages_json({plan, sim, not_run});
+  EXPECT_EQ(j["plan"], (nlohmann::json{{"ran", true}, {"passed", true}, {"files", {"plan.csv"}}}));
+  EXPECT_EQ(j["simulate"]["why"], "check failed: b; c");
+  EXPECT_EQ(j["identify"],
+            (nlohmann::json{{"ran", false}, {"passed", false}, {"files", nlohmann::json::array()}, {"why", "too few samples"}}));
+  j = stages_json({numerical});
+  EXPECT_TRUE(j["identify"]["ran"].get<bool>());
+  EXPECT_FALSE(j["identify"]["passed"].get<bool>());
+  EXPECT_TRUE(j["identify"]["numerical_failure"].get<bool>());
 }
 
 }  // namespace

@@ -24,7 +24,7 @@
   function header() {
     document.getElementById("title").textContent = doc.title;
     const b = document.getElementById("badge");
-    b.textContent = summary.passed ? "all checks passed" : "a check failed";
+    b.textContent = summary.passed ? "all checks passed" : summary.stages ? "the run failed" : "a check failed";
     b.className = "badge " + (summary.passed ? "ok" : "bad");
     document.getElementById("meta").textContent =
       `pivotal ${summary.command} · scenario ${summary.scenario} · v${summary.version} · ${fmt(summary.wall_s, 3)} s wall`;
@@ -291,12 +291,22 @@
   // The main job: its stages one after another, each drawn by its own view.
   views.run = function () {
     const S = summary, pages = data.pages || {};
+    const order = ["plan", "simulate", "identify"].filter(k => k in S.stages);
+    const st = k => S.stages[k];
+    const status = k => !st(k).ran ? "did not run" : st(k).passed ? "passed" : st(k).numerical_failure ? "numerical failure" : "failed";
+    // What failed comes first: the stage and why, before any figure.
+    const bad = order.filter(k => !(st(k).ran && st(k).passed));
+    if (bad.length) section("Why the run failed",
+      ...bad.map(k => el("p", { class: "failtxt" }, `Stage ${k} ${status(k)}: ${st(k).why}`)));
     section("The run",
-      el("p", { class: "note" }, "plan → simulate (with the margins of its trace) → identify the object from the simulated log → validate. Each stage's files are in the output directory; its own report follows below."),
-      table(["stage", "status"], ["plan", "simulate", "identify", "validate"].filter(k => k in S.stages).map(k => [k, S.stages[k]])));
+      el("p", { class: "note" }, "plan → simulate (with the margins of its trace) → identify the object from the simulated log. Each stage's files are in the output directory; its own report follows below. The run passes only when every stage ran and every check of every stage held." +
+        (S.stages_not_built && S.stages_not_built.length ? ` Not built yet, so not part of the verdict: ${S.stages_not_built.join(", ")}.` : "")),
+      table(["stage", "status", "files", "why"], order.map(k => [k,
+        el("span", { class: st(k).ran && st(k).passed ? "pass" : "failtxt" }, status(k)), st(k).files.join(", "), st(k).why || ""]),
+        i => st(order[i]).ran && st(order[i]).passed ? "" : "fail"));
     checks();
     const own = { data, summary };
-    for (const k of ["plan", "simulate", "identify"]) {
+    for (const k of order) {
       if (!pages[k] || !views[k]) continue;
       main.append(el("h1", { class: "stage" }, `Stage: ${k}`));
       data = pages[k];
