@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-add_library(pivotal_test_support STATIC support.cpp synthetic.cpp)
+add_library(pivotal_test_support STATIC support.cpp synthetic.cpp degrade.cpp)
 target_link_libraries(pivotal_test_support PUBLIC pivotal::models)
 target_compile_definitions(pivotal_test_support PRIVATE
   PIVOTAL_EXE="$<TARGET_FILE:pivotal>"
@@ -28,6 +28,7 @@ pivotal_test(identify_test pivotal::estimation nlohmann_json::nlohmann_json)
 pivotal_test(sim_box_test pivotal::models)
 pivotal_test(sim_robot_test pivotal::analysis)
 pivotal_test(cli_test pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(degrade_test pivotal::models)
 
 # The exported package: install, then find_package(pivotal) from another project.
 add_test(NAME Package.FindPackageConsumer
@@ -37,6 +38,10 @@ add_test(NAME Package.FindPackageConsumer
 add_executable(synthetic_log synthetic_log.cpp)
 target_link_libraries(synthetic_log PRIVATE pivotal_test_support)
 pivotal_warnings(synthetic_log)
+
+add_executable(degrade_log degrade_log.cpp)
+target_link_libraries(degrade_log PRIVATE pivotal_test_support)
+pivotal_warnings(degrade_log)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cvode/CMakeLists.txt AND TARGET pivotal_cvode)
   add_subdirectory(cvode)
