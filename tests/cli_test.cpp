@@ -119,7 +119,7 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
 // sequence tilts the box by 0.02 degrees (its far corners rise 0.07 mm, far below any
 // pose's accuracy), so it never leaves its bottom face, and about a face the moment
 // balance does not determine the centre of mass: no log of it identifies the object.
-TEST(Cli, RunWhoseIdentificationCannotRunFails) {
+TEST(Cli, RunWhoseIdentificationFailsFails) {
   ScratchDir d;
   const auto sc = d.write("on-its-face.yaml",
                           "version: 1\nname: on-its-face\npivot:\n  steps:\n"
@@ -132,21 +132,21 @@ TEST(Cli, RunWhoseIdentificationCannotRunFails) {
   const auto s = summary_of(out);
   expect_common_summary_keys(s, "run");
   EXPECT_FALSE(s["passed"].get<bool>());
-  for (const auto& c : s["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c["name"];  // what ran held
   for (const char* k : {"plan", "simulate"}) {
     EXPECT_TRUE(s["stages"][k]["ran"].get<bool>()) << k;
     EXPECT_TRUE(s["stages"][k]["passed"].get<bool>()) << k;
     EXPECT_FALSE(s["stages"][k].contains("why")) << k;
   }
+  // Identification runs on the face-only log (a log with too little in it is no input
+  // error) and fails its checks: the run's verdict fails with it, and says so.
   const auto& id = s["stages"]["identify"];
-  EXPECT_FALSE(id["ran"].get<bool>());
+  EXPECT_TRUE(id["ran"].get<bool>());
   EXPECT_FALSE(id["passed"].get<bool>());
-  EXPECT_EQ(id["files"], nlohmann::json::array());
-  const std::string why = id["why"];
-  EXPECT_EQ(why.rfind("the simulated log cannot be identified from: " + (out / "trace.csv").string() + ": ", 0), 0u) << why;
-  EXPECT_FALSE(s.contains("identify"));
-  EXPECT_NE(r.err.find("pivotal run: stage identify did not run: " + why), std::string::npos) << r.err;
-  EXPECT_NE(read_file(out / "report.html").find("the simulated log cannot be identified from"), std::string::npos);
+  ASSERT_TRUE(id.contains("why"));
+  bool failed_identify_check = false;
+  for (const auto& c : s["checks"])
+    if (c["name"].get<std::string>().rfind("identify", 0) == 0 && !c["passed"].get<bool>()) failed_identify_check = true;
+  EXPECT_TRUE(failed_identify_check);
 }
 
 // A numerical failure of a stage (SPEC: exit 3): the integrator may take only 3 internal
