@@ -30,6 +30,21 @@ pivotal_test(sim_robot_test pivotal::analysis)
 pivotal_test(cli_test pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test pivotal::models)
 
+# Issue 9's acceptance on the family of simulated boxes: one ctest per box (its simulation,
+# then four identifications), then the aggregate over all eight (coverage, what is reported).
+add_executable(family_test family_test.cpp)
+target_link_libraries(family_test PRIVATE pivotal::models pivotal_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(family_test PRIVATE PIVOTAL_FAMILY_WORK="${CMAKE_CURRENT_BINARY_DIR}/family-work")
+pivotal_warnings(family_test)
+add_dependencies(family_test pivotal)
+set(_family_boxes box_01 box_02 box_03 box_04 box_05 box_06 box_07 box_08)
+foreach(box IN LISTS _family_boxes)
+  add_test(NAME Family.${box} COMMAND family_test --gtest_filter=Family/Box.SimulateThenIdentify/${box})
+  set_tests_properties(Family.${box} PROPERTIES LABELS "family;slow" FIXTURES_SETUP family_scores TIMEOUT 300)
+endforeach()
+add_test(NAME Family.Aggregate COMMAND family_test --gtest_filter=FamilyAggregate.*)
+set_tests_properties(Family.Aggregate PROPERTIES LABELS "family" FIXTURES_REQUIRED family_scores)
+
 # The exported package: install, then find_package(pivotal) from another project.
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer

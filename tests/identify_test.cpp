@@ -208,13 +208,19 @@ TEST(Identify, OneVertexWithForcePlateDeterminesTheMass) {
   ASSERT_TRUE(r.robust.mass.identifiable) << r.robust.mass.reason;
   EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, kMassRel * kTrueMass_kg);
   EXPECT_NE(r.robust.mass.reason.find("force plate"), std::string::npos);
-  ASSERT_TRUE(r.robust.com.identifiable);
+  // One 5 deg incline leaves the CoM height poorly determined (sigma ~2 cm): the
+  // horizontal components are reported, the height is null as too coarse to act on.
+  ASSERT_TRUE(r.robust.com.component_identifiable[0] && r.robust.com.component_identifiable[1]) << r.robust.com.reason;
   EXPECT_LT(horiz(r.robust), kComHorizontal_m);
+  EXPECT_GT(r.robust.com.std[2], IdentifyOptions{}.max_sigma_com_vertical_m);
+  EXPECT_FALSE(r.robust.com.value[2].has_value());
+  EXPECT_NE(r.robust.com.reason.find("too coarse"), std::string::npos) << r.robust.com.reason;
 }
 
 TEST(Identify, OneVertexWithMassPriorTheComFollows) {
   const models::Scenario sc = one_vertex_scenario();
   IdentifyOptions opt = quasi();
+  opt.max_sigma_com_vertical_m = 0.0;  // the height is coarse here (~2 cm); this test follows the prior into it
   opt.mass_prior = MassPrior{kTrueMass_kg, 0.02};
   const IdentifySummary r = identify_object(paper_log(noisy(14), sc), sc, opt);
   ASSERT_TRUE(r.robust.mass.identifiable);

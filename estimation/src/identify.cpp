@@ -247,6 +247,8 @@ std::string IdentifyOptions::validate() const {
     return "tolerances must be positive";
   if (hampel_half_window < 1) return "the spike filter needs a half window of at least 1 sample";
   if (!(block_s > 0.0)) return "the sandwich block length must be positive";
+  if (!(max_sigma_mass_share >= 0.0) || !(max_sigma_com_horizontal_m >= 0.0) || !(max_sigma_com_vertical_m >= 0.0))
+    return "the reporting precision limits must be 0 (off) or positive";
   if (!(contact_offset_sigma_m > 0.0)) return "the contact offset prior must be positive";
   if (!(tare_clearance_m > 0.0)) return "the tare clearance must be positive";
   if (!(com_margin_m >= 0.0)) return "the CoM margin must be 0 or positive";
@@ -825,31 +827,59 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     Eigen::VectorXd gm = Eigen::VectorXd::Zero(p);
     gm(0) = 1.0;
     sol.mass.std = std::sqrt(std::max(0.0, variance(gm, C_plain)));
-    sol.mass.identifiable = sol.mass.std < opt.undetermined_share * M_ref && th(0) > 0.0;
-    if (sol.mass.identifiable) {
+    const bool mass_determined = sol.mass.std < opt.undetermined_share * M_ref && th(0) > 0.0;
+    sol.mass.identifiable = mass_determined;
+    sol.mass_fit_kg = mass_determined ? th(0) : kNaN;
+    // Determined but too coarse to report (the CoM below still needs only a determined mass).
+    const double mass_limit = opt.max_sigma_mass_share * std::abs(th(0));
+    const bool mass_precise = !(opt.max_sigma_mass_share > 0.0) || sol.mass.std <= mass_limit;
+    if (sol.mass.identifiable && mass_precise) {
       sol.mass.value = th(0);
       sol.mass.reason = "determined by " + mass_sources;
+    } else if (sol.mass.identifiable) {
+      sol.mass.identifiable = false;
+      sol.mass.reason = "determined by " + mass_sources + ", but to sigma " + fmt(sol.mass.std) + " kg, above the " +
+                        fmt(mass_limit) + " kg (" + fmt(100.0 * opt.max_sigma_mass_share) +
+                        " %) a reported mass needs (max_sigma_mass_share)";
     } else {
       sol.mass.reason = th(0) > 0.0 ? mass_missing + " (sigma " + fmt(sol.mass.std) + " kg)"
                                     : "the fit's mass is not positive: the model does not fit this log";
     }
     sol.com.identifiable = true;
+    std::vector<int> coarse;  // determined components too coarse to report
     for (int k = 0; k < 3; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       Eigen::VectorXd gc = Eigen::VectorXd::Zero(p);
       gc(0) = -th(1 + k) / (th(0) * th(0));
       gc(1 + k) = 1.0 / th(0);
       sol.com.std[kk] = std::sqrt(std::max(0.0, variance(gc, C_plain)));
-      const bool ok = sol.mass.identifiable && sol.com.std[kk] < opt.undetermined_share * L_ref;
+      const bool determined = mass_determined && sol.com.std[kk] < opt.undetermined_share * L_ref;
+      const double limit = k < 2 ? opt.max_sigma_com_horizontal_m : opt.max_sigma_com_vertical_m;
+      const bool precise = !(limit > 0.0) || sol.com.std[kk] <= limit;
+      const bool ok = determined && precise;
+      if (determined && !precise) coarse.push_back(k);
       sol.com.component_identifiable[kk] = ok;
       if (ok) sol.com.value[kk] = th(1 + k) / th(0);
       sol.com.identifiable = sol.com.identifiable && ok;
     }
+    std::string coarse_why;
+    for (int k : coarse) {
+      const double limit = k < 2 ? opt.max_sigma_com_horizontal_m : opt.max_sigma_com_vertical_m;
+      coarse_why += std::string(coarse_why.empty() ? "" : "; ") + "c_" + "xyz"[k] + " to sigma " +
+                    fmt(1e3 * sol.com.std[static_cast<std::size_t>(k)]) + " mm, above the " + fmt(1e3 * limit) +
+                    " mm a reported " + (k < 2 ? "horizontal" : "vertical") + " CoM needs";
+    }
     sol.com.reason = sol.com.identifiable ? "c = (M c) / M, both determined"
-                     : !sol.mass.identifiable
+                     : !mass_determined
                          ? "needs the mass: " + sol.mass.reason
+                     : !coarse.empty() && coarse.size() == static_cast<std::size_t>(
+                                              std::count(sol.com.component_identifiable.begin(),
+                                                         sol.com.component_identifiable.end(), false))
+                         ? "determined, but too coarse to report: " + coarse_why +
+                               " (max_sigma_com_horizontal_m, max_sigma_com_vertical_m)"
                          : "a component leaves no moment in this log (the object was not turned about an axis that "
-                           "moves it): its sigma exceeds half the object's size";
+                           "moves it): its sigma exceeds half the object's size" +
+                               (coarse.empty() ? std::string() : "; " + coarse_why);
     sol.first_moments.clear();
     for (const auto& [v, count] : vertex_samples) {
       FirstMoment fm;
@@ -916,7 +946,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   out.sigma_inflation = inflation;
 
   // The correlation of x = (M, c) (delta method on the sandwich), for the bounds.
-  if (out.robust.mass.identifiable) {
+  if (std::isfinite(out.robust.mass_fit_kg)) {
     Eigen::Matrix<double, 4, Eigen::Dynamic> Jx = Eigen::MatrixXd::Zero(4, p);
     Jx(0, 0) = 1.0;
     for (int k = 0; k < 3; ++k) {
@@ -937,11 +967,12 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
   Solution& sol = out.robust;
   const double M_ref = box.mass_kg;
   const Eigen::Vector3d half(0.5 * box.size_m.x(), 0.5 * box.size_m.y(), 0.5 * box.size_m.z());
-  if (sol.mass.identifiable) {
+  // The mass is bounded whenever the fit determined it, reported or not (too coarse).
+  if (sol.mass.value || std::isfinite(sol.mass_fit_kg)) {
     Eigen::Vector4d sd(sol.mass.std, sol.com.std[0], sol.com.std[1], sol.com.std[2]);
     sd = sd.cwiseMax(1e-300);
     const Eigen::Matrix4d Cx = sd.asDiagonal() * corr_x * sd.asDiagonal();
-    Eigen::Vector4d x0(*sol.mass.value, 0, 0, 0);
+    Eigen::Vector4d x0(sol.mass.value.value_or(sol.mass_fit_kg), 0, 0, 0);
     for (int k = 0; k < 3; ++k) x0(1 + k) = sol.com.value[static_cast<std::size_t>(k)].value_or(0.0);
     Eigen::Vector4d lo, hi;
     lo << 1e-6 * M_ref, -half.x() - opt.com_margin_m, -half.y() - opt.com_margin_m, -opt.com_margin_m;
@@ -985,7 +1016,7 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
       detail = std::string("the unconstrained ") + names[worst_k] + " = " + fmt(x0(worst_k)) + " is " + fmt(worst) +
                " sigma outside its bound [" + fmt(lo(worst_k)) + ", " + fmt(hi(worst_k)) + "]";
       if (worst <= opt.constraint_sigma && summary.IsSolutionUsable()) {
-        sol.mass.value = x[0];
+        if (sol.mass.value) sol.mass.value = x[0];
         for (int k = 0; k < 3; ++k)
           if (sol.com.component_identifiable[static_cast<std::size_t>(k)]) sol.com.value[static_cast<std::size_t>(k)] = x[1 + k];
         detail += "; within " + fmt(opt.constraint_sigma) + " sigma: reported the nearest physical answer";
@@ -1033,6 +1064,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
                             " mrad this fit tolerates): the errors in variables bias the mass and CoM beyond their "
                             "sigma. A smoother or faster pose log (or a fused estimate) is needed";
     for (Solution* sol : {&out.robust, &out.closed_form}) {
+      sol->mass_fit_kg = kNaN;
       sol->mass.value.reset();
       sol->mass.identifiable = false;
       sol->mass.reason = why;

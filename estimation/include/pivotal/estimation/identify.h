@@ -41,6 +41,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,6 +97,13 @@ struct IdentifyOptions {
   // Not identifiable: sigma above this share of the physical scale (nominal mass; the
   // object's largest size).
   double undetermined_share = 0.5;
+  // A determined quantity is reported only when it is precise enough to act on: 2.5 sigma
+  // within the accuracy a user plans a grasp and a balance with (5 % of the mass, 15 mm
+  // horizontally and 30 mm vertically for the CoM: issue 9). Coarser, it is null with its
+  // sigma and this reason, not a value whose interval spans a different object. 0 = off.
+  double max_sigma_mass_share = 0.02;
+  double max_sigma_com_horizontal_m = 0.006;
+  double max_sigma_com_vertical_m = 0.012;
   // The CoM must lie in the object's box grown by this margin, and M > 0; the unconstrained
   // estimate further out than constraint_sigma of its sigmas is a failed check and null.
   double com_margin_m = 0.0;
@@ -138,6 +146,9 @@ struct Solution {  // one estimator's answer
   std::vector<FirstMoment> first_moments;
   std::optional<VectorEstimate> bias_right, bias_left;
   std::vector<ContactOffset> contact_offsets;
+  // The fit's mass whether or not it is reported (the CoM needs a determined mass, not a
+  // reported one); NaN when not positive. Not in summary.json: mass.value is the answer.
+  double mass_fit_kg = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct IdentifySummary {

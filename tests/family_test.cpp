@@ -1,0 +1,285 @@
+// Issue 9's acceptance on the family of simulated boxes (tests/data/family): simulate each
+// box, then identify its mass and CoM as a user would (the CLI, default options) from
+//   - the full simulated trace (every column, 200 Hz),
+//   - a hardware-like log (tests/degrade.h defaults: no fo_*/vtx_*, 100 Hz, 1 % of rows
+//     lost, 1 mm / 0.5 deg pose noise, 0.5 N wrist noise, 1.5 N bias on the right f_z,
+//     +-2 ms timestamp jitter),
+//   - the same log with the orientation clean ("fused pose": a motion-capture rigid body
+//     filtered upstream or an IMU-aided pose), the case where identify reports values,
+//   - that log with 2 % of rows spiked (15 N .. 1e6 N, one of 1e150 N).
+// The truth is the scenario's own (the simulator builds the box from it). Each box is one
+// ctest (labelled `family`, ~10-30 s: its simulation); each writes its scores to the work
+// directory, and Family.Aggregate (a ctest fixture after all eight) judges what needs
+// all of them: the coverage of the 95 % intervals and how often a value is reported.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "degrade.h"
+#include "pivotal/models/scenario.h"
+#include "pivotal/models/trace.h"
+#include "support.h"
+
+namespace pivotal {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Acceptance 1 (full traces): mass within 3 %, CoM within 1 cm horizontally, 2 cm vertically.
+constexpr double kFullMassShare = 0.03, kFullComHorizontal_m = 0.01, kFullComVertical_m = 0.02;
+// Acceptance 2 (hardware logs): mass within 5 %, CoM within 1.5 cm horizontally, 3 cm
+// vertically, or null; never a reported value more than 4 sigma from the truth.
+constexpr double kLogMassShare = 0.05, kLogComHorizontal_m = 0.015, kLogComVertical_m = 0.03;
+constexpr double kMaxSigmas = 4.0;
+// Acceptance 3: spikes move a reported estimate by less than 2 of its (spike-free) sigmas.
+constexpr double kSpikeSigmas = 2.0;
+// The 95 % interval (1.96 sigma) covers the truth in at least 90 % of the components.
+constexpr double kZ95 = 1.959964, kMinCoverage = 0.90;
+
+const char* kBoxes[] = {"box_01", "box_02", "box_03", "box_04", "box_05", "box_06", "box_07", "box_08"};
+
+fs::path work_dir() { return fs::path(PIVOTAL_FAMILY_WORK); }
+
+struct Truth {
+  double mass_kg;
+  Eigen::Vector3d com_O;
+};
+
+Truth truth_of(const std::string& box) {
+  const auto sc = models::load_scenario(testing::source_path("tests/data/family/" + box + ".yaml"));
+  return {sc.object.mass_kg, sc.object.p_OOcm_O};
+}
+
+// One identification: exit code and, per quantity (M, c_x, c_y, c_z), value and sigma
+// when reported.
+struct Estimate {
+  int exit_code = -1;
+  std::array<std::optional<double>, 4> value;
+  std::array<double, 4> sigma{};
+  std::string mass_reason, com_reason;
+  json summary;
+};
+
+Estimate identify(const fs::path& log, const std::string& box, const fs::path& out) {
+  const auto r = testing::run_pivotal({"identify", log.string(), "--scenario",
+                                       testing::source_path("tests/data/family/" + box + ".yaml"), "--out",
+                                       out.string()});
+  Estimate e;
+  e.exit_code = r.exit_code;
+  if (!fs::exists(out / "summary.json")) {
+    ADD_FAILURE() << "no summary.json for " << log << ": " << r.err;
+    return e;
+  }
+  e.summary = json::parse(testing::read_file(out / "summary.json"));
+  const json& m = e.summary["mass_kg"];
+  const json& c = e.summary["com_m"];
+  if (!m["value"].is_null()) e.value[0] = m["value"].get<double>();
+  if (m["std"].is_number()) e.sigma[0] = m["std"].get<double>();
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    if (!c["value"][kk].is_null()) e.value[kk + 1] = c["value"][kk].get<double>();
+    if (c["std"][kk].is_number()) e.sigma[kk + 1] = c["std"][kk].get<double>();
+  }
+  e.mass_reason = m.value("reason", "");
+  e.com_reason = c.value("reason", "");
+  return e;
+}
+
+std::array<double, 4> truth_array(const Truth& t) { return {t.mass_kg, t.com_O.x(), t.com_O.y(), t.com_O.z()}; }
+
+// Errors and |error| / sigma of the reported quantities (null where not reported).
+json score(const Estimate& e, const Truth& t) {
+  const auto tr = truth_array(t);
+  json s = {{"exit", e.exit_code}, {"error", json::array()}, {"sigma", json::array()}};
+  for (std::size_t k = 0; k < 4; ++k) {
+    s["error"].push_back(e.value[k] ? json(*e.value[k] - tr[k]) : json());
+    s["sigma"].push_back(e.sigma[k]);
+  }
+  return s;
+}
+
+// A reported value within the accuracy and within kMaxSigmas; a null one with a reason.
+void expect_right_or_null(const Estimate& e, const Truth& t, double mass_share, double horizontal_m,
+                          double vertical_m, const std::string& what) {
+  const auto tr = truth_array(t);
+  const double limit[4] = {mass_share * t.mass_kg, horizontal_m, horizontal_m, vertical_m};
+  const char* names[4] = {"M", "c_x", "c_y", "c_z"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!e.value[k]) {
+      EXPECT_FALSE((k == 0 ? e.mass_reason : e.com_reason).empty()) << what << ": " << names[k] << " null without a reason";
+      continue;
+    }
+    const double err = *e.value[k] - tr[k];
+    EXPECT_LE(std::abs(err), limit[k]) << what << ": " << names[k] << " off by " << err << " (sigma " << e.sigma[k] << ")";
+    EXPECT_LE(std::abs(err), kMaxSigmas * e.sigma[k])
+        << what << ": " << names[k] << " off by " << err << " = " << err / e.sigma[k] << " sigma";
+  }
+}
+
+class Box : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Box, SimulateThenIdentify) {
+  const std::string box = GetParam();
+  const Truth truth = truth_of(box);
+  const fs::path dir = work_dir() / box;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  json scores;
+
+  // The simulation: its own checks (slip, grip) are pinned elsewhere (cli_test and the
+  // family README); here the trace is the data. It must run to the end without a fall.
+  const auto sim = testing::run_pivotal(
+      {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
+  ASSERT_TRUE(sim.exit_code == 0 || sim.exit_code == 1) << sim.err;
+  const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
+  ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
+  const fs::path full_trace = dir / "sim" / "trace.csv";
+
+  // Acceptance 1: the full trace.
+  {
+    const Estimate e = identify(full_trace, box, dir / "id_full");
+    EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
+    const auto tr = truth_array(truth);
+    ASSERT_TRUE(e.value[0]) << e.mass_reason;
+    EXPECT_NEAR(*e.value[0], truth.mass_kg, kFullMassShare * truth.mass_kg);
+    for (std::size_t k = 1; k < 4; ++k) ASSERT_TRUE(e.value[k]) << e.com_reason;
+    EXPECT_LE(std::hypot(*e.value[1] - tr[1], *e.value[2] - tr[2]), kFullComHorizontal_m);
+    EXPECT_NEAR(*e.value[3], tr[3], kFullComVertical_m);
+    scores["full"] = score(e, truth);
+  }
+
+  const auto sim_trace = models::read_trace_file(full_trace);
+  const auto seed = static_cast<std::uint64_t>(std::stoi(box.substr(4)));
+  const auto write_log = [&](const testing::DegradeOptions& o, const std::string& name) {
+    const fs::path p = dir / name;
+    models::write_trace_file(p, testing::degrade_to_hardware_log(sim_trace, o));
+    return p;
+  };
+
+  // Acceptance 2: the hardware log. 0.5 deg of orientation noise biases the fit beyond
+  // its sigma (errors in variables, measured: mass -5 %, CoM height -5 sigma), so the
+  // mass and the CoM are null with that reason and the orientation check fails: exit 1.
+  {
+    testing::DegradeOptions o;
+    o.seed = seed;
+    const Estimate e = identify(write_log(o, "hw.csv"), box, dir / "id_hw");
+    EXPECT_EQ(e.exit_code, 1);
+    EXPECT_FALSE(e.value[0]);
+    EXPECT_NE(e.mass_reason.find("orientation"), std::string::npos) << e.mass_reason;
+    expect_right_or_null(e, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "hardware log");
+    scores["hardware"] = score(e, truth);
+  }
+
+  // The same log with a clean orientation: values where the log determines them.
+  testing::DegradeOptions fused;
+  fused.seed = seed;
+  fused.orientation_noise_deg = 0.0;
+  const Estimate clean = identify(write_log(fused, "fused.csv"), box, dir / "id_fused");
+  EXPECT_EQ(clean.exit_code, 0) << clean.summary.dump().substr(0, 2000);
+  expect_right_or_null(clean, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "fused-pose log");
+  scores["fused"] = score(clean, truth);
+
+  // Acceptance 3: 2 % spikes and one 1e150 N on that log move nothing by 2 sigma. (Each
+  // degradation draws from its own stream: the noise, bias, jitter and drops are the same.)
+  {
+    testing::DegradeOptions o = fused;
+    o.spikes.enabled = true;
+    o.spikes.extreme = true;
+    const Estimate e = identify(write_log(o, "spiked.csv"), box, dir / "id_spiked");
+    EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
+    EXPECT_GT(e.summary["samples"]["excluded_spikes"].get<double>(), 0.0);
+    const char* names[4] = {"M", "c_x", "c_y", "c_z"};
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (!clean.value[k] || !e.value[k]) continue;
+      EXPECT_LE(std::abs(*e.value[k] - *clean.value[k]), kSpikeSigmas * clean.sigma[k])
+          << names[k] << ": " << *clean.value[k] << " -> " << *e.value[k] << " (sigma " << clean.sigma[k] << ")";
+    }
+    expect_right_or_null(e, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "spiked log");
+    scores["spiked"] = score(e, truth);
+  }
+
+  std::ofstream(dir / "scores.json") << scores.dump(1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Family, Box, ::testing::ValuesIn(kBoxes),
+                         [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+
+json scores_of(const std::string& box) {
+  const fs::path p = work_dir() / box / "scores.json";
+  if (!fs::exists(p)) return json();
+  return json::parse(testing::read_file(p));
+}
+
+TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
+  int covered = 0, components = 0, fused_mass = 0, fused_horizontal = 0, boxes = 0;
+  for (const char* box : kBoxes) {
+    const json s = scores_of(box);
+    ASSERT_FALSE(s.is_null()) << box << ": no scores (its Family ctest failed or did not run)";
+    ++boxes;
+    for (std::size_t k = 0; k < 4; ++k) {
+      ASSERT_FALSE(s["full"]["error"][k].is_null()) << box;
+      ++components;
+      if (std::abs(s["full"]["error"][k].get<double>()) <= kZ95 * s["full"]["sigma"][k].get<double>()) ++covered;
+    }
+    if (!s["fused"]["error"][0].is_null()) ++fused_mass;
+    for (std::size_t k = 1; k < 3; ++k)
+      if (!s["fused"]["error"][k].is_null()) ++fused_horizontal;
+  }
+  EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
+  // What the fused-pose logs report (measured 2026-12-15: the mass in 6 of 8 boxes, box_01's
+  // and box_08's sigmas being above 2 % of it; the horizontal CoM in 16 of 16; the CoM height
+  // in none, its sigma 1.7-5 cm without a force plate and a contact point). A regression to
+  // null fails.
+  EXPECT_GE(fused_mass, 6);
+  EXPECT_GE(fused_horizontal, 15);
+}
+
+TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
+  // Acceptance 4: box_01 rests on its far edge after the set-down (t > 13.2 s in its
+  // simulation). Identify on only that, from a log with the force plate's force but not
+  // its centre of pressure (vtx_*, which would fix the point along the edge): the far
+  // edge runs along the object's y axis, so no moment about it involves c_y. It is null
+  // with its reason, the mass (the plate's vertical balance) is reported, never exit 3.
+  // (Doubt, in the issue's note: c_x is reported here 23 mm off at 4.5 sigma; the box rests
+  // on its far-right corner with the hands pressing down 7 N, and the edge-line model
+  // leaves c_x confounded with the hands' moments and the edge's offset.)
+  const fs::path trace = work_dir() / "box_01" / "sim" / "trace.csv";
+  ASSERT_TRUE(fs::exists(trace)) << "Family.box_01 must run first";
+  const auto tr = models::read_trace_file(trace);
+  models::Trace tail;
+  std::vector<std::size_t> kept;
+  for (std::size_t c = 0; c < tr.names.size(); ++c)
+    if (tr.names[c].rfind("vtx_", 0) != 0) {
+      tail.add_column(tr.names[c]);
+      kept.push_back(c);
+    }
+  const auto& t = tr.column("t");
+  std::vector<double> row(kept.size());
+  for (std::size_t i = 0; i < tr.rows(); ++i) {
+    if (t[i] < 13.3) continue;
+    for (std::size_t c = 0; c < kept.size(); ++c) row[c] = tr.columns[kept[c]][i];
+    tail.append_row(row.data(), row.size());
+  }
+  const fs::path dir = work_dir() / "one_edge";
+  fs::create_directories(dir);
+  models::write_trace_file(dir / "tail.csv", tail);
+  const Estimate e = identify(dir / "tail.csv", "box_01", dir / "id");
+  EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
+  EXPECT_EQ(e.summary["samples"]["edge_contact"].get<double>(), e.summary["samples"]["used"].get<double>());
+  ASSERT_TRUE(e.value[0]) << e.mass_reason;
+  EXPECT_NEAR(*e.value[0], 2.0, kMaxSigmas * e.sigma[0]);
+  EXPECT_FALSE(e.value[2]) << "c_y along the edge";
+  // Only the floor plate's dynamic rows and the priors touch c_y (measured sigma 8.5 cm):
+  // null as undetermined or as too coarse, named either way.
+  EXPECT_TRUE(e.com_reason.find("leaves no moment") != std::string::npos ||
+              e.com_reason.find("c_y to sigma") != std::string::npos)
+      << e.com_reason;
+}
+
+}  // namespace
+}  // namespace pivotal
