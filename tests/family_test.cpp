@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -161,16 +162,15 @@ TEST_P(Box, SimulateThenIdentify) {
     return p;
   };
 
-  // Acceptance 2: the hardware log. 0.5 deg of orientation noise biases the fit beyond
-  // its sigma (errors in variables, measured: mass -5 %, CoM height -5 sigma), so the
-  // mass and the CoM are null with that reason and the orientation check fails: exit 1.
+  // Acceptance 2: the hardware log. 0.5 deg of orientation noise would bias plain least
+  // squares far beyond its sigma (errors in variables, measured: mass -5 % at -6 sigma);
+  // the split-sample instruments remove the bias, at the price of a wider sigma.
   {
     testing::DegradeOptions o;
     o.seed = seed;
     const Estimate e = identify(write_log(o, "hw.csv"), box, dir / "id_hw");
-    EXPECT_EQ(e.exit_code, 1);
-    EXPECT_FALSE(e.value[0]);
-    EXPECT_NE(e.mass_reason.find("orientation"), std::string::npos) << e.mass_reason;
+    EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
+    EXPECT_TRUE(e.summary["model"]["errors_in_variables"].get<std::string>().find("instruments") != std::string::npos);
     expect_right_or_null(e, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "hardware log");
     scores["hardware"] = score(e, truth);
   }
@@ -216,7 +216,7 @@ json scores_of(const std::string& box) {
 }
 
 TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
-  int covered = 0, components = 0, fused_mass = 0, fused_horizontal = 0, boxes = 0;
+  int covered = 0, components = 0, fused_mass = 0, fused_horizontal = 0, hw_mass = 0, hw_horizontal = 0, boxes = 0;
   for (const char* box : kBoxes) {
     const json s = scores_of(box);
     ASSERT_FALSE(s.is_null()) << box << ": no scores (its Family ctest failed or did not run)";
@@ -229,13 +229,22 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
     if (!s["fused"]["error"][0].is_null()) ++fused_mass;
     for (std::size_t k = 1; k < 3; ++k)
       if (!s["fused"]["error"][k].is_null()) ++fused_horizontal;
+    if (!s["hardware"]["error"][0].is_null()) ++hw_mass;
+    for (std::size_t k = 1; k < 3; ++k)
+      if (!s["hardware"]["error"][k].is_null()) ++hw_horizontal;
   }
+  std::cout << "reported: fused mass " << fused_mass << "/8, horizontal CoM " << fused_horizontal
+            << "/16; hardware mass " << hw_mass << "/8, horizontal CoM " << hw_horizontal << "/16\n";
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
   // What the fused-pose logs report (measured 2026-12-15: the mass in 6 of 8 boxes, box_01's
   // and box_08's sigmas being above 2 % of it; the horizontal CoM in 16 of 16; the CoM height
   // in none, its sigma 1.7-5 cm without a force plate and a contact point). A regression to
   // null fails.
   EXPECT_GE(fused_mass, 6);
+  // The hardware logs (0.5 deg orientation noise, the instruments' wider sigma; measured:
+  // the mass in 3 of 8, sigma 2.1-4.1 % elsewhere; the horizontal CoM in 16 of 16).
+  EXPECT_GE(hw_mass, 3);
+  EXPECT_GE(hw_horizontal, 15);
   EXPECT_GE(fused_horizontal, 15);
 }
 

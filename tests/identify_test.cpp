@@ -9,6 +9,7 @@
 #include "pivotal/models/error.h"
 #include <nlohmann/json.hpp>
 
+#include "degrade.h"
 #include "support.h"
 #include "synthetic.h"
 
@@ -296,6 +297,53 @@ TEST(Identify, VerticalHandBiasesAreIndistinguishableFromMass) {
   ASSERT_TRUE(p.robust.com.component_identifiable[0] && p.robust.com.component_identifiable[2]) << p.null_space_note;
   EXPECT_NEAR(p.robust.com.value[0].value(), kTrueCom_O.x(), kComHorizontal_m);
   EXPECT_NEAR(p.robust.com.value[2].value(), kTrueCom_O.z(), kComVertical_m);
+}
+
+TEST(Identify, OrientationNoiseIsErrorsInVariablesAndTheInstrumentsRemoveTheBias) {
+  // A log whose only defect is motion-capture orientation noise (1 deg per axis and
+  // sample, tests/degrade.h), 200 Hz. The attitude and the rates enter the regressors, so
+  // plain least squares is biased beyond its own sigma; the split-sample instruments (the
+  // even rows' pose fit against the odd rows') are not. Seeds fixed.
+  testing::SyntheticOptions so = noisy(23);
+  so.spike_fraction = 0.0;
+  so.floor_force = false;
+  const models::Trace clean = paper_log(so);
+  testing::DegradeOptions d;
+  d.drop_simulator_columns = false;
+  d.rate_hz = 0.0;
+  d.drop_fraction = 0.0;
+  d.position_noise_m = 0.0;
+  d.force_noise_N = 0.0;
+  d.couple_noise_Nm = 0.0;
+  d.bias_right_N.setZero();
+  d.time_jitter_s = 0.0;
+  d.orientation_noise_deg = 1.0;
+  d.seed = 23;
+  const models::Trace log = testing::degrade_to_hardware_log(clean, d);
+  IdentifyOptions plain = quasi();
+  plain.errors_in_variables = false;
+  plain.max_orientation_noise_plain_rad = 1.0;  // report it anyway, to measure the bias
+  plain.max_sigma_mass_share = plain.max_sigma_com_horizontal_m = plain.max_sigma_com_vertical_m = 0.0;
+  IdentifyOptions iv = plain;
+  iv.errors_in_variables = true;
+  const IdentifySummary a = identify_object(log, models::paper_scenario(), plain);
+  const IdentifySummary b = identify_object(log, models::paper_scenario(), iv);
+  ASSERT_TRUE(a.robust.mass.value && b.robust.mass.value);
+  EXPECT_TRUE(b.instruments);
+  EXPECT_NEAR(b.orientation_noise_rad, M_PI / 180.0, 0.1 * M_PI / 180.0);  // the scatter estimate, within 10 %
+  const double z_plain = (*a.robust.mass.value - kTrueMass_kg) / a.robust.mass.std;
+  const double z_iv = (*b.robust.mass.value - kTrueMass_kg) / b.robust.mass.std;
+  // Attenuation: the plain fit's mass is low (measured -2.2 %, -2.7 sigma), the
+  // instruments' is not (measured -0.15 %, -0.2 sigma).
+  constexpr double kPlainBiasAtLeast = 0.015, kIvErrorAtMost = 0.005;
+  EXPECT_LT(*a.robust.mass.value - kTrueMass_kg, -kPlainBiasAtLeast * kTrueMass_kg) << z_plain;
+  EXPECT_LT(std::abs(*b.robust.mass.value - kTrueMass_kg), kIvErrorAtMost * kTrueMass_kg) << z_iv;
+  EXPECT_LT(std::abs(z_iv), 2.0) << "instruments: " << *b.robust.mass.value << " +- " << b.robust.mass.std;
+  for (int k = 0; k < 3; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    ASSERT_TRUE(b.robust.com.value[kk]);
+    EXPECT_LT(std::abs(*b.robust.com.value[kk] - kTrueCom_O[k]), 3.0 * b.robust.com.std[kk]) << k;
+  }
 }
 
 TEST(Identify, EstimatesTheHandForceNoise) {

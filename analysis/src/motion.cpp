@@ -34,7 +34,20 @@ Eigen::Matrix3d exp_map(const Eigen::Vector3d& phi) {
 
 }  // namespace
 
-ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
+namespace {
+ObjectMotion fit_motion(const models::Trace& tr, const MotionOptions& opt, int parity);
+}
+
+ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) { return fit_motion(tr, opt, -1); }
+
+ObjectMotion object_motion_half(const models::Trace& tr, int parity, const MotionOptions& opt) {
+  return fit_motion(tr, opt, parity == 0 ? 0 : 1);
+}
+
+namespace {
+
+// parity -1: every row; 0 or 1: only the rows of that index parity enter the fits.
+ObjectMotion fit_motion(const models::Trace& tr, const MotionOptions& opt, int parity) {
   const std::size_t n = tr.rows();
   const auto& t = tr.column("t");
   const double* c[7];
@@ -63,38 +76,53 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
     if (rhi < i + 1) rhi = i + 1;
     while (hi < n && t[hi] <= t[i] + w) ++hi;
     while (rhi < n && t[rhi] <= t[i] + wr) ++rhi;
-    const Eigen::Matrix3d R_i = q[i].toRotationMatrix();
+    // The anchor: the centre row, or with a parity its nearest row of that parity.
+    std::size_t a = i;
+    if (parity >= 0 && static_cast<int>(i % 2) != parity) a = i > 0 ? i - 1 : i + 1;
+    if (a >= n) continue;
+    const auto use = [&](std::size_t j) { return parity < 0 || static_cast<int>(j % 2) == parity; };
+    const Eigen::Matrix3d R_i = q[a].toRotationMatrix();
     m.R_WO[i] = R_i;
-    m.p_WO[i] = p[i];
+    m.p_WO[i] = p[a];
     const long side = opt.min_samples_per_side;
-    const bool enough = static_cast<long>(i - lo) >= side && static_cast<long>(hi - i - 1) >= side &&
-                        static_cast<long>(i - rlo) >= side + 1 && static_cast<long>(rhi - i - 1) >= side + 1;
+    const auto count = [&](std::size_t from, std::size_t to) {
+      long c = 0;
+      for (std::size_t j = from; j < to; ++j) c += use(j) ? 1 : 0;
+      return c;
+    };
+    const bool enough = parity < 0 ? static_cast<long>(i - lo) >= side && static_cast<long>(hi - i - 1) >= side &&
+                                         static_cast<long>(i - rlo) >= side + 1 && static_cast<long>(rhi - i - 1) >= side + 1
+                                   : count(lo, i) >= side && count(i + 1, hi) >= side && count(rlo, i) >= side + 1 &&
+                                         count(i + 1, rhi) >= side + 1;
     if (!enough) continue;
-    // Rotation vectors about the centre sample over the wide window (the narrow one is inside it).
-    const Eigen::Quaterniond qi_inv = q[i].conjugate();
+    // Rotation vectors about the anchor over the wide window (the narrow one is inside it).
+    const Eigen::Quaterniond qi_inv = q[a].conjugate();
     phi.resize(rhi - rlo);
-    for (std::size_t j = rlo; j < rhi; ++j) phi[j - rlo] = log_map(qi_inv * q[j]);
+    for (std::size_t j = rlo; j < rhi; ++j)
+      if (use(j)) phi[j - rlo] = log_map(qi_inv * q[j]);
     // The pose: a quadratic over the narrow window, time in units of its half width.
     {
       Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
       Eigen::Matrix<double, 3, 6> B = Eigen::Matrix<double, 3, 6>::Zero();
       for (std::size_t j = lo; j < hi; ++j) {
+        if (!use(j)) continue;
         const double d = (t[j] - t[i]) / w;
         const Eigen::Vector3d x(1.0, d, d * d);
         N.noalias() += x * x.transpose();
         Eigen::Matrix<double, 1, 6> y;
         y.head<3>() = phi[j - rlo].transpose();
-        y.tail<3>() = (p[j] - p[i]).transpose();
+        y.tail<3>() = (p[j] - p[a]).transpose();
         B.noalias() += x * y;
       }
       const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
       const Eigen::Matrix<double, 3, 6> C = ldlt.solve(B);
       m.R_WO[i] = R_i * exp_map(C.block<1, 3>(0, 0).transpose());
-      m.p_WO[i] = p[i] + C.block<1, 3>(0, 3).transpose();
-      const std::size_t cnt = hi - lo;
+      m.p_WO[i] = p[a] + C.block<1, 3>(0, 3).transpose();
+      const std::size_t cnt = static_cast<std::size_t>(count(lo, hi));
       if (cnt > 3) {
         double rss = 0.0;
         for (std::size_t j = lo; j < hi; ++j) {
+          if (!use(j)) continue;
           const double d = (t[j] - t[i]) / w;
           const Eigen::Vector3d x(1.0, d, d * d);
           rss += (phi[j - rlo] - C.block<3, 3>(0, 0).transpose() * x).squaredNorm();
@@ -108,12 +136,13 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
       Eigen::Matrix<double, 5, 5> N = Eigen::Matrix<double, 5, 5>::Zero();
       Eigen::Matrix<double, 5, 6> B = Eigen::Matrix<double, 5, 6>::Zero();
       for (std::size_t j = rlo; j < rhi; ++j) {
+        if (!use(j)) continue;
         const double d = (t[j] - t[i]) / wr, d2 = d * d;
         const V5 x(1.0, d, d2, d2 * d, d2 * d2);
         N.noalias() += x * x.transpose();
         Eigen::Matrix<double, 1, 6> y;
         y.head<3>() = phi[j - rlo].transpose();
-        y.tail<3>() = (p[j] - p[i]).transpose();
+        y.tail<3>() = (p[j] - p[a]).transpose();
         B.noalias() += x * y;
       }
       const Eigen::Matrix<double, 5, 6> C = N.ldlt().solve(B);
@@ -132,5 +161,7 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
   }
   return m;
 }
+
+}  // namespace
 
 }  // namespace pivotal::analysis

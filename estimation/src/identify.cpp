@@ -247,6 +247,8 @@ std::string IdentifyOptions::validate() const {
     return "tolerances must be positive";
   if (hampel_half_window < 1) return "the spike filter needs a half window of at least 1 sample";
   if (!(block_s > 0.0)) return "the sandwich block length must be positive";
+  if (!(max_orientation_noise_rad > 0.0) || !(max_orientation_noise_plain_rad > 0.0))
+    return "the orientation noise limits must be positive";
   if (!(max_sigma_mass_share >= 0.0) || !(max_sigma_com_horizontal_m >= 0.0) || !(max_sigma_com_vertical_m >= 0.0))
     return "the reporting precision limits must be 0 (off) or positive";
   if (!(contact_offset_sigma_m > 0.0)) return "the contact offset prior must be positive";
@@ -303,6 +305,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
 
   // ---- the object's motion and contact ----
   const analysis::ObjectMotion motion = analysis::object_motion(log, opt.motion);
+  // Errors in variables: the pose from the even and from the odd rows (independent noise).
+  out.instruments = opt.errors_in_variables;
+  analysis::ObjectMotion split[2];
+  if (out.instruments)
+    for (int h = 0; h < 2; ++h) split[h] = analysis::object_motion_half(log, h, opt.motion);
   const analysis::ContactSeries contact =
       analysis::classify_contact_series(box, t, motion.R_WO, motion.p_WO, opt.contact);
 
@@ -384,6 +391,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
   std::vector<Sample> samples;
   samples.reserve(n);
+  std::vector<Sample> halves[2];  // errors in variables: samples[q] with each half's pose
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
   const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
@@ -394,7 +402,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       ++out.excluded_penetrating;
       continue;
     }
-    if (!motion.valid[i]) {
+    if (!motion.valid[i] || (out.instruments && !(split[0].valid[i] && split[1].valid[i]))) {
       ++out.excluded_motion;
       continue;
     }
@@ -489,6 +497,19 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
     out.used[i] = true;
     samples.push_back(s);
+    if (out.instruments) {
+      // The same sample with the pose of each half: its regressors carry independent noise.
+      for (int h = 0; h < 2; ++h) {
+        Sample sh = s;
+        sh.R = split[h].R_WO[i];
+        sh.p_WO = split[h].p_WO[i];
+        sh.w = split[h].w_W[i];
+        sh.al = split[h].alpha_W[i];
+        sh.a = split[h].a_WO[i];
+        set_geometry(sh);
+        halves[h].push_back(sh);
+      }
+    }
   }
   out.samples_used = samples.size();
   out.timing.select_s = lap();
@@ -545,16 +566,29 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
     bv.setZero();
-    for (const auto& s : samples) {
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
-      const int k = r.m + r.f;
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const Sample& s = samples[q];
       const double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
       int gc[13];
       for (int j = 0; j < 13; ++j) gc[j] = global_col(j, s, L);
-      const auto A = r.A.topRows(k);
-      const Eigen::Matrix<double, 13, 13> AtA = A.transpose() * A;
-      const Eigen::Matrix<double, 13, 1> Atc = A.transpose() * r.c.head(k);
+      Eigen::Matrix<double, 13, 13> AtA;
+      Eigen::Matrix<double, 13, 1> Atc;
+      if (out.instruments) {
+        // Symmetrised instruments: (A_b^T A_a + A_a^T A_b) / 2 and (A_b^T c_a + A_a^T c_b) / 2.
+        const Rows ra = rows_of(halves[0][q], lin, g, opt.dynamics, sigma_m, sigma_f);
+        const Rows rb = rows_of(halves[1][q], lin, g, opt.dynamics, sigma_m, sigma_f);
+        const int k = ra.m + ra.f;
+        const auto Aa = ra.A.topRows(k), Ab = rb.A.topRows(k);
+        AtA = 0.5 * (Ab.transpose() * Aa + Aa.transpose() * Ab);
+        Atc = 0.5 * (Ab.transpose() * ra.c.head(k) + Aa.transpose() * rb.c.head(k));
+      } else {
+        const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+        const int k = r.m + r.f;
+        const auto A = r.A.topRows(k);
+        AtA = A.transpose() * A;
+        Atc = A.transpose() * r.c.head(k);
+      }
       for (int a = 0; a < 13; ++a) {
         if (gc[a] < 0) continue;
         bv(gc[a]) -= wgt * Atc(a);
@@ -719,7 +753,15 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
         if (gc[j] >= 0) x(j) = theta(gc[j]);
       }
       const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
-      const Eigen::Matrix<double, 13, 1> score = s.weight * (r.A.topRows(k).transpose() * res);
+      Eigen::Matrix<double, 13, 1> score = s.weight * (r.A.topRows(k).transpose() * res);
+      if (out.instruments) {
+        // The instruments' estimating function: (A_b^T r_a + A_a^T r_b) / 2.
+        const std::size_t q = static_cast<std::size_t>(&s - samples.data());
+        const Rows ra = rows_of(halves[0][q], lin, g, opt.dynamics, sigma_m, sigma_f);
+        const Rows rb = rows_of(halves[1][q], lin, g, opt.dynamics, sigma_m, sigma_f);
+        const Eigen::VectorXd res_a = ra.A.topRows(k) * x + ra.c.head(k), res_b = rb.A.topRows(k) * x + rb.c.head(k);
+        score = s.weight * 0.5 * (rb.A.topRows(k).transpose() * res_a + ra.A.topRows(k).transpose() * res_b);
+      }
       for (int j = 0; j < 13; ++j)
         if (gc[j] >= 0) gb(gc[j]) += score(j);
       series.push_back(std::sqrt(s.weight) * res(0));
@@ -1051,18 +1093,21 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
   Eigen::Matrix4d corr = Eigen::Matrix4d::Identity();
   IdentifySummary out = identify_core(log, sc, opt, corr);
-  // Errors in variables: the logged orientation enters the regressors (the gravity
-  // moment's lever, the rates), and its noise biases the fit far beyond its own sigma
-  // (measured on the simulated paper trace: 0.05 deg per sample pulls the CoM height
-  // down 2 sigma, 0.5 deg by 5 sigma and the mass by 7; SIMEX and a corrected score
-  // were tried and did not remove it). Above the level where the bias stays inside the
-  // reported sigma, the mass and the CoM are not reported: null, with the reason.
-  if (out.orientation_noise_rad > opt.max_orientation_noise_rad) {
+  // Errors in variables: the logged orientation enters the regressors (the attitude in
+  // the gravity moment, the rates in the inertial terms). Plain least squares is biased
+  // by its noise far beyond its own sigma (the family's hardware logs at 0.5 deg: mass
+  // -5 % at -6 sigma; SIMEX and a corrected score were tried and did not remove it); the
+  // split-sample instruments (IdentifyOptions::errors_in_variables) do, up to the level
+  // where the half-rate pose fits stop following the motion. Above the limit of the
+  // estimator in use the mass and the CoM are not reported: null, with the reason.
+  const double orientation_limit = out.instruments ? opt.max_orientation_noise_rad : opt.max_orientation_noise_plain_rad;
+  if (out.orientation_noise_rad > orientation_limit) {
     const std::string why = "the logged orientation scatters by " + fmt(out.orientation_noise_rad * 1e3) +
                             " mrad per sample about its smoothed path (more than the " +
-                            fmt(opt.max_orientation_noise_rad * 1e3) +
+                            fmt(orientation_limit * 1e3) +
                             " mrad this fit tolerates): the errors in variables bias the mass and CoM beyond their "
-                            "sigma. A smoother or faster pose log (or a fused estimate) is needed";
+                            "sigma. A smoother or faster pose log (or a fused estimate) is needed" +
+                            std::string(out.instruments ? "" : "; errors_in_variables (the instruments) is off");
     for (Solution* sol : {&out.robust, &out.closed_form}) {
       sol->mass_fit_kg = kNaN;
       sol->mass.value.reset();
@@ -1080,7 +1125,7 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
       }
     }
     out.checks.push_back(make_check("identify: orientation noise of the log within what the fit tolerates",
-                                    out.orientation_noise_rad, Check::Relation::AtMost, opt.max_orientation_noise_rad,
+                                    out.orientation_noise_rad, Check::Relation::AtMost, orientation_limit,
                                     "rad", why));
   }
   apply_constraints(out, corr, sc.object, opt);

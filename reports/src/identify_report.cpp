@@ -78,7 +78,10 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
   s["tare"] = {{"right", tare(r.tare_right)}, {"left", tare(r.tare_left)}};
   s["model"] = {{"dynamics", r.dynamics},
                 {"orientation_noise_rad", num(r.orientation_noise_rad)},
-                {"max_orientation_noise_rad", num(options.max_orientation_noise_rad)},
+                {"max_orientation_noise_rad", num(r.instruments ? options.max_orientation_noise_rad
+                                                                : options.max_orientation_noise_plain_rad)},
+                {"errors_in_variables", r.instruments ? "split-sample instruments (even / odd rows' pose fits)"
+                                                      : "none (plain least squares)"},
                 {"motion_half_window_s", options.motion.half_window_s},
                 {"rate_half_window_s", options.motion.rate_half_window_s}};
   s["fit"] = {{"chi2_per_dof", num(r.chi2_per_dof)},

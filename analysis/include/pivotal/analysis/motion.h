@@ -52,4 +52,10 @@ struct ObjectMotion {
 /// The object's motion at every row of a trace with the object pose columns.
 ObjectMotion object_motion(const models::Trace& trace, const MotionOptions& options = {});
 
+/// The same, fitted on only the rows of one parity (row index % 2 == parity: 0 or 1) and
+/// evaluated at every row's time. The even and odd estimates carry independent pose
+/// noise: the identification uses one as the instrument of the other (errors in
+/// variables). Each fit needs min_samples_per_side rows of its parity on each side.
+ObjectMotion object_motion_half(const models::Trace& trace, int parity, const MotionOptions& options = {});
+
 }  // namespace pivotal::analysis

@@ -66,10 +66,19 @@ struct IdentifyOptions {
   analysis::ContactOptions contact;      // which samples are single-vertex / edge contact
   analysis::MotionOptions motion;        // the smoothing differentiator of the pose
   bool dynamics = true;                  // Newton-Euler terms; false: the quasi-static balance
+  // Errors in variables: the pose enters the regressors (the attitude in the gravity
+  // moment, the rates in the inertial terms), and its noise biases plain least squares far
+  // beyond its sigma (measured on the family: 0.5 deg per sample, mass -5 % at -6 sigma,
+  // CoM height -5 sigma). With split-sample instruments the normal equations pair the rows
+  // built from the even rows' pose fit with those from the odd rows' (independent noise):
+  // E[A_odd^T A_even] = A^T A, so the noise no longer biases. Off: plain least squares.
+  bool errors_in_variables = true;
   // Above this orientation noise of the log (rad per sample, estimated from the scatter
-  // about the pose fits) the mass and CoM are null: see identify.cpp. 0.3 mrad: a
-  // simulated pose scatters by ~1e-5 rad; at 0.87 mrad the bias already reaches 2 sigma.
-  double max_orientation_noise_rad = 3e-4;
+  // about the pose fits) the mass and CoM are null. With the instruments: 2 deg (0.035 rad),
+  // beyond which the half-rate fits' noise (~10 mrad smoothed) swamps a 5 deg incline; without
+  // them 0.3 mrad (at 0.87 mrad the bias already reaches 2 sigma).
+  double max_orientation_noise_rad = 0.035;
+  double max_orientation_noise_plain_rad = 3e-4;
   // Optionally leave out samples whose object angular acceleration (smoothed pose) exceeds
   // this (rad/s^2). 0: every sample (the dynamics are in the model).
   double max_angular_acceleration_radps2 = 0.0;
@@ -182,6 +191,7 @@ struct IdentifySummary {
   std::size_t sandwich_blocks = 0;
   double sigma_inflation = 1.0;  // reported sigma / least-squares sigma, largest over the quantities
   double orientation_noise_rad = 0.0;     // of the logged pose, per axis
+  bool instruments = false;               // errors in variables: split-sample instruments used
   std::vector<double> singular_values;  // of the physically scaled Jacobian (sqrt of the information), descending
   int null_space_dimension = 0;        // directions determined only by the weak priors
   std::string null_space_note;
