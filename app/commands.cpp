@@ -115,7 +115,7 @@ constexpr double kIdentifyComVertical_m = 0.02;
 // Appends a stage's checks to the run's, their names prefixed with the stage.
 void append_prefixed(std::vector<Check>& to, const std::string& stage, const std::vector<Check>& checks) {
   for (Check c : checks) {
-    c.name = stage + ": " + c.name;
+    if (c.name.rfind(stage + ": ", 0) != 0) c.name = stage + ": " + c.name;  // identify's own are prefixed
     to.push_back(std::move(c));
   }
 }
@@ -222,15 +222,18 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
                                    "share",
                                    est.mass.value ? "|identified - simulated| / simulated mass"
                                                   : "not identifiable from the simulated log: " + est.mass.reason));
-    const bool com_known = est.com.value[0] && est.com.value[1] && est.com.value[2];
-    Eigen::Vector3d e = Eigen::Vector3d::Constant(kNaN);
-    if (com_known) e = Eigen::Vector3d(*est.com.value[0], *est.com.value[1], *est.com.value[2]) - sc.object.p_OOcm_O;
+    // Horizontal and vertical apart: the log may determine one and not the other.
+    const bool horizontal_known = est.com.value[0] && est.com.value[1];
+    const bool vertical_known = est.com.value[2].has_value();
+    const Eigen::Vector3d& c_sim = sc.object.p_OOcm_O;
+    const double e_h = horizontal_known ? std::hypot(*est.com.value[0] - c_sim.x(), *est.com.value[1] - c_sim.y()) : kNaN;
+    const double e_v = vertical_known ? std::abs(*est.com.value[2] - c_sim.z()) : kNaN;
     const std::string unknown = "not identifiable from the simulated log: " + est.com.reason;
-    id_checks.push_back(make_check("CoM against the simulated object, horizontal", e.head<2>().norm(), R::AtMost,
+    id_checks.push_back(make_check("CoM against the simulated object, horizontal", e_h, R::AtMost,
                                    kIdentifyComHorizontal_m, "m",
-                                   com_known ? "|identified - simulated| in the object's x-y" : unknown));
-    id_checks.push_back(make_check("CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
-                                   kIdentifyComVertical_m, "m", com_known ? "|identified - simulated| in z_O" : unknown));
+                                   horizontal_known ? "|identified - simulated| in the object's x-y" : unknown));
+    id_checks.push_back(make_check("CoM against the simulated object, vertical", e_v, R::AtMost, kIdentifyComVertical_m,
+                                   "m", vertical_known ? "|identified - simulated| in z_O" : unknown));
     append_prefixed(checks, "identify", id_checks);
     stages.push_back(reports::stage_that_ran("identify", {"residuals.csv"}, id_checks));
   } catch (const InputError& e) {
