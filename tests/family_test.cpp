@@ -242,8 +242,8 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   // null fails.
   EXPECT_GE(fused_mass, 6);
   // The hardware logs (0.5 deg orientation noise, the instruments' wider sigma; measured:
-  // the mass in 3 of 8, sigma 2.1-4.1 % elsewhere; the horizontal CoM in 16 of 16).
-  EXPECT_GE(hw_mass, 3);
+  // the mass in 2 of 8, sigma above 2 % elsewhere; the horizontal CoM in 16 of 16).
+  EXPECT_GE(hw_mass, 2);
   EXPECT_GE(hw_horizontal, 15);
   EXPECT_GE(fused_horizontal, 15);
 }
@@ -254,9 +254,9 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   // its centre of pressure (vtx_*, which would fix the point along the edge): the far
   // edge runs along the object's y axis, so no moment about it involves c_y. It is null
   // with its reason, the mass (the plate's vertical balance) is reported, never exit 3.
-  // (Doubt, in the note: c_x is reported here 23 mm off at 4.5 sigma; the box rests
-  // on its far-right corner with the hands pressing down 7 N, and the edge-line model
-  // leaves c_x confounded with the hands' moments and the edge's offset.)
+  // c_x is confounded with the edge's contact offset; only the box's small rocking, over a
+  // 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t quantile), speaks to it. Before that
+  // factor it was reported 23 mm off at 4.5 sigma; now null, too coarse (sigma 3 cm).
   const fs::path trace = work_dir() / "box_01" / "sim" / "trace.csv";
   ASSERT_TRUE(fs::exists(trace)) << "Family.box_01 must run first";
   const auto tr = models::read_trace_file(trace);
@@ -283,6 +283,11 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   ASSERT_TRUE(e.value[0]) << e.mass_reason;
   EXPECT_NEAR(*e.value[0], 2.0, kMaxSigmas * e.sigma[0]);
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
+  for (std::size_t k = 1; k < 4; ++k) {  // what is reported is right
+    if (e.value[k]) {
+      EXPECT_LE(std::abs(*e.value[k] - truth_array(truth_of("box_01"))[k]), kMaxSigmas * e.sigma[k]) << k;
+    }
+  }
   // Only the floor plate's dynamic rows and the priors touch c_y (measured sigma 8.5 cm):
   // null as undetermined or as too coarse, named either way.
   EXPECT_TRUE(e.com_reason.find("leaves no moment") != std::string::npos ||

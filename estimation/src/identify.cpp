@@ -47,6 +47,18 @@ constexpr double kConvergence = 1e-5;  // 30 mg mm on the paper box (3.6e-5 kg m
 // this many lags (samples).
 constexpr std::size_t kMaxAutocorrelationLag = 2000;
 
+// The 97.5 % quantile of Student's t with `dof` degrees of freedom (table to 30, then
+// the Cornish-Fisher expansion about the normal's 1.959964, good to 1e-4 beyond 30).
+double student_t_975(int dof) {
+  static const double table[30] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                   2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                   2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof < 1) return std::numeric_limits<double>::infinity();
+  if (dof <= 30) return table[dof - 1];
+  const double z = 1.959964, v = static_cast<double>(dof);
+  return z + (z * z * z + z) / (4 * v) + (5 * std::pow(z, 5) + 16 * z * z * z + 3 * z) / (96 * v * v);
+}
+
 void init_logging() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -723,7 +735,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
   const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
   const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
-  Eigen::MatrixXd meat = Eigen::MatrixXd(prior_prec.asDiagonal());
+  Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(p, p);  // the data's blocks (the prior is added below)
   std::vector<double> series;  // the weighted whitened residual, first moment row of each sample (time order)
   series.reserve(samples.size());
   double chi2 = 0.0;
@@ -790,9 +802,16 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     out.autocorrelation_time = tau;
   }
   const double G = static_cast<double>(out.sandwich_blocks);
-  const Eigen::MatrixXd cov_sandwich = Hinv * meat * Hinv * (G > 1 ? G / (G - 1) : 1.0);
+  // The data's covariance is itself estimated from G blocks (G - 1 degrees of freedom):
+  // its share of the reported variance is scaled so that value +- 1.96 sigma is the t
+  // interval, t_0.975(G - 1). A short log is honest this way: 2 blocks give x6.5 in sigma,
+  // 12 blocks x1.12, 100 blocks x1.01. The priors' share is known, not scaled.
+  const double t_scale = std::pow(student_t_975(std::max(1, static_cast<int>(G) - 1)) / 1.959964, 2);
+  out.sigma_small_sample_factor = std::sqrt(t_scale);
+  const Eigen::MatrixXd cov_sandwich =
+      Hinv * (Eigen::MatrixXd(prior_prec.asDiagonal()) + meat * (t_scale * (G > 1 ? G / (G - 1) : 1.0))) * Hinv;
   const Eigen::MatrixXd cov_inflated = [&] {
-    const Eigen::MatrixXd Hi = H / out.autocorrelation_time + Eigen::MatrixXd(prior_prec.asDiagonal());
+    const Eigen::MatrixXd Hi = H / (out.autocorrelation_time * t_scale) + Eigen::MatrixXd(prior_prec.asDiagonal());
     const Eigen::MatrixXd His = scale.asDiagonal() * Hi * scale.asDiagonal();
     return Eigen::MatrixXd(scale.asDiagonal() * His.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal());
   }();
@@ -862,8 +881,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     if (C_plain) return double(gr.transpose() * (*C_plain) * gr);
     const double vi = gr.transpose() * cov_inflated * gr, vs = gr.transpose() * cov_sandwich * gr;
     const double vl = gr.transpose() * Hinv * gr;
-    if (vl > 0) inflation = std::max(inflation, std::sqrt(std::max(vi, vs) / vl));
-    return std::max(vi, vs);
+    const double v = std::max(vi, vs);
+    if (vl > 0) inflation = std::max(inflation, std::sqrt(v / vl));
+    return v;
   };
   const auto fill = [&](Solution& sol, const Eigen::VectorXd& th, const Eigen::MatrixXd* C_plain) {
     Eigen::VectorXd gm = Eigen::VectorXd::Zero(p);

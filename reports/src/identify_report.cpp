@@ -90,8 +90,10 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
               {"sandwich_blocks", r.sandwich_blocks},
               {"block_s", options.block_s},
               {"sigma_inflation", num(r.sigma_inflation)},
+              {"sigma_small_sample_factor", num(r.sigma_small_sample_factor)},
               {"sigma_rule", "the larger of the least-squares sigma inflated by the residuals' autocorrelation time and "
-                             "the block sandwich over block_s blocks"}};
+                             "the block sandwich over block_s blocks, times t_0.975(blocks - 1) / 1.96 (the sandwich is estimated "
+                             "from that many blocks)"}};
   {
     nlohmann::json co = nlohmann::json::array();
     for (const auto& c : r.robust.contact_offsets)

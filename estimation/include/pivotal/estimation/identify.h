@@ -190,6 +190,7 @@ struct IdentifySummary {
   double chi2_per_dof = 0.0, residual_lag1_autocorrelation = 0.0, autocorrelation_time = 1.0;
   std::size_t sandwich_blocks = 0;
   double sigma_inflation = 1.0;  // reported sigma / least-squares sigma, largest over the quantities
+  double sigma_small_sample_factor = 1.0;  // t_0.975(G - 1) / 1.96 for G sandwich blocks (in sigma_inflation)
   double orientation_noise_rad = 0.0;     // of the logged pose, per axis
   bool instruments = false;               // errors in variables: split-sample instruments used
   std::vector<double> singular_values;  // of the physically scaled Jacobian (sqrt of the information), descending
