@@ -88,6 +88,25 @@ TEST(Identify, NoiseFreeLogIsExact) {
   EXPECT_NEAR(*r.closed_form.mass.value, kTrueMass_kg, kSmoothedExactMass_kg);
 }
 
+TEST(Identify, DynamicLogNeedsTheInertia) {
+  // A noise-free log whose hands also supply the object's inertial wrench (the planner's
+  // quintic steps, peak ~0.5 rad/s^2): with the Newton-Euler model identify returns the
+  // truth up to the smoothing differentiator; the quasi-static model misses it.
+  testing::SyntheticOptions o;
+  o.true_mass_kg = kTrueMass_kg;
+  o.true_com_O = kTrueCom_O;
+  o.dynamics = true;
+  IdentifyOptions nd = quasi(), dyn = quasi();
+  dyn.dynamics = true;
+  const IdentifySummary with = identify_object(paper_log(o), models::paper_scenario(), dyn);
+  const IdentifySummary without = identify_object(paper_log(o), models::paper_scenario(), nd);
+  expect_exact(with.robust);
+  // The inertia's share on this slow sequence (measured: CoM height +1.3 mm, mass +1.3 g):
+  // the quasi-static fit is off by more than three times the smoothing's own error.
+  ASSERT_TRUE(without.robust.com.value[2]);
+  EXPECT_GT(std::abs(*without.robust.com.value[2] - kTrueCom_O.z()), 3 * kSmoothedExactCom_m);
+}
+
 TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   // Palms exert couples besides their forces: 0.15 N m each about the face normal, as the
   // simulated palms do. Logged, the identification is exact again; left out, the CoM

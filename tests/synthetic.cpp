@@ -48,6 +48,23 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
   const double half = sc.robot.stance_width_m / 2;
 
   const models::Trace pose = models::plan_trace(plan);
+  // The object's rates (world): angular velocity and acceleration, the CoM's acceleration.
+  const std::size_t n_rows = plan.t_s.size();
+  std::vector<Eigen::Vector3d> w(n_rows, Eigen::Vector3d::Zero()), al(n_rows, Eigen::Vector3d::Zero()),
+      ag(n_rows, Eigen::Vector3d::Zero());
+  if (o.dynamics && n_rows >= 3) {
+    const auto com_at = [&](std::size_t i) { return Eigen::Vector3d(plan.p_WO[i] + plan.R_WO[i] * com_O); };
+    for (std::size_t i = 1; i + 1 < n_rows; ++i) {
+      const double dt = plan.t_s[i + 1] - plan.t_s[i - 1];
+      const Eigen::AngleAxisd d(plan.R_WO[i + 1] * plan.R_WO[i - 1].transpose());
+      w[i] = d.angle() * d.axis() / dt;
+      const double h1 = plan.t_s[i] - plan.t_s[i - 1], h2 = plan.t_s[i + 1] - plan.t_s[i];
+      ag[i] = 2.0 * ((com_at(i + 1) - com_at(i)) / h2 - (com_at(i) - com_at(i - 1)) / h1) / (h1 + h2);
+    }
+    for (std::size_t i = 1; i + 1 < n_rows; ++i) al[i] = (w[i + 1] - w[i - 1]) / (plan.t_s[i + 1] - plan.t_s[i - 1]);
+  }
+  const Eigen::Vector3d s2 = sc.object.size_m.cwiseProduct(sc.object.size_m);
+  const Eigen::Matrix3d J_c_O = M / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y()).asDiagonal();
   std::vector<double> row;
   for (std::size_t i = 0; i < plan.t_s.size(); ++i) {
     const Eigen::Matrix3d& R = plan.R_WO[i];
@@ -72,13 +89,15 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
       contact = v;
       Eigen::Matrix<double, 3, 6> A;
       A << skew(pR + pL - 2 * v), skew(pR - pL);
-      const Eigen::Vector3d b = -(pg - v).cross(Mg) - tR - tL;
+      const Eigen::Matrix3d J_W = R * J_c_O * R.transpose();
+      const Eigen::Vector3d inertial = J_W * al[i] + w[i].cross(J_W * w[i]) + (pg - v).cross(M * ag[i]);
+      const Eigen::Vector3d b = inertial - (pg - v).cross(Mg) - tR - tL;
       const Eigen::Matrix<double, 6, 1> x = A.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV).solve(b);
       l = x.head<3>();
       d = x.tail<3>();
     }
     const Eigen::Vector3d fR = o.grip_N * n + l + d, fL = -o.grip_N * n + l - d;
-    const Eigen::Vector3d f_floor = -(fR + fL + Mg);
+    const Eigen::Vector3d f_floor = M * ag[i] - (fR + fL + Mg);
     // Balance control: the CoM that puts p_s at the soles' midpoint (inverse of eqs. 4-5 derived).
     const double sum_fz = fR.z() + fL.z();
     const double cx = (sole_mid.x() * (W + sum_fz) + pR.z() * fR.x() + pL.z() * fL.x() - pR.x() * fR.z() - pL.x() * fL.z()) / W;

@@ -40,6 +40,12 @@ struct SyntheticOptions {
   // geometric vertex (world, horizontal); logged as vtx_* when log_contact_point.
   Eigen::Vector2d contact_offset_W = Eigen::Vector2d::Zero();
   bool log_contact_point = false;
+  // Newton-Euler: the hands (or, on a face, the floor) also supply the object's inertial
+  // wrench, d/dt of its momentum about the vertex: J_c alpha + w x J_c w + (p_g - v) x M a_g,
+  // and the floor M a_g. Rates by central differences of the exact planner pose (5 ms:
+  // errors ~1e-5 of the rates). J_c: the uniform box of the scenario's size with the true
+  // mass (what identify assumes). false: quasi-static, as the planner's motion were slow.
+  bool dynamics = false;
 };
 
 models::Trace synthetic_trace(const models::Scenario& scenario, const models::Plan& plan, const SyntheticOptions& options);
