@@ -5,6 +5,13 @@
 // per test. Scores are errors against that truth.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
+#include "pivotal/analysis/motion.h"
 #include "pivotal/estimation/identify.h"
 #include "pivotal/models/error.h"
 #include <nlohmann/json.hpp>
@@ -405,6 +412,159 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCli{"quasi_static_negative", {"--quasi-static", "-1"}, false, "expected a positive angular acceleration"},
                       BadCli{"quasi_static_not_a_number", {"--quasi-static", "fast"}, false, "expected a positive angular acceleration"}),
     [](const ::testing::TestParamInfo<BadCli>& i) { return std::string(i.param.label); });
+
+
+// ---- the fast kernels against the direct algorithms they replace ----
+namespace speed {
+
+// The direct smoothing differentiator (analysis/src/motion.cpp before the speed work):
+// a log map per window sample by atan2, the normal equations by outer products.
+Eigen::Vector3d log_map_direct(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d v = q.vec();
+  const double s = v.norm();
+  const double w = q.w();
+  if (s < 1e-300) return Eigen::Vector3d::Zero();
+  return (w < 0 ? -1.0 : 1.0) * (2.0 * std::atan2(s, std::abs(w)) / s) * v;
+}
+
+analysis::ObjectMotion motion_direct(const models::Trace& tr, const analysis::MotionOptions& opt) {
+  const std::size_t n = tr.rows();
+  const auto& t = tr.column("t");
+  std::vector<Eigen::Quaterniond> q(n);
+  std::vector<Eigen::Vector3d> p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i] = Eigen::Quaterniond(tr.column("obj_qw")[i], tr.column("obj_qx")[i], tr.column("obj_qy")[i],
+                              tr.column("obj_qz")[i])
+               .normalized();
+    p[i] = Eigen::Vector3d(tr.column("obj_x")[i], tr.column("obj_y")[i], tr.column("obj_z")[i]);
+  }
+  analysis::ObjectMotion m;
+  m.R_WO.resize(n);
+  m.p_WO.resize(n);
+  m.w_W.assign(n, Eigen::Vector3d::Zero());
+  m.alpha_W.assign(n, Eigen::Vector3d::Zero());
+  m.a_WO.assign(n, Eigen::Vector3d::Zero());
+  m.valid.assign(n, false);
+  std::vector<double> scatter;
+  const double w = opt.half_window_s, wr = opt.rate_half_window_s;
+  std::size_t lo = 0, hi = 0, rlo = 0, rhi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (t[lo] < t[i] - w) ++lo;
+    while (t[rlo] < t[i] - wr) ++rlo;
+    if (hi < i + 1) hi = i + 1;
+    if (rhi < i + 1) rhi = i + 1;
+    while (hi < n && t[hi] <= t[i] + w) ++hi;
+    while (rhi < n && t[rhi] <= t[i] + wr) ++rhi;
+    const Eigen::Matrix3d R_i = q[i].toRotationMatrix();
+    m.R_WO[i] = R_i;
+    m.p_WO[i] = p[i];
+    const long side = opt.min_samples_per_side;
+    if (!(static_cast<long>(i - lo) >= side && static_cast<long>(hi - i - 1) >= side &&
+          static_cast<long>(i - rlo) >= side + 1 && static_cast<long>(rhi - i - 1) >= side + 1))
+      continue;
+    std::vector<Eigen::Vector3d> phi(rhi - rlo);
+    for (std::size_t j = rlo; j < rhi; ++j) phi[j - rlo] = log_map_direct(q[i].conjugate() * q[j]);
+    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 6> B = Eigen::Matrix<double, 3, 6>::Zero();
+    for (std::size_t j = lo; j < hi; ++j) {
+      const double d = (t[j] - t[i]) / w;
+      const Eigen::Vector3d x(1.0, d, d * d);
+      N += x * x.transpose();
+      Eigen::Matrix<double, 1, 6> y;
+      y << phi[j - rlo].transpose(), (p[j] - p[i]).transpose();
+      B += x * y;
+    }
+    const Eigen::Matrix<double, 3, 6> C = N.ldlt().solve(B);
+    const Eigen::Vector3d c0 = C.block<1, 3>(0, 0).transpose();
+    m.R_WO[i] = R_i * Eigen::AngleAxisd(c0.norm(), c0.normalized()).toRotationMatrix();
+    m.p_WO[i] = p[i] + C.block<1, 3>(0, 3).transpose();
+    if (hi - lo > 3) {
+      double rss = 0.0;
+      for (std::size_t j = lo; j < hi; ++j) {
+        const double d = (t[j] - t[i]) / w;
+        rss += (phi[j - rlo] - C.block<3, 3>(0, 0).transpose() * Eigen::Vector3d(1.0, d, d * d)).squaredNorm();
+      }
+      scatter.push_back(rss / (3.0 * static_cast<double>(hi - lo - 3)));
+    }
+    Eigen::Matrix<double, 5, 5> N5 = Eigen::Matrix<double, 5, 5>::Zero();
+    Eigen::Matrix<double, 5, 6> B5 = Eigen::Matrix<double, 5, 6>::Zero();
+    for (std::size_t j = rlo; j < rhi; ++j) {
+      const double d = (t[j] - t[i]) / wr;
+      const Eigen::Matrix<double, 5, 1> x(1.0, d, d * d, d * d * d, d * d * d * d);
+      N5 += x * x.transpose();
+      Eigen::Matrix<double, 1, 6> y;
+      y << phi[j - rlo].transpose(), (p[j] - p[i]).transpose();
+      B5 += x * y;
+    }
+    const Eigen::Matrix<double, 5, 6> C5 = N5.ldlt().solve(B5);
+    m.w_W[i] = R_i * C5.block<1, 3>(1, 0).transpose() / wr;
+    m.alpha_W[i] = R_i * (2.0 * C5.block<1, 3>(2, 0).transpose() / (wr * wr));
+    m.a_WO[i] = 2.0 * C5.block<1, 3>(2, 3).transpose() / (wr * wr);
+    m.valid[i] = true;
+  }
+  std::nth_element(scatter.begin(), scatter.begin() + static_cast<long>(scatter.size() / 2), scatter.end());
+  m.orientation_noise_rad = std::sqrt(scatter[scatter.size() / 2]);
+  return m;
+}
+
+// A tumbling pose: rotation rates up to `rate` rad/s about a wandering axis (relative
+// rotations in the +-0.4 s window from a few degrees to beyond the series' 28 deg, so
+// both branches of the log map run), 2 ms timestamp jitter, 1 % dropped rows, pose noise.
+models::Trace tumbling_log(double rate, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  models::Trace tr;
+  for (const char* c : {"t", "obj_x", "obj_y", "obj_z", "obj_qw", "obj_qx", "obj_qy", "obj_qz"}) tr.add_column(c);
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const double dt = 0.005;
+  for (int i = 0; i < 1500; ++i) {
+    const double ti = i * dt;
+    const Eigen::Vector3d axis(std::sin(0.7 * ti), std::cos(0.3 * ti), 0.5);
+    q = q * Eigen::Quaterniond(Eigen::AngleAxisd(rate * std::sin(0.9 * ti) * dt, axis.normalized()));
+    q.normalize();
+    if (uni(rng) < 0.01) continue;
+    Eigen::Quaterniond qn = q * Eigen::Quaterniond(Eigen::AngleAxisd(
+                                    1e-3 * noise(rng), Eigen::Vector3d(noise(rng), noise(rng), noise(rng)).normalized()));
+    const double sign = uni(rng) < 0.5 ? -1.0 : 1.0;  // the double cover: q and -q are the same pose
+    const std::array<double, 8> row = {ti + 2e-3 * (uni(rng) - 0.5) * 2.0, 0.3 * std::sin(ti) + 1e-3 * noise(rng),
+                                       0.1 * ti * ti, 0.5 + 1e-3 * noise(rng), sign * qn.w(), sign * qn.x(),
+                                       sign * qn.y(), sign * qn.z()};
+    tr.append_row(row);
+  }
+  return tr;
+}
+
+double rel(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(1e-300, std::max(a.norm(), b.norm()));
+}
+
+TEST(IdentifySpeed, FastMotionFitEqualsTheDirectFitOnJitteredTimestamps) {
+  // The fast fit differs from the direct one only in rounding (the log map's series vs
+  // atan2, the normal equations' sums as dot products, 1/w as a product): a few ulp per
+  // step, amplified by the condition number of the quartic's normal equations, 350 on a
+  // full window and 2.5e5 on the one-sided windows at a log's ends (4 samples on one side,
+  // 80 on the other): 2.5e5 x 80 terms x 1.1e-16 = 2.2e-9 at worst. A wrong fit is off by
+  // far more (the series' first correction, r / 3, is 2e-2 at the end of its range).
+  constexpr double kRoundingRel = 2.2e-9;
+  for (const double rate : {0.5, 3.0, 12.0}) {
+    const models::Trace tr = tumbling_log(rate, 7);
+    const analysis::MotionOptions opt;
+    const analysis::ObjectMotion fast = analysis::object_motion(tr, opt);
+    const analysis::ObjectMotion direct = motion_direct(tr, opt);
+    ASSERT_EQ(fast.valid, direct.valid);
+    for (std::size_t i = 0; i < tr.rows(); ++i) {
+      ASSERT_LT(rel(fast.R_WO[i], direct.R_WO[i]), kRoundingRel) << "rate " << rate << " row " << i;
+      ASSERT_LT(rel(fast.p_WO[i], direct.p_WO[i]), kRoundingRel) << "rate " << rate << " row " << i;
+      ASSERT_LT(rel(fast.w_W[i], direct.w_W[i]), kRoundingRel) << "rate " << rate << " row " << i;
+      ASSERT_LT(rel(fast.alpha_W[i], direct.alpha_W[i]), kRoundingRel) << "rate " << rate << " row " << i;
+      ASSERT_LT(rel(fast.a_WO[i], direct.a_WO[i]), kRoundingRel) << "rate " << rate << " row " << i;
+    }
+    EXPECT_NEAR(fast.orientation_noise_rad, direct.orientation_noise_rad, kRoundingRel * direct.orientation_noise_rad);
+  }
+}
+
+}  // namespace speed
 
 }  // namespace
 }  // namespace pivotal::estimation

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace pivotal::analysis {
@@ -16,20 +17,90 @@ std::string MotionOptions::validate() const {
 
 namespace {
 
-// Rotation vector of a unit quaternion (the shorter way round).
-Eigen::Vector3d log_map(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d v = q.vec();
-  const double s = v.norm();
-  const double w = q.w();
-  if (s < 1e-300) return Eigen::Vector3d::Zero();
-  const double angle = 2.0 * std::atan2(s, std::abs(w));
-  return (w < 0 ? -1.0 : 1.0) * (angle / s) * v;
-}
-
 Eigen::Matrix3d exp_map(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
   if (a < 1e-300) return Eigen::Matrix3d::Identity();
   return Eigen::AngleAxisd(a, phi / a).toRotationMatrix();
+}
+
+// atan(x) / x as a series in r = x^2, for r <= kSeriesMaxR: the alternating Taylor
+// series sum_n (-r)^n / (2n + 1); after 13 terms the remainder is below
+// r^13 / 27 = 8e-18, under the half ulp of the result (~1), so this is as exact as
+// atan2 (within a few ulp, from the rounding of the Horner steps).
+constexpr double kSeriesMaxR = 1.0 / 16.0;  // |x| <= 1/4: relative rotations up to 28 deg
+inline double atan_over_x(double r) {
+  double f = 1.0 / 25.0;
+  f = 1.0 / 23.0 - r * f;
+  f = 1.0 / 21.0 - r * f;
+  f = 1.0 / 19.0 - r * f;
+  f = 1.0 / 17.0 - r * f;
+  f = 1.0 / 15.0 - r * f;
+  f = 1.0 / 13.0 - r * f;
+  f = 1.0 / 11.0 - r * f;
+  f = 1.0 / 9.0 - r * f;
+  f = 1.0 / 7.0 - r * f;
+  f = 1.0 / 5.0 - r * f;
+  f = 1.0 / 3.0 - r * f;
+  return 1.0 - r * f;
+}
+
+
+// The rotation vectors of conj(q_i) q_j for a run of q_j (components as columns): for
+// each, 2 atan2(|v|, |w|) v / |v|, the shorter way round. Two passes: a branch-free one
+// the compiler vectorises (the series, one division), then the rare relative rotations
+// beyond the series' range (r > kSeriesMaxR, or not finite) again by atan2. r is scratch.
+void relative_rotation_vectors(double w0, double x0, double y0, double z0, const double* __restrict qw,
+                               const double* __restrict qx, const double* __restrict qy,
+                               const double* __restrict qz, std::size_t m, double* __restrict phx,
+                               double* __restrict phy, double* __restrict phz, double* __restrict r) {
+  const double aw = w0, ax = -x0, ay = -y0, az = -z0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double rw = aw * qw[j] - ax * qx[j] - ay * qy[j] - az * qz[j];
+    const double rx = aw * qx[j] + ax * qw[j] + ay * qz[j] - az * qy[j];
+    const double ry = aw * qy[j] + ay * qw[j] + az * qx[j] - ax * qz[j];
+    const double rz = aw * qz[j] + az * qw[j] + ax * qy[j] - ay * qx[j];
+    const double s2 = rx * rx + ry * ry + rz * rz;
+    const double ia = 1.0 / std::abs(rw);
+    const double rj = s2 * ia * ia;  // x^2, x = |v| / |w|
+    // angle / |v| = 2 atan(x) / |v| = 2 (atan(x) / x) / |w|.
+    const double k = 2.0 * atan_over_x(rj) * ia;
+    const double ks = rw < 0 ? -k : k;
+    phx[j] = ks * rx;
+    phy[j] = ks * ry;
+    phz[j] = ks * rz;
+    r[j] = rj;
+  }
+  for (std::size_t j = 0; j < m; ++j) {
+    if (r[j] <= kSeriesMaxR) continue;  // false for NaN too: atan2 decides
+    const double rw = aw * qw[j] - ax * qx[j] - ay * qy[j] - az * qz[j];
+    const double rx = aw * qx[j] + ax * qw[j] + ay * qz[j] - az * qy[j];
+    const double ry = aw * qy[j] + ay * qw[j] + az * qx[j] - ax * qz[j];
+    const double rz = aw * qz[j] + az * qw[j] + ax * qy[j] - ay * qx[j];
+    const double s = std::sqrt(rx * rx + ry * ry + rz * rz);
+    double k = 0.0;
+    if (!(s < 1e-300)) k = (rw < 0 ? -1.0 : 1.0) * 2.0 * std::atan2(s, std::abs(rw)) / s;
+    phx[j] = k * rx;
+    phy[j] = k * ry;
+    phz[j] = k * rz;
+  }
+}
+
+// The position differences from the centre sample and the powers d .. d^4 of the scaled
+// time d = (t_j - t_i) / w over a window (vectorised: no aliasing).
+void window_terms(const double* __restrict t, const double* __restrict px, const double* __restrict py,
+                  const double* __restrict pz, double ti, double pxi, double pyi, double pzi, double inv_w,
+                  std::size_t m, double* __restrict yx, double* __restrict yy, double* __restrict yz,
+                  double* __restrict d1, double* __restrict d2, double* __restrict d3, double* __restrict d4) {
+  for (std::size_t j = 0; j < m; ++j) {
+    yx[j] = px[j] - pxi;
+    yy[j] = py[j] - pyi;
+    yz[j] = pz[j] - pzi;
+    const double d = (t[j] - ti) * inv_w, dd = d * d;
+    d1[j] = d;
+    d2[j] = dd;
+    d3[j] = dd * d;
+    d4[j] = dd * dd;
+  }
 }
 
 }  // namespace
@@ -39,23 +110,35 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
   const auto& t = tr.column("t");
   const double* c[7];
   for (int k = 0; k < 7; ++k) c[k] = tr.column(models::kObjectPoseColumns[static_cast<std::size_t>(k)]).data();
-  std::vector<Eigen::Quaterniond> q(n);
-  std::vector<Eigen::Vector3d> p(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    q[i] = Eigen::Quaterniond(c[3][i], c[4][i], c[5][i], c[6][i]).normalized();
-    p[i] = Eigen::Vector3d(c[0][i], c[1][i], c[2][i]);
-  }
+  // The pose as columns (w, x, y, z, then the position), so that a window is a run of each.
+  std::vector<double> qw(n), qx(n), qy(n), qz(n), px(n), py(n), pz(n);
   ObjectMotion m;
   m.R_WO.resize(n);
   m.p_WO.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(c[3][i], c[4][i], c[5][i], c[6][i]).normalized();
+    qw[i] = q.w();
+    qx[i] = q.x();
+    qy[i] = q.y();
+    qz[i] = q.z();
+    px[i] = c[0][i];
+    py[i] = c[1][i];
+    pz[i] = c[2][i];
+    m.R_WO[i] = q.toRotationMatrix();
+    m.p_WO[i] = Eigen::Vector3d(px[i], py[i], pz[i]);
+  }
   m.w_W.assign(n, Eigen::Vector3d::Zero());
   m.alpha_W.assign(n, Eigen::Vector3d::Zero());
   m.a_WO.assign(n, Eigen::Vector3d::Zero());
   m.valid.assign(n, false);
   std::vector<double> scatter;  // residual variances about the pose fits
   const double w = opt.half_window_s, wr = opt.rate_half_window_s;
+  const double inv_wr = 1.0 / wr, narrow = wr / w;  // d (wide units) -> d (narrow units)
   std::size_t lo = 0, hi = 0, rlo = 0, rhi = 0;  // the windows [lo, hi), [rlo, rhi)
-  std::vector<Eigen::Vector3d> phi;
+  // Scratch over the wide window, reused: the rotation vectors, the position differences,
+  // the powers of the scaled time.
+  using Col = Eigen::Map<const Eigen::VectorXd>;
+  std::vector<double> buf;
   for (std::size_t i = 0; i < n; ++i) {
     while (t[lo] < t[i] - w) ++lo;
     while (t[rlo] < t[i] - wr) ++rlo;
@@ -63,58 +146,88 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
     if (rhi < i + 1) rhi = i + 1;
     while (hi < n && t[hi] <= t[i] + w) ++hi;
     while (rhi < n && t[rhi] <= t[i] + wr) ++rhi;
-    const Eigen::Matrix3d R_i = q[i].toRotationMatrix();
-    m.R_WO[i] = R_i;
-    m.p_WO[i] = p[i];
     const long side = opt.min_samples_per_side;
     const bool enough = static_cast<long>(i - lo) >= side && static_cast<long>(hi - i - 1) >= side &&
                         static_cast<long>(i - rlo) >= side + 1 && static_cast<long>(rhi - i - 1) >= side + 1;
     if (!enough) continue;
+    const std::size_t mw = rhi - rlo;
+    if (buf.size() < 14 * mw) buf.resize(14 * mw);
+    double* y[6] = {&buf[0], &buf[mw], &buf[2 * mw], &buf[3 * mw], &buf[4 * mw], &buf[5 * mw]};
+    double* dp[5] = {nullptr, &buf[6 * mw], &buf[7 * mw], &buf[8 * mw], &buf[9 * mw]};  // d^1 .. d^4
+    double* e = &buf[10 * mw];  // narrow-window scratch: dn, dn^2, residual
     // Rotation vectors about the centre sample over the wide window (the narrow one is inside it).
-    const Eigen::Quaterniond qi_inv = q[i].conjugate();
-    phi.resize(rhi - rlo);
-    for (std::size_t j = rlo; j < rhi; ++j) phi[j - rlo] = log_map(qi_inv * q[j]);
-    // The pose: a quadratic over the narrow window, time in units of its half width.
+    relative_rotation_vectors(qw[i], qx[i], qy[i], qz[i], &qw[rlo], &qx[rlo], &qy[rlo], &qz[rlo], mw, y[0], y[1],
+                              y[2], e);
+    window_terms(&t[rlo], &px[rlo], &py[rlo], &pz[rlo], t[i], px[i], py[i], pz[i], inv_wr, mw, y[3], y[4], y[5], dp[1],
+                 dp[2], dp[3], dp[4]);
+    const Eigen::Index n_w = static_cast<Eigen::Index>(mw);
+    const auto colw = [&](const double* a) { return Col(a, n_w); };
+    const Eigen::Matrix3d R_i = m.R_WO[i];
+    // The pose: a quadratic over the narrow window, time in units of its half width. Its
+    // sums are those of the wide window's powers over the narrow run, rescaled.
     {
-      Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-      Eigen::Matrix<double, 3, 6> B = Eigen::Matrix<double, 3, 6>::Zero();
-      for (std::size_t j = lo; j < hi; ++j) {
-        const double d = (t[j] - t[i]) / w;
-        const Eigen::Vector3d x(1.0, d, d * d);
-        N.noalias() += x * x.transpose();
-        Eigen::Matrix<double, 1, 6> y;
-        y.head<3>() = phi[j - rlo].transpose();
-        y.tail<3>() = (p[j] - p[i]).transpose();
-        B.noalias() += x * y;
+      const std::size_t off = lo - rlo, mn = hi - lo;
+      const Eigen::Index n_n = static_cast<Eigen::Index>(mn);
+      const auto coln = [&](const double* a) { return Col(a + off, n_n); };
+      const double s1 = narrow, s2 = narrow * narrow;
+      double S[5];
+      S[0] = static_cast<double>(mn);
+      S[1] = s1 * coln(dp[1]).sum();
+      S[2] = s2 * coln(dp[2]).sum();
+      S[3] = s1 * s2 * coln(dp[3]).sum();
+      S[4] = s2 * s2 * coln(dp[4]).sum();
+      Eigen::Matrix3d N;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) N(a, b) = S[a + b];
+      Eigen::Matrix<double, 3, 6> B;
+      for (int ch = 0; ch < 6; ++ch) {
+        B(0, ch) = coln(y[ch]).sum();
+        B(1, ch) = s1 * coln(y[ch]).dot(coln(dp[1]));
+        B(2, ch) = s2 * coln(y[ch]).dot(coln(dp[2]));
       }
       const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
       const Eigen::Matrix<double, 3, 6> C = ldlt.solve(B);
       m.R_WO[i] = R_i * exp_map(C.block<1, 3>(0, 0).transpose());
-      m.p_WO[i] = p[i] + C.block<1, 3>(0, 3).transpose();
-      const std::size_t cnt = hi - lo;
-      if (cnt > 3) {
-        double rss = 0.0;
-        for (std::size_t j = lo; j < hi; ++j) {
-          const double d = (t[j] - t[i]) / w;
-          const Eigen::Vector3d x(1.0, d, d * d);
-          rss += (phi[j - rlo] - C.block<3, 3>(0, 0).transpose() * x).squaredNorm();
+      m.p_WO[i] = Eigen::Vector3d(px[i], py[i], pz[i]) + C.block<1, 3>(0, 3).transpose();
+      if (mn > 3) {
+        double* dn = e;
+        double* dn2 = e + mw;
+        double* r = e + 2 * mw;
+        for (std::size_t j = 0; j < mn; ++j) {
+          dn[j] = dp[1][off + j] * s1;
+          dn2[j] = dn[j] * dn[j];
         }
-        scatter.push_back(rss / (3.0 * static_cast<double>(cnt - 3)));
+        double rss = 0.0;
+        for (int ch = 0; ch < 3; ++ch) {
+          const double c0 = C(0, ch), c1 = C(1, ch), c2 = C(2, ch);
+          const double* yc = y[ch] + off;
+          for (std::size_t j = 0; j < mn; ++j) r[j] = yc[j] - (c0 + c1 * dn[j] + c2 * dn2[j]);
+          rss += Col(r, n_n).squaredNorm();
+        }
+        scatter.push_back(rss / (3.0 * static_cast<double>(mn - 3)));
       }
     }
     // The rates: a quartic over the wide window.
     {
-      using V5 = Eigen::Matrix<double, 5, 1>;
-      Eigen::Matrix<double, 5, 5> N = Eigen::Matrix<double, 5, 5>::Zero();
-      Eigen::Matrix<double, 5, 6> B = Eigen::Matrix<double, 5, 6>::Zero();
-      for (std::size_t j = rlo; j < rhi; ++j) {
-        const double d = (t[j] - t[i]) / wr, d2 = d * d;
-        const V5 x(1.0, d, d2, d2 * d, d2 * d2);
-        N.noalias() += x * x.transpose();
-        Eigen::Matrix<double, 1, 6> y;
-        y.head<3>() = phi[j - rlo].transpose();
-        y.tail<3>() = (p[j] - p[i]).transpose();
-        B.noalias() += x * y;
+      double S[9];
+      S[0] = static_cast<double>(mw);
+      S[1] = colw(dp[1]).sum();
+      S[2] = colw(dp[2]).sum();
+      S[3] = colw(dp[3]).sum();
+      S[4] = colw(dp[4]).sum();
+      S[5] = colw(dp[2]).dot(colw(dp[3]));
+      S[6] = colw(dp[3]).squaredNorm();
+      S[7] = colw(dp[3]).dot(colw(dp[4]));
+      S[8] = colw(dp[4]).squaredNorm();
+      Eigen::Matrix<double, 5, 5> N;
+      for (int a = 0; a < 5; ++a)
+        for (int b = 0; b < 5; ++b) N(a, b) = S[a + b];
+      // Only the rows of the first and second derivative are used: B rows 0..4 for the
+      // rotation and the position's second derivative.
+      Eigen::Matrix<double, 5, 6> B;
+      for (int ch = 0; ch < 6; ++ch) {
+        B(0, ch) = colw(y[ch]).sum();
+        for (int k = 1; k < 5; ++k) B(k, ch) = colw(y[ch]).dot(colw(dp[k]));
       }
       const Eigen::Matrix<double, 5, 6> C = N.ldlt().solve(B);
       m.w_W[i] = R_i * C.block<1, 3>(1, 0).transpose() / wr;
