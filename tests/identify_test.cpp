@@ -11,6 +11,7 @@
 #include <cmath>
 #include <random>
 
+#include "../estimation/src/sliding_median.h"
 #include "pivotal/analysis/motion.h"
 #include "pivotal/estimation/identify.h"
 #include "pivotal/models/error.h"
@@ -561,6 +562,35 @@ TEST(IdentifySpeed, FastMotionFitEqualsTheDirectFitOnJitteredTimestamps) {
       ASSERT_LT(rel(fast.a_WO[i], direct.a_WO[i]), kRoundingRel) << "rate " << rate << " row " << i;
     }
     EXPECT_NEAR(fast.orientation_noise_rad, direct.orientation_noise_rad, kRoundingRel * direct.orientation_noise_rad);
+  }
+}
+
+TEST(IdentifySpeed, SlidingMedianIsTheOrderStatisticOfNthElement) {
+  // Exact: the same elements, so equality, not a tolerance. Ties and signed zeros included.
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> small(-3, 3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (const std::size_t hw : {1, 2, 5, 9}) {
+    std::vector<double> x(400);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = i % 3 == 0 ? small(rng) * 0.5 : (i % 7 == 0 ? -0.0 : g(rng));
+    detail::SlidingMedian win(2 * hw + 1);
+    for (std::size_t j = 0; j < std::min(x.size(), hw + 1); ++j) win.insert(x[j]);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (i > 0) {
+        if (i + hw < x.size()) win.insert(x[i + hw]);
+        if (i >= hw + 1) win.erase(x[i - hw - 1]);
+      }
+      std::vector<double> v(x.begin() + static_cast<long>(i >= hw ? i - hw : 0),
+                            x.begin() + static_cast<long>(std::min(x.size(), i + hw + 1)));
+      ASSERT_EQ(win.size(), v.size());
+      const auto mid = v.begin() + static_cast<long>(v.size() / 2);
+      std::nth_element(v.begin(), mid, v.end());
+      const double med = *mid;
+      for (double& e : v) e = std::abs(e - med);
+      std::nth_element(v.begin(), mid, v.end());
+      ASSERT_EQ(win.median(), med) << "hw " << hw << " i " << i;
+      ASSERT_EQ(win.median_abs_deviation(win.median()), *mid) << "hw " << hw << " i " << i;
+    }
   }
 }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "pivotal/models/error.h"
+#include "sliding_median.h"
 
 namespace pivotal::estimation {
 
@@ -107,6 +108,10 @@ std::string feature_name(int f) {
          std::string(models::to_string(static_cast<Vertex>(e[1])));
 }
 
+// Small dynamic-size matrices (a sample's 1-3 moment rows) with fixed storage: no heap.
+using Mat3Max = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+using Vec6Max = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 // One usable sample: the smoothed pose and motion, the moment point, the forces.
 struct Sample {
   std::size_t index = 0;
@@ -154,46 +159,82 @@ struct Rows {
   int m = 0, f = 0;
 };
 
-Rows rows_of(const Sample& s, const Linearisation& lin, const Eigen::Vector3d& g, bool dynamics, double sigma_m,
+// What a sample's rows are made of that no pass changes: the moment rows' regressors
+// premultiplied by the whitening W P (noise scale 1), and what the linearisation point
+// enters through. Computed once per sample, not once per pass.
+struct Fixed {
+  Eigen::Matrix<double, 3, 10> WA;  // W P [-r0 x ag, [ag]x R - [r0]x K, -[u_r]x, -[u_l]x]
+  Eigen::Vector3d Wc;               // W P (u_r x f_r + u_l x f_l + tau)
+  Eigen::Matrix3d WR;               // W P R: the inertial moment and the offsets' columns act through it
+  Eigen::Vector3d al_B, w_B;        // the rates in O (zero without dynamics)
+  Eigen::Matrix3d K, K_B;           // K h = alpha x R h + w x (w x R h); K_B = R^T K
+  Eigen::Vector3d ag, ag_B, fs_B;   // a - g, world and O; R^T (f_r + f_l)
+};
+
+Fixed fixed_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics) {
+  Fixed x;
+  const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
+  x.ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
+  const Eigen::Matrix3d Sw = skew(w);
+  x.K = (skew(al) + Sw * Sw) * s.R;  // alpha x R h + w x (w x R h) = K h
+  x.K_B = s.R.transpose() * x.K;
+  x.al_B = s.R.transpose() * al;
+  x.w_B = s.R.transpose() * w;
+  x.ag_B = s.R.transpose() * x.ag;
+  x.fs_B = s.R.transpose() * (s.f_r + s.f_l);
+  x.WA.setZero();
+  x.Wc.setZero();
+  x.WR.setZero();
+  if (s.rows > 0) {
+    const int k = s.rows;
+    const Eigen::Vector3d r0 = s.p_WO - s.v;
+    Eigen::Matrix<double, 3, 10> A;
+    A.col(0) = -r0.cross(x.ag);
+    A.block<3, 3>(0, 1) = skew(x.ag) * s.R - skew(r0) * x.K;
+    A.block<3, 3>(0, 4) = -skew(s.u_r);
+    A.block<3, 3>(0, 7) = -skew(s.u_l);
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> WP = s.W.topLeftCorner(k, k) * s.P.topRows(k);
+    x.WA.topRows(k) = WP * A;
+    x.Wc.head(k) = WP * (s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau);
+    x.WR.topRows(k) = WP * s.R;
+  }
+  return x;
+}
+
+// The inertia about the origin per kg of mass, object frame: the uniform box about the
+// current CoM shifted to the origin (parallel axes). Fixed within a pass.
+Eigen::Matrix3d inertia_O(const Linearisation& lin) {
+  const Eigen::Vector3d c_O = lin.M > 0 ? Eigen::Vector3d(lin.h / lin.M) : Eigen::Vector3d::Zero();
+  return lin.J_unit_c + (c_O.squaredNorm() * Eigen::Matrix3d::Identity() - c_O * c_O.transpose());
+}
+
+// The rows of a sample at the linearisation point, from its fixed part. The inertial
+// moment J_W alpha + w x (J_W w), J_W = R J_O R^T, is R (J_O al_B + w_B x (J_O w_B)); an
+// offset's columns -[f_o]x R are -R [R^T f_o]x.
+Rows rows_of(const Sample& s, const Fixed& x, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m,
              double sigma_f) {
   Rows r;
   r.A.setZero();
   r.c.setZero();
-  const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
-  const Eigen::Matrix3d Sw = skew(w);
-  const Eigen::Matrix3d K = (skew(al) + Sw * Sw) * s.R;  // alpha x R h + w x (w x R h) = K h
-  // Inertia about the origin per kg of mass, world: the uniform box about the current CoM
-  // shifted to the origin (parallel axes).
-  const Eigen::Vector3d c_O = lin.M > 0 ? Eigen::Vector3d(lin.h / lin.M) : Eigen::Vector3d::Zero();
-  const Eigen::Matrix3d J_O = lin.J_unit_c + (c_O.squaredNorm() * Eigen::Matrix3d::Identity() - c_O * c_O.transpose());
-  const Eigen::Matrix3d J_W = s.R * J_O * s.R.transpose();
-  const Eigen::Vector3d inert = J_W * al + w.cross(J_W * w);
   if (s.rows > 0) {
-    const Eigen::Vector3d r0 = s.p_WO - s.v;
-    Eigen::Matrix<double, 3, 13> A = Eigen::Matrix<double, 3, 13>::Zero();
-    A.col(0) = -r0.cross(ag) - inert;
-    A.block<3, 3>(0, 1) = skew(ag) * s.R - skew(r0) * K;
-    A.block<3, 3>(0, 4) = -skew(s.u_r);
-    A.block<3, 3>(0, 7) = -skew(s.u_l);
-    if (s.feature >= 0) {
-      const Eigen::Vector3d f_o = s.plate ? s.f_o
-                                          : Eigen::Vector3d(lin.M * ag + K * lin.h - (s.f_r - lin.b_r) -
-                                                            (s.f_l - lin.b_l));
-      A.block<3, 3>(0, 10) = -skew(f_o) * s.R;
-    }
-    const Eigen::Vector3d c = s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau;
     const int k = s.rows;
-    const Eigen::MatrixXd WP = s.W.topLeftCorner(k, k) * s.P.topRows(k) / sigma_m;
-    r.A.topRows(k) = WP * A;
-    r.c.head(k) = WP * c;
+    const Eigen::Vector3d gB = J_O * x.al_B + x.w_B.cross(J_O * x.w_B);
+    r.A.block(0, 0, k, 1) = (x.WA.block(0, 0, k, 1) - x.WR.topRows(k) * gB) / sigma_m;
+    r.A.block(0, 1, k, 9) = x.WA.block(0, 1, k, 9) / sigma_m;
+    if (s.feature >= 0) {
+      const Eigen::Vector3d fB = s.plate ? Eigen::Vector3d(s.R.transpose() * s.f_o)
+                                         : Eigen::Vector3d(lin.M * x.ag_B + x.K_B * lin.h - x.fs_B +
+                                                           s.R.transpose() * (lin.b_r + lin.b_l));
+      r.A.block(0, 10, k, 3) = -(x.WR.topRows(k) * skew(fB)) / sigma_m;
+    }
+    r.c.head(k) = x.Wc.head(k) / sigma_m;
     r.m = k;
   }
   if (s.plate) {
     const int k = r.m;
-    r.A.block<3, 1>(k, 0) = -ag / sigma_f;
-    r.A.block<3, 3>(k, 1) = -K / sigma_f;
+    r.A.block<3, 1>(k, 0) = -x.ag / sigma_f;
+    r.A.block<3, 3>(k, 1) = -x.K / sigma_f;
     r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.c.segment<3>(k) = (s.f_o + s.f_r + s.f_l) / sigma_f;
@@ -309,23 +350,27 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const int n_force = out.floor_force_logged ? 9 : 6;
   std::vector<bool> spike(n, false);
   {
+    // The window [i - hw, i + hw] of plausible values, kept sorted as it slides: its median
+    // and MAD are the same order statistics a selection over a copy gives.
     const std::size_t hw = static_cast<std::size_t>(opt.hampel_half_window);
-    std::vector<double> win, dev;
+    const auto plausible = [](double v) { return std::abs(v) <= kMaxPlausibleForce_N; };
+    detail::SlidingMedian win(2 * hw + 1);
     for (int c = 0; c < n_force; ++c) {
       const double* x = col(force_names[c]);
+      win.clear();
+      for (std::size_t j = 0; j < std::min(n, hw + 1); ++j)
+        if (plausible(x[j])) win.insert(x[j]);
       for (std::size_t i = 0; i < n; ++i) {
-        if (!(std::abs(x[i]) <= kMaxPlausibleForce_N)) {
+        if (i > 0) {
+          if (i + hw < n && plausible(x[i + hw])) win.insert(x[i + hw]);
+          if (i >= hw + 1 && plausible(x[i - hw - 1])) win.erase(x[i - hw - 1]);
+        }
+        if (!plausible(x[i])) {
           spike[i] = true;
           continue;
         }
-        const std::size_t lo = i >= hw ? i - hw : 0, hi = std::min(n, i + hw + 1);
-        win.clear();
-        for (std::size_t j = lo; j < hi; ++j)
-          if (std::abs(x[j]) <= kMaxPlausibleForce_N) win.push_back(x[j]);
-        const double med = median(win);
-        dev.clear();
-        for (double v : win) dev.push_back(std::abs(v - med));
-        const double s = 1.4826 * median(dev);
+        const double med = win.median();
+        const double s = 1.4826 * win.median_abs_deviation(med);
         if (std::abs(x[i] - med) > opt.hampel_k * s + opt.hampel_floor_N) spike[i] = true;
       }
     }
@@ -474,8 +519,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
                                 kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
       const int k = s.rows;
-      const Eigen::MatrixXd Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
-      const Eigen::MatrixXd Lc = Cp.llt().matrixL();
+      // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
+      const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
+      const Mat3Max Lc = Cp.llt().matrixL();
       s.W.topLeftCorner(k, k) = Lc.inverse();
     }
     switch (cs.mode) {
@@ -489,6 +535,8 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     samples.push_back(s);
   }
   out.samples_used = samples.size();
+  std::vector<Fixed> fixed(samples.size());
+  for (std::size_t q = 0; q < samples.size(); ++q) fixed[q] = fixed_of(samples[q], g, opt.dynamics);
   out.timing.select_s = lap();
 
   // ---- parameters ----
@@ -540,25 +588,71 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   // scales, a prior precision is in 1 / (parameter unit)^2 directly.
   Eigen::MatrixXd H(p, p);
   Eigen::VectorXd theta = prior_mu;
+  // A sample's rows into the normal equations: only the local columns that are
+  // parameters (4 of 13 without biases or an offset), the lower triangle mirrored.
+  struct Active {
+    int na = 0;
+    int local[13], global[13];
+  };
+  const auto active_of = [&](const Sample& s) {
+    Active a;
+    for (int j = 0; j < 13; ++j) {
+      const int c = global_col(j, s, L);
+      if (c >= 0) {
+        a.local[a.na] = j;
+        a.global[a.na++] = c;
+      }
+    }
+    return a;
+  };
+  const auto add_rows = [](const Rows& r, int k, const Active& ac, double wgt, Eigen::MatrixXd& Hm,
+                           Eigen::VectorXd& bv) {
+    for (int a = 0; a < ac.na; ++a) {
+      const auto ca = r.A.col(ac.local[a]).head(k);
+      bv(ac.global[a]) -= wgt * ca.dot(r.c.head(k));
+      for (int b = 0; b <= a; ++b) {
+        const double v = wgt * ca.dot(r.A.col(ac.local[b]).head(k));
+        Hm(ac.global[a], ac.global[b]) += v;
+        if (b != a) Hm(ac.global[b], ac.global[a]) += v;
+      }
+    }
+  };
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
     bv.setZero();
-    for (const auto& s : samples) {
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
-      const int k = r.m + r.f;
+    const Eigen::Matrix3d J_O = inertia_O(lin);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const Sample& s = samples[q];
       const double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
-      int gc[13];
-      for (int j = 0; j < 13; ++j) gc[j] = global_col(j, s, L);
-      const auto A = r.A.topRows(k);
-      const Eigen::Matrix<double, 13, 13> AtA = A.transpose() * A;
-      const Eigen::Matrix<double, 13, 1> Atc = A.transpose() * r.c.head(k);
-      for (int a = 0; a < 13; ++a) {
-        if (gc[a] < 0) continue;
-        bv(gc[a]) -= wgt * Atc(a);
-        for (int b = 0; b < 13; ++b)
-          if (gc[b] >= 0) Hm(gc[a], gc[b]) += wgt * AtA(a, b);
-      }
+      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      add_rows(r, r.m + r.f, active_of(s), wgt, Hm, bv);
+    }
+  };
+  // The parameters of a sample's local columns at theta.
+  const auto local_theta = [](const Active& ac, const Eigen::VectorXd& th) {
+    Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
+    for (int a = 0; a < ac.na; ++a) x(ac.local[a]) = th(ac.global[a]);
+    return x;
+  };
+  // One robust pass: each sample's weight from its residual at th, and the weighted
+  // normal equations from the same rows (one evaluation of the rows, not two).
+  const auto reweigh_accumulate = [&](const Eigen::VectorXd& th, bool tukey, Eigen::MatrixXd& Hm,
+                                      Eigen::VectorXd& bv) {
+    Hm.setZero();
+    bv.setZero();
+    const Eigen::Matrix3d J_O = inertia_O(lin);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      Sample& s = samples[q];
+      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      const Active ac = active_of(s);
+      const Vec6Max res = r.A.topRows(k) * local_theta(ac, th) + r.c.head(k);
+      const double x = std::sqrt(res.squaredNorm() / std::max(1, k));
+      s.weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
+                       : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
+      if (s.weight == 0.0) continue;
+      add_rows(r, k, ac, s.weight, Hm, bv);
     }
   };
   const auto solve = [&](const Eigen::MatrixXd& Hd, const Eigen::VectorXd& bd) {
@@ -573,16 +667,12 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                              std::vector<double>* norms, std::vector<double>* per_sample) {
     mom.clear();
     frc.clear();
+    const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       const Sample& s = samples[q];
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
-      for (int j = 0; j < 13; ++j) {
-        const int c = global_col(j, s, L);
-        if (c >= 0) x(j) = th(c);
-      }
-      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
+      const Vec6Max res = r.A.topRows(k) * local_theta(active_of(s), th) + r.c.head(k);
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
       for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
       const double u = std::sqrt(res.squaredNorm() / std::max(1, k));
@@ -641,7 +731,6 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   out.timing.closed_form_s = lap();
 
   // ---- robust: IRLS, Huber then Tukey ----
-  std::vector<double> u(samples.size());
   int passes = 0;
   bool converged = false;
   for (int it = 0; it < kHuberPasses + kTukeyPasses + kMaxExtraPasses; ++it) {
@@ -650,17 +739,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     if (!tukey) {
       // The noise scales from the Huber passes; held fixed in the Tukey passes (as an
       // MM-estimator holds its scale), or the weights can cycle.
-      residuals(theta, mom, frc, nullptr, &u);
+      residuals(theta, mom, frc, nullptr, nullptr);
       sigma_m = std::max(mad_sigma(mom), kMinNoise_N);
       sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
     }
-    residuals(theta, mom, frc, nullptr, &u);
-    for (std::size_t q = 0; q < samples.size(); ++q) {
-      const double x = u[q];
-      samples[q].weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
-                                : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
-    }
-    accumulate(H, bvec, true);
+    reweigh_accumulate(theta, tukey, H, bvec);
     const Eigen::VectorXd next = solve(H, bvec);
     // Convergence on the quantities reported (M, h); the contact offsets converge
     // linearly through the fixed point and need not be known to a micrometre.
@@ -683,10 +766,12 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   out.timing.ceres_solve_s = lap();
 
   // ---- covariance: least squares inflated by the autocorrelation time, and a block sandwich ----
-  accumulate(H, bvec, true);
-  const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
-  const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
-  const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
+  // One pass over the samples at the final theta: the weighted normal equations, the
+  // blocks' scores, the residual series, and the reported residuals.
+  H.setZero();
+  bvec.setZero();
+  mom.clear();
+  frc.clear();
   Eigen::MatrixXd meat = Eigen::MatrixXd(prior_prec.asDiagonal());
   std::vector<double> series;  // the weighted whitened residual, first moment row of each sample (time order)
   series.reserve(samples.size());
@@ -702,30 +787,32 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       }
       gb.setZero();
     };
-    for (const auto& s : samples) {
+    const Eigen::Matrix3d J_O = inertia_O(lin);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const Sample& s = samples[q];
       const long b = static_cast<long>(std::floor((s.t - t.front()) / opt.block_s));
       if (b != block) {
         flush();
         block = b;
       }
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
-      int gc[13];
-      for (int j = 0; j < 13; ++j) {
-        gc[j] = global_col(j, s, L);
-        if (gc[j] >= 0) x(j) = theta(gc[j]);
-      }
-      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
-      const Eigen::Matrix<double, 13, 1> score = s.weight * (r.A.topRows(k).transpose() * res);
-      for (int j = 0; j < 13; ++j)
-        if (gc[j] >= 0) gb(gc[j]) += score(j);
+      const Active ac = active_of(s);
+      const Vec6Max res = r.A.topRows(k) * local_theta(ac, theta) + r.c.head(k);
+      if (s.weight != 0.0) add_rows(r, k, ac, s.weight, H, bvec);
+      for (int a = 0; a < ac.na; ++a) gb(ac.global[a]) += s.weight * r.A.col(ac.local[a]).head(k).dot(res);
+      for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
+      for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
+      out.residual[s.index] = std::sqrt(res.squaredNorm() / std::max(1, k));
       series.push_back(std::sqrt(s.weight) * res(0));
       chi2 += s.weight * res.squaredNorm();
       nrows += static_cast<std::size_t>(k);
     }
     flush();
   }
+  const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
+  const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
+  const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
   out.chi2_per_dof = nrows > static_cast<std::size_t>(p) ? chi2 / static_cast<double>(nrows - static_cast<std::size_t>(p)) : kNaN;
   {
     const std::size_t m = series.size();
@@ -776,7 +863,6 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                                     : std::to_string(weak) + " direction(s) of (M, Mc, ...) determined only by the weak priors: " + note.str();
   }
   out.timing.covariance_s = lap();
-  residuals(theta, mom, frc, &out.residual, nullptr);
   {
     double ss = 0;
     for (double r : mom) ss += r * r;
