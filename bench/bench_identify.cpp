@@ -1,11 +1,15 @@
-// Identification time for 1e4, 1e5 and 1e6 samples (the paper's sequence repeated,
-// 0.3 N noise, 2 % spikes), one thread. Reported per stage: the closed form (the
-// baseline, measured in the same run), the Ceres solve, ceres::Covariance; and the
-// samples per second of the Ceres stages together.
+// Identification throughput for 1e4, 1e5 and 1e6 samples (the paper's sequence repeated,
+// 0.3 N noise, 2 % spikes, 200 Hz), one thread. Per stage: selection (the motion fit,
+// contact, spike filter, sample setup), the closed-form least squares (the baseline,
+// measured in the same run), the IRLS passes, the covariance; the samples per second of
+// the whole identification and its time over the closed form's. BM_Motion times the
+// smoothing differentiator alone (part of the selection).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 
+#include "pivotal/analysis/motion.h"
 #include "pivotal/estimation/identify.h"
 #include "synthetic.h"
 
@@ -28,27 +32,40 @@ const pivotal::models::Trace& log_of(int samples) {
 
 void BM_Identify(benchmark::State& state) {
   const auto& log = log_of(static_cast<int>(state.range(0)));
-  double cf = 0, solve = 0, cov = 0, select = 0;
+  double cf = 0, irls = 0, cov = 0, select = 0, total = 0;
   std::size_t used = 0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     const auto r = pivotal::estimation::identify_object(log, pivotal::models::paper_scenario());
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cf += r.timing.closed_form_s;
-    solve += r.timing.ceres_solve_s;
+    irls += r.timing.ceres_solve_s;  // the field's name is historical: the IRLS passes
     cov += r.timing.covariance_s;
     select += r.timing.select_s;
     used = r.samples_used;
   }
   const double it = static_cast<double>(state.iterations());
-  state.counters["samples"] = static_cast<double>(log.rows());
+  const double rows = static_cast<double>(log.rows());
+  state.counters["samples"] = rows;
   state.counters["used"] = static_cast<double>(used);
   state.counters["select_ms"] = 1e3 * select / it;
   state.counters["closed_form_ms"] = 1e3 * cf / it;
-  state.counters["ceres_solve_ms"] = 1e3 * solve / it;
+  state.counters["irls_ms"] = 1e3 * irls / it;
   state.counters["covariance_ms"] = 1e3 * cov / it;
-  state.counters["ceres_samples_per_s"] = static_cast<double>(used) * it / (solve + cov);
-  state.counters["ceres_over_closed_form"] = (solve + cov) / cf;
+  state.counters["total_ms"] = 1e3 * total / it;
+  state.counters["samples_per_s"] = rows * it / total;
+  state.counters["closed_form_samples_per_s"] = rows * it / cf;
+  state.counters["total_over_closed_form"] = total / cf;
 }
 BENCHMARK(BM_Identify)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_Motion(benchmark::State& state) {
+  const auto& log = log_of(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(pivotal::analysis::object_motion(log));
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(log.rows()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Motion)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 
