@@ -159,30 +159,44 @@ struct Rows {
   int m = 0, f = 0;
 };
 
-// What a sample's rows are made of that no pass changes: the moment rows' regressors
-// premultiplied by the whitening W P (noise scale 1), and what the linearisation point
-// enters through. Computed once per sample, not once per pass.
-struct Fixed {
+// What the passes need of a usable sample: its rows' parts that no pass changes (the
+// moment rows' regressors premultiplied by the whitening W P, noise scale 1) and what the
+// linearisation point enters through. Computed once per sample, not once per pass; the
+// setup's Sample is not kept (a smaller record: fewer pages to fault in on a long log).
+struct Fit {
+  std::size_t index = 0;
+  double t = 0.0;
+  int rows = 0, feature = -1;
+  bool plate = false;
+  double weight = 1.0;              // robust weight
   Eigen::Matrix<double, 3, 10> WA;  // W P [-r0 x ag, [ag]x R - [r0]x K, -[u_r]x, -[u_l]x]
   Eigen::Vector3d Wc;               // W P (u_r x f_r + u_l x f_l + tau)
   Eigen::Matrix3d WR;               // W P R: the inertial moment and the offsets' columns act through it
+  Eigen::Matrix3d R, K;             // K h = alpha x R h + w x (w x R h)
   Eigen::Vector3d al_B, w_B;        // the rates in O (zero without dynamics)
-  Eigen::Matrix3d K, K_B;           // K h = alpha x R h + w x (w x R h); K_B = R^T K
-  Eigen::Vector3d ag, ag_B, fs_B;   // a - g, world and O; R^T (f_r + f_l)
+  Eigen::Vector3d ag, fs_B;         // a - g (world); R^T (f_r + f_l)
+  Eigen::Vector3d fo_B, c_f;        // with a force plate: R^T f_o, and f_o + f_r + f_l
 };
 
-Fixed fixed_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics) {
-  Fixed x;
+Fit fit_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics) {
+  Fit x;
+  x.index = s.index;
+  x.t = s.t;
+  x.rows = s.rows;
+  x.feature = s.feature;
+  x.plate = s.plate;
+  x.weight = s.weight;
+  x.R = s.R;
   const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
   const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
   x.ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
   const Eigen::Matrix3d Sw = skew(w);
-  x.K = (skew(al) + Sw * Sw) * s.R;  // alpha x R h + w x (w x R h) = K h
-  x.K_B = s.R.transpose() * x.K;
+  x.K = (skew(al) + Sw * Sw) * s.R;
   x.al_B = s.R.transpose() * al;
   x.w_B = s.R.transpose() * w;
-  x.ag_B = s.R.transpose() * x.ag;
   x.fs_B = s.R.transpose() * (s.f_r + s.f_l);
+  x.fo_B = s.R.transpose() * s.f_o;
+  x.c_f = s.f_o + s.f_r + s.f_l;
   x.WA.setZero();
   x.Wc.setZero();
   x.WR.setZero();
@@ -212,42 +226,44 @@ Eigen::Matrix3d inertia_O(const Linearisation& lin) {
 // The rows of a sample at the linearisation point, from its fixed part. The inertial
 // moment J_W alpha + w x (J_W w), J_W = R J_O R^T, is R (J_O al_B + w_B x (J_O w_B)); an
 // offset's columns -[f_o]x R are -R [R^T f_o]x.
-Rows rows_of(const Sample& s, const Fixed& x, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m,
-             double sigma_f) {
+Rows rows_of(const Fit& s, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m, double sigma_f) {
+  // Only the rows in use are written (all 13 columns of them); the rest is never read.
   Rows r;
-  r.A.setZero();
-  r.c.setZero();
   if (s.rows > 0) {
     const int k = s.rows;
-    const Eigen::Vector3d gB = J_O * x.al_B + x.w_B.cross(J_O * x.w_B);
-    r.A.block(0, 0, k, 1) = (x.WA.block(0, 0, k, 1) - x.WR.topRows(k) * gB) / sigma_m;
-    r.A.block(0, 1, k, 9) = x.WA.block(0, 1, k, 9) / sigma_m;
+    const Eigen::Vector3d gB = J_O * s.al_B + s.w_B.cross(J_O * s.w_B);
+    r.A.block(0, 0, k, 1) = (s.WA.block(0, 0, k, 1) - s.WR.topRows(k) * gB) / sigma_m;
+    r.A.block(0, 1, k, 9) = s.WA.block(0, 1, k, 9) / sigma_m;
     if (s.feature >= 0) {
-      const Eigen::Vector3d fB = s.plate ? Eigen::Vector3d(s.R.transpose() * s.f_o)
-                                         : Eigen::Vector3d(lin.M * x.ag_B + x.K_B * lin.h - x.fs_B +
-                                                           s.R.transpose() * (lin.b_r + lin.b_l));
-      r.A.block(0, 10, k, 3) = -(x.WR.topRows(k) * skew(fB)) / sigma_m;
+      // f_o = M (a - g) + K h - (f_r - b_r) - (f_l - b_l), in O.
+      const Eigen::Vector3d fB =
+          s.plate ? s.fo_B
+                  : Eigen::Vector3d(s.R.transpose() * (lin.M * s.ag + s.K * lin.h + lin.b_r + lin.b_l) - s.fs_B);
+      r.A.block(0, 10, k, 3) = -(s.WR.topRows(k) * skew(fB)) / sigma_m;
+    } else {
+      r.A.block(0, 10, k, 3).setZero();
     }
-    r.c.head(k) = x.Wc.head(k) / sigma_m;
+    r.c.head(k) = s.Wc.head(k) / sigma_m;
     r.m = k;
   }
   if (s.plate) {
     const int k = r.m;
-    r.A.block<3, 1>(k, 0) = -x.ag / sigma_f;
-    r.A.block<3, 3>(k, 1) = -x.K / sigma_f;
+    r.A.block<3, 1>(k, 0) = -s.ag / sigma_f;
+    r.A.block<3, 3>(k, 1) = -s.K / sigma_f;
     r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity() / sigma_f;
-    r.c.segment<3>(k) = (s.f_o + s.f_r + s.f_l) / sigma_f;
+    r.A.block<3, 3>(k, 10).setZero();
+    r.c.segment<3>(k) = s.c_f / sigma_f;
     r.f = 3;
   }
   return r;
 }
 
 // Local column j of a sample's rows -> global column, or -1 (not a parameter).
-int global_col(int j, const Sample& s, const Layout& L) {
+int global_col(int j, int feature, const Layout& L) {
   if (j < 4) return j;
   if (j < 10) return L.bias >= 0 ? L.bias + (j - 4) : -1;
-  return s.feature >= 0 ? L.feature[static_cast<std::size_t>(s.feature)] + (j - 10) : -1;
+  return feature >= 0 ? L.feature[static_cast<std::size_t>(feature)] + (j - 10) : -1;
 }
 
 // The geometry that follows from the pose: the moment point, an edge's direction, the levers.
@@ -425,7 +441,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
                *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
-  std::vector<Sample> samples;
+  std::vector<Fit> samples;
   samples.reserve(n);
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
@@ -532,11 +548,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     }
     if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
     out.used[i] = true;
-    samples.push_back(s);
+    samples.push_back(fit_of(s, g, opt.dynamics));
   }
   out.samples_used = samples.size();
-  std::vector<Fixed> fixed(samples.size());
-  for (std::size_t q = 0; q < samples.size(); ++q) fixed[q] = fixed_of(samples[q], g, opt.dynamics);
   out.timing.select_s = lap();
 
   // ---- parameters ----
@@ -594,46 +608,59 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     int na = 0;
     int local[13], global[13];
   };
-  const auto active_of = [&](const Sample& s) {
-    Active a;
+  // The active columns depend on the sample's contact feature only: one list per feature.
+  std::array<Active, kFeatures + 1> actives;
+  for (int f = -1; f < kFeatures; ++f) {
+    Active& a = actives[static_cast<std::size_t>(f + 1)];
     for (int j = 0; j < 13; ++j) {
-      const int c = global_col(j, s, L);
+      const int c = global_col(j, f, L);
       if (c >= 0) {
         a.local[a.na] = j;
         a.global[a.na++] = c;
       }
     }
-    return a;
-  };
+  }
+  const auto active_of = [&](const Fit& s) -> const Active& { return actives[static_cast<std::size_t>(s.feature + 1)]; };
   const auto add_rows = [](const Rows& r, int k, const Active& ac, double wgt, Eigen::MatrixXd& Hm,
                            Eigen::VectorXd& bv) {
+    const double* A = r.A.data();  // column-major, 6 rows
+    const double* c = r.c.data();
     for (int a = 0; a < ac.na; ++a) {
-      const auto ca = r.A.col(ac.local[a]).head(k);
-      bv(ac.global[a]) -= wgt * ca.dot(r.c.head(k));
+      const double* ca = A + 6 * ac.local[a];
+      double sc = 0.0;
+      for (int i = 0; i < k; ++i) sc += ca[i] * c[i];
+      bv(ac.global[a]) -= wgt * sc;
       for (int b = 0; b <= a; ++b) {
-        const double v = wgt * ca.dot(r.A.col(ac.local[b]).head(k));
+        const double* cb = A + 6 * ac.local[b];
+        double sab = 0.0;
+        for (int i = 0; i < k; ++i) sab += ca[i] * cb[i];
+        const double v = wgt * sab;
         Hm(ac.global[a], ac.global[b]) += v;
         if (b != a) Hm(ac.global[b], ac.global[a]) += v;
       }
     }
+  };
+  // The whitened residual r = A theta + c of a sample, over its parameter columns.
+  const auto residual_of = [](const Rows& r, int k, const Active& ac, const Eigen::VectorXd& th) {
+    Vec6Max res = r.c.head(k);
+    for (int a = 0; a < ac.na; ++a) {
+      const double x = th(ac.global[a]);
+      const double* ca = r.A.data() + 6 * ac.local[a];
+      for (int i = 0; i < k; ++i) res(i) += ca[i] * x;
+    }
+    return res;
   };
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
     bv.setZero();
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      const Sample& s = samples[q];
+      const Fit& s = samples[q];
       const double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
-      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
       add_rows(r, r.m + r.f, active_of(s), wgt, Hm, bv);
     }
-  };
-  // The parameters of a sample's local columns at theta.
-  const auto local_theta = [](const Active& ac, const Eigen::VectorXd& th) {
-    Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
-    for (int a = 0; a < ac.na; ++a) x(ac.local[a]) = th(ac.global[a]);
-    return x;
   };
   // One robust pass: each sample's weight from its residual at th, and the weighted
   // normal equations from the same rows (one evaluation of the rows, not two).
@@ -643,11 +670,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     bv.setZero();
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      Sample& s = samples[q];
-      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      Fit& s = samples[q];
+      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      const Active ac = active_of(s);
-      const Vec6Max res = r.A.topRows(k) * local_theta(ac, th) + r.c.head(k);
+      const Active& ac = active_of(s);
+      const Vec6Max res = residual_of(r, k, ac, th);
       const double x = std::sqrt(res.squaredNorm() / std::max(1, k));
       s.weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
                        : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
@@ -669,10 +696,10 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     frc.clear();
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      const Sample& s = samples[q];
-      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      const Fit& s = samples[q];
+      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      const Vec6Max res = r.A.topRows(k) * local_theta(active_of(s), th) + r.c.head(k);
+      const Vec6Max res = residual_of(r, k, active_of(s), th);
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
       for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
       const double u = std::sqrt(res.squaredNorm() / std::max(1, k));
@@ -789,16 +816,16 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     };
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      const Sample& s = samples[q];
+      const Fit& s = samples[q];
       const long b = static_cast<long>(std::floor((s.t - t.front()) / opt.block_s));
       if (b != block) {
         flush();
         block = b;
       }
-      const Rows r = rows_of(s, fixed[q], lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      const Active ac = active_of(s);
-      const Vec6Max res = r.A.topRows(k) * local_theta(ac, theta) + r.c.head(k);
+      const Active& ac = active_of(s);
+      const Vec6Max res = residual_of(r, k, ac, theta);
       if (s.weight != 0.0) add_rows(r, k, ac, s.weight, H, bvec);
       for (int a = 0; a < ac.na; ++a) gb(ac.global[a]) += s.weight * r.A.col(ac.local[a]).head(k).dot(res);
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
