@@ -8,11 +8,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <sys/mman.h>
 
 #include "pivotal/models/error.h"
 #include "sliding_median.h"
@@ -54,6 +56,23 @@ void init_logging() {
     if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("pivotal");
     FLAGS_minloglevel = 2;  // errors only: Ceres' progress is ours to report
   });
+}
+
+// A long log's per-sample arrays are hundreds of MB, and faulting them in 4 KB pages
+// costs more than filling them (measured here: ~12 us a page, 3 ns a byte, in a VM):
+// ask for transparent huge pages on the whole 2 MB extents of a fresh buffer before it is
+// first written. A hint: ignored where unsupported or when no huge page is free.
+void advise_huge_pages(const void* p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (bytes < 4 * kHuge) return;
+  const auto b = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t lo = (b + kHuge - 1) & ~(kHuge - 1), hi = (b + bytes) & ~(kHuge - 1);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
@@ -443,6 +462,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
   std::vector<Fit> samples;
   samples.reserve(n);
+  advise_huge_pages(samples.data(), n * sizeof(Fit));
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
   const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
