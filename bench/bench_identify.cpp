@@ -34,6 +34,7 @@ void BM_Identify(benchmark::State& state) {
   const auto& log = log_of(static_cast<int>(state.range(0)));
   double cf = 0, irls = 0, cov = 0, select = 0, total = 0;
   std::size_t used = 0;
+  int passes = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = pivotal::estimation::identify_object(log, pivotal::models::paper_scenario());
@@ -43,11 +44,13 @@ void BM_Identify(benchmark::State& state) {
     cov += r.timing.covariance_s;
     select += r.timing.select_s;
     used = r.samples_used;
+    passes = r.iterations;
   }
   const double it = static_cast<double>(state.iterations());
   const double rows = static_cast<double>(log.rows());
   state.counters["samples"] = rows;
   state.counters["used"] = static_cast<double>(used);
+  state.counters["irls_passes"] = passes;
   state.counters["select_ms"] = 1e3 * select / it;
   state.counters["closed_form_ms"] = 1e3 * cf / it;
   state.counters["irls_ms"] = 1e3 * irls / it;
