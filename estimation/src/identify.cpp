@@ -187,17 +187,24 @@ struct Fit {
   double t = 0.0;
   int rows = 0, feature = -1;
   bool plate = false;
-  double weight = 1.0;              // robust weight
-  Eigen::Matrix<double, 3, 10> WA;  // W P [-r0 x ag, [ag]x R - [r0]x K, -[u_r]x, -[u_l]x]
-  Eigen::Vector3d Wc;               // W P (u_r x f_r + u_l x f_l + tau)
-  Eigen::Matrix3d WR;               // W P R: the inertial moment and the offsets' columns act through it
-  Eigen::Matrix3d R, K;             // K h = alpha x R h + w x (w x R h)
-  Eigen::Vector3d al_B, w_B;        // the rates in O (zero without dynamics)
-  Eigen::Vector3d ag, fs_B;         // a - g (world); R^T (f_r + f_l)
-  Eigen::Vector3d fo_B, c_f;        // with a force plate: R^T f_o, and f_o + f_r + f_l
+  double weight = 1.0;             // robust weight
+  Eigen::Matrix<double, 3, 4> WA;  // W P [-r0 x ag, [ag]x R - [r0]x K]
+  Eigen::Vector3d Wc;              // W P (u_r x f_r + u_l x f_l + tau)
+  Eigen::Matrix3d WR;              // W P R: the inertial moment and the offsets' columns act through it
+  Eigen::Vector3d al_B, w_B;       // the rates in O (zero without dynamics)
+  // Without a force plate, what the offsets' floor force f_o = M ag + K h - f_r - f_l
+  // (+ biases) is made of, in O: K_B = R^T K, ag_B, fs_B = R^T (f_r + f_l); with one, K and
+  // ag (world) for its force rows, R^T f_o, and c_f = f_o + f_r + f_l.
+  Eigen::Matrix3d KK;              // K_B, or K with a plate (K h = alpha x R h + w x (w x R h))
+  Eigen::Vector3d agg, fB0, c_f;   // ag_B or ag; fs_B or R^T f_o; c_f
+};
+// The hand-bias columns, kept only when the biases are estimated.
+struct BiasCols {
+  Eigen::Matrix<double, 3, 6> WU;  // W P [-[u_r]x, -[u_l]x]
+  Eigen::Matrix3d Rt;              // R^T: the biases in the offsets' f_o
 };
 
-Fit fit_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics) {
+Fit fit_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics, BiasCols* bias) {
   Fit x;
   x.index = s.index;
   x.t = s.t;
@@ -205,32 +212,46 @@ Fit fit_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics) {
   x.feature = s.feature;
   x.plate = s.plate;
   x.weight = s.weight;
-  x.R = s.R;
   const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
   const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
-  x.ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
+  const Eigen::Vector3d ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
   const Eigen::Matrix3d Sw = skew(w);
-  x.K = (skew(al) + Sw * Sw) * s.R;
+  const Eigen::Matrix3d K = (skew(al) + Sw * Sw) * s.R;
   x.al_B = s.R.transpose() * al;
   x.w_B = s.R.transpose() * w;
-  x.fs_B = s.R.transpose() * (s.f_r + s.f_l);
-  x.fo_B = s.R.transpose() * s.f_o;
-  x.c_f = s.f_o + s.f_r + s.f_l;
+  if (s.plate) {
+    x.KK = K;
+    x.agg = ag;
+    x.fB0 = s.R.transpose() * s.f_o;
+    x.c_f = s.f_o + s.f_r + s.f_l;
+  } else {
+    x.KK = s.R.transpose() * K;
+    x.agg = s.R.transpose() * ag;
+    x.fB0 = s.R.transpose() * (s.f_r + s.f_l);
+    x.c_f.setZero();
+  }
   x.WA.setZero();
   x.Wc.setZero();
   x.WR.setZero();
+  if (bias) {
+    bias->WU.setZero();
+    bias->Rt = s.R.transpose();
+  }
   if (s.rows > 0) {
     const int k = s.rows;
     const Eigen::Vector3d r0 = s.p_WO - s.v;
-    Eigen::Matrix<double, 3, 10> A;
-    A.col(0) = -r0.cross(x.ag);
-    A.block<3, 3>(0, 1) = skew(x.ag) * s.R - skew(r0) * x.K;
-    A.block<3, 3>(0, 4) = -skew(s.u_r);
-    A.block<3, 3>(0, 7) = -skew(s.u_l);
+    Eigen::Matrix<double, 3, 4> A;
+    A.col(0) = -r0.cross(ag);
+    A.block<3, 3>(0, 1) = skew(ag) * s.R - skew(r0) * K;
     const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> WP = s.W.topLeftCorner(k, k) * s.P.topRows(k);
     x.WA.topRows(k) = WP * A;
     x.Wc.head(k) = WP * (s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau);
     x.WR.topRows(k) = WP * s.R;
+    if (bias) {
+      Eigen::Matrix<double, 3, 6> U;
+      U << -skew(s.u_r), -skew(s.u_l);
+      bias->WU.topRows(k) = WP * U;
+    }
   }
   return x;
 }
@@ -245,30 +266,33 @@ Eigen::Matrix3d inertia_O(const Linearisation& lin) {
 // The rows of a sample at the linearisation point, from its fixed part. The inertial
 // moment J_W alpha + w x (J_W w), J_W = R J_O R^T, is R (J_O al_B + w_B x (J_O w_B)); an
 // offset's columns -[f_o]x R are -R [R^T f_o]x.
-Rows rows_of(const Fit& s, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m, double sigma_f) {
-  // Only the rows in use are written (all 13 columns of them); the rest is never read.
+Rows rows_of(const Fit& s, const BiasCols* bias, const Linearisation& lin, const Eigen::Matrix3d& J_O,
+             double sigma_m, double sigma_f) {
+  // Only the rows in use are written, and of them the columns that can be parameters
+  // (the bias columns only when the biases are estimated); the rest is never read.
   Rows r;
   if (s.rows > 0) {
     const int k = s.rows;
     const Eigen::Vector3d gB = J_O * s.al_B + s.w_B.cross(J_O * s.w_B);
     r.A.block(0, 0, k, 1) = (s.WA.block(0, 0, k, 1) - s.WR.topRows(k) * gB) / sigma_m;
-    r.A.block(0, 1, k, 9) = s.WA.block(0, 1, k, 9) / sigma_m;
+    r.A.block(0, 1, k, 3) = s.WA.block(0, 1, k, 3) / sigma_m;
+    if (bias) r.A.block(0, 4, k, 6) = bias->WU.topRows(k) / sigma_m;
     if (s.feature >= 0) {
       // f_o = M (a - g) + K h - (f_r - b_r) - (f_l - b_l), in O.
-      const Eigen::Vector3d fB =
-          s.plate ? s.fo_B
-                  : Eigen::Vector3d(s.R.transpose() * (lin.M * s.ag + s.K * lin.h + lin.b_r + lin.b_l) - s.fs_B);
+      Eigen::Vector3d fB = s.fB0;
+      if (!s.plate) {
+        fB = lin.M * s.agg + s.KK * lin.h - s.fB0;
+        if (bias) fB += bias->Rt * (lin.b_r + lin.b_l);
+      }
       r.A.block(0, 10, k, 3) = -(s.WR.topRows(k) * skew(fB)) / sigma_m;
-    } else {
-      r.A.block(0, 10, k, 3).setZero();
     }
     r.c.head(k) = s.Wc.head(k) / sigma_m;
     r.m = k;
   }
   if (s.plate) {
     const int k = r.m;
-    r.A.block<3, 1>(k, 0) = -s.ag / sigma_f;
-    r.A.block<3, 3>(k, 1) = -s.K / sigma_f;
+    r.A.block<3, 1>(k, 0) = -s.agg / sigma_f;
+    r.A.block<3, 3>(k, 1) = -s.KK / sigma_f;
     r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.A.block<3, 3>(k, 10).setZero();
@@ -461,6 +485,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
   std::vector<Fit> samples;
+  std::vector<BiasCols> bias_cols;  // per sample, only when the biases are estimated
   samples.reserve(n);
   advise_huge_pages(samples.data(), n * sizeof(Fit));
   std::map<int, std::size_t> vertex_samples;
@@ -568,7 +593,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     }
     if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
     out.used[i] = true;
-    samples.push_back(fit_of(s, g, opt.dynamics));
+    BiasCols* bc = nullptr;
+    if (opt.estimate_hand_bias) bc = &bias_cols.emplace_back();
+    samples.push_back(fit_of(s, g, opt.dynamics, bc));
   }
   out.samples_used = samples.size();
   out.timing.select_s = lap();
@@ -678,7 +705,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       const Fit& s = samples[q];
       const double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
-      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       add_rows(r, r.m + r.f, active_of(s), wgt, Hm, bv);
     }
   };
@@ -691,7 +718,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       Fit& s = samples[q];
-      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
       const Active& ac = active_of(s);
       const Vec6Max res = residual_of(r, k, ac, th);
@@ -717,7 +744,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       const Fit& s = samples[q];
-      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
       const Vec6Max res = residual_of(r, k, active_of(s), th);
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
@@ -842,7 +869,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
         flush();
         block = b;
       }
-      const Rows r = rows_of(s, lin, J_O, sigma_m, sigma_f);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
       const Active& ac = active_of(s);
       const Vec6Max res = residual_of(r, k, ac, theta);
