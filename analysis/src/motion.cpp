@@ -42,6 +42,15 @@ Eigen::Matrix3d exp_map(const Eigen::Vector3d& phi) {
   return Eigen::AngleAxisd(a, phi / a).toRotationMatrix();
 }
 
+// The window kernels, cloned for AVX2 where the CPU has it (GCC dispatches at load
+// time; the default clone is the baseline x86-64 build). No FMA contraction either way
+// (ISO mode): the clones compute the same values.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define PIVOTAL_WINDOW_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define PIVOTAL_WINDOW_KERNEL
+#endif
+
 // atan(x) / x as a series in r = x^2, for r <= kSeriesMaxR: the alternating Taylor
 // series sum_n (-r)^n / (2n + 1); after 13 terms the remainder is below
 // r^13 / 27 = 8e-18, under the half ulp of the result (~1), so this is as exact as
@@ -68,6 +77,7 @@ inline double atan_over_x(double r) {
 // each, 2 atan2(|v|, |w|) v / |v|, the shorter way round. Two passes: a branch-free one
 // the compiler vectorises (the series, one division), then the rare relative rotations
 // beyond the series' range (r > kSeriesMaxR, or not finite) again by atan2. r is scratch.
+PIVOTAL_WINDOW_KERNEL
 void relative_rotation_vectors(double w0, double x0, double y0, double z0, const double* __restrict qw,
                                const double* __restrict qx, const double* __restrict qy,
                                const double* __restrict qz, std::size_t m, double* __restrict phx,
@@ -106,6 +116,7 @@ void relative_rotation_vectors(double w0, double x0, double y0, double z0, const
 
 // The position differences from the centre sample and the powers d .. d^4 of the scaled
 // time d = (t_j - t_i) / w over a window (vectorised: no aliasing).
+PIVOTAL_WINDOW_KERNEL
 void window_terms(const double* __restrict t, const double* __restrict px, const double* __restrict py,
                   const double* __restrict pz, double ti, double pxi, double pyi, double pzi, double inv_w,
                   std::size_t m, double* __restrict yx, double* __restrict yy, double* __restrict yz,
