@@ -1,9 +1,10 @@
 // Identification throughput for 1e4, 1e5 and 1e6 samples (the paper's sequence repeated,
 // 0.3 N noise, 2 % spikes, 200 Hz), one thread. Per stage: selection (the motion fit,
 // contact, spike filter, sample setup), the closed-form least squares (the baseline,
-// measured in the same run), the IRLS passes, the covariance; the samples per second of
-// the whole identification and its time over the closed form's. BM_Motion times the
-// smoothing differentiator alone (part of the selection).
+// measured in the same run), the IRLS passes, the covariance (wall clock, as identify
+// reports them: under other load compare ratios within a run); the samples per second of
+// the whole identification per CPU second and per wall second, and its time over the
+// closed form's. BM_Motion times the smoothing differentiator alone (part of the selection).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -56,7 +57,8 @@ void BM_Identify(benchmark::State& state) {
   state.counters["irls_ms"] = 1e3 * irls / it;
   state.counters["covariance_ms"] = 1e3 * cov / it;
   state.counters["total_ms"] = 1e3 * total / it;
-  state.counters["samples_per_s"] = rows * it / total;
+  state.counters["samples_per_s"] = benchmark::Counter(rows, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples_per_s_wall"] = rows * it / total;
   state.counters["closed_form_samples_per_s"] = rows * it / cf;
   state.counters["total_over_closed_form"] = total / cf;
 }
