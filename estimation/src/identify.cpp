@@ -302,6 +302,29 @@ Rows rows_of(const Fit& s, const BiasCols* bias, const Linearisation& lin, const
   return r;
 }
 
+// The common sample, without the generic 6 x 13 layout: three moment rows, no force
+// plate, no bias columns; its rows as fixed-size matrices over its parameter columns
+// (M, h, then its offset's three when it has a contact feature: NA = 7, else 4), in
+// the order of its active list. Same values as rows_of's.
+template <int NA>
+void fast_rows(const Fit& s, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m,
+               Eigen::Matrix<double, 3, NA>& A, Eigen::Vector3d& c) {
+  const Eigen::Vector3d gB = J_O * s.al_B + s.w_B.cross(J_O * s.w_B);
+  A.col(0) = (s.WA.col(0) - s.WR * gB) / sigma_m;
+  A.template block<3, 3>(0, 1) = s.WA.template block<3, 3>(0, 1) / sigma_m;
+  if constexpr (NA == 7) {
+    const Eigen::Vector3d fB = lin.M * s.agg + s.KK * lin.h - s.fB0;
+    A.template block<3, 3>(0, 4) = -(s.WR * skew(fB)) / sigma_m;
+  }
+  c = s.Wc / sigma_m;
+}
+
+// The IRLS weight of a sample with whitened residual norm x: Huber, or Tukey's biweight.
+double robust_weight(double x, const IdentifyOptions& opt, bool tukey) {
+  return tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
+               : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
+}
+
 // Local column j of a sample's rows -> global column, or -1 (not a parameter).
 int global_col(int j, int feature, const Layout& L) {
   if (j < 4) return j;
@@ -697,17 +720,71 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     }
     return res;
   };
+  // Per contact feature, the fast samples' normal equations in their compact columns,
+  // added into the global ones once per pass.
+  std::array<Eigen::Matrix<double, 7, 7>, kFeatures + 1> Hc;
+  std::array<Eigen::Matrix<double, 7, 1>, kFeatures + 1> bc;
+  const auto fast = [&](const Fit& s) { return s.rows == 3 && !s.plate && bias_cols.empty(); };
+  const auto clear_compact = [&] {
+    for (auto& m : Hc) m.setZero();
+    for (auto& v : bc) v.setZero();
+  };
+  const auto add_compact = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv) {
+    for (std::size_t f = 0; f < Hc.size(); ++f) {
+      const Active& ac = actives[f];
+      const int na = std::min(ac.na, 7);
+      for (int a = 0; a < na; ++a) {
+        bv(ac.global[a]) += bc[f](a);
+        for (int b = 0; b < na; ++b) Hm(ac.global[a], ac.global[b]) += Hc[f](a, b);
+      }
+    }
+  };
+  // A fast sample at th: its compact rows, residual, and (weight w != 0) its normal equations.
+  const auto fast_sample = [&](const Fit& s, const Eigen::Matrix3d& J_O, const Eigen::VectorXd& th, double* u,
+                               Eigen::Vector3d* res_out, double (*weigh)(double, const IdentifyOptions&, bool),
+                               bool tukey, double* w_out, bool add) {
+    const std::size_t f = static_cast<std::size_t>(s.feature + 1);
+    const Active& ac = actives[f];
+    const auto run = [&](auto na_tag) {
+      constexpr int NA = decltype(na_tag)::value;
+      Eigen::Matrix<double, 3, NA> A;
+      Eigen::Vector3d c;
+      fast_rows<NA>(s, lin, J_O, sigma_m, A, c);
+      double w = w_out ? *w_out : 1.0;
+      if (u || res_out || weigh) {
+        Eigen::Matrix<double, NA, 1> x;
+        for (int a = 0; a < NA; ++a) x(a) = th(ac.global[a]);
+        const Eigen::Vector3d res = A * x + c;
+        const double un = std::sqrt(res.squaredNorm() / 3.0);
+        if (u) *u = un;
+        if (res_out) *res_out = res;
+        if (weigh) w = *w_out = weigh(un, opt, tukey);
+      }
+      if (add && w != 0.0) {
+        Hc[f].template topLeftCorner<NA, NA>().noalias() += w * (A.transpose() * A);
+        bc[f].template head<NA>().noalias() -= w * (A.transpose() * c);
+      }
+    };
+    if (ac.na == 7) run(std::integral_constant<int, 7>{});
+    else run(std::integral_constant<int, 4>{});
+  };
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
     bv.setZero();
+    clear_compact();
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       const Fit& s = samples[q];
-      const double wgt = weighted ? s.weight : 1.0;
+      double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
+      if (fast(s)) {
+        fast_sample(s, J_O, theta, nullptr, nullptr, nullptr, false, &wgt, true);
+        continue;
+      }
       const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       add_rows(r, r.m + r.f, active_of(s), wgt, Hm, bv);
     }
+    add_compact(Hm, bv);
   };
   // One robust pass: each sample's weight from its residual at th, and the weighted
   // normal equations from the same rows (one evaluation of the rows, not two).
@@ -715,19 +792,23 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                                       Eigen::VectorXd& bv) {
     Hm.setZero();
     bv.setZero();
+    clear_compact();
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       Fit& s = samples[q];
+      if (fast(s)) {
+        fast_sample(s, J_O, th, nullptr, nullptr, &robust_weight, tukey, &s.weight, true);
+        continue;
+      }
       const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
       const Active& ac = active_of(s);
       const Vec6Max res = residual_of(r, k, ac, th);
-      const double x = std::sqrt(res.squaredNorm() / std::max(1, k));
-      s.weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
-                       : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
+      s.weight = robust_weight(std::sqrt(res.squaredNorm() / std::max(1, k)), opt, tukey);
       if (s.weight == 0.0) continue;
       add_rows(r, k, ac, s.weight, Hm, bv);
     }
+    add_compact(Hm, bv);
   };
   const auto solve = [&](const Eigen::MatrixXd& Hd, const Eigen::VectorXd& bd) {
     const Eigen::MatrixXd Hp = Hd + Eigen::MatrixXd(prior_prec.asDiagonal());
@@ -744,6 +825,15 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       const Fit& s = samples[q];
+      if (fast(s)) {
+        double u = 0.0;
+        Eigen::Vector3d res;
+        fast_sample(s, J_O, th, &u, &res, nullptr, false, nullptr, false);
+        for (int j = 0; j < 3; ++j) mom.push_back(res(j) * sigma_m);
+        if (norms) (*norms)[s.index] = u;
+        if (per_sample) (*per_sample)[q] = u;
+        continue;
+      }
       const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
       const Vec6Max res = residual_of(r, k, active_of(s), th);
