@@ -133,6 +133,30 @@ void window_terms(const double* __restrict t, const double* __restrict px, const
   }
 }
 
+// Sums and dot products over a window, in eight interleaved partial sums (two vector
+// registers of lanes with AVX2).
+PIVOTAL_WINDOW_KERNEL
+double dot(const double* __restrict a, const double* __restrict b, std::size_t m) {
+  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t j = 0;
+  for (; j + 8 <= m; j += 8)
+    for (int l = 0; l < 8; ++l) acc[l] += a[j + l] * b[j + l];
+  double r = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  for (; j < m; ++j) r += a[j] * b[j];
+  return r;
+}
+
+PIVOTAL_WINDOW_KERNEL
+double sum(const double* __restrict a, std::size_t m) {
+  double acc[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t j = 0;
+  for (; j + 8 <= m; j += 8)
+    for (int l = 0; l < 8; ++l) acc[l] += a[j + l];
+  double r = ((acc[0] + acc[1]) + (acc[2] + acc[3])) + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  for (; j < m; ++j) r += a[j];
+  return r;
+}
+
 }  // namespace
 
 ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
@@ -175,7 +199,6 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
   std::size_t lo = 0, hi = 0, rlo = 0, rhi = 0;  // the windows [lo, hi), [rlo, rhi)
   // Scratch over the wide window, reused: the rotation vectors, the position differences,
   // the powers of the scaled time.
-  using Col = Eigen::Map<const Eigen::VectorXd>;
   std::vector<double> buf;
   for (std::size_t i = 0; i < n; ++i) {
     while (t[lo] < t[i] - w) ++lo;
@@ -198,30 +221,26 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
                               y[2], e);
     window_terms(&t[rlo], &px[rlo], &py[rlo], &pz[rlo], t[i], px[i], py[i], pz[i], inv_wr, mw, y[3], y[4], y[5], dp[1],
                  dp[2], dp[3], dp[4]);
-    const Eigen::Index n_w = static_cast<Eigen::Index>(mw);
-    const auto colw = [&](const double* a) { return Col(a, n_w); };
     const Eigen::Matrix3d R_i = m.R_WO[i];
     // The pose: a quadratic over the narrow window, time in units of its half width. Its
     // sums are those of the wide window's powers over the narrow run, rescaled.
     {
       const std::size_t off = lo - rlo, mn = hi - lo;
-      const Eigen::Index n_n = static_cast<Eigen::Index>(mn);
-      const auto coln = [&](const double* a) { return Col(a + off, n_n); };
       const double s1 = narrow, s2 = narrow * narrow;
       double S[5];
       S[0] = static_cast<double>(mn);
-      S[1] = s1 * coln(dp[1]).sum();
-      S[2] = s2 * coln(dp[2]).sum();
-      S[3] = s1 * s2 * coln(dp[3]).sum();
-      S[4] = s2 * s2 * coln(dp[4]).sum();
+      S[1] = s1 * sum(dp[1] + off, mn);
+      S[2] = s2 * sum(dp[2] + off, mn);
+      S[3] = s1 * s2 * sum(dp[3] + off, mn);
+      S[4] = s2 * s2 * sum(dp[4] + off, mn);
       Eigen::Matrix3d N;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) N(a, b) = S[a + b];
       Eigen::Matrix<double, 3, 6> B;
       for (int ch = 0; ch < 6; ++ch) {
-        B(0, ch) = coln(y[ch]).sum();
-        B(1, ch) = s1 * coln(y[ch]).dot(coln(dp[1]));
-        B(2, ch) = s2 * coln(y[ch]).dot(coln(dp[2]));
+        B(0, ch) = sum(y[ch] + off, mn);
+        B(1, ch) = s1 * dot(y[ch] + off, dp[1] + off, mn);
+        B(2, ch) = s2 * dot(y[ch] + off, dp[2] + off, mn);
       }
       const Eigen::LDLT<Eigen::Matrix3d> ldlt(N);
       const Eigen::Matrix<double, 3, 6> C = ldlt.solve(B);
@@ -240,7 +259,7 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
           const double c0 = C(0, ch), c1 = C(1, ch), c2 = C(2, ch);
           const double* yc = y[ch] + off;
           for (std::size_t j = 0; j < mn; ++j) r[j] = yc[j] - (c0 + c1 * dn[j] + c2 * dn2[j]);
-          rss += Col(r, n_n).squaredNorm();
+          rss += dot(r, r, mn);
         }
         scatter.push_back(rss / (3.0 * static_cast<double>(mn - 3)));
       }
@@ -249,14 +268,14 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
     {
       double S[9];
       S[0] = static_cast<double>(mw);
-      S[1] = colw(dp[1]).sum();
-      S[2] = colw(dp[2]).sum();
-      S[3] = colw(dp[3]).sum();
-      S[4] = colw(dp[4]).sum();
-      S[5] = colw(dp[2]).dot(colw(dp[3]));
-      S[6] = colw(dp[3]).squaredNorm();
-      S[7] = colw(dp[3]).dot(colw(dp[4]));
-      S[8] = colw(dp[4]).squaredNorm();
+      S[1] = sum(dp[1], mw);
+      S[2] = sum(dp[2], mw);
+      S[3] = sum(dp[3], mw);
+      S[4] = sum(dp[4], mw);
+      S[5] = dot(dp[2], dp[3], mw);
+      S[6] = dot(dp[3], dp[3], mw);
+      S[7] = dot(dp[3], dp[4], mw);
+      S[8] = dot(dp[4], dp[4], mw);
       Eigen::Matrix<double, 5, 5> N;
       for (int a = 0; a < 5; ++a)
         for (int b = 0; b < 5; ++b) N(a, b) = S[a + b];
@@ -264,8 +283,8 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
       // rotation and the position's second derivative.
       Eigen::Matrix<double, 5, 6> B;
       for (int ch = 0; ch < 6; ++ch) {
-        B(0, ch) = colw(y[ch]).sum();
-        for (int k = 1; k < 5; ++k) B(k, ch) = colw(y[ch]).dot(colw(dp[k]));
+        B(0, ch) = sum(y[ch], mw);
+        for (int k = 1; k < 5; ++k) B(k, ch) = dot(y[ch], dp[k], mw);
       }
       const Eigen::Matrix<double, 5, 6> C = N.ldlt().solve(B);
       m.w_W[i] = R_i * C.block<1, 3>(1, 0).transpose() / wr;
