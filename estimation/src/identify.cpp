@@ -8,13 +8,16 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <sys/mman.h>
 
 #include "pivotal/models/error.h"
+#include "sliding_median.h"
 
 namespace pivotal::estimation {
 
@@ -65,6 +68,23 @@ void init_logging() {
     if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("pivotal");
     FLAGS_minloglevel = 2;  // errors only: Ceres' progress is ours to report
   });
+}
+
+// A long log's per-sample arrays are hundreds of MB, and faulting them in 4 KB pages
+// costs more than filling them (measured here: ~12 us a page, 3 ns a byte, in a VM):
+// ask for transparent huge pages on the whole 2 MB extents of a fresh buffer before it is
+// first written. A hint: ignored where unsupported or when no huge page is free.
+void advise_huge_pages(const void* p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (bytes < 4 * kHuge) return;
+  const auto b = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t lo = (b + kHuge - 1) & ~(kHuge - 1), hi = (b + bytes) & ~(kHuge - 1);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
@@ -119,6 +139,10 @@ std::string feature_name(int f) {
          std::string(models::to_string(static_cast<Vertex>(e[1])));
 }
 
+// Small dynamic-size matrices (a sample's 1-3 moment rows) with fixed storage: no heap.
+using Mat3Max = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+using Vec6Max = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 // One usable sample: the smoothed pose and motion, the moment point, the forces.
 struct Sample {
   std::size_t index = 0;
@@ -166,59 +190,158 @@ struct Rows {
   int m = 0, f = 0;
 };
 
-Rows rows_of(const Sample& s, const Linearisation& lin, const Eigen::Vector3d& g, bool dynamics, double sigma_m,
-             double sigma_f) {
-  Rows r;
-  r.A.setZero();
-  r.c.setZero();
+// What the passes need of a usable sample: its rows' parts that no pass changes (the
+// moment rows' regressors premultiplied by the whitening W P, noise scale 1) and what the
+// linearisation point enters through. Computed once per sample, not once per pass; the
+// setup's Sample is not kept (a smaller record: fewer pages to fault in on a long log).
+struct Fit {
+  std::size_t index = 0;
+  double t = 0.0;
+  int rows = 0, feature = -1;
+  bool plate = false;
+  double weight = 1.0;             // robust weight
+  Eigen::Matrix<double, 3, 4> WA;  // W P [-r0 x ag, [ag]x R - [r0]x K]
+  Eigen::Vector3d Wc;              // W P (u_r x f_r + u_l x f_l + tau)
+  Eigen::Matrix3d WR;              // W P R: the inertial moment and the offsets' columns act through it
+  Eigen::Vector3d al_B, w_B;       // the rates in O (zero without dynamics)
+  // Without a force plate, what the offsets' floor force f_o = M ag + K h - f_r - f_l
+  // (+ biases) is made of, in O: K_B = R^T K, ag_B, fs_B = R^T (f_r + f_l); with one, K and
+  // ag (world) for its force rows, R^T f_o, and c_f = f_o + f_r + f_l.
+  Eigen::Matrix3d KK;              // K_B, or K with a plate (K h = alpha x R h + w x (w x R h))
+  Eigen::Vector3d agg, fB0, c_f;   // ag_B or ag; fs_B or R^T f_o; c_f
+};
+// The hand-bias columns, kept only when the biases are estimated.
+struct BiasCols {
+  Eigen::Matrix<double, 3, 6> WU;  // W P [-[u_r]x, -[u_l]x]
+  Eigen::Matrix3d Rt;              // R^T: the biases in the offsets' f_o
+};
+
+Fit fit_of(const Sample& s, const Eigen::Vector3d& g, bool dynamics, BiasCols* bias) {
+  Fit x;
+  x.index = s.index;
+  x.t = s.t;
+  x.rows = s.rows;
+  x.feature = s.feature;
+  x.plate = s.plate;
+  x.weight = s.weight;
   const Eigen::Vector3d w = dynamics ? s.w : Eigen::Vector3d::Zero();
   const Eigen::Vector3d al = dynamics ? s.al : Eigen::Vector3d::Zero();
   const Eigen::Vector3d ag = (dynamics ? s.a : Eigen::Vector3d::Zero()) - g;
   const Eigen::Matrix3d Sw = skew(w);
-  const Eigen::Matrix3d K = (skew(al) + Sw * Sw) * s.R;  // alpha x R h + w x (w x R h) = K h
-  // Inertia about the origin per kg of mass, world: the uniform box about the current CoM
-  // shifted to the origin (parallel axes).
-  const Eigen::Vector3d c_O = lin.M > 0 ? Eigen::Vector3d(lin.h / lin.M) : Eigen::Vector3d::Zero();
-  const Eigen::Matrix3d J_O = lin.J_unit_c + (c_O.squaredNorm() * Eigen::Matrix3d::Identity() - c_O * c_O.transpose());
-  const Eigen::Matrix3d J_W = s.R * J_O * s.R.transpose();
-  const Eigen::Vector3d inert = J_W * al + w.cross(J_W * w);
+  const Eigen::Matrix3d K = (skew(al) + Sw * Sw) * s.R;
+  x.al_B = s.R.transpose() * al;
+  x.w_B = s.R.transpose() * w;
+  if (s.plate) {
+    x.KK = K;
+    x.agg = ag;
+    x.fB0 = s.R.transpose() * s.f_o;
+    x.c_f = s.f_o + s.f_r + s.f_l;
+  } else {
+    x.KK = s.R.transpose() * K;
+    x.agg = s.R.transpose() * ag;
+    x.fB0 = s.R.transpose() * (s.f_r + s.f_l);
+    x.c_f.setZero();
+  }
+  x.WA.setZero();
+  x.Wc.setZero();
+  x.WR.setZero();
+  if (bias) {
+    bias->WU.setZero();
+    bias->Rt = s.R.transpose();
+  }
   if (s.rows > 0) {
-    const Eigen::Vector3d r0 = s.p_WO - s.v;
-    Eigen::Matrix<double, 3, 13> A = Eigen::Matrix<double, 3, 13>::Zero();
-    A.col(0) = -r0.cross(ag) - inert;
-    A.block<3, 3>(0, 1) = skew(ag) * s.R - skew(r0) * K;
-    A.block<3, 3>(0, 4) = -skew(s.u_r);
-    A.block<3, 3>(0, 7) = -skew(s.u_l);
-    if (s.feature >= 0) {
-      const Eigen::Vector3d f_o = s.plate ? s.f_o
-                                          : Eigen::Vector3d(lin.M * ag + K * lin.h - (s.f_r - lin.b_r) -
-                                                            (s.f_l - lin.b_l));
-      A.block<3, 3>(0, 10) = -skew(f_o) * s.R;
-    }
-    const Eigen::Vector3d c = s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau;
     const int k = s.rows;
-    const Eigen::MatrixXd WP = s.W.topLeftCorner(k, k) * s.P.topRows(k) / sigma_m;
-    r.A.topRows(k) = WP * A;
-    r.c.head(k) = WP * c;
+    const Eigen::Vector3d r0 = s.p_WO - s.v;
+    Eigen::Matrix<double, 3, 4> A;
+    A.col(0) = -r0.cross(ag);
+    A.block<3, 3>(0, 1) = skew(ag) * s.R - skew(r0) * K;
+    const Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> WP = s.W.topLeftCorner(k, k) * s.P.topRows(k);
+    x.WA.topRows(k) = WP * A;
+    x.Wc.head(k) = WP * (s.u_r.cross(s.f_r) + s.u_l.cross(s.f_l) + s.tau);
+    x.WR.topRows(k) = WP * s.R;
+    if (bias) {
+      Eigen::Matrix<double, 3, 6> U;
+      U << -skew(s.u_r), -skew(s.u_l);
+      bias->WU.topRows(k) = WP * U;
+    }
+  }
+  return x;
+}
+
+// The inertia about the origin per kg of mass, object frame: the uniform box about the
+// current CoM shifted to the origin (parallel axes). Fixed within a pass.
+Eigen::Matrix3d inertia_O(const Linearisation& lin) {
+  const Eigen::Vector3d c_O = lin.M > 0 ? Eigen::Vector3d(lin.h / lin.M) : Eigen::Vector3d::Zero();
+  return lin.J_unit_c + (c_O.squaredNorm() * Eigen::Matrix3d::Identity() - c_O * c_O.transpose());
+}
+
+// The rows of a sample at the linearisation point, from its fixed part. The inertial
+// moment J_W alpha + w x (J_W w), J_W = R J_O R^T, is R (J_O al_B + w_B x (J_O w_B)); an
+// offset's columns -[f_o]x R are -R [R^T f_o]x.
+Rows rows_of(const Fit& s, const BiasCols* bias, const Linearisation& lin, const Eigen::Matrix3d& J_O,
+             double sigma_m, double sigma_f) {
+  // Only the rows in use are written, and of them the columns that can be parameters
+  // (the bias columns only when the biases are estimated); the rest is never read.
+  Rows r;
+  if (s.rows > 0) {
+    const int k = s.rows;
+    const Eigen::Vector3d gB = J_O * s.al_B + s.w_B.cross(J_O * s.w_B);
+    r.A.block(0, 0, k, 1) = (s.WA.block(0, 0, k, 1) - s.WR.topRows(k) * gB) / sigma_m;
+    r.A.block(0, 1, k, 3) = s.WA.block(0, 1, k, 3) / sigma_m;
+    if (bias) r.A.block(0, 4, k, 6) = bias->WU.topRows(k) / sigma_m;
+    if (s.feature >= 0) {
+      // f_o = M (a - g) + K h - (f_r - b_r) - (f_l - b_l), in O.
+      Eigen::Vector3d fB = s.fB0;
+      if (!s.plate) {
+        fB = lin.M * s.agg + s.KK * lin.h - s.fB0;
+        if (bias) fB += bias->Rt * (lin.b_r + lin.b_l);
+      }
+      r.A.block(0, 10, k, 3) = -(s.WR.topRows(k) * skew(fB)) / sigma_m;
+    }
+    r.c.head(k) = s.Wc.head(k) / sigma_m;
     r.m = k;
   }
   if (s.plate) {
     const int k = r.m;
-    r.A.block<3, 1>(k, 0) = -ag / sigma_f;
-    r.A.block<3, 3>(k, 1) = -K / sigma_f;
+    r.A.block<3, 1>(k, 0) = -s.agg / sigma_f;
+    r.A.block<3, 3>(k, 1) = -s.KK / sigma_f;
     r.A.block<3, 3>(k, 4) = -Eigen::Matrix3d::Identity() / sigma_f;
     r.A.block<3, 3>(k, 7) = -Eigen::Matrix3d::Identity() / sigma_f;
-    r.c.segment<3>(k) = (s.f_o + s.f_r + s.f_l) / sigma_f;
+    r.A.block<3, 3>(k, 10).setZero();
+    r.c.segment<3>(k) = s.c_f / sigma_f;
     r.f = 3;
   }
   return r;
 }
 
+// The common sample, without the generic 6 x 13 layout: three moment rows, no force
+// plate, no bias columns; its rows as fixed-size matrices over its parameter columns
+// (M, h, then its offset's three when it has a contact feature: NA = 7, else 4), in
+// the order of its active list. Same values as rows_of's.
+template <int NA>
+void fast_rows(const Fit& s, const Linearisation& lin, const Eigen::Matrix3d& J_O, double sigma_m,
+               Eigen::Matrix<double, 3, NA>& A, Eigen::Vector3d& c) {
+  const Eigen::Vector3d gB = J_O * s.al_B + s.w_B.cross(J_O * s.w_B);
+  A.col(0) = (s.WA.col(0) - s.WR * gB) / sigma_m;
+  A.template block<3, 3>(0, 1) = s.WA.template block<3, 3>(0, 1) / sigma_m;
+  if constexpr (NA == 7) {
+    const Eigen::Vector3d fB = lin.M * s.agg + s.KK * lin.h - s.fB0;
+    A.template block<3, 3>(0, 4) = -(s.WR * skew(fB)) / sigma_m;
+  }
+  c = s.Wc / sigma_m;
+}
+
+// The IRLS weight of a sample with whitened residual norm x: Huber, or Tukey's biweight.
+double robust_weight(double x, const IdentifyOptions& opt, bool tukey) {
+  return tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
+               : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
+}
+
 // Local column j of a sample's rows -> global column, or -1 (not a parameter).
-int global_col(int j, const Sample& s, const Layout& L) {
+int global_col(int j, int feature, const Layout& L) {
   if (j < 4) return j;
   if (j < 10) return L.bias >= 0 ? L.bias + (j - 4) : -1;
-  return s.feature >= 0 ? L.feature[static_cast<std::size_t>(s.feature)] + (j - 10) : -1;
+  return feature >= 0 ? L.feature[static_cast<std::size_t>(feature)] + (j - 10) : -1;
 }
 
 // The geometry that follows from the pose: the moment point, an edge's direction, the levers.
@@ -330,23 +453,27 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const int n_force = out.floor_force_logged ? 9 : 6;
   std::vector<bool> spike(n, false);
   {
+    // The window [i - hw, i + hw] of plausible values, kept sorted as it slides: its median
+    // and MAD are the same order statistics a selection over a copy gives.
     const std::size_t hw = static_cast<std::size_t>(opt.hampel_half_window);
-    std::vector<double> win, dev;
+    const auto plausible = [](double v) { return std::abs(v) <= kMaxPlausibleForce_N; };
+    detail::SlidingMedian win(2 * hw + 1);
     for (int c = 0; c < n_force; ++c) {
       const double* x = col(force_names[c]);
+      win.clear();
+      for (std::size_t j = 0; j < std::min(n, hw + 1); ++j)
+        if (plausible(x[j])) win.insert(x[j]);
       for (std::size_t i = 0; i < n; ++i) {
-        if (!(std::abs(x[i]) <= kMaxPlausibleForce_N)) {
+        if (i > 0) {
+          if (i + hw < n && plausible(x[i + hw])) win.insert(x[i + hw]);
+          if (i >= hw + 1 && plausible(x[i - hw - 1])) win.erase(x[i - hw - 1]);
+        }
+        if (!plausible(x[i])) {
           spike[i] = true;
           continue;
         }
-        const std::size_t lo = i >= hw ? i - hw : 0, hi = std::min(n, i + hw + 1);
-        win.clear();
-        for (std::size_t j = lo; j < hi; ++j)
-          if (std::abs(x[j]) <= kMaxPlausibleForce_N) win.push_back(x[j]);
-        const double med = median(win);
-        dev.clear();
-        for (double v : win) dev.push_back(std::abs(v - med));
-        const double s = 1.4826 * median(dev);
+        const double med = win.median();
+        const double s = 1.4826 * win.median_abs_deviation(med);
         if (std::abs(x[i] - med) > opt.hampel_k * s + opt.hampel_floor_N) spike[i] = true;
       }
     }
@@ -401,9 +528,13 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
                *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
                *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
-  std::vector<Sample> samples;
+  std::vector<Fit> samples;
+  std::vector<BiasCols> bias_cols;  // per sample, only when the biases are estimated
   samples.reserve(n);
-  std::vector<Sample> halves[2];  // errors in variables: samples[q] with each half's pose
+  advise_huge_pages(samples.data(), n * sizeof(Fit));
+  // Errors in variables: each usable sample's fixed rows again from each half's pose.
+  std::vector<Fit> halves[2];
+  std::vector<BiasCols> half_bias[2];
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
   const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
@@ -496,8 +627,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
                                 kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
       const int k = s.rows;
-      const Eigen::MatrixXd Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
-      const Eigen::MatrixXd Lc = Cp.llt().matrixL();
+      // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
+      const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
+      const Mat3Max Lc = Cp.llt().matrixL();
       s.W.topLeftCorner(k, k) = Lc.inverse();
     }
     switch (cs.mode) {
@@ -508,7 +640,9 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     }
     if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
     out.used[i] = true;
-    samples.push_back(s);
+    BiasCols* bc = nullptr;
+    if (opt.estimate_hand_bias) bc = &bias_cols.emplace_back();
+    samples.push_back(fit_of(s, g, opt.dynamics, bc));
     if (out.instruments) {
       // The same sample with the pose of each half: its regressors carry independent noise.
       for (int h = 0; h < 2; ++h) {
@@ -519,7 +653,8 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
         sh.al = split[h].alpha_W[i];
         sh.a = split[h].a_WO[i];
         set_geometry(sh);
-        halves[h].push_back(sh);
+        BiasCols* hb = opt.estimate_hand_bias ? &half_bias[h].emplace_back() : nullptr;
+        halves[h].push_back(fit_of(sh, g, opt.dynamics, hb));
       }
     }
   }
@@ -575,39 +710,179 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   // scales, a prior precision is in 1 / (parameter unit)^2 directly.
   Eigen::MatrixXd H(p, p);
   Eigen::VectorXd theta = prior_mu;
+  // A sample's rows into the normal equations: only the local columns that are
+  // parameters (4 of 13 without biases or an offset), the lower triangle mirrored.
+  struct Active {
+    int na = 0;
+    int local[13], global[13];
+  };
+  // The active columns depend on the sample's contact feature only: one list per feature.
+  std::array<Active, kFeatures + 1> actives;
+  for (int f = -1; f < kFeatures; ++f) {
+    Active& a = actives[static_cast<std::size_t>(f + 1)];
+    for (int j = 0; j < 13; ++j) {
+      const int c = global_col(j, f, L);
+      if (c >= 0) {
+        a.local[a.na] = j;
+        a.global[a.na++] = c;
+      }
+    }
+  }
+  const auto active_of = [&](const Fit& s) -> const Active& { return actives[static_cast<std::size_t>(s.feature + 1)]; };
+  const auto add_rows = [](const Rows& r, int k, const Active& ac, double wgt, Eigen::MatrixXd& Hm,
+                           Eigen::VectorXd& bv) {
+    const double* A = r.A.data();  // column-major, 6 rows
+    const double* c = r.c.data();
+    for (int a = 0; a < ac.na; ++a) {
+      const double* ca = A + 6 * ac.local[a];
+      double sc = 0.0;
+      for (int i = 0; i < k; ++i) sc += ca[i] * c[i];
+      bv(ac.global[a]) -= wgt * sc;
+      for (int b = 0; b <= a; ++b) {
+        const double* cb = A + 6 * ac.local[b];
+        double sab = 0.0;
+        for (int i = 0; i < k; ++i) sab += ca[i] * cb[i];
+        const double v = wgt * sab;
+        Hm(ac.global[a], ac.global[b]) += v;
+        if (b != a) Hm(ac.global[b], ac.global[a]) += v;
+      }
+    }
+  };
+  // The whitened residual r = A theta + c of a sample, over its parameter columns.
+  const auto residual_of = [](const Rows& r, int k, const Active& ac, const Eigen::VectorXd& th) {
+    Vec6Max res = r.c.head(k);
+    for (int a = 0; a < ac.na; ++a) {
+      const double x = th(ac.global[a]);
+      const double* ca = r.A.data() + 6 * ac.local[a];
+      for (int i = 0; i < k; ++i) res(i) += ca[i] * x;
+    }
+    return res;
+  };
+  // Per contact feature, the fast samples' normal equations in their compact columns,
+  // added into the global ones once per pass.
+  std::array<Eigen::Matrix<double, 7, 7>, kFeatures + 1> Hc;
+  std::array<Eigen::Matrix<double, 7, 1>, kFeatures + 1> bc;
+  const auto fast = [&](const Fit& s) { return s.rows == 3 && !s.plate && bias_cols.empty(); };
+  const auto clear_compact = [&] {
+    for (auto& m : Hc) m.setZero();
+    for (auto& v : bc) v.setZero();
+  };
+  const auto add_compact = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv) {
+    for (std::size_t f = 0; f < Hc.size(); ++f) {
+      const Active& ac = actives[f];
+      const int na = std::min(ac.na, 7);
+      for (int a = 0; a < na; ++a) {
+        bv(ac.global[a]) += bc[f](a);
+        for (int b = 0; b < na; ++b) Hm(ac.global[a], ac.global[b]) += Hc[f](a, b);
+      }
+    }
+  };
+  // A fast sample at th: its compact rows, residual, and (weight w != 0) its normal equations.
+  const auto fast_sample = [&](const Fit& s, const Eigen::Matrix3d& J_O, const Eigen::VectorXd& th, double* u,
+                               Eigen::Vector3d* res_out, double (*weigh)(double, const IdentifyOptions&, bool),
+                               bool tukey, double* w_out, bool add) {
+    const std::size_t f = static_cast<std::size_t>(s.feature + 1);
+    const Active& ac = actives[f];
+    const auto run = [&](auto na_tag) {
+      constexpr int NA = decltype(na_tag)::value;
+      Eigen::Matrix<double, 3, NA> A;
+      Eigen::Vector3d c;
+      fast_rows<NA>(s, lin, J_O, sigma_m, A, c);
+      double w = w_out ? *w_out : 1.0;
+      if (u || res_out || weigh) {
+        Eigen::Matrix<double, NA, 1> x;
+        for (int a = 0; a < NA; ++a) x(a) = th(ac.global[a]);
+        const Eigen::Vector3d res = A * x + c;
+        const double un = std::sqrt(res.squaredNorm() / 3.0);
+        if (u) *u = un;
+        if (res_out) *res_out = res;
+        if (weigh) w = *w_out = weigh(un, opt, tukey);
+      }
+      if (add && w != 0.0) {
+        Hc[f].template topLeftCorner<NA, NA>().noalias() += w * (A.transpose() * A);
+        bc[f].template head<NA>().noalias() -= w * (A.transpose() * c);
+      }
+    };
+    if (ac.na == 7) run(std::integral_constant<int, 7>{});
+    else run(std::integral_constant<int, 4>{});
+  };
+  // Errors in variables: sample q's normal equations from its two halves' rows,
+  // (A_b^T A_a + A_a^T A_b) / 2 and (A_b^T c_a + A_a^T c_b) / 2 (symmetric; E = A^T A).
+  const auto add_instrumented = [&](std::size_t q, const Eigen::Matrix3d& J_O, double wgt, Eigen::MatrixXd& Hm,
+                                    Eigen::VectorXd& bv) {
+    const Rows ra = rows_of(halves[0][q], half_bias[0].empty() ? nullptr : &half_bias[0][q], lin, J_O, sigma_m, sigma_f);
+    const Rows rb = rows_of(halves[1][q], half_bias[1].empty() ? nullptr : &half_bias[1][q], lin, J_O, sigma_m, sigma_f);
+    const int k = ra.m + ra.f;
+    const Active& ac = active_of(samples[q]);
+    const double* A = ra.A.data();  // column-major, 6 rows
+    const double* B = rb.A.data();
+    const double* ca = ra.c.data();
+    const double* cb = rb.c.data();
+    for (int a = 0; a < ac.na; ++a) {
+      const double* Aa = A + 6 * ac.local[a];
+      const double* Ba = B + 6 * ac.local[a];
+      double sc = 0.0;
+      for (int i = 0; i < k; ++i) sc += Ba[i] * ca[i] + Aa[i] * cb[i];
+      bv(ac.global[a]) -= wgt * 0.5 * sc;
+      for (int b = 0; b <= a; ++b) {
+        const double* Ab = A + 6 * ac.local[b];
+        const double* Bb = B + 6 * ac.local[b];
+        double sab = 0.0;
+        for (int i = 0; i < k; ++i) sab += Ba[i] * Ab[i] + Aa[i] * Bb[i];
+        const double v = wgt * 0.5 * sab;
+        Hm(ac.global[a], ac.global[b]) += v;
+        if (b != a) Hm(ac.global[b], ac.global[a]) += v;
+      }
+    }
+  };
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
     bv.setZero();
+    clear_compact();
+    const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      const Sample& s = samples[q];
-      const double wgt = weighted ? s.weight : 1.0;
+      const Fit& s = samples[q];
+      double wgt = weighted ? s.weight : 1.0;
       if (wgt == 0.0) continue;
-      int gc[13];
-      for (int j = 0; j < 13; ++j) gc[j] = global_col(j, s, L);
-      Eigen::Matrix<double, 13, 13> AtA;
-      Eigen::Matrix<double, 13, 1> Atc;
       if (out.instruments) {
-        // Symmetrised instruments: (A_b^T A_a + A_a^T A_b) / 2 and (A_b^T c_a + A_a^T c_b) / 2.
-        const Rows ra = rows_of(halves[0][q], lin, g, opt.dynamics, sigma_m, sigma_f);
-        const Rows rb = rows_of(halves[1][q], lin, g, opt.dynamics, sigma_m, sigma_f);
-        const int k = ra.m + ra.f;
-        const auto Aa = ra.A.topRows(k), Ab = rb.A.topRows(k);
-        AtA = 0.5 * (Ab.transpose() * Aa + Aa.transpose() * Ab);
-        Atc = 0.5 * (Ab.transpose() * ra.c.head(k) + Aa.transpose() * rb.c.head(k));
-      } else {
-        const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
-        const int k = r.m + r.f;
-        const auto A = r.A.topRows(k);
-        AtA = A.transpose() * A;
-        Atc = A.transpose() * r.c.head(k);
+        add_instrumented(q, J_O, wgt, Hm, bv);
+        continue;
       }
-      for (int a = 0; a < 13; ++a) {
-        if (gc[a] < 0) continue;
-        bv(gc[a]) -= wgt * Atc(a);
-        for (int b = 0; b < 13; ++b)
-          if (gc[b] >= 0) Hm(gc[a], gc[b]) += wgt * AtA(a, b);
+      if (fast(s)) {
+        fast_sample(s, J_O, theta, nullptr, nullptr, nullptr, false, &wgt, true);
+        continue;
       }
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
+      add_rows(r, r.m + r.f, active_of(s), wgt, Hm, bv);
     }
+    add_compact(Hm, bv);
+  };
+  // One robust pass: each sample's weight from its residual at th, and the weighted
+  // normal equations from the same rows (one evaluation of the rows, not two).
+  const auto reweigh_accumulate = [&](const Eigen::VectorXd& th, bool tukey, Eigen::MatrixXd& Hm,
+                                      Eigen::VectorXd& bv) {
+    Hm.setZero();
+    bv.setZero();
+    clear_compact();
+    const Eigen::Matrix3d J_O = inertia_O(lin);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      Fit& s = samples[q];
+      if (fast(s)) {
+        // With the instruments the weight is the full pose's, the equations the halves'.
+        fast_sample(s, J_O, th, nullptr, nullptr, &robust_weight, tukey, &s.weight, !out.instruments);
+        if (out.instruments && s.weight != 0.0) add_instrumented(q, J_O, s.weight, Hm, bv);
+        continue;
+      }
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      const Active& ac = active_of(s);
+      const Vec6Max res = residual_of(r, k, ac, th);
+      s.weight = robust_weight(std::sqrt(res.squaredNorm() / std::max(1, k)), opt, tukey);
+      if (s.weight == 0.0) continue;
+      if (out.instruments) add_instrumented(q, J_O, s.weight, Hm, bv);
+      else add_rows(r, k, ac, s.weight, Hm, bv);
+    }
+    add_compact(Hm, bv);
   };
   const auto solve = [&](const Eigen::MatrixXd& Hd, const Eigen::VectorXd& bd) {
     const Eigen::MatrixXd Hp = Hd + Eigen::MatrixXd(prior_prec.asDiagonal());
@@ -621,16 +896,21 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                              std::vector<double>* norms, std::vector<double>* per_sample) {
     mom.clear();
     frc.clear();
+    const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
-      const Sample& s = samples[q];
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
-      const int k = r.m + r.f;
-      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
-      for (int j = 0; j < 13; ++j) {
-        const int c = global_col(j, s, L);
-        if (c >= 0) x(j) = th(c);
+      const Fit& s = samples[q];
+      if (fast(s)) {
+        double u = 0.0;
+        Eigen::Vector3d res;
+        fast_sample(s, J_O, th, &u, &res, nullptr, false, nullptr, false);
+        for (int j = 0; j < 3; ++j) mom.push_back(res(j) * sigma_m);
+        if (norms) (*norms)[s.index] = u;
+        if (per_sample) (*per_sample)[q] = u;
+        continue;
       }
-      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
+      const int k = r.m + r.f;
+      const Vec6Max res = residual_of(r, k, active_of(s), th);
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
       for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
       const double u = std::sqrt(res.squaredNorm() / std::max(1, k));
@@ -689,7 +969,6 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   out.timing.closed_form_s = lap();
 
   // ---- robust: IRLS, Huber then Tukey ----
-  std::vector<double> u(samples.size());
   int passes = 0;
   bool converged = false;
   for (int it = 0; it < kHuberPasses + kTukeyPasses + kMaxExtraPasses; ++it) {
@@ -698,17 +977,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     if (!tukey) {
       // The noise scales from the Huber passes; held fixed in the Tukey passes (as an
       // MM-estimator holds its scale), or the weights can cycle.
-      residuals(theta, mom, frc, nullptr, &u);
+      residuals(theta, mom, frc, nullptr, nullptr);
       sigma_m = std::max(mad_sigma(mom), kMinNoise_N);
       sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
     }
-    residuals(theta, mom, frc, nullptr, &u);
-    for (std::size_t q = 0; q < samples.size(); ++q) {
-      const double x = u[q];
-      samples[q].weight = tukey ? (x < opt.tukey_c ? std::pow(1.0 - (x / opt.tukey_c) * (x / opt.tukey_c), 2) : 0.0)
-                                : (x <= opt.huber_k ? 1.0 : opt.huber_k / x);
-    }
-    accumulate(H, bvec, true);
+    reweigh_accumulate(theta, tukey, H, bvec);
     const Eigen::VectorXd next = solve(H, bvec);
     // Convergence on the quantities reported (M, h); the contact offsets converge
     // linearly through the fixed point and need not be known to a micrometre.
@@ -731,10 +1004,12 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   out.timing.ceres_solve_s = lap();
 
   // ---- covariance: least squares inflated by the autocorrelation time, and a block sandwich ----
-  accumulate(H, bvec, true);
-  const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
-  const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
-  const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
+  // One pass over the samples at the final theta: the weighted normal equations, the
+  // blocks' scores, the residual series, and the reported residuals.
+  H.setZero();
+  bvec.setZero();
+  mom.clear();
+  frc.clear();
   Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(p, p);  // the data's blocks (the prior is added below)
   std::vector<double> series;  // the weighted whitened residual, first moment row of each sample (time order)
   series.reserve(samples.size());
@@ -750,38 +1025,43 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       }
       gb.setZero();
     };
-    for (const auto& s : samples) {
+    const Eigen::Matrix3d J_O = inertia_O(lin);
+    for (std::size_t q = 0; q < samples.size(); ++q) {
+      const Fit& s = samples[q];
       const long b = static_cast<long>(std::floor((s.t - t.front()) / opt.block_s));
       if (b != block) {
         flush();
         block = b;
       }
-      const Rows r = rows_of(s, lin, g, opt.dynamics, sigma_m, sigma_f);
+      const Rows r = rows_of(s, bias_cols.empty() ? nullptr : &bias_cols[q], lin, J_O, sigma_m, sigma_f);
       const int k = r.m + r.f;
-      Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero();
-      int gc[13];
-      for (int j = 0; j < 13; ++j) {
-        gc[j] = global_col(j, s, L);
-        if (gc[j] >= 0) x(j) = theta(gc[j]);
-      }
-      const Eigen::VectorXd res = r.A.topRows(k) * x + r.c.head(k);
-      Eigen::Matrix<double, 13, 1> score = s.weight * (r.A.topRows(k).transpose() * res);
+      const Active& ac = active_of(s);
+      const Vec6Max res = residual_of(r, k, ac, theta);
       if (out.instruments) {
-        // The instruments' estimating function: (A_b^T r_a + A_a^T r_b) / 2.
-        const std::size_t q = static_cast<std::size_t>(&s - samples.data());
-        const Rows ra = rows_of(halves[0][q], lin, g, opt.dynamics, sigma_m, sigma_f);
-        const Rows rb = rows_of(halves[1][q], lin, g, opt.dynamics, sigma_m, sigma_f);
-        const Eigen::VectorXd res_a = ra.A.topRows(k) * x + ra.c.head(k), res_b = rb.A.topRows(k) * x + rb.c.head(k);
-        score = s.weight * 0.5 * (rb.A.topRows(k).transpose() * res_a + ra.A.topRows(k).transpose() * res_b);
+        // The instruments' normal equations and estimating function (A_b^T r_a + A_a^T r_b) / 2.
+        if (s.weight != 0.0) add_instrumented(q, J_O, s.weight, H, bvec);
+        const Rows ra = rows_of(halves[0][q], half_bias[0].empty() ? nullptr : &half_bias[0][q], lin, J_O, sigma_m, sigma_f);
+        const Rows rb = rows_of(halves[1][q], half_bias[1].empty() ? nullptr : &half_bias[1][q], lin, J_O, sigma_m, sigma_f);
+        const Vec6Max res_a = residual_of(ra, k, ac, theta), res_b = residual_of(rb, k, ac, theta);
+        for (int a = 0; a < ac.na; ++a)
+          gb(ac.global[a]) += s.weight * 0.5 *
+                              (rb.A.col(ac.local[a]).head(k).dot(res_a) + ra.A.col(ac.local[a]).head(k).dot(res_b));
+      } else {
+        if (s.weight != 0.0) add_rows(r, k, ac, s.weight, H, bvec);
+        for (int a = 0; a < ac.na; ++a) gb(ac.global[a]) += s.weight * r.A.col(ac.local[a]).head(k).dot(res);
       }
-      for (int j = 0; j < 13; ++j)
-        if (gc[j] >= 0) gb(gc[j]) += score(j);
+      for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
+      for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
+      out.residual[s.index] = std::sqrt(res.squaredNorm() / std::max(1, k));
       series.push_back(std::sqrt(s.weight) * res(0));
       chi2 += s.weight * res.squaredNorm();
       nrows += static_cast<std::size_t>(k);
     }
     flush();
   }
+  const Eigen::MatrixXd Hp = H + Eigen::MatrixXd(prior_prec.asDiagonal());
+  const Eigen::MatrixXd Hs = scale.asDiagonal() * Hp * scale.asDiagonal();
+  const Eigen::MatrixXd Hinv = scale.asDiagonal() * Hs.ldlt().solve(Eigen::MatrixXd::Identity(p, p)) * scale.asDiagonal();
   out.chi2_per_dof = nrows > static_cast<std::size_t>(p) ? chi2 / static_cast<double>(nrows - static_cast<std::size_t>(p)) : kNaN;
   {
     const std::size_t m = series.size();
@@ -839,7 +1119,6 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
                                     : std::to_string(weak) + " direction(s) of (M, Mc, ...) determined only by the weak priors: " + note.str();
   }
   out.timing.covariance_s = lap();
-  residuals(theta, mom, frc, &out.residual, nullptr);
   {
     double ss = 0;
     for (double r : mom) ss += r * r;
