@@ -4,7 +4,7 @@
 // measured in the same run), the IRLS passes, the covariance (wall clock, as identify
 // reports them: under other load compare ratios within a run); the samples per second of
 // the whole identification per CPU second and per wall second, and its time over the
-// closed form's. BM_Motion times the smoothing differentiator alone (part of the selection).
+// closed form's; with the instruments (the default) and without. BM_Motion times the smoothing differentiator alone (part of the selection).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -33,12 +33,16 @@ const pivotal::models::Trace& log_of(int samples) {
 
 void BM_Identify(benchmark::State& state) {
   const auto& log = log_of(static_cast<int>(state.range(0)));
+  // Second argument: the split-sample instruments (errors in variables, the default) on
+  // or off (plain least squares: what they cost).
+  pivotal::estimation::IdentifyOptions options;
+  options.errors_in_variables = state.range(1) != 0;
   double cf = 0, irls = 0, cov = 0, select = 0, total = 0;
   std::size_t used = 0;
   int passes = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto r = pivotal::estimation::identify_object(log, pivotal::models::paper_scenario());
+    const auto r = pivotal::estimation::identify_object(log, pivotal::models::paper_scenario(), options);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cf += r.timing.closed_form_s;
     irls += r.timing.ceres_solve_s;  // the field's name is historical: the IRLS passes
@@ -62,7 +66,11 @@ void BM_Identify(benchmark::State& state) {
   state.counters["closed_form_samples_per_s"] = rows * it / cf;
   state.counters["total_over_closed_form"] = total / cf;
 }
-BENCHMARK(BM_Identify)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Identify)
+    ->ArgNames({"samples", "instruments"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 void BM_Motion(benchmark::State& state) {
   const auto& log = log_of(static_cast<int>(state.range(0)));
@@ -70,6 +78,13 @@ void BM_Motion(benchmark::State& state) {
   state.counters["samples_per_s"] =
       benchmark::Counter(static_cast<double>(log.rows()), benchmark::Counter::kIsIterationInvariantRate);
 }
+void BM_MotionHalf(benchmark::State& state) {  // one parity's fit (the instruments need both)
+  const auto& log = log_of(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(pivotal::analysis::object_motion_half(log, 0));
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(log.rows()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_MotionHalf)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_Motion)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace

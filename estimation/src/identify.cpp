@@ -535,6 +535,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   // Errors in variables: each usable sample's fixed rows again from each half's pose.
   std::vector<Fit> halves[2];
   std::vector<BiasCols> half_bias[2];
+  if (out.instruments)
+    for (auto& hv : halves) {
+      hv.reserve(n);
+      advise_huge_pages(hv.data(), n * sizeof(Fit));
+    }
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
   const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
