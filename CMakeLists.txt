@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED CONFIG)
 add_subdirectory(models)
 add_subdirectory(analysis)
 add_subdirectory(estimation)
+add_subdirectory(sim)
 add_subdirectory(reports)
 add_subdirectory(app)
 
@@ -39,8 +40,12 @@ if(PIVOTAL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# The exported package: find_package(pivotal) gives pivotal::models, ...
-install(EXPORT pivotalTargets NAMESPACE pivotal:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pivotal)
+# The exported package, one export set per library (component): find_package(pivotal
+# COMPONENTS analysis) loads pivotal::models and pivotal::analysis and looks only for
+# their dependencies (cmake/pivotalConfig.cmake.in).
+foreach(component models analysis estimation cvode sim reports app)
+  install(EXPORT pivotal-${component}-targets NAMESPACE pivotal:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pivotal)
+endforeach()
 configure_package_config_file(cmake/pivotalConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pivotalConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pivotal)

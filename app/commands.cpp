@@ -25,7 +25,7 @@
 #include "pivotal/reports/report.h"
 #include "pivotal/reports/run_report.h"
 #include "pivotal/reports/simulate_report.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 
 namespace pivotal::app {
 
@@ -73,15 +73,15 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
 // trace.csv into `out` whatever happened (a numerical failure keeps what was computed),
 // and analyses the trace.
 struct SimulatedRun {
-  models::SimulationResult result;
+  sim::SimulationResult result;
   analysis::MarginsSummary margins;
   reports::SimulateFigures figures;
 };
 
 SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan,
                            const std::filesystem::path& out) {
-  models::SimulationOptions opt;
-  opt.task = models::SimulationTask::Pivot;
+  sim::SimulationOptions opt;
+  opt.task = sim::SimulationTask::Pivot;
   opt.progress = [&who](double sim_s, double wall_s) {
     char line[160];
     std::snprintf(line, sizeof line, "t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
@@ -89,7 +89,7 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
     std::cerr << who << ": " << line;
   };
   SimulatedRun run;
-  run.result = models::simulate(sc, opt);
+  run.result = sim::simulate(sc, opt);
   // Messages about the trace (a check's first sample, identify's) name the file written.
   run.result.trace.source = (out / "trace.csv").string();
   models::write_trace_file(out / "trace.csv", run.result.trace);
@@ -174,7 +174,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 2. Simulate, and the margins of its trace.
   const SimulatedRun sim = simulate_into("pivotal run: simulate", sc, plan, out);
-  const models::SimulationResult& r = sim.result;
+  const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const reports::SimulateFigures& f = sim.figures;
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
@@ -258,7 +258,7 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
   const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
-  const models::SimulationResult& r = sim.result;
+  const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const reports::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);

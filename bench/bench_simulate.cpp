@@ -7,13 +7,13 @@
 // step and no error control (not measured here: MuJoCo is not a Debian package).
 #include <benchmark/benchmark.h>
 
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 
 namespace {
 
-void run(benchmark::State& state, pivotal::models::SimulationTask task, pivotal::models::IntegratorKind kind,
+void run(benchmark::State& state, pivotal::sim::SimulationTask task, pivotal::models::IntegratorKind kind,
          double duration_s) {
-  pivotal::models::SimulationOptions o;
+  pivotal::sim::SimulationOptions o;
   o.task = task;
   o.integrator = kind;
   o.accuracy = 1e-4;
@@ -21,7 +21,7 @@ void run(benchmark::State& state, pivotal::models::SimulationTask task, pivotal:
   double sim = 0, wall = 0;
   long steps = 0;
   for (auto _ : state) {
-    const auto r = pivotal::models::simulate(pivotal::models::paper_scenario(), o);
+    const auto r = pivotal::sim::simulate(pivotal::models::paper_scenario(), o);
     sim += r.sim_s;
     wall += r.wall_s;
     steps += r.steps;
@@ -31,7 +31,7 @@ void run(benchmark::State& state, pivotal::models::SimulationTask task, pivotal:
 }
 
 using pivotal::models::IntegratorKind;
-using pivotal::models::SimulationTask;
+using pivotal::sim::SimulationTask;
 BENCHMARK_CAPTURE(run, stand_cpodes, SimulationTask::Stand, IntegratorKind::CPodes, 10.0)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(run, stand_cvode, SimulationTask::Stand, IntegratorKind::Cvode, 10.0)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(run, stand_rkmerson, SimulationTask::Stand, IntegratorKind::RungeKuttaMerson, 0.5)->Iterations(1)->Unit(benchmark::kSecond);

@@ -1,5 +1,6 @@
 # pivotal_library(NAME folder SOURCES ...): the library of one top-level folder,
-# target pivotal_<folder>, exported as pivotal::<folder>.
+# target pivotal_<folder>, exported as pivotal::<folder> in its own export set
+# (pivotal-<folder>-targets.cmake: one find_package component per library).
 function(pivotal_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   # GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string`
@@ -19,7 +20,7 @@ function(pivotal_library folder)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   pivotal_warnings(${target})
-  install(TARGETS ${target} EXPORT pivotalTargets
+  install(TARGETS ${target} EXPORT pivotal-${folder}-targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -25,8 +25,8 @@ pivotal_test(support_test pivotal::analysis)
 pivotal_test(statics_test pivotal::analysis)
 pivotal_test(margins_test pivotal::analysis nlohmann_json::nlohmann_json)
 pivotal_test(identify_test pivotal::estimation nlohmann_json::nlohmann_json)
-pivotal_test(sim_box_test pivotal::models)
-pivotal_test(sim_robot_test pivotal::analysis)
+pivotal_test(sim_box_test pivotal::sim)
+pivotal_test(sim_robot_test pivotal::sim pivotal::analysis)
 pivotal_test(cli_test pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test pivotal::models)
 
@@ -34,6 +34,20 @@ pivotal_test(degrade_test pivotal::models)
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+# A user who only analyses logs: find_package(pivotal COMPONENTS analysis) with Simbody,
+# SUNDIALS and Ceres hidden from CMake, and no SimTK, CVODE or Ceres in its NEEDED entries.
+find_program(PIVOTAL_READELF NAMES readelf REQUIRED)
+add_test(NAME Package.AnalysisOnlyConsumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/analysis_only
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-analysis-work -DREADELF=${PIVOTAL_READELF}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_analysis_only.cmake)
+# Both consumers install the build tree: not at the same time.
+set_tests_properties(Package.FindPackageConsumer Package.AnalysisOnlyConsumer PROPERTIES RESOURCE_LOCK pivotal_install)
+# margins_test links the analysis and nothing of the simulation or the estimation.
+add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
+  COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/margins_test.dir/link.txt
+          -DREQUIRED=libpivotal_analysis -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 
 add_executable(synthetic_log synthetic_log.cpp)
 target_link_libraries(synthetic_log PRIVATE pivotal_test_support)

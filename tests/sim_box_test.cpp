@@ -4,10 +4,11 @@
 #include <Eigen/Geometry>
 
 #include "pivotal/models/constants.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 
 namespace pivotal::models {
 namespace {
+using namespace pivotal::sim;  // the simulation under test
 
 // Box-floor material (defaults argued in models/contact.md): 0.4 mm static penetration
 // per corner for the 3 kg box, restitution ~0.3, bristle deflection below 0.1 mm.

@@ -7,7 +7,7 @@
 #include "pivotal/analysis/support.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/robot_model.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 #include "support.h"
 
 #include <fstream>
@@ -17,6 +17,7 @@
 
 namespace pivotal::models {
 namespace {
+using namespace pivotal::sim;  // the simulation under test
 
 constexpr double kWeightTolerance = 0.005;  // acceptance: sole forces = weight within 0.5 %
 
@@ -64,6 +65,7 @@ TEST(SimRobot, StandsTenSecondsOnItsSoles) {
 
 namespace pivotal::models {
 namespace {
+using namespace pivotal::sim;  // the simulation under test
 
 double max_difference(const Trace& a, const Trace& b, std::initializer_list<const char*> cols) {
   double d = 0;
@@ -108,6 +110,7 @@ TEST(SimRobot, SimbodyAndCvodeAgreeOnARobotStandingBesideTheBox) {
 
 namespace pivotal::models {
 namespace {
+using namespace pivotal::sim;  // the simulation under test
 
 // "Any humanoid URDF with the documented frames": the built-in file with every joint and
 // link renamed to a number (only the frame contract's names kept) and every mass and
@@ -165,6 +168,7 @@ TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
 
 namespace pivotal::models {
 namespace {
+using namespace pivotal::sim;  // the simulation under test
 
 // The whole pivot task (contacts made and broken, the box on a vertex, the controller
 // every 5 ms), simulated once by each BDF code at accuracy 1e-4 for the tests below.

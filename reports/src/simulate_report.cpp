@@ -18,7 +18,7 @@ Eigen::Vector2d on_floor(const models::ObjectPoseColumns& pose, std::size_t i, c
 
 }  // namespace
 
-SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan& plan, const models::SimulationResult& r,
+SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan& plan, const sim::SimulationResult& r,
                                  const analysis::MarginsSummary& m) {
   SimulateFigures f;
   const models::Trace& t = r.trace;
@@ -92,7 +92,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   return f;
 }
 
-nlohmann::json simulate_summary(const models::Scenario& sc, const models::SimulationResult& r,
+nlohmann::json simulate_summary(const models::Scenario& sc, const sim::SimulationResult& r,
                                 const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s) {
   nlohmann::json s = summary_base("simulate", sc.name, inputs, f.checks, wall_s);
@@ -124,7 +124,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const models::Simula
   return s;
 }
 
-Page simulate_page(const models::Scenario& sc, const models::SimulationResult& r, const analysis::MarginsSummary& m,
+Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, const analysis::MarginsSummary& m,
                    const SimulateFigures& f, const nlohmann::json& summary) {
   // The margins view of the simulated trace (its own summary beside the simulation's).
   Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0));

@@ -8,7 +8,7 @@
 #include "pivotal/models/check.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 #include "pivotal/reports/report.h"
 
 namespace pivotal::reports {
@@ -38,14 +38,14 @@ inline constexpr double kMaxVertexSlip_m = 0.001;
 inline constexpr double kMinGrip_N = 1.0;
 
 SimulateFigures simulate_figures(const models::Scenario& scenario, const models::Plan& plan,
-                                 const models::SimulationResult& result, const analysis::MarginsSummary& m);
+                                 const sim::SimulationResult& result, const analysis::MarginsSummary& m);
 
-nlohmann::json simulate_summary(const models::Scenario& scenario, const models::SimulationResult& result,
+nlohmann::json simulate_summary(const models::Scenario& scenario, const sim::SimulationResult& result,
                                 const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s);
 
 /// The simulation's figures and time series, then the margins view of its trace.
-Page simulate_page(const models::Scenario& scenario, const models::SimulationResult& result,
+Page simulate_page(const models::Scenario& scenario, const sim::SimulationResult& result,
                    const analysis::MarginsSummary& m, const SimulateFigures& f, const nlohmann::json& summary);
 
 }  // namespace pivotal::reports

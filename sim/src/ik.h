@@ -6,7 +6,9 @@
 
 #include "world.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
+
+using namespace pivotal::models;  // the descriptions (internal header)
 
 struct IkTargets {
   SimTK::Transform X_G_lsole, X_G_rsole;        // the soles stay put
@@ -42,4 +44,4 @@ class WholeBodyIk {
   double lambda_ = -1.0;  // Levenberg-Marquardt damping, kept from one solve to the next
 };
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -198,4 +198,4 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
   return std::sqrt(cost);
 }
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

@@ -31,7 +31,7 @@ target_link_options(pivotal_cvode PRIVATE
   LINKER:--no-undefined)
 pivotal_warnings(pivotal_cvode)
 
-install(TARGETS pivotal_cvode EXPORT pivotalTargets
+install(TARGETS pivotal_cvode EXPORT pivotal-cvode-targets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

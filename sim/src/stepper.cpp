@@ -5,7 +5,7 @@
 
 #include "pivotal/cvode/integrator.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -144,4 +144,4 @@ StepperStats run(const MultibodySystem& system, State& state, const StepperOptio
   return stats;
 }
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

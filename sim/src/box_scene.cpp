@@ -6,10 +6,10 @@
 #include "contact_force.h"
 #include "world.h"
 #include "pivotal/models/constants.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 #include "stepper.h"
 
-namespace pivotal::models {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -17,8 +17,6 @@ namespace {
 Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
 }  // namespace
-
-namespace sim {
 
 Rotation rotation(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);
@@ -51,32 +49,30 @@ void add_box_corners(ContactForce& contact, MobilizedBodyIndex box, const BoxObj
       }
 }
 
-}  // namespace sim
-
 std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& o) {
   MultibodySystem system;
   SimbodyMatterSubsystem matter(system);
   GeneralForceSubsystem forces(system);
   Force::Gravity gravity(forces, matter, -ZAxis, kStandardGravity_mps2);
-  const Body::Rigid body(sim::box_mass_properties(o.box));
+  const Body::Rigid body(box_mass_properties(o.box));
   MobilizedBody::Free box(matter.Ground(), Transform(), body, Transform());
-  auto* contact = new sim::ContactForce(matter, {o.material});
+  auto* contact = new ContactForce(matter, {o.material});
   constexpr double kCornerRadius_m = 0.002;  // a rounded corner of a cardboard or wooden box
-  sim::add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0, kCornerRadius_m);
+  add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0, kCornerRadius_m);
   Force::Custom contact_force(forces, contact);
   Force::ConstantForce push(forces, box, simtk(o.push_point_O), simtk(o.push_N));
   system.realizeTopology();
   State s = system.getDefaultState();
-  box.setQToFitTransform(s, Transform(sim::rotation(o.R_WO), simtk(o.p_WO)));
+  box.setQToFitTransform(s, Transform(rotation(o.R_WO), simtk(o.p_WO)));
   // The push is switched on at push_start_s: a disabled force until then.
   push.disable(s);
   std::vector<BoxSceneSample> out;
-  sim::StepperOptions so;
+  StepperOptions so;
   so.kind = o.integrator;
   so.accuracy = o.accuracy;
   so.period_s = o.control_period_s;
   so.end_s = o.duration_s;
-  sim::run(
+  run(
       system, s, so,
       [&](State& st) {
         contact->update_anchors(st);
@@ -102,4 +98,4 @@ std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& o) {
   return out;
 }
 
-}  // namespace pivotal::models
+}  // namespace pivotal::sim

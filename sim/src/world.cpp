@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -237,4 +237,4 @@ std::vector<double> World::joint_angles(const State& s) const {
   return q;
 }
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -161,4 +161,4 @@ std::vector<ContactReading> ContactForce::read_box(const State& s) const {
   return out;
 }
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

@@ -11,7 +11,9 @@
 #include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
+
+using namespace pivotal::models;  // the descriptions (internal header)
 
 struct ServoGains {
   double kp_Nm_per_rad = 0.0;
@@ -107,4 +109,4 @@ SimTK::MassProperties box_mass_properties(const BoxObject& box);
 void add_box_corners(ContactForce& contact, SimTK::MobilizedBodyIndex box, const BoxObject& b, int material, int group,
                      double radius);
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

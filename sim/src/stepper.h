@@ -6,9 +6,11 @@
 
 #include <functional>
 
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
+
+using namespace pivotal::models;  // the descriptions (internal header)
 
 struct StepperOptions {
   IntegratorKind kind = IntegratorKind::CPodes;
@@ -31,4 +33,4 @@ struct StepperStats {
 StepperStats run(const SimTK::MultibodySystem& system, SimTK::State& state, const StepperOptions& options,
                  const std::function<bool(SimTK::State&)>& tick, const std::function<void(const SimTK::State&)>& record);
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

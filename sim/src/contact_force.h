@@ -8,7 +8,9 @@
 
 #include "pivotal/models/contact_model.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
+
+using namespace pivotal::models;  // the descriptions (internal header)
 
 struct FloorPoint {
   SimTK::MobilizedBodyIndex body;
@@ -78,4 +80,4 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   bool has_box_ = false;
 };
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

@@ -1,5 +1,5 @@
 // The robot-box-floor simulation (Simbody; SUNDIALS CVODE as a second integrator).
-// This header has no Simbody types: the multibody system lives in models/src/sim/.
+// This header has no Simbody types: the multibody system lives in sim/src/.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,7 +12,13 @@
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
-namespace pivotal::models {
+namespace pivotal::sim {
+
+using models::BoxObject;
+using models::ContactMaterial;
+using models::IntegratorKind;
+using models::Scenario;
+using models::Trace;
 
 /// A numerical failure of the simulation (exit 3): what failed and when.
 class SimulationError : public std::runtime_error {
@@ -82,4 +88,4 @@ struct SimulationResult {
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);
 
-}  // namespace pivotal::models
+}  // namespace pivotal::sim

@@ -11,13 +11,13 @@
 #include <random>
 
 #include "pivotal/models/constants.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 #include "ik.h"
 #include "pivotal/models/planner.h"
 #include "stepper.h"
 #include "world.h"
 
-namespace pivotal::models {
+namespace pivotal::sim {
 
 using namespace SimTK;
 
@@ -44,7 +44,7 @@ constexpr double kNoSupport_s = 0.25;
 constexpr int kIkIterationsPerTick = 1;
 
 struct Recorder {
-  const sim::World& w;
+  const World& w;
   Trace trace;
   std::vector<double> row;
   bool with_box = false, with_refs = false;
@@ -53,7 +53,7 @@ struct Recorder {
   double noise_N = 0.0;                            // wrist force sensor noise (standard deviation)
   std::mt19937_64 rng;
   std::normal_distribution<double> normal{0.0, 1.0};
-  Recorder(const sim::World& world, bool box, bool refs, double noise, unsigned seed)
+  Recorder(const World& world, bool box, bool refs, double noise, unsigned seed)
       : w(world), with_box(box), with_refs(refs), noise_N(noise), rng(seed) {
     for (const char* c : {"t", "com_x", "com_y", "com_z", "lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y",
                           "rf_yaw", "rf_contact", "zmp_x", "zmp_y", "lf_fz", "rf_fz", "waist_x", "waist_y", "waist_z",
@@ -98,7 +98,7 @@ struct Recorder {
     bool touch[2] = {false, false};
     for (std::size_t i = 0; i < floor.size(); ++i) {
       const int g = points[i].group;
-      if (g != sim::kLeftSole && g != sim::kRightSole) continue;
+      if (g != kLeftSole && g != kRightSole) continue;
       if (!floor[i].in_contact) continue;
       touch[g] = true;
       fz[g] += floor[i].force_G[2];
@@ -127,7 +127,7 @@ struct Recorder {
       Vec3 f[2] = {Vec3(0), Vec3(0)}, p_num[2] = {Vec3(0), Vec3(0)};
       double n[2] = {0, 0};
       for (std::size_t i = 0; i < hands.size(); ++i) {
-        const int h = hp[i].group == sim::kRightHand ? 0 : 1;
+        const int h = hp[i].group == kRightHand ? 0 : 1;
         if (!hands[i].in_contact) continue;
         f[h] -= hands[i].force_G;
         p_num[h] += hands[i].normal_N * hands[i].point_G;
@@ -142,7 +142,7 @@ struct Recorder {
       // contact): the moment of its pads' forces about the point.
       Vec3 tau[2] = {Vec3(0), Vec3(0)};
       for (std::size_t i = 0; i < hands.size(); ++i) {
-        const int h = hp[i].group == sim::kRightHand ? 0 : 1;
+        const int h = hp[i].group == kRightHand ? 0 : 1;
         if (hands[i].in_contact) tau[h] += cross(hands[i].point_G - p_hand[h], -hands[i].force_G);
       }
       // What the wrist sensors read: the true force plus the scenario's noise.
@@ -151,7 +151,7 @@ struct Recorder {
       Vec3 fo(0), vtx_num(0);
       double vtx_den = 0;
       for (std::size_t i = 0; i < floor.size(); ++i) {
-        if (points[i].group != sim::kBoxFloor || !floor[i].in_contact) continue;
+        if (points[i].group != kBoxFloor || !floor[i].in_contact) continue;
         fo += floor[i].force_G;
         vtx_num += floor[i].force_G[2] * floor[i].point_G;
         vtx_den += floor[i].force_G[2];
@@ -186,12 +186,12 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const RobotModel robot = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
   const bool with_box = opt.task != SimulationTask::Stand;
-  sim::WorldOptions wo;
+  WorldOptions wo;
   wo.with_box = with_box;
   wo.sole_floor = with_friction(sc.simulation.sole_floor, sc.floor.friction);
   wo.box_floor = with_friction(sc.simulation.box_floor, sc.floor.friction);
   wo.hand_box = with_friction(sc.simulation.hand_box, sc.grasp.friction);
-  sim::World w(robot, sc, wo);
+  World w(robot, sc, wo);
   State s = w.system.getDefaultState();
 
   // Initial posture: the zero pose, base at the height that puts the sole pads 1 mm
@@ -215,7 +215,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   // ---- the pivot task: plan, ready posture, hand targets over time ----
   const bool pivot = opt.task == SimulationTask::Pivot;
   Plan plan;
-  std::unique_ptr<sim::WholeBodyIk> ik;
+  std::unique_ptr<WholeBodyIk> ik;
   // Tracking mode (no force control): both hands are position-controlled. They come from
   // 3 cm outside their faces to 5 mm outside over the approach, then close at a slow
   // speed until each one's filtered normal force reaches the grip force; that depth into
@@ -247,7 +247,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     n = UnitVec3(Vec3(ne.x(), ne.y(), ne.z()));
   };
   const auto targets_at = [&](double t) {
-    sim::IkTargets tg;
+    IkTargets tg;
     tg.X_G_lsole = X_lsole0;
     tg.X_G_rsole = X_rsole0;
     const double tau = std::max(0.0, t - t_plan0);
@@ -290,7 +290,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     const Vec3 mid = 0.5 * (w.link_in_ground(s, robot.l_sole).p() + w.link_in_ground(s, robot.r_sole).p());
     w.set_robot(s, Transform(Vec3(-mid[0], -mid[1], -mid[2] - kPreload_m)), qn);
     w.system.realize(s, Stage::Position);
-    ik = std::make_unique<sim::WholeBodyIk>(w, s, qn);
+    ik = std::make_unique<WholeBodyIk>(w, s, qn);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
     for (int k = 0; k < 10; ++k) ik->solve(targets_at(0.0), 10);
     // The IK holds the soles to its targets only as tightly as their weight: the base is
@@ -310,7 +310,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   SimulationResult res;
   Recorder rec(w, with_box, pivot, sc.simulation.wrist_force_noise_N, sc.simulation.noise_seed);
   rec.size = Vec3(sc.object.size_m.x(), sc.object.size_m.y(), sc.object.size_m.z());
-  sim::StepperOptions so;
+  StepperOptions so;
   so.kind = opt.integrator.value_or(sc.simulation.integrator);
   so.accuracy = opt.accuracy > 0 ? opt.accuracy : sc.simulation.accuracy;
   so.period_s = sc.control.period_s;
@@ -344,7 +344,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     }
   };
   try {
-    const auto stats = sim::run(
+    const auto stats = run(
         w.system, s, so,
         [&](State& st) {
           w.contact->update_anchors(st);
@@ -376,7 +376,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
                 else depth[h] += kCloseSpeed_mps * sc.control.period_s;
               }
             }
-            const sim::IkTargets tg = targets_at(st.getTime() + sc.control.period_s);
+            const IkTargets tg = targets_at(st.getTime() + sc.control.period_s);
             ik->solve(tg, kIkIterationsPerTick);
             commanded_base_z = ik->base().p()[2];
             rec.hand_ref = {tg.p_rhand, tg.p_lhand};
@@ -406,4 +406,4 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   return res;
 }
 
-}  // namespace pivotal::models
+}  // namespace pivotal::sim

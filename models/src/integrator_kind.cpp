@@ -1,4 +1,4 @@
-#include "pivotal/models/simulation.h"
+#include "pivotal/models/scenario.h"
 
 namespace pivotal::models {
 

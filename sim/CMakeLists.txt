@@ -1,0 +1,29 @@
+# pivotal::sim: the robot-box-floor simulation in Simbody (world, contact forces, joint
+# servos, stepper, recorder, box scene) and the CVODE shim. The only library that
+# includes Simbody headers, and only in its .cpp files and src/ headers: its public
+# header (pivotal/sim/simulation.h) has no Simbody type. Two traps:
+# - Debian builds Simbody without NDEBUG and a header's struct layout depends on it
+#   (trap B of ../shared/DEPENDENCIES.md): compiled with -UNDEBUG.
+# - Simbody 3.7's headers are not C++20-clean (C++20's rewritten operator== makes its
+#   index-type comparisons ambiguous): C++17, and the headers it includes from the other
+#   libraries stay C++17-compatible.
+find_package(Simbody 3.7 REQUIRED CONFIG)
+
+# The CVODE shim (trap A in ../shared/DEPENDENCIES.md): a shared library that hides its
+# static SUNDIALS copy from Simbody's.
+add_subdirectory(cvode)
+
+pivotal_library(sim SOURCES
+  src/contact_force.cpp
+  src/stepper.cpp
+  src/box_scene.cpp
+  src/world.cpp
+  src/simulate.cpp
+  src/ik.cpp)
+set_target_properties(pivotal_sim PROPERTIES CXX_STANDARD 17)
+target_compile_options(pivotal_sim PRIVATE -UNDEBUG)
+# -Wno-array-bounds: GCC 12 flags Simbody's own inline Rotation code (a strided Vec over a
+# Mat33) as out of bounds once inlined into our files; the access is within the object.
+target_compile_options(pivotal_sim PRIVATE -Wno-array-bounds)
+target_include_directories(pivotal_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(pivotal_sim PUBLIC pivotal::models PRIVATE Eigen3::Eigen pivotal_cvode SimTKsimbody SimTKmath SimTKcommon)
