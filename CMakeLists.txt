@@ -26,6 +26,7 @@ find_package(CLI11 REQUIRED CONFIG)
 add_subdirectory(models)
 add_subdirectory(analysis)
 add_subdirectory(estimation)
+add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(reports)
 add_subdirectory(app)
@@ -43,7 +44,7 @@ endif()
 # The exported package, one export set per library (component): find_package(pivotal
 # COMPONENTS analysis) loads pivotal::models and pivotal::analysis and looks only for
 # their dependencies (cmake/pivotalConfig.cmake.in).
-foreach(component models analysis estimation cvode sim reports app)
+foreach(component models analysis estimation control cvode sim reports app)
   install(EXPORT pivotal-${component}-targets NAMESPACE pivotal:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pivotal)
 endforeach()
 configure_package_config_file(cmake/pivotalConfig.cmake.in

@@ -26,4 +26,4 @@ target_compile_options(pivotal_sim PRIVATE -UNDEBUG)
 # Mat33) as out of bounds once inlined into our files; the access is within the object.
 target_compile_options(pivotal_sim PRIVATE -Wno-array-bounds)
 target_include_directories(pivotal_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-target_link_libraries(pivotal_sim PUBLIC pivotal::models PRIVATE Eigen3::Eigen pivotal_cvode SimTKsimbody SimTKmath SimTKcommon)
+target_link_libraries(pivotal_sim PUBLIC pivotal::models pivotal::control PRIVATE Eigen3::Eigen pivotal_cvode SimTKsimbody SimTKmath SimTKcommon)

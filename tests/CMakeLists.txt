@@ -25,6 +25,7 @@ pivotal_test(support_test pivotal::analysis)
 pivotal_test(statics_test pivotal::analysis)
 pivotal_test(margins_test pivotal::analysis nlohmann_json::nlohmann_json)
 pivotal_test(identify_test pivotal::estimation nlohmann_json::nlohmann_json)
+pivotal_test(control_test pivotal::control)
 pivotal_test(sim_box_test pivotal::sim)
 pivotal_test(sim_robot_test pivotal::sim pivotal::analysis)
 pivotal_test(cli_test pivotal::models nlohmann_json::nlohmann_json)
@@ -43,6 +44,11 @@ add_test(NAME Package.AnalysisOnlyConsumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_analysis_only.cmake)
 # Both consumers install the build tree: not at the same time.
 set_tests_properties(Package.FindPackageConsumer Package.AnalysisOnlyConsumer PROPERTIES RESOURCE_LOCK pivotal_install)
+# control_test runs the controllers against a fake plant: no simulator on its link line.
+add_test(NAME Link.ControlTestHasNoSimulator
+  COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/control_test.dir/link.txt
+          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|CGAL|gmp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 # margins_test links the analysis and nothing of the simulation or the estimation.
 add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
   COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/margins_test.dir/link.txt

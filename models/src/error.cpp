@@ -42,3 +42,18 @@ bool all_passed(const std::vector<Check>& checks) {
 }
 
 }  // namespace pivotal
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "pivotal/models/check_macros.h"
+
+namespace pivotal::detail {
+
+void demand_failed(const char* condition, const char* file, int line, const char* message) {
+  std::fprintf(stderr, "pivotal: internal error: %s:%d: failed PIVOTAL_DEMAND(%s)%s%s\n", file, line, condition,
+               message ? ": " : "", message ? message : "");
+  std::abort();
+}
+
+}  // namespace pivotal::detail

@@ -121,6 +121,10 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                       {"steps", r.steps},
                       {"rhs_evaluations", r.rhs_evaluations}};
   if (r.failed) s["numerical_failure"] = {{"what", r.failure}, {"t_s", r.failure_t_s}};
+  // The pivot task's phases (approach, close, settle, sequence, hold): when each began.
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& [name, t] : r.phase_start_s) phases[name] = t;
+  s["phases"] = phases;
   return s;
 }
 

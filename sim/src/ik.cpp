@@ -198,4 +198,33 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
   return std::sqrt(cost);
 }
 
+Transform to_simtk(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d R = X.linear();
+  const Mat33 M(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+  return Transform(Rotation(M, true), Vec3(X.translation().x(), X.translation().y(), X.translation().z()));
+}
+
+Eigen::Isometry3d to_eigen(const Transform& X) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.linear()(i, j) = X.R()[i][j];
+    out.translation()(i) = X.p()[i];
+  }
+  return out;
+}
+
+double SimbodyKinematics::solve(const control::IkTargets& t, int iterations) {
+  const auto v3 = [](const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); };
+  IkTargets tg;
+  tg.X_G_lsole = to_simtk(t.X_WLS);
+  tg.X_G_rsole = to_simtk(t.X_WRS);
+  tg.p_rhand = v3(t.p_WRH);
+  tg.p_lhand = v3(t.p_WLH);
+  tg.n_rhand = UnitVec3(v3(t.n_RH_W), true);  // unit already (the controller's)
+  tg.n_lhand = UnitVec3(v3(t.n_LH_W), true);
+  tg.com_xy = Vec2(t.p_WCom_xy.x(), t.p_WCom_xy.y());
+  tg.hands = t.hands;
+  return ik_.solve(tg, iterations);
+}
+
 }  // namespace pivotal::sim

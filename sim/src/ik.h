@@ -4,6 +4,7 @@
 
 #include <Simbody.h>
 
+#include "pivotal/control/kinematics.h"
 #include "world.h"
 
 namespace pivotal::sim {
@@ -42,6 +43,23 @@ class WholeBodyIk {
   SimTK::State state_;
   std::vector<double> nominal_;
   double lambda_ = -1.0;  // Levenberg-Marquardt damping, kept from one solve to the next
+};
+
+/// Exact conversions at the boundary (Simbody's Ground is our world W): element copies,
+/// no re-orthonormalisation, so that a pose makes the round trip bit for bit.
+SimTK::Transform to_simtk(const Eigen::Isometry3d& X);
+Eigen::Isometry3d to_eigen(const SimTK::Transform& X);
+
+/// The controllers' kinematics interface on the Simbody IK.
+class SimbodyKinematics : public control::WholeBodyKinematics {
+ public:
+  explicit SimbodyKinematics(WholeBodyIk& ik) : ik_(ik) {}
+  double solve(const control::IkTargets& targets, int iterations) override;
+  std::vector<double> joint_angles() const override { return ik_.joint_angles(); }
+  Eigen::Isometry3d base() const override { return to_eigen(ik_.base()); }
+
+ private:
+  WholeBodyIk& ik_;
 };
 
 }  // namespace pivotal::sim

@@ -3,145 +3,148 @@
 #include <cmath>
 #include <memory>
 
-#include "pivotal/cvode/integrator.h"
-
 namespace pivotal::sim {
 
 using namespace SimTK;
 
-namespace {
-
 // SUNDIALS CVODE (BDF, Newton, dense) on Simbody's right-hand side: y = (q, u, z) of
 // the State, ydot from realize(Acceleration) on a scratch copy. It stops at every tick
 // and restarts where a tick says the right-hand side jumped (quaternions renormalised
-// then).
-StepperStats run_cvode(const MultibodySystem& system, State& state, const StepperOptions& o,
-                       const std::function<bool(State&)>& tick, const std::function<void(const State&)>& record) {
-  StepperStats stats;
-  State scratch = state;
-  const int n = state.getNY();
-  const auto rhs = [&](double t, const double* y, double* ydot) {
-    Vector& Y = scratch.updY();
-    for (int i = 0; i < n; ++i) Y[i] = y[i];
-    scratch.setTime(t);
-    system.realize(scratch, Stage::Acceleration);
-    const Vector& Yd = scratch.getYDot();
-    for (int i = 0; i < n; ++i) ydot[i] = Yd[i];
-    return 0;
-  };
-  cvode::Options co;
-  co.relative_tolerance = o.accuracy;
-  // Absolute tolerances: accuracy x 1e-2 on the positions (q: m, rad; 1e-6 at accuracy
-  // 1e-4), and on the velocities that divided by a time scale (u: m/s, rad/s): a velocity
-  // error du moves a position by du T over the time scale T. Simbody weights u errors the
-  // same way with its default time scale, 0.1 s.
-  constexpr double T = 0.1;  // s
-  co.absolute_tolerances.assign(static_cast<std::size_t>(n), o.accuracy * 1e-2);
-  for (int i = state.getNQ(); i < state.getNQ() + state.getNU(); ++i)
-    co.absolute_tolerances[static_cast<std::size_t>(i)] = o.accuracy * 1e-2 / T;
-  co.max_steps = o.max_steps_per_period;
-  cvode::Integrator cv(static_cast<std::size_t>(n), rhs, co);
-  std::vector<double> y(static_cast<std::size_t>(n));
-  const auto restart = [&] {
+// then). The Simbody integrators (CPodes, RK-Merson) step on their own copy of the state.
+Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptions& o)
+    : system_(system), state_(state), o_(o) {
+  if (o.kind == IntegratorKind::Cvode) {
+    scratch_ = state;
+    const int n = state.getNY();
+    const auto rhs = [this, n](double t, const double* y, double* ydot) {
+      Vector& Y = scratch_.updY();
+      for (int i = 0; i < n; ++i) Y[i] = y[i];
+      scratch_.setTime(t);
+      system_.realize(scratch_, Stage::Acceleration);
+      const Vector& Yd = scratch_.getYDot();
+      for (int i = 0; i < n; ++i) ydot[i] = Yd[i];
+      return 0;
+    };
+    cvode::Options co;
+    co.relative_tolerance = o.accuracy;
+    // Absolute tolerances: accuracy x 1e-2 on the positions (q: m, rad; 1e-6 at accuracy
+    // 1e-4), and on the velocities that divided by a time scale (u: m/s, rad/s): a velocity
+    // error du moves a position by du T over the time scale T. Simbody weights u errors the
+    // same way with its default time scale, 0.1 s.
+    constexpr double T = 0.1;  // s
+    co.absolute_tolerances.assign(static_cast<std::size_t>(n), o.accuracy * 1e-2);
+    for (int i = state.getNQ(); i < state.getNQ() + state.getNU(); ++i)
+      co.absolute_tolerances[static_cast<std::size_t>(i)] = o.accuracy * 1e-2 / T;
+    co.max_steps = o.max_steps_per_period;
+    cv_ = std::make_unique<cvode::Integrator>(static_cast<std::size_t>(n), rhs, co);
+    y_.resize(static_cast<std::size_t>(n));
     system.realize(state, Stage::Acceleration);
-    const Vector& Y = state.getY();
-    for (int i = 0; i < n; ++i) y[static_cast<std::size_t>(i)] = Y[i];
-    cv.reset(state.getTime(), y.data());
-  };
-  const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));
-  system.realize(state, Stage::Acceleration);
-  record(state);
-  tick(state);
-  restart();
-  for (long k = 1; k <= periods; ++k) {
-    const double t_next = std::min(o.end_s, static_cast<double>(k) * o.period_s);
-    if (!cv.advance(t_next, y.data(), true)) {
-      Vector& Y = state.updY();
-      for (int i = 0; i < n; ++i) Y[i] = y[static_cast<std::size_t>(i)];
-      state.setTime(cv.time());
-      throw SimulationError(cv.time(), "CVODE failed: " + cv.message());
-    }
-    Vector& Y = state.updY();
-    for (int i = 0; i < n; ++i) Y[i] = y[static_cast<std::size_t>(i)];
-    state.setTime(t_next);
-    system.realize(state, Stage::Acceleration);
-    record(state);
-    if (k < periods && tick(state)) {
-      // Quaternion norms drift under a plain ODE solver: renormalised at each restart.
-      system.realize(state, Stage::Position);
-      system.projectQ(state, o.accuracy * 1e-2);
-      restart();
-    }
+    return;
   }
-  const auto st = cv.stats();
-  stats.steps = st.steps;
-  stats.rhs_evaluations = st.rhs_evaluations;
+  if (o.kind == IntegratorKind::CPodes)
+    integ_ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
+  else
+    integ_ = std::make_unique<RungeKuttaMersonIntegrator>(system);
+  integ_->setAccuracy(o.accuracy);
+  integ_->setConstraintTolerance(o.accuracy);
+  integ_->setReturnEveryInternalStep(false);
+  // The controller changes the forces at each tick: no step may pass a tick and be
+  // interpolated back.
+  integ_->setAllowInterpolation(false);
+  integ_->setInternalStepLimit(static_cast<int>(o.max_steps_per_period));
+  system.realize(state, Stage::Acceleration);
+  integ_->initialize(state);
+}
+
+State& Stepper::state() { return cv_ ? state_ : integ_->updAdvancedState(); }
+
+void Stepper::restart_cvode() {
+  system_.realize(state_, Stage::Acceleration);
+  const Vector& Y = state_.getY();
+  for (int i = 0; i < state_.getNY(); ++i) y_[static_cast<std::size_t>(i)] = Y[i];
+  cv_->reset(state_.getTime(), y_.data());
+}
+
+void Stepper::advance_to(double t_next, bool jump) {
+  const int n = state_.getNY();
+  if (cv_) {
+    if (!started_) {
+      restart_cvode();
+    } else if (jump) {
+      // Quaternion norms drift under a plain ODE solver: renormalised at each restart.
+      system_.realize(state_, Stage::Position);
+      system_.projectQ(state_, o_.accuracy * 1e-2);
+      restart_cvode();
+    }
+    started_ = true;
+    if (!cv_->advance(t_next, y_.data(), true)) {
+      Vector& Y = state_.updY();
+      for (int i = 0; i < n; ++i) Y[i] = y_[static_cast<std::size_t>(i)];
+      state_.setTime(cv_->time());
+      throw SimulationError(cv_->time(), "CVODE failed: " + cv_->message());
+    }
+    Vector& Y = state_.updY();
+    for (int i = 0; i < n; ++i) Y[i] = y_[static_cast<std::size_t>(i)];
+    state_.setTime(t_next);
+    system_.realize(state_, Stage::Acceleration);
+    return;
+  }
+  try {
+    // What the forces depend on may have changed (controller targets, friction anchors):
+    // the cached forces are recomputed; a discontinuity (and the first step) restarts.
+    State& s = integ_->updAdvancedState();
+    const bool restart = !started_ || jump;
+    s.invalidateAllCacheAtOrAbove(restart ? Stage::Instance : Stage::Dynamics);
+    system_.realize(s, Stage::Acceleration);
+    if (restart) integ_->reinitialize(Stage::Instance, false);
+    started_ = true;
+    while (integ_->getTime() < t_next - 1e-12) {
+      const Integrator::SuccessfulStepStatus st = integ_->stepTo(t_next, t_next);
+      if (st == Integrator::ReachedStepLimit)
+        throw SimulationError(integ_->getTime(), "the integrator took more than " + std::to_string(o_.max_steps_per_period) +
+                                                     " internal steps in one control period (simulation.max_steps_per_period)");
+      if (st == Integrator::EndOfSimulation || integ_->isSimulationOver())
+        throw SimulationError(integ_->getTime(), std::string("the integrator stopped: ") +
+                                                     Integrator::getTerminationReasonString(integ_->getTerminationReason()));
+    }
+  } catch (const SimulationError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw SimulationError(integ_->getTime(), std::string("the integrator failed: ") + e.what());
+  }
+}
+
+StepperStats Stepper::stats() const {
+  StepperStats stats;
+  if (cv_) {
+    const auto st = cv_->stats();
+    stats.steps = st.steps;
+    stats.rhs_evaluations = st.rhs_evaluations;
+  } else {
+    stats.steps = integ_->getNumStepsTaken();
+    stats.rhs_evaluations = integ_->getNumRealizations();
+  }
   return stats;
 }
 
-}  // namespace
-
 StepperStats run(const MultibodySystem& system, State& state, const StepperOptions& o,
                  const std::function<bool(State&)>& tick, const std::function<void(const State&)>& record) {
-  StepperStats stats;
-  if (o.kind == IntegratorKind::Cvode) return run_cvode(system, state, o, tick, record);
-  std::unique_ptr<Integrator> integ;
-  if (o.kind == IntegratorKind::CPodes)
-    integ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
-  else
-    integ = std::make_unique<RungeKuttaMersonIntegrator>(system);
-  integ->setAccuracy(o.accuracy);
-  integ->setConstraintTolerance(o.accuracy);
-  integ->setReturnEveryInternalStep(false);
-  // The controller changes the forces at each tick: no step may pass a tick and be
-  // interpolated back.
-  integ->setAllowInterpolation(false);
-  integ->setInternalStepLimit(static_cast<int>(o.max_steps_per_period));
-  system.realize(state, Stage::Acceleration);
-  integ->initialize(state);
+  Stepper stepper(system, state, o);
   const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));
   try {
-    {
-      State& s = integ->updAdvancedState();
-      record(s);
-      tick(s);
-      s.invalidateAllCacheAtOrAbove(Stage::Instance);
-      system.realize(s, Stage::Acceleration);
-      integ->reinitialize(Stage::Instance, false);
-    }
+    record(stepper.state());
+    bool jump = tick(stepper.state());
     for (long k = 1; k <= periods; ++k) {
-      const double t_next = std::min(o.end_s, static_cast<double>(k) * o.period_s);
-      while (integ->getTime() < t_next - 1e-12) {
-        const Integrator::SuccessfulStepStatus st = integ->stepTo(t_next, t_next);
-        if (st == Integrator::ReachedStepLimit)
-          throw SimulationError(integ->getTime(), "the integrator took more than " + std::to_string(o.max_steps_per_period) +
-                                                      " internal steps in one control period (simulation.max_steps_per_period)");
-        if (st == Integrator::EndOfSimulation || integ->isSimulationOver())
-          throw SimulationError(integ->getTime(), std::string("the integrator stopped: ") +
-                                                      Integrator::getTerminationReasonString(integ->getTerminationReason()));
-      }
-      State& s = integ->updAdvancedState();
-      record(s);
-      if (k < periods) {
-        const bool jump = tick(s);
-        // What the forces depend on may have changed (controller targets, friction
-        // anchors): the cached forces are recomputed; a discontinuity restarts.
-        s.invalidateAllCacheAtOrAbove(jump ? Stage::Instance : Stage::Dynamics);
-        system.realize(s, Stage::Acceleration);
-        if (jump) integ->reinitialize(Stage::Instance, false);
-      }
+      stepper.advance_to(std::min(o.end_s, static_cast<double>(k) * o.period_s), jump);
+      record(stepper.state());
+      if (k < periods) jump = tick(stepper.state());
     }
-  } catch (const SimulationError&) {
-    state = integ->getAdvancedState();
+  } catch (...) {
+    if (&stepper.state() != &state) state = stepper.state();
     throw;
-  } catch (const std::exception& e) {
-    state = integ->getAdvancedState();
-    throw SimulationError(state.getTime(), std::string("the integrator failed: ") + e.what());
   }
-  stats.steps = integ->getNumStepsTaken();
-  stats.rhs_evaluations = integ->getNumRealizations();
-  state = integ->getAdvancedState();
-  return stats;
+  if (&stepper.state() != &state) state = stepper.state();
+  return stepper.stats();
 }
 
 }  // namespace pivotal::sim

@@ -5,7 +5,9 @@
 #include <Simbody.h>
 
 #include <functional>
+#include <memory>
 
+#include "pivotal/cvode/integrator.h"
 #include "pivotal/sim/simulation.h"
 
 namespace pivotal::sim {
@@ -23,6 +25,32 @@ struct StepperOptions {
 struct StepperStats {
   long steps = 0;
   long rhs_evaluations = 0;
+};
+
+/// Integrates the system one control period at a time. The state it advances is
+/// state(): realized to Acceleration after the constructor and after each advance_to.
+/// Between two advances a controller may change what the forces depend on;
+/// advance_to(t, jump) then recomputes them, and restarts the integrator when `jump`
+/// says the right-hand side is discontinuous there (the first advance always starts it).
+/// Throws SimulationError when the integrator fails; state() then holds the last state
+/// reached.
+class Stepper {
+ public:
+  Stepper(const SimTK::MultibodySystem& system, SimTK::State& state, const StepperOptions& options);
+  SimTK::State& state();
+  void advance_to(double t_next, bool jump = false);
+  StepperStats stats() const;
+
+ private:
+  void restart_cvode();
+  const SimTK::MultibodySystem& system_;
+  SimTK::State& state_;  // the CVODE path's state (the Simbody integrators keep their own)
+  StepperOptions o_;
+  bool started_ = false;
+  std::unique_ptr<SimTK::Integrator> integ_;   // CPodes, RK-Merson
+  std::unique_ptr<cvode::Integrator> cv_;      // CVODE
+  SimTK::State scratch_;                       // CVODE's right-hand side works on this copy
+  std::vector<double> y_;
 };
 
 /// At t = 0 and every period: record(state), then tick(state), which may change what the

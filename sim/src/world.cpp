@@ -237,4 +237,11 @@ std::vector<double> World::joint_angles(const State& s) const {
   return q;
 }
 
+std::vector<double> World::joint_speeds(const State& s) const {
+  std::vector<double> u(joint_link.size());
+  for (std::size_t j = 0; j < joint_link.size(); ++j)
+    u[j] = matter.getMobilizedBody(link_body[static_cast<std::size_t>(joint_link[j])]).getOneU(s, 0);
+  return u;
+}
+
 }  // namespace pivotal::sim

@@ -94,6 +94,7 @@ class World {
   void set_robot(SimTK::State& s, const SimTK::Transform& X_GBase, const std::vector<double>& q) const;
   void set_box(SimTK::State& s, const SimTK::Transform& X_GO) const;
   std::vector<double> joint_angles(const SimTK::State& s) const;
+  std::vector<double> joint_speeds(const SimTK::State& s) const;
 
  private:
   void build_robot(const WorldOptions& o);

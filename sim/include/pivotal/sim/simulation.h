@@ -6,8 +6,10 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "pivotal/control/controller.h"
 #include "pivotal/models/contact_model.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
@@ -21,14 +23,7 @@ using models::Scenario;
 using models::Trace;
 
 /// A numerical failure of the simulation (exit 3): what failed and when.
-class SimulationError : public std::runtime_error {
- public:
-  SimulationError(double t_s, const std::string& what) : std::runtime_error(what), t_s_(t_s) {}
-  double time_s() const { return t_s_; }
-
- private:
-  double t_s_;
-};
+using SimulationError = control::PlantFailure;
 
 // ---- a box alone on the floor (the contact model's acceptance scene) ----
 struct BoxSceneOptions {
@@ -84,6 +79,8 @@ struct SimulationResult {
   double sim_s = 0.0, wall_s = 0.0;
   long steps = 0, rhs_evaluations = 0;
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
+  // Pivot task: when each phase of its controller began (name, time), in phase order.
+  std::vector<std::pair<std::string, double>> phase_start_s;
 };
 
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);

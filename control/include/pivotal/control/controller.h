@@ -1,0 +1,75 @@
+// A controller stepped at its period, the plant it runs against, and the loop that joins
+// them (STYLE.md 8: a controller sees only what the robot measures).
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pivotal/control/sensors.h"
+
+namespace pivotal::control {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// One tick: the sensors at s.t_s; the commands hold until the next tick.
+  virtual JointCommands step(const Sensors& s) = 0;
+  /// Signals the controller publishes to the trace (its references, its phase): fixed
+  /// names, and their values after the last step (before the first: their initial values).
+  virtual std::vector<std::string> signal_names() const { return {}; }
+  virtual std::vector<double> signals() const { return {}; }
+};
+
+/// The plant gave up (an integrator failure, a lost connection): when and why.
+class PlantFailure : public std::runtime_error {
+ public:
+  PlantFailure(double t_s, const std::string& what) : std::runtime_error(what), t_s_(t_s) {}
+  double time_s() const { return t_s_; }
+
+ private:
+  double t_s_;
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual double time_s() const = 0;
+  /// What the robot measures now (the plant's sensor model applied).
+  virtual Sensors sense() = 0;
+  /// Commands that hold from now until the next call.
+  virtual void actuate(const JointCommands& commands) = 0;
+  /// Runs the plant to time t_s; throws PlantFailure.
+  virtual void advance_to(double t_s) = 0;
+  /// Ground truth for the trace at the current time, with the controller's signals
+  /// beside it. Never read by a controller.
+  virtual void record(const std::vector<double>& controller_signals) = 0;
+};
+
+struct ClosedLoopOptions {
+  double period_s = 0.005;
+  double end_s = 1.0;
+  std::function<void(double t_s)> after_record;  // called after each recorded sample
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
+};
+
+struct ClosedLoopResult {
+  bool failed = false;  // the plant gave up; what was recorded up to then stands
+  std::string failure;
+  double failure_t_s = 0.0;
+  long ticks = 0;
+};
+
+/// Records at t = 0, then each period: sense, step the controller, actuate, advance the
+/// plant one period, record; up to options.end_s (the last period may be shorter).
+ClosedLoopResult run_closed_loop(Plant& plant, Controller& controller, const ClosedLoopOptions& options);
+
+/// A controller that commands nothing: the plant's servos hold their references.
+class HoldController : public Controller {
+ public:
+  JointCommands step(const Sensors&) override { return {}; }
+};
+
+}  // namespace pivotal::control
