@@ -90,6 +90,7 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   };
   SimulatedRun run;
   run.result = sim::simulate(sc, opt);
+  for (const std::string& w : run.result.warnings) std::cerr << "pivotal: warning: " << w << "\n";
   // Messages about the trace (a check's first sample, identify's) name the file written.
   run.result.trace.source = (out / "trace.csv").string();
   models::write_trace_file(out / "trace.csv", run.result.trace);

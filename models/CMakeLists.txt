@@ -8,12 +8,14 @@ pivotal_library(models SOURCES
   src/planner.cpp
   src/contact_model.cpp
   src/robot_model.cpp
+  src/robot_profile.cpp
   src/integrator_kind.cpp)
 target_link_libraries(pivotal_models PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 find_package(urdfdom CONFIG REQUIRED)  # no version file: a version request fails (DEPENDENCIES.md)
 target_link_libraries(pivotal_models PRIVATE urdfdom::urdfdom_model)
 pivotal_embed(pivotal_models pivotal_hrp2_urdf ${CMAKE_CURRENT_SOURCE_DIR}/robots/hrp2_like.urdf)
-install(FILES robots/hrp2_like.urdf robots/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/robots)
+pivotal_embed(pivotal_models pivotal_hrp2_profile ${CMAKE_CURRENT_SOURCE_DIR}/robots/hrp2_like.profile.yaml)
+install(FILES robots/hrp2_like.urdf robots/hrp2_like.profile.yaml robots/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/robots)
 
 pivotal_embed(pivotal_models pivotal_paper_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper.yaml)
 install(FILES scenarios/paper.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/scenarios)

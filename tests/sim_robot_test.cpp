@@ -11,6 +11,7 @@
 #include "support.h"
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -112,33 +113,55 @@ namespace pivotal::models {
 namespace {
 using namespace pivotal::sim;  // the simulation under test
 
-// "Any humanoid URDF with the documented frames": the built-in file with every joint and
-// link renamed to a number (only the frame contract's names kept) and every mass and
-// inertia 1.2 times larger loads, weighs 1.2 x 58 kg and stands on its soles.
-TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
-  constexpr double kScale = 1.2;
+// The built-in URDF with every joint and link renamed to a number (only the frame
+// contract's names kept) and every mass and inertia scaled by `scale`; `names` gets the
+// renaming (old name -> new name).
+std::string renamed_urdf(double scale, std::map<std::string, std::string>& names) {
   std::ifstream in(testing::source_path("models/robots/hrp2_like.urdf"));
   std::stringstream buf;
   buf << in.rdbuf();
   std::string urdf = buf.str();
   const std::set<std::string> contract = {"r_sole", "l_sole", "r_hand_contact", "l_hand_contact",
                                           "r_wrist_ft", "l_wrist_ft", "r_ankle_ft", "l_ankle_ft"};
-  std::vector<std::string> names;
+  std::vector<std::string> list;
   const std::regex named(R"re(<(link|joint) name="([^"]+)")re");
   for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), named); it != std::sregex_iterator(); ++it)
-    if (!contract.count((*it)[2].str())) names.push_back((*it)[2].str());
-  for (std::size_t k = 0; k < names.size(); ++k)
-    urdf = std::regex_replace(urdf, std::regex("\"" + names[k] + "\""), "\"part_" + std::to_string(k) + "\"");
+    if (!contract.count((*it)[2].str())) list.push_back((*it)[2].str());
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    names[list[k]] = "part_" + std::to_string(k);
+    urdf = std::regex_replace(urdf, std::regex("\"" + list[k] + "\""), "\"part_" + std::to_string(k) + "\"");
+  }
+  if (scale == 1.0) return urdf;
   const std::regex scaled(R"re(((?:value|ixx|iyy|izz|ixy|ixz|iyz)=")([-0-9.eE+]+)")re");
   std::string out;
   auto last = urdf.cbegin();
   for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), scaled); it != std::sregex_iterator(); ++it) {
     const bool mass_or_inertia = (*it)[1].str() != "value=\"" || urdf.compare(static_cast<std::size_t>(it->position()) - 6, 6, "<mass ") == 0;
     out.append(last, urdf.cbegin() + it->position());
-    out += (*it)[1].str() + (mass_or_inertia ? std::to_string(std::stod((*it)[2].str()) * kScale) : (*it)[2].str()) + "\"";
+    out += (*it)[1].str() + (mass_or_inertia ? std::to_string(std::stod((*it)[2].str()) * scale) : (*it)[2].str()) + "\"";
     last = urdf.cbegin() + it->position() + it->length();
   }
   out.append(last, urdf.cend());
+  return out;
+}
+
+// The built-in robot profile with its joint names renamed as in `names`.
+std::string renamed_profile(const std::map<std::string, std::string>& names) {
+  std::ifstream in(testing::source_path("models/robots/hrp2_like.profile.yaml"));
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  for (const auto& [from, to] : names) text = std::regex_replace(text, std::regex("\\b" + from + "\\b"), to);
+  return text;
+}
+
+// "Any humanoid URDF with the documented frames": the built-in file with every joint and
+// link renamed to a number (only the frame contract's names kept) and every mass and
+// inertia 1.2 times larger loads, weighs 1.2 x 58 kg and stands on its soles.
+TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
+  constexpr double kScale = 1.2;
+  std::map<std::string, std::string> names;
+  const std::string out = renamed_urdf(kScale, names);
   testing::ScratchDir d;
   const auto path = d.write("other.urdf", out);
   const RobotModel other = load_robot_urdf(path.string());
@@ -203,6 +226,62 @@ TEST_F(PivotTask, SimbodyAndCvodeAgree) {
   const auto end = [](const SimulationResult& r, const char* c) { return r.trace.column(c).back(); };
   for (const char* c : {"obj_x", "obj_y", "com_x", "com_y"})
     EXPECT_NEAR(end(*cpodes_, c), end(*cvode_, c), kAgreement_m) << c;
+}
+
+// Acceptance of the robot profiles: the same robot under other joint and link names, with
+// its profile renamed alike, is the same physics: the whole pivot task gives the same
+// trace. 1e-9: nothing but the names differs, so the two runs do the same arithmetic; the
+// tolerance only allows for a summation whose order a name could change (none known).
+TEST_F(PivotTask, ARenamedHumanoidWithItsOwnProfileRunsTheSameTask) {
+  constexpr double kSamePhysics = 1e-9;
+  std::map<std::string, std::string> names;
+  testing::ScratchDir d;
+  const auto urdf = d.write("renamed.urdf", renamed_urdf(1.0, names));
+  d.write("renamed.profile.yaml", renamed_profile(names));
+  Scenario sc = paper_scenario();
+  sc.robot.urdf_path = urdf.string();
+  SimulationOptions o;
+  o.task = SimulationTask::Pivot;
+  o.integrator = IntegratorKind::Cvode;
+  const SimulationResult r = simulate(sc, o);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.robot_profile, d.path() / "renamed.profile.yaml");
+  const Trace& a = cvode_->trace;
+  const Trace& b = r.trace;
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.names.size(), b.names.size());
+  for (std::size_t c = 0; c < a.names.size(); ++c) {
+    // A joint-angle column carries its joint's name: q_RLEG_JOINT2 is q_part_N there.
+    const std::string& n = a.names[c];
+    const std::string expected = n.rfind("q_", 0) == 0 ? "q_" + names.at(n.substr(2)) : n;
+    ASSERT_EQ(b.names[c], expected);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.rows(); ++i) worst = std::max(worst, std::abs(a.columns[c][i] - b.columns[c][i]));
+    EXPECT_LE(worst, kSamePhysics) << n;
+  }
+  const analysis::MarginsSummary ma = analysis::compute_margins(a, paper_scenario());
+  const analysis::MarginsSummary mb = analysis::compute_margins(b, sc);
+  EXPECT_NEAR(ma.margin.value, mb.margin.value, kSamePhysics);
+}
+
+// Without a profile the renamed robot runs with the documented default and says so.
+TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
+  std::map<std::string, std::string> names;
+  testing::ScratchDir d;
+  const auto urdf = d.write("noprofile.urdf", renamed_urdf(1.0, names));
+  Scenario sc = paper_scenario();
+  sc.robot.urdf_path = urdf.string();
+  SimulationOptions o;
+  o.task = SimulationTask::Pivot;
+  o.duration_s = 1.0;  // the approach: enough to run the task's controller on the default profile
+  const SimulationResult r = simulate(sc, o);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_EQ(r.robot_profile, "default");
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("no robot profile " + (d.path() / "noprofile.profile.yaml").string()), std::string::npos)
+      << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("using the default profile"), std::string::npos) << r.warnings[0];
 }
 
 TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {

@@ -5,7 +5,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
+#include <tuple>
 #include <map>
 
 #include "pivotal/models/error.h"
@@ -109,7 +111,18 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source) 
     }
     const int self = static_cast<int>(r.links.size());
     r.links.push_back(link);
-    for (const auto& c : l->child_links) add(c, self);
+    // Children in a geometric order, not urdfdom's (which sorts by joint name): moving
+    // bodies before fixed frames, then the joint origin higher, then further left, then
+    // further forward in the parent's frame. The same robot under other names is then
+    // the same model, body for body (ties, at one origin, keep urdfdom's order).
+    std::vector<urdf::LinkSharedPtr> children = l->child_links;
+    const auto key = [](const urdf::LinkSharedPtr& c) {
+      const auto& j = *c->parent_joint;
+      const auto& p = j.parent_to_joint_origin_transform.position;
+      return std::tuple(j.type == urdf::Joint::FIXED, -p.z, -p.y, -p.x);
+    };
+    std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    for (const auto& c : children) add(c, self);
   };
   add(root, -1);
   for (const auto& l : r.links) r.mass_kg += l.mass_kg;

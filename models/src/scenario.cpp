@@ -1,4 +1,5 @@
 #include "pivotal/models/scenario.h"
+#include "pivotal/models/robot_profile.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -250,7 +251,12 @@ class Reader {
                "expected the built-in model 'hrp2-like' or the path of an existing .urdf file, found '" + m + "'");
         r.model = m;
         r.urdf_path = p.lexically_normal().string();
-        robot_figures(load_robot_urdf(r.urdf_path), r);
+        const RobotModel model = load_robot_urdf(r.urdf_path);
+        robot_figures(model, r);
+        // Its profile, checked now (exit 2 before anything runs); a missing one is the
+        // default with a warning, given where the profile is used (the simulation).
+        std::string warning;
+        resolve_robot_profile(r.urdf_path, model, warning);
       }
     }
     if (k.count("mass_kg")) r.mass_kg = positive(k["mass_kg"], "robot.mass_kg", "mass in kilograms");

@@ -125,6 +125,8 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& [name, t] : r.phase_start_s) phases[name] = t;
   s["phases"] = phases;
+  s["robot_profile"] = r.robot_profile;
+  if (!r.warnings.empty()) s["warnings"] = r.warnings;
   return s;
 }
 

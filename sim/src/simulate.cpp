@@ -200,23 +200,6 @@ struct Recorder {
 
 
 
-// HRP-2's half-sitting posture (legs -26, 50, -24 deg at hip, knee and ankle pitch) with
-// the chest pitched 0.3 rad and the arms forward, by HRP-2's joint names.
-std::vector<double> hrp2_nominal_posture(const RobotModel& robot, const World& w) {
-  std::vector<double> qn(w.joint_link.size(), 0.0);
-  for (std::size_t j = 0; j < qn.size(); ++j) {
-    const std::string& name = robot.links[static_cast<std::size_t>(w.joint_link[j])].joint;
-    const auto has = [&](const char* k) { return name.find(k) != std::string::npos; };
-    if (has("LEG_JOINT2")) qn[j] = -0.454;
-    else if (has("LEG_JOINT3")) qn[j] = 0.873;
-    else if (has("LEG_JOINT4")) qn[j] = -0.419;
-    else if (name == "CHEST_JOINT1") qn[j] = 0.3;
-    else if (has("ARM_JOINT0")) qn[j] = -0.8;
-    else if (has("ARM_JOINT3")) qn[j] = -0.6;
-  }
-  return qn;
-}
-
 // The simulated robot as the controllers see it: sensors from the recorder's last sample
 // (the plant's sensor model: the wrist noise), joint commands to the servos, one control
 // period of integration at a time, ground truth to the trace and the fall detection.
@@ -281,7 +264,12 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const RobotModel robot = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
   const bool with_box = opt.task != SimulationTask::Stand;
+  SimulationResult res;
+  std::string profile_warning;
   WorldOptions wo;
+  wo.profile = resolve_robot_profile(sc.robot.urdf_path, robot, profile_warning);
+  res.robot_profile = wo.profile.source;
+  if (!profile_warning.empty()) res.warnings.push_back(profile_warning);
   wo.with_box = with_box;
   wo.sole_floor = with_friction(sc.simulation.sole_floor, sc.floor.friction);
   wo.box_floor = with_friction(sc.simulation.box_floor, sc.floor.friction);
@@ -315,9 +303,10 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   std::unique_ptr<control::PivotTask> task;
   if (pivot) {
     plan = plan_pivot(sc);
-    // The IK starts from, and is pulled towards, the robot's nominal posture, the soles
-    // on the floor about the origin.
-    const std::vector<double> qn = hrp2_nominal_posture(robot, w);
+    // The IK starts from, and is pulled towards, the robot profile's nominal posture
+    // (HRP-2's half-sitting for the built-in model), the soles on the floor about the origin.
+    std::vector<double> qn(w.joint_link.size(), 0.0);
+    for (std::size_t j = 0; j < qn.size(); ++j) qn[j] = wo.profile.nominal_rad(robot.links[static_cast<std::size_t>(w.joint_link[j])].joint);
     w.set_robot(s, Transform(), qn);
     w.system.realize(s, Stage::Position);
     const Vec3 mid = 0.5 * (w.link_in_ground(s, robot.l_sole).p() + w.link_in_ground(s, robot.r_sole).p());
@@ -347,7 +336,6 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     w.servo->q_ref() = ik->joint_angles();
   }
 
-  SimulationResult res;
   control::HoldController hold;
   control::Controller& controller = pivot ? static_cast<control::Controller&>(*task) : hold;
   Recorder rec(w, with_box, controller.signal_names(), sc.simulation.wrist_force_noise_N, sc.simulation.noise_seed);

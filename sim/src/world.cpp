@@ -93,21 +93,6 @@ void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
   }
 }
 
-ServoGains default_gains(const std::string& name) {
-  // Position servos stiff enough that a 58 kg robot holds its posture within ~1 mrad under
-  // its own weight (the ankle carries ~M g 0.05 m = 30 N m): legs 1e4 N m/rad; the trunk
-  // 5e3; arms 6e3, so that the 25 N grip and part of the box's weight deflect a stretched
-  // arm (lever ~0.5 m) by under 2 mm at the palm; neck and fingers 100.
-  // Damping kd = 0.03 s x kp, overdamped for the light links and near-critical for the
-  // whole-body ankle and hip modes (I ~ 30-40 kg m^2).
-  const auto has = [&](const char* s) { return name.find(s) != std::string::npos; };
-  double kp = 6000.0;
-  if (has("LEG")) kp = 1e4;
-  else if (has("CHEST")) kp = 5e3;
-  else if (has("HEAD") || has("HAND")) kp = 100.0;
-  return {kp, 0.03 * kp};
-}
-
 World::World(const RobotModel& r, const Scenario& sc, const WorldOptions& o)
     : matter(system), forces(system), robot(r) {
   Force::Gravity(forces, matter, -ZAxis, 9.80665);
@@ -172,7 +157,7 @@ void World::build_robot(const WorldOptions& o) {
       MobilizedBody::Pin pin(const_cast<MobilizedBody&>(parent), X_PF, body, Transform(R_JA));
       link_body[i] = pin.getMobilizedBodyIndex();
       joint_link.push_back(static_cast<int>(i));
-      servo_joints.push_back({link_body[i], default_gains(l.joint), l.effort_Nm});
+      servo_joints.push_back({link_body[i], o.profile.gains(l.joint), l.effort_Nm});
     }
     X_BL[i] = Transform();
   }

@@ -9,16 +9,12 @@
 
 #include "contact_force.h"
 #include "pivotal/models/robot_model.h"
+#include "pivotal/models/robot_profile.h"
 #include "pivotal/models/scenario.h"
 
 namespace pivotal::sim {
 
 using namespace pivotal::models;  // the descriptions (internal header)
-
-struct ServoGains {
-  double kp_Nm_per_rad = 0.0;
-  double kd_Nms_per_rad = 0.0;
-};
 
 // Stiff joint position servos, as on HRP-2's position-controlled joints:
 // tau = kp (q_ref - q) + kd (u_ref - u) + g(q), saturated at the joint's effort limit, where
@@ -66,6 +62,7 @@ struct WorldOptions {
   double box_corner_radius_m = 0.002;
   double palm_sphere_radius_m = 0.01;    // palm pads, 4 on a 4 cm square
   double palm_pad_half_m = 0.02;
+  RobotProfile profile = default_robot_profile();  // the servo gains
 };
 
 /// Contact groups (which sensor sees a contact point).
@@ -100,9 +97,6 @@ class World {
   void build_robot(const WorldOptions& o);
   void build_box(const Scenario& sc, const WorldOptions& o);
 };
-
-/// Gains per joint, by the joint's name (legs stiffest; see world.cpp).
-ServoGains default_gains(const std::string& joint_name);
 
 SimTK::Rotation rotation(const Eigen::Matrix3d& R);
 SimTK::Transform transform(const Eigen::Isometry3d& X);
