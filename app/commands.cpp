@@ -89,6 +89,9 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
     std::cerr << who << ": " << line;
   };
   SimulatedRun run;
+  for (const models::IgnoredInput& in : models::simulation_ignored_inputs(sc))
+    std::cerr << "pivotal: warning: " << format_input_error(in.file, in.line, 0, "'" + in.key + "' = " + in.value) << " is ignored: "
+              << in.why << " (listed in summary.json ignored_inputs)\n";
   run.result = sim::simulate(sc, opt);
   for (const std::string& w : run.result.warnings) std::cerr << "pivotal: warning: " << w << "\n";
   // Messages about the trace (a check's first sample, identify's) name the file written.
@@ -126,6 +129,7 @@ void append_prefixed(std::vector<Check>& to, const std::string& stage, const std
 int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
+  models::check_simulation_inputs(sc);
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
   const nlohmann::json inputs = {{"scenario", sc.source}};
@@ -183,7 +187,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
-  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) summary[k] = sim_s[k];
+  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs"})
+    summary[k] = sim_s[k];
   append_prefixed(checks, "simulate", f.checks);
   stages.push_back(reports::stage_that_ran("simulate", {"trace.csv", "margins.csv"}, f.checks));
   char line[256];
@@ -250,6 +255,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
+  models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
   if (!all_passed(plan.checks)) {
     report_failed_checks("simulate", plan.checks);

@@ -213,6 +213,8 @@ class Reader {
     cross_check(root, sc);
   }
 
+  const std::map<std::string, int>& lines() const { return lines_; }
+
   int line(const std::string& key) const {
     auto it = lines_.find(key);
     return it == lines_.end() ? 0 : it->second;
@@ -421,6 +423,7 @@ Scenario parse_over(const Scenario& base, std::string_view yaml_text, const std:
   Reader r(source, base_dir);
   r.read(root, sc);
   sc.source = source;
+  sc.key_lines = r.lines();
   if (!r.line("name")) sc.name = std::filesystem::path(source).stem().string();
   return sc;
 }
@@ -485,6 +488,72 @@ Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v) {
     case Vertex::FarLeft: return {hx, hy, 0.0};
   }
   return Eigen::Vector3d::Zero();
+}
+
+}  // namespace pivotal::models
+
+namespace pivotal::models {
+
+namespace {
+std::string value_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+// Per key, honoured or not, and why (issue 10). The next issue builds the paper's
+// controllers: the hand-force balance (control.balance), the impedance grip (eq. 1:
+// grasp.impedance.hand, mass_kg, damping_Ns_per_m) and the robot's stepping
+// (pivot.step_threshold_m). Until then a simulated run with another value is still the
+// run a user wants to see (tracking mode), so these are not refused: they are listed in
+// summary.json "ignored_inputs" and warned on stderr, and the run goes on. The paper's
+// values (the defaults) are what the tracking mode stands in for and are not listed.
+// grasp.impedance.force_N is honoured (the closing stops at it), and the plan honours
+// step_threshold_m (its robot_steps): only the simulation ignores it.
+std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
+  const Scenario& paper = paper_scenario();
+  std::vector<IgnoredInput> out;
+  const auto add = [&](const std::string& key, const std::string& value, const std::string& why) {
+    const auto it = sc.key_lines.find(key);
+    out.push_back({key, sc.source, it == sc.key_lines.end() ? 0 : it->second, value, why});
+  };
+  if (sc.control.balance != paper.control.balance)
+    add("control.balance", sc.control.balance ? "true" : "false",
+        "the paper's hand-force balance is not built yet: the tracking mode holds the CoM over the soles' midpoint either way");
+  const auto& im = sc.grasp.impedance;
+  const auto& pm = paper.grasp.impedance;
+  const std::string no_impedance = "the impedance-controlled grip (eq. 1) is not built yet: both hands are position-controlled";
+  if (im.hand != pm.hand) add("grasp.impedance.hand", std::string(to_string(im.hand)), no_impedance);
+  if (im.mass_kg != pm.mass_kg) add("grasp.impedance.mass_kg", value_text(im.mass_kg), no_impedance);
+  if (im.damping_Ns_per_m != pm.damping_Ns_per_m)
+    add("grasp.impedance.damping_Ns_per_m", value_text(im.damping_Ns_per_m), no_impedance);
+  if (sc.pivot.step_threshold_m != paper.pivot.step_threshold_m)
+    add("pivot.step_threshold_m", value_text(sc.pivot.step_threshold_m),
+        "the simulated robot does not step yet (the plan lists where it would: robot_steps)");
+  return out;
+}
+
+// Refused, not ignored: the robot's mass and sole overrides describe a robot whose log is
+// analysed; the simulated robot is its URDF. Ignoring them would let margins judge the
+// simulated trace with a mass or soles the simulation did not have: a plausible-looking
+// wrong verdict.
+void check_simulation_inputs(const Scenario& sc) {
+  const auto refuse = [&](const char* key, const std::string& found) {
+    const auto it = sc.key_lines.find(key);
+    throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
+                     std::string("'") + key + "': the simulation's robot is its URDF, found an override " + found +
+                         " (expected no override when simulating; it is for analysing a log of another robot)");
+  };
+  if (sc.key_lines.count("robot.mass_kg")) {
+    const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
+    if (sc.robot.mass_kg != model.mass_kg) refuse("robot.mass_kg", value_text(sc.robot.mass_kg) + " kg");
+  }
+  if (sc.key_lines.count("robot.sole_m")) {
+    const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
+    if (sc.robot.sole_m != model.sole_size_m)
+      refuse("robot.sole_m", "[" + value_text(sc.robot.sole_m.x()) + ", " + value_text(sc.robot.sole_m.y()) + "] m");
+  }
 }
 
 }  // namespace pivotal::models

@@ -126,6 +126,11 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   for (const auto& [name, t] : r.phase_start_s) phases[name] = t;
   s["phases"] = phases;
   s["robot_profile"] = r.robot_profile;
+  // Scenario keys the simulation does not honour yet (models::simulation_ignored_inputs).
+  nlohmann::json ignored = nlohmann::json::array();
+  for (const models::IgnoredInput& in : models::simulation_ignored_inputs(sc))
+    ignored.push_back({{"key", in.key}, {"file", in.file}, {"line", in.line}, {"value", in.value}, {"why", in.why}});
+  s["ignored_inputs"] = ignored;
   if (!r.warnings.empty()) s["warnings"] = r.warnings;
   return s;
 }

@@ -6,6 +6,7 @@
 #include "pivotal/models/contact_model.h"
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -110,7 +111,26 @@ struct Scenario {
   PivotSequence pivot;
   ControlSettings control;
   SimulationSettings simulation;
+  std::map<std::string, int> key_lines;  // the keys the file set ("grasp.impedance.hand"), and their lines
 };
+
+/// A scenario key set to a value whose behaviour is not built yet: listed in
+/// summary.json "ignored_inputs" and warned on stderr (scenario.cpp argues each key).
+struct IgnoredInput {
+  std::string key;
+  std::string file;
+  int line = 0;
+  std::string value;
+  std::string why;
+};
+
+/// The keys a simulation (simulate, run) does not honour yet, where set to a value other
+/// than the paper's.
+std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& scenario);
+
+/// Throws InputError (file, line, key) for a key a simulation refuses: the robot's mass or
+/// sole overrides.
+void check_simulation_inputs(const Scenario& scenario);
 
 /// The built-in paper scenario (models/scenarios/paper.yaml, compiled in).
 const Scenario& paper_scenario();
