@@ -18,7 +18,9 @@
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/simulate_checks.h"
 #include "pivotal/estimation/identify.h"
+#include "pivotal/estimation/truth_checks.h"
 #include "pivotal/reports/identify_report.h"
 #include "pivotal/reports/margins_report.h"
 #include "pivotal/reports/plan_report.h"
@@ -75,7 +77,7 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
 struct SimulatedRun {
   sim::SimulationResult result;
   analysis::MarginsSummary margins;
-  reports::SimulateFigures figures;
+  analysis::SimulateFigures figures;
 };
 
 SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan,
@@ -98,7 +100,14 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   run.result.trace.source = (out / "trace.csv").string();
   models::write_trace_file(out / "trace.csv", run.result.trace);
   if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
-  run.figures = reports::simulate_figures(sc, plan, run.result, run.margins);
+  analysis::SimulationOutcome outcome;
+  outcome.fell = run.result.fell;
+  outcome.fell_reason = run.result.fell_reason;
+  outcome.fell_t_s = run.result.fell_t_s;
+  outcome.failed = run.result.failed;
+  outcome.failure = run.result.failure;
+  outcome.sequence_start_s = run.result.grasp_start_s;
+  run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
   return run;
 }
 
@@ -109,12 +118,6 @@ int plan_command(const std::string& scenario, const std::string& out_dir) {
 }
 
 namespace {
-
-// The identification of the simulated object against what was simulated: the issue-4
-// tolerances (mass within 3 %, CoM within 1 cm horizontally and 2 cm vertically).
-constexpr double kIdentifyMassShare = 0.03;
-constexpr double kIdentifyComHorizontal_m = 0.01;
-constexpr double kIdentifyComVertical_m = 0.02;
 
 // Appends a stage's checks to the run's, their names prefixed with the stage.
 void append_prefixed(std::vector<Check>& to, const std::string& stage, const std::vector<Check>& checks) {
@@ -181,7 +184,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const SimulatedRun sim = simulate_into("pivotal run: simulate", sc, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
-  const reports::SimulateFigures& f = sim.figures;
+  const analysis::SimulateFigures& f = sim.figures;
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
   nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
   parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
@@ -217,26 +220,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
     std::vector<Check> id_checks = id.checks;
-    // Against what was simulated. A quantity the log cannot determine is a failed check:
-    // the run's job is to identify the simulated object.
-    using R = Check::Relation;
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    const auto& est = id.robust;
-    const double M = sc.object.mass_kg;
-    id_checks.push_back(make_check("mass against the simulated object",
-                                   est.mass.value ? std::abs(*est.mass.value - M) / M : kNaN, R::AtMost, kIdentifyMassShare,
-                                   "share",
-                                   est.mass.value ? "|identified - simulated| / simulated mass"
-                                                  : "not identifiable from the simulated log: " + est.mass.reason));
-    const bool com_known = est.com.value[0] && est.com.value[1] && est.com.value[2];
-    Eigen::Vector3d e = Eigen::Vector3d::Constant(kNaN);
-    if (com_known) e = Eigen::Vector3d(*est.com.value[0], *est.com.value[1], *est.com.value[2]) - sc.object.p_OOcm_O;
-    const std::string unknown = "not identifiable from the simulated log: " + est.com.reason;
-    id_checks.push_back(make_check("CoM against the simulated object, horizontal", e.head<2>().norm(), R::AtMost,
-                                   kIdentifyComHorizontal_m, "m",
-                                   com_known ? "|identified - simulated| in the object's x-y" : unknown));
-    id_checks.push_back(make_check("CoM against the simulated object, vertical", std::abs(e.z()), R::AtMost,
-                                   kIdentifyComVertical_m, "m", com_known ? "|identified - simulated| in z_O" : unknown));
+    // Against what was simulated (estimation::identify_against_truth).
+    for (Check& c : estimation::identify_against_truth(id, sc.object)) id_checks.push_back(std::move(c));
     append_prefixed(checks, "identify", id_checks);
     stages.push_back(reports::stage_that_ran("identify", {"residuals.csv"}, id_checks));
   } catch (const InputError& e) {
@@ -267,7 +252,7 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
-  const reports::SimulateFigures& f = sim.figures;
+  const analysis::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
   write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));

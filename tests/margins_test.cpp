@@ -434,9 +434,12 @@ TEST(MarginsPaperTrace, OnlyTheFloorSlideFailsWithOrWithoutSensorNoise) {
   EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 1.70, 0.01);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
 
-  // `simulate` judged its trace with the same checks: the same verdicts, values, details.
+  // `simulate` judged its trace with the same checks (analysis::simulate_figures takes
+  // compute_margins' checks): every one of them, the same verdicts, values, details.
   const nlohmann::json sim_s = summary_at(sim);
-  for (const char* name : {"grip friction: right hand", "grip friction: left hand", "floor friction at the object's contact"}) {
+  ASSERT_FALSE(s["checks"].empty());
+  for (const auto& c : s["checks"]) {
+    const std::string name = c["name"];
     const auto& a = check_named(s, name);
     const auto& b = check_named(sim_s, std::string("margins: ") + name);
     EXPECT_EQ(a["passed"], b["passed"]) << name;

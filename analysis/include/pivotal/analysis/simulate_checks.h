@@ -1,0 +1,58 @@
+// The verdicts on a simulated run (`pivotal simulate`, the simulate stage of `run`): the
+// robot stays up, the integration completes, the object ends where planned, each hand
+// keeps its grip, the pivot vertex does not slip, and the margins' checks of the same
+// trace (compute_margins: the very checks `pivotal margins trace.csv` gives). reports/
+// renders them; app/ exits on them.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pivotal/analysis/margins.h"
+#include "pivotal/models/check.h"
+#include "pivotal/models/planner.h"
+#include "pivotal/models/scenario.h"
+#include "pivotal/models/trace.h"
+
+namespace pivotal::analysis {
+
+/// What the simulator says about its run besides the trace.
+struct SimulationOutcome {
+  bool fell = false;
+  std::string fell_reason;
+  double fell_t_s = 0.0;
+  bool failed = false;          // the integrator gave up
+  std::string failure;
+  double sequence_start_s = 0.0;  // plan t = 0 in the trace's time
+};
+
+/// What a simulated run amounts to, from its trace (m: the margins of that trace).
+struct SimulateFigures {
+  Eigen::Vector2d displacement_m = Eigen::Vector2d::Zero();          // object CoM on the floor, end - start
+  Eigen::Vector2d planned_displacement_m = Eigen::Vector2d::Zero();
+  std::array<double, 2> grip_mean_N{}, grip_min_N{}, grip_max_N{};  // right, left; over the tracked sequence
+  double waist_shift_m = 0.0;  // largest horizontal waist excursion from where it was at the sequence start
+  // The pivot vertex on the floor: how far it moved during its step (the plan keeps it
+  // fixed; more is slip), the worst step, and when.
+  double max_vertex_slip_m = 0.0;
+  int slip_step = 0;
+  double t_max_slip_s = 0.0;
+  std::vector<Check> checks;
+};
+
+// Tolerances of the checks, each with its reason:
+// The plan assumes rigid, non-slipping contacts; the paper's own simulation moved the box
+// 0.073 m where this plan says 0.091 m (2 cm): a tracked run within 3 cm ends where intended.
+inline constexpr double kDisplacementTolerance_m = 0.03;
+// The object "does not slip": its pivot vertex stays within 1 mm of where its step found
+// it (the corner spheres' rolling moves it by under 0.1 mm over 5 degrees).
+inline constexpr double kMaxVertexSlip_m = 0.001;
+// A hand whose normal force falls below this has let go of its face.
+inline constexpr double kMinGrip_N = 1.0;
+
+/// The figures and checks of a simulated run from its trace; m = compute_margins(trace, scenario).
+SimulateFigures simulate_figures(const models::Scenario& scenario, const models::Plan& plan, const models::Trace& trace,
+                                 const SimulationOutcome& outcome, const MarginsSummary& m);
+
+}  // namespace pivotal::analysis
