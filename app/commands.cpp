@@ -326,6 +326,8 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   opt.dynamics = dynamics;
   if (!mass_prior.empty()) opt.mass_prior = parse_mass_prior(mass_prior);
   opt.estimate_hand_bias = hand_bias;
+  if (const std::string why = opt.validate(); !why.empty())
+    throw InputError("identify options (--mass-prior, --quasi-static)", 0, 0, why);
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions ropt;
   ropt.required = estimation::identify_required_columns();

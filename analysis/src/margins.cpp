@@ -1,5 +1,8 @@
 #include "pivotal/analysis/margins.h"
 
+#include "pivotal/models/check_macros.h"
+#include "pivotal/models/error.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
@@ -112,8 +115,8 @@ std::optional<ConeInterval> FrictionVerdict::longest() const {
 FrictionVerdict friction_verdict(const std::vector<double>& t, const std::vector<double>& margin,
                                  const std::vector<double>& normal, const std::vector<double>& force, double mu,
                                  double min_normal_N, const FrictionOptions& o) {
-  assert(o.validate().empty());
-  assert(margin.size() == t.size() && normal.size() == t.size() && force.size() == t.size());
+  PIVOTAL_DEMAND(o.validate().empty());  // compute_margins validated it
+  PIVOTAL_DEMAND(margin.size() == t.size() && normal.size() == t.size() && force.size() == t.size());
   FrictionVerdict v;
   v.mu = mu;
   v.min_normal_N = min_normal_N;
@@ -175,7 +178,7 @@ std::vector<std::string> margins_required_columns() {
 }
 
 MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& sc, const MarginsOptions& opt) {
-  assert(opt.validate().empty());
+  if (const std::string why = opt.validate(); !why.empty()) throw InputError("margins options", 0, 0, why);
   MarginsSummary out;
   out.has_pose = models::has_column_group(tr, models::kObjectPoseColumns, "object pose");
   out.has_floor_force = models::has_column_group(tr, models::kFloorForceColumns, "floor force");

@@ -1,5 +1,7 @@
 #include "pivotal/models/planner.h"
 
+#include "pivotal/models/error.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
@@ -53,7 +55,7 @@ Eigen::Vector3d hand_point_O(const Scenario& sc, Hand hand) {
 }
 
 Plan plan_pivot(const Scenario& sc, const PlanOptions& options) {
-  assert(options.validate().empty());
+  if (const std::string why = options.validate(); !why.empty()) throw InputError("plan options", 0, 0, why);
   const double dt = options.sample_period_s > 0.0 ? options.sample_period_s : sc.control.period_s;
   const BoxObject& box = sc.object;
   const auto corners = corners_O(box);

@@ -1,5 +1,7 @@
 #include "pivotal/models/trace.h"
 
+#include "pivotal/models/check_macros.h"
+
 #include <Eigen/Geometry>
 #include <array>
 #include <cassert>
@@ -23,19 +25,19 @@ int Trace::find(std::string_view name) const {
 
 const std::vector<double>& Trace::column(std::string_view name) const {
   const int i = find(name);
-  assert(i >= 0 && "column not read: list it in TraceReadOptions::required");
+  PIVOTAL_DEMAND_MSG(i >= 0, "column not read: list it in TraceReadOptions::required");
   return columns[static_cast<std::size_t>(i)];
 }
 
 int Trace::add_column(std::string name) {
-  assert(find(name) < 0);
+  PIVOTAL_DEMAND(find(name) < 0);
   names.push_back(std::move(name));
   columns.emplace_back();
   return static_cast<int>(names.size()) - 1;
 }
 
 void Trace::append_row(const double* values, std::size_t count) {
-  assert(count == columns.size());
+  PIVOTAL_DEMAND(count == columns.size());
   for (std::size_t i = 0; i < count; ++i) columns[i].push_back(values[i]);
 }
 

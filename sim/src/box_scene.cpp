@@ -6,6 +6,7 @@
 #include "contact_force.h"
 #include "world.h"
 #include "pivotal/models/constants.h"
+#include "pivotal/models/error.h"
 #include "pivotal/sim/simulation.h"
 #include "stepper.h"
 
@@ -49,7 +50,16 @@ void add_box_corners(ContactForce& contact, MobilizedBodyIndex box, const BoxObj
       }
 }
 
+std::string BoxSceneOptions::validate() const {
+  const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+  if (!positive(box.mass_kg) || !(box.size_m.minCoeff() > 0.0)) return "the box needs a positive mass and size";
+  if (!positive(duration_s) || !positive(accuracy) || !positive(control_period_s))
+    return "the duration, the accuracy and the control period must be positive";
+  return {};
+}
+
 std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& o) {
+  if (const std::string why = o.validate(); !why.empty()) throw InputError("box scene options", 0, 0, why);
   MultibodySystem system;
   SimbodyMatterSubsystem matter(system);
   GeneralForceSubsystem forces(system);

@@ -13,6 +13,7 @@
 #include "pivotal/control/pivot_task.h"
 #include "pivotal/models/check_macros.h"
 #include "pivotal/models/constants.h"
+#include "pivotal/models/error.h"
 #include "pivotal/sim/simulation.h"
 #include "ik.h"
 #include "pivotal/models/planner.h"
@@ -260,7 +261,14 @@ class SimbodyPlant : public control::Plant {
 
 }  // namespace
 
+std::string SimulationOptions::validate() const {
+  if (!(accuracy >= 0.0) || !std::isfinite(accuracy)) return "the accuracy must be 0 (the scenario's) or positive";
+  if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) return "the duration must be 0 (the whole task) or positive";
+  return {};
+}
+
 SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
+  if (const std::string why = opt.validate(); !why.empty()) throw InputError("simulation options", 0, 0, why);
   const auto wall0 = std::chrono::steady_clock::now();
   const RobotModel robot = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
   const bool with_box = opt.task != SimulationTask::Stand;

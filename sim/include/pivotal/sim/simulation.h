@@ -38,6 +38,8 @@ struct BoxSceneOptions {
   IntegratorKind integrator = IntegratorKind::CPodes;
   double accuracy = 1e-4;
   double control_period_s = 0.005;     // friction anchors are updated at this period
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
 };
 
 struct BoxSceneSample {
@@ -48,6 +50,7 @@ struct BoxSceneSample {
   Eigen::Vector3d floor_force_W;       // sum of the floor's contact forces on the box
 };
 
+/// Throws InputError ("box scene options") when the options are not valid.
 std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& options);
 
 // ---- the robot, the box and the floor ----
@@ -66,6 +69,8 @@ struct SimulationOptions {
   double accuracy = 0.0;       // 0: the scenario's simulation.accuracy
   double duration_s = 0.0;     // Stand tasks: how long; Pivot: 0 means the whole sequence
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
 };
 
 struct SimulationResult {
@@ -85,6 +90,7 @@ struct SimulationResult {
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
 };
 
+/// Throws InputError ("simulation options") when the options are not valid.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);
 
 }  // namespace pivotal::sim
