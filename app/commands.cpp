@@ -18,6 +18,7 @@
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/plan_checks.h"
 #include "pivotal/analysis/simulate_checks.h"
 #include "pivotal/estimation/identify.h"
 #include "pivotal/estimation/truth_checks.h"
@@ -54,20 +55,21 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
   const models::Scenario sc = models::load_scenario(scenario_arg);
   ensure_output_dir(out);
   const models::Plan plan = models::plan_pivot(sc);
-  nlohmann::json summary = reports::plan_summary(sc, plan, command, 0.0);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  nlohmann::json summary = reports::plan_summary(sc, plan, plan_checks, command, 0.0);
   models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
   summary["wall_s"] = seconds_since(t0);
   const auto page = reports::plan_page(sc, plan, summary);
   reports::write_json_file(out / "summary.json", summary);
   write_file_atomic(out / "report.html", reports::render_html(page));
-  const bool ok = all_passed(plan.checks);
-  const std::size_t passed = count_passed(plan.checks);
+  const bool ok = all_passed(plan_checks);
+  const std::size_t passed = count_passed(plan_checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal %s: %s: CoM displacement (%.4f, %.4f) m, final yaw %.2f deg, %zu/%zu checks passed",
                 command.c_str(), sc.name.c_str(), plan.displacement_m.x(), plan.displacement_m.y(),
-                summary["object"]["final_yaw_deg"].get<double>(), passed, plan.checks.size());
+                summary["object"]["final_yaw_deg"].get<double>(), passed, plan_checks.size());
   std::cerr << line << "; wrote " << (out / "summary.json").string() << ", plan.csv, report.html\n";
-  report_failed_checks(command, plan.checks);
+  report_failed_checks(command, plan_checks);
   return ok ? kOk : kCheckFailed;
 }
 
@@ -167,12 +169,13 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 1. Plan.
   const models::Plan plan = models::plan_pivot(sc);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
   models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
-  nlohmann::json plan_s = reports::plan_summary(sc, plan, "plan", 0.0);
+  nlohmann::json plan_s = reports::plan_summary(sc, plan, plan_checks, "plan", 0.0);
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
-  append_prefixed(checks, "plan", plan.checks);
-  stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan.checks));
+  append_prefixed(checks, "plan", plan_checks);
+  stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan_checks));
   std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
   if (!stages.back().passed) {
     stages.push_back(reports::stage_not_run("simulate", "the plan failed a check: the sequence cannot be carried out"));
@@ -242,8 +245,9 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   const models::Scenario sc = models::load_scenario(scenario_arg);
   models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
-  if (!all_passed(plan.checks)) {
-    report_failed_checks("simulate", plan.checks);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  if (!all_passed(plan_checks)) {
+    report_failed_checks("simulate", plan_checks);
     std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated\n";
     return kCheckFailed;
   }

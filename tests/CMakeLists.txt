@@ -30,7 +30,7 @@ endfunction()
 
 pivotal_test(scenario_test UNIT pivotal::models)
 pivotal_test(trace_test UNIT pivotal::models)
-pivotal_test(planner_test UNIT pivotal::models)
+pivotal_test(planner_test UNIT pivotal::analysis)  # the planner (models) and its checks (analysis)
 pivotal_test(contact_test UNIT pivotal::analysis)
 pivotal_test(report_test pivotal::reports)
 pivotal_test(balance_test UNIT pivotal::analysis)

@@ -3,11 +3,14 @@
 // none of the planner's code), composed step by step about each pivot vertex.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include "pivotal/analysis/plan_checks.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
 #include "support.h"
@@ -178,7 +181,7 @@ TEST_P(Sequences, DisplacementMatchesIndependentRigidBodyComputation) {
   EXPECT_NEAR(plan.displacement_m.x(), truth.dx, kDisplacementTolerance_m);
   EXPECT_NEAR(plan.displacement_m.y(), truth.dy, kDisplacementTolerance_m);
   EXPECT_NEAR(plan.final_yaw_rad * 180 / kPi, truth.yaw_deg, kYawTolerance_deg);
-  for (const auto& c : plan.checks) EXPECT_TRUE(c.passed) << c.name << " = " << c.value;
+  for (const auto& c : analysis::plan_checks(plan)) EXPECT_TRUE(c.passed) << c.name << " = " << c.value;
   // Sanity of the truth itself: the paper's sequence nets two yaws of the CoM about
   // the near vertices; by hand, dx = 0.0906 m and dy = -0.0119 m.
   if (s.label == "paper") {
@@ -239,10 +242,10 @@ TEST(Planner, HandsMoveRigidlyWithTheObject) {
 }
 
 // ---- feasibility: a well-formed sequence that cannot be carried out fails a check ----
-const Check* failed(const Plan& plan, const std::string& phrase) {
-  for (const auto& c : plan.checks)
-    if (!c.passed && c.name.find(phrase) != std::string::npos) return &c;
-  return nullptr;
+std::optional<Check> failed(const Plan& plan, const std::string& phrase) {
+  for (const auto& c : analysis::plan_checks(plan))
+    if (!c.passed && c.name.find(phrase) != std::string::npos) return c;
+  return std::nullopt;
 }
 
 TEST(Planner, InclineTheWrongWayPushesVerticesIntoTheFloor) {
@@ -251,10 +254,10 @@ TEST(Planner, InclineTheWrongWayPushesVerticesIntoTheFloor) {
       "duration_s: 1}\n    - {type: incline_back, vertex: near-right, angle_deg: 5, duration_s: 1}\n",
       "wrong.yaml");
   const Plan plan = plan_pivot(sc);
-  const Check* c = failed(plan, "step 1 (cycle 1, #1) incline near-right: no corner below the floor");
-  ASSERT_NE(c, nullptr);
+  const std::optional<Check> c = failed(plan, "step 1 (cycle 1, #1) incline near-right: no corner below the floor");
+  ASSERT_TRUE(c);
   EXPECT_LT(c->value, -0.01);  // 5 degrees over 0.35 m pushes a vertex about 3 cm down
-  EXPECT_NE(failed(plan, "step 1 (cycle 1, #1) incline near-right: object left on the named vertex alone"), nullptr);
+  EXPECT_TRUE(failed(plan, "step 1 (cycle 1, #1) incline near-right: object left on the named vertex alone"));
 }
 
 TEST(Planner, InclineAboutAnEdgeDoesNotLeaveTheVertexAlone) {
@@ -264,10 +267,10 @@ TEST(Planner, InclineAboutAnEdgeDoesNotLeaveTheVertexAlone) {
       "duration_s: 1}\n    - {type: incline_back, vertex: near-right, angle_deg: 5, duration_s: 1}\n",
       "edge.yaml");
   const Plan plan = plan_pivot(sc);
-  const Check* c = failed(plan, "object left on the named vertex alone");
-  ASSERT_NE(c, nullptr);
+  const std::optional<Check> c = failed(plan, "object left on the named vertex alone");
+  ASSERT_TRUE(c);
   EXPECT_NEAR(c->value, 0.0, 1e-12);
-  EXPECT_EQ(failed(plan, "no corner below the floor"), nullptr);
+  EXPECT_FALSE(failed(plan, "no corner below the floor"));
 }
 
 TEST(Planner, RotatingAboutAVertexInTheAirFails) {
@@ -277,8 +280,8 @@ TEST(Planner, RotatingAboutAVertexInTheAirFails) {
       "    - {type: incline_back, vertex: near-right, angle_deg: -5, duration_s: 1}\n",
       "air.yaml");
   const Plan plan = plan_pivot(sc);
-  const Check* c = failed(plan, "step 2 (cycle 1, #2) rotate far-left: pivot vertex on the floor");
-  ASSERT_NE(c, nullptr);
+  const std::optional<Check> c = failed(plan, "step 2 (cycle 1, #2) rotate far-left: pivot vertex on the floor");
+  ASSERT_TRUE(c);
   EXPECT_GT(c->value, 0.01);
 }
 
@@ -288,7 +291,7 @@ TEST(Planner, SequenceThatEndsInclinedFails) {
       "duration_s: 1}\n",
       "tilted.yaml");
   const Plan plan = plan_pivot(sc);
-  EXPECT_NE(failed(plan, "final pose: object rests on its bottom face"), nullptr);
+  EXPECT_TRUE(failed(plan, "final pose: object rests on its bottom face"));
 }
 
 TEST(Planner, RobotStepsOnceTheObjectHasMovedD) {

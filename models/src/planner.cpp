@@ -12,8 +12,6 @@ namespace pivotal::models {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
 // The eight corners of the box in O (bottom four first, in Vertex order).
 std::array<Eigen::Vector3d, 8> corners_O(const BoxObject& box) {
   std::array<Eigen::Vector3d, 8> c;
@@ -23,12 +21,6 @@ std::array<Eigen::Vector3d, 8> corners_O(const BoxObject& box) {
     c[i + 4] = c[i] + Eigen::Vector3d(0, 0, box.size_m[2]);
   }
   return c;
-}
-
-std::string fmt_deg(double rad) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", rad * kRadToDeg);
-  return b;
 }
 
 }  // namespace
@@ -132,20 +124,6 @@ Plan plan_pivot(const Scenario& sc, const PlanOptions& options) {
       }
       ps.min_other_bottom_height_m = other;
 
-      const std::string name = ps.label();
-      const std::string where = " at t = " + std::to_string(ps.t_start_s) + " s (scenario line " +
-                                std::to_string(st.line) + ")";
-      plan.checks.push_back(make_check(name + ": pivot vertex on the floor", std::abs(ps.pivot_height_m),
-                                       Check::Relation::AtMost, kOnFloorTolerance_m, "m",
-                                       "the named vertex must touch the floor when the step starts" + where));
-      plan.checks.push_back(make_check(name + ": no corner below the floor", min_corner, Check::Relation::AtLeast,
-                                       -kOnFloorTolerance_m, "m",
-                                       "the lowest of the eight corners during the step" + where));
-      if (st.type == StepType::Incline)
-        plan.checks.push_back(make_check(name + ": object left on the named vertex alone", other,
-                                         Check::Relation::AtLeast, kLiftedTolerance_m, "m",
-                                         "the lowest other bottom vertex at the step's end, angle " +
-                                             fmt_deg(st.angle_rad) + " deg" + where));
       // Stepping: once the object rests on its face again and its CoM has moved D.
       if (bottom_max_abs <= kOnFloorTolerance_m) {
         const Eigen::Vector2d moved = plan.p_WOcm.back().head<2>() - com_at_robot_step;
@@ -161,9 +139,7 @@ Plan plan_pivot(const Scenario& sc, const PlanOptions& options) {
   double final_bottom = 0.0;
   for (int c = 0; c < 4; ++c)
     final_bottom = std::max(final_bottom, std::abs((p + R * corners[static_cast<std::size_t>(c)]).z()));
-  plan.checks.push_back(make_check("final pose: object rests on its bottom face", final_bottom,
-                                   Check::Relation::AtMost, kOnFloorTolerance_m, "m",
-                                   "the highest bottom vertex at the end of the sequence"));
+  plan.final_bottom_height_m = final_bottom;
 
   plan.displacement_m = plan.p_WOcm.back().head<2>() - plan.p_WOcm.front().head<2>();
   plan.final_yaw_rad = std::atan2(R(1, 0), R(0, 0));

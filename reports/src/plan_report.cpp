@@ -27,9 +27,10 @@ nlohmann::json footprint(const models::BoxObject& box, const Eigen::Matrix3d& R,
 
 }  // namespace
 
-nlohmann::json plan_summary(const models::Scenario& sc, const models::Plan& plan, const std::string& command,
+nlohmann::json plan_summary(const models::Scenario& sc, const models::Plan& plan, const std::vector<Check>& checks,
+                            const std::string& command,
                             double wall_s) {
-  nlohmann::json s = summary_base(command, sc.name, {{"scenario", sc.source}}, plan.checks, wall_s);
+  nlohmann::json s = summary_base(command, sc.name, {{"scenario", sc.source}}, checks, wall_s);
   s["object"] = {{"displacement_m", {plan.displacement_m.x(), plan.displacement_m.y()}},
                  {"final_yaw_deg", plan.final_yaw_rad * kRadToDeg}};
   s["duration_s"] = plan.duration_s;

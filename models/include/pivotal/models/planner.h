@@ -64,7 +64,8 @@ struct Plan {
   Eigen::Vector2d displacement_m = Eigen::Vector2d::Zero();  // CoM on the floor, end minus start
   double final_yaw_rad = 0.0;
   double duration_s = 0.0;
-  std::vector<Check> checks;
+  double final_bottom_height_m = 0.0;  // the highest bottom vertex at the end (0: on its face)
+  // The plan's feasibility checks are analysis::plan_checks(plan) (analysis/plan_checks.h).
 };
 
 /// The C2 angle profile of a step: s(0) = 0, s(1) = 1, zero rate and acceleration at

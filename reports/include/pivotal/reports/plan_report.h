@@ -16,7 +16,8 @@ namespace pivotal::reports {
 inline constexpr double kPaperSimulatedDisplacementX_m = 0.073;
 inline constexpr double kPaperHardwareDisplacementX_m = 0.06;
 
-nlohmann::json plan_summary(const models::Scenario& scenario, const models::Plan& plan, const std::string& command,
+nlohmann::json plan_summary(const models::Scenario& scenario, const models::Plan& plan, const std::vector<Check>& checks,
+                            const std::string& command,
                             double wall_s);
 
 /// The page: `summary` is the finished summary.json content.
