@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/statics.h"
 #include "pivotal/control/force_filter.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/planner.h"
@@ -33,6 +34,17 @@ TEST(Invariants, MarginsOptionsAreValidatedAtComputeMargins) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "margins options: friction.at_cone_share must be in [0, 1)");
+  }
+}
+
+TEST(Invariants, StaticsOptionsAreValidatedAtObjectStatics) {
+  analysis::StaticsOptions o;
+  o.gravity_mps2 = 0.0;
+  try {
+    analysis::object_statics(models::paper_scenario(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), {}, std::nullopt, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "statics options: gravity must be positive");
   }
 }
 

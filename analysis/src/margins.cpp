@@ -101,8 +101,7 @@ std::string FrictionOptions::validate() const {
 }
 
 std::string MarginsOptions::validate() const {
-  if (!(statics.contact.touch_tolerance_m > 0.0)) return "contact touch tolerance must be positive";
-  if (!(statics.gravity_mps2 > 0.0)) return "gravity must be positive";
+  if (const std::string e = statics.validate(); !e.empty()) return e;
   return friction.validate();
 }
 
@@ -115,7 +114,7 @@ std::optional<ConeInterval> FrictionVerdict::longest() const {
 FrictionVerdict friction_verdict(const std::vector<double>& t, const std::vector<double>& margin,
                                  const std::vector<double>& normal, const std::vector<double>& force, double mu,
                                  double min_normal_N, const FrictionOptions& o) {
-  PIVOTAL_DEMAND(o.validate().empty());  // compute_margins validated it
+  if (const std::string why = o.validate(); !why.empty()) throw InputError("friction options", 0, 0, why);
   PIVOTAL_DEMAND(margin.size() == t.size() && normal.size() == t.size() && force.size() == t.size());
   FrictionVerdict v;
   v.mu = mu;

@@ -1,5 +1,7 @@
 #include "pivotal/analysis/statics.h"
 
+#include "pivotal/models/error.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -26,9 +28,16 @@ std::array<double, 2> grip_friction_margins_without_pose(const std::array<HandFo
   return m;
 }
 
+std::string StaticsOptions::validate() const {
+  if (const std::string e = contact.validate(); !e.empty()) return e;
+  if (!(gravity_mps2 > 0.0) || !std::isfinite(gravity_mps2)) return "gravity must be positive";
+  return {};
+}
+
 ObjectStatics object_statics(const models::Scenario& sc, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
                              const std::array<HandForce, 2>& hands, const std::optional<Eigen::Vector3d>& f_floor_W,
                              const StaticsOptions& opt) {
+  if (const std::string why = opt.validate(); !why.empty()) throw InputError("statics options", 0, 0, why);
   const models::BoxObject& box = sc.object;
   ObjectStatics s;
   s.contact = classify_contact(box, R_WO, p_WO, opt.contact);

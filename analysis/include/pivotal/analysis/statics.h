@@ -17,6 +17,8 @@
 
 #include "pivotal/analysis/balance.h"
 #include "pivotal/analysis/contact.h"
+#include <string>
+
 #include "pivotal/models/scenario.h"
 
 namespace pivotal::analysis {
@@ -24,6 +26,8 @@ namespace pivotal::analysis {
 struct StaticsOptions {
   ContactOptions contact;
   double gravity_mps2 = kStandardGravity_mps2;
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
 };
 
 struct ObjectStatics {
@@ -45,7 +49,8 @@ struct ObjectStatics {
   std::array<double, 2> grip_friction_margin_N{};
 };
 
-/// `hands` are {right, left}; `f_floor_W` the logged floor reaction, if any.
+/// `hands` are {right, left}; `f_floor_W` the logged floor reaction, if any. Throws
+/// InputError ("statics options") when the options are not valid.
 ObjectStatics object_statics(const models::Scenario& scenario, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
                              const std::array<HandForce, 2>& hands, const std::optional<Eigen::Vector3d>& f_floor_W,
                              const StaticsOptions& options = {});
