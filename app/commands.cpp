@@ -18,14 +18,17 @@
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/plan_checks.h"
+#include "pivotal/analysis/simulate_checks.h"
 #include "pivotal/estimation/identify.h"
+#include "pivotal/estimation/truth_checks.h"
 #include "pivotal/reports/identify_report.h"
 #include "pivotal/reports/margins_report.h"
 #include "pivotal/reports/plan_report.h"
 #include "pivotal/reports/report.h"
 #include "pivotal/reports/run_report.h"
 #include "pivotal/reports/simulate_report.h"
-#include "pivotal/models/simulation.h"
+#include "pivotal/sim/simulation.h"
 
 namespace pivotal::app {
 
@@ -52,20 +55,21 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
   const models::Scenario sc = models::load_scenario(scenario_arg);
   ensure_output_dir(out);
   const models::Plan plan = models::plan_pivot(sc);
-  nlohmann::json summary = reports::plan_summary(sc, plan, command, 0.0);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  nlohmann::json summary = reports::plan_summary(sc, plan, plan_checks, command, 0.0);
   models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
   summary["wall_s"] = seconds_since(t0);
   const auto page = reports::plan_page(sc, plan, summary);
   reports::write_json_file(out / "summary.json", summary);
   write_file_atomic(out / "report.html", reports::render_html(page));
-  const bool ok = all_passed(plan.checks);
-  const std::size_t passed = count_passed(plan.checks);
+  const bool ok = all_passed(plan_checks);
+  const std::size_t passed = count_passed(plan_checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal %s: %s: CoM displacement (%.4f, %.4f) m, final yaw %.2f deg, %zu/%zu checks passed",
                 command.c_str(), sc.name.c_str(), plan.displacement_m.x(), plan.displacement_m.y(),
-                summary["object"]["final_yaw_deg"].get<double>(), passed, plan.checks.size());
+                summary["object"]["final_yaw_deg"].get<double>(), passed, plan_checks.size());
   std::cerr << line << "; wrote " << (out / "summary.json").string() << ", plan.csv, report.html\n";
-  report_failed_checks(command, plan.checks);
+  report_failed_checks(command, plan_checks);
   return ok ? kOk : kCheckFailed;
 }
 
@@ -73,15 +77,15 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
 // trace.csv into `out` whatever happened (a numerical failure keeps what was computed),
 // and analyses the trace.
 struct SimulatedRun {
-  models::SimulationResult result;
+  sim::SimulationResult result;
   analysis::MarginsSummary margins;
-  reports::SimulateFigures figures;
+  analysis::SimulateFigures figures;
 };
 
 SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan,
                            const std::filesystem::path& out) {
-  models::SimulationOptions opt;
-  opt.task = models::SimulationTask::Pivot;
+  sim::SimulationOptions opt;
+  opt.task = sim::SimulationTask::Pivot;
   opt.progress = [&who](double sim_s, double wall_s) {
     char line[160];
     std::snprintf(line, sizeof line, "t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
@@ -89,12 +93,23 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
     std::cerr << who << ": " << line;
   };
   SimulatedRun run;
-  run.result = models::simulate(sc, opt);
+  for (const models::IgnoredInput& in : models::simulation_ignored_inputs(sc))
+    std::cerr << "pivotal: warning: " << format_input_error(in.file, in.line, 0, "'" + in.key + "' = " + in.value) << " is ignored: "
+              << in.why << " (listed in summary.json ignored_inputs)\n";
+  run.result = sim::simulate(sc, opt);
+  for (const std::string& w : run.result.warnings) std::cerr << "pivotal: warning: " << w << "\n";
   // Messages about the trace (a check's first sample, identify's) name the file written.
   run.result.trace.source = (out / "trace.csv").string();
   models::write_trace_file(out / "trace.csv", run.result.trace);
   if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
-  run.figures = reports::simulate_figures(sc, plan, run.result, run.margins);
+  analysis::SimulationOutcome outcome;
+  outcome.fell = run.result.fell;
+  outcome.fell_reason = run.result.fell_reason;
+  outcome.fell_t_s = run.result.fell_t_s;
+  outcome.failed = run.result.failed;
+  outcome.failure = run.result.failure;
+  outcome.sequence_start_s = run.result.grasp_start_s;
+  run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
   return run;
 }
 
@@ -105,12 +120,6 @@ int plan_command(const std::string& scenario, const std::string& out_dir) {
 }
 
 namespace {
-
-// The identification of the simulated object against what was simulated: the issue-4
-// tolerances (mass within 3 %, CoM within 1 cm horizontally and 2 cm vertically).
-constexpr double kIdentifyMassShare = 0.03;
-constexpr double kIdentifyComHorizontal_m = 0.01;
-constexpr double kIdentifyComVertical_m = 0.02;
 
 // Appends a stage's checks to the run's, their names prefixed with the stage.
 void append_prefixed(std::vector<Check>& to, const std::string& stage, const std::vector<Check>& checks) {
@@ -125,6 +134,7 @@ void append_prefixed(std::vector<Check>& to, const std::string& stage, const std
 int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
+  models::check_simulation_inputs(sc);
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
   const nlohmann::json inputs = {{"scenario", sc.source}};
@@ -159,12 +169,13 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 1. Plan.
   const models::Plan plan = models::plan_pivot(sc);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
   models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
-  nlohmann::json plan_s = reports::plan_summary(sc, plan, "plan", 0.0);
+  nlohmann::json plan_s = reports::plan_summary(sc, plan, plan_checks, "plan", 0.0);
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
-  append_prefixed(checks, "plan", plan.checks);
-  stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan.checks));
+  append_prefixed(checks, "plan", plan_checks);
+  stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan_checks));
   std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
   if (!stages.back().passed) {
     stages.push_back(reports::stage_not_run("simulate", "the plan failed a check: the sequence cannot be carried out"));
@@ -174,15 +185,16 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 
   // 2. Simulate, and the margins of its trace.
   const SimulatedRun sim = simulate_into("pivotal run: simulate", sc, plan, out);
-  const models::SimulationResult& r = sim.result;
+  const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
-  const reports::SimulateFigures& f = sim.figures;
+  const analysis::SimulateFigures& f = sim.figures;
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
   nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
   parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
-  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance"}) summary[k] = sim_s[k];
+  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs"})
+    summary[k] = sim_s[k];
   append_prefixed(checks, "simulate", f.checks);
   stages.push_back(reports::stage_that_ran("simulate", {"trace.csv", "margins.csv"}, f.checks));
   char line[256];
@@ -211,29 +223,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
     std::vector<Check> id_checks = id.checks;
-    // Against what was simulated. A quantity the log cannot determine is a failed check:
-    // the run's job is to identify the simulated object.
-    using R = Check::Relation;
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    const auto& est = id.robust;
-    const double M = sc.object.mass_kg;
-    id_checks.push_back(make_check("mass against the simulated object",
-                                   est.mass.value ? std::abs(*est.mass.value - M) / M : kNaN, R::AtMost, kIdentifyMassShare,
-                                   "share",
-                                   est.mass.value ? "|identified - simulated| / simulated mass"
-                                                  : "not identifiable from the simulated log: " + est.mass.reason));
-    // Horizontal and vertical apart: the log may determine one and not the other.
-    const bool horizontal_known = est.com.value[0] && est.com.value[1];
-    const bool vertical_known = est.com.value[2].has_value();
-    const Eigen::Vector3d& c_sim = sc.object.p_OOcm_O;
-    const double e_h = horizontal_known ? std::hypot(*est.com.value[0] - c_sim.x(), *est.com.value[1] - c_sim.y()) : kNaN;
-    const double e_v = vertical_known ? std::abs(*est.com.value[2] - c_sim.z()) : kNaN;
-    const std::string unknown = "not identifiable from the simulated log: " + est.com.reason;
-    id_checks.push_back(make_check("CoM against the simulated object, horizontal", e_h, R::AtMost,
-                                   kIdentifyComHorizontal_m, "m",
-                                   horizontal_known ? "|identified - simulated| in the object's x-y" : unknown));
-    id_checks.push_back(make_check("CoM against the simulated object, vertical", e_v, R::AtMost, kIdentifyComVertical_m,
-                                   "m", vertical_known ? "|identified - simulated| in z_O" : unknown));
+    // Against what was simulated (estimation::identify_against_truth).
+    for (Check& c : estimation::identify_against_truth(id, sc.object)) id_checks.push_back(std::move(c));
     append_prefixed(checks, "identify", id_checks);
     stages.push_back(reports::stage_that_ran("identify", {"residuals.csv"}, id_checks));
   } catch (const InputError& e) {
@@ -252,18 +243,20 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
 int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
+  models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
-  if (!all_passed(plan.checks)) {
-    report_failed_checks("simulate", plan.checks);
+  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  if (!all_passed(plan_checks)) {
+    report_failed_checks("simulate", plan_checks);
     std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated\n";
     return kCheckFailed;
   }
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
   const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
-  const models::SimulationResult& r = sim.result;
+  const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
-  const reports::SimulateFigures& f = sim.figures;
+  const analysis::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
   write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));
@@ -337,6 +330,8 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   opt.dynamics = dynamics;
   if (!mass_prior.empty()) opt.mass_prior = parse_mass_prior(mass_prior);
   opt.estimate_hand_bias = hand_bias;
+  if (const std::string why = opt.validate(); !why.empty())
+    throw InputError("identify options (--mass-prior, --quasi-static)", 0, 0, why);
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions ropt;
   ropt.required = estimation::identify_required_columns();

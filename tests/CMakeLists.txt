@@ -7,29 +7,50 @@ target_compile_definitions(pivotal_test_support PRIVATE
   PIVOTAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pivotal_warnings(pivotal_test_support)
 
+# pivotal_test(name [CLI] [UNIT] LIBS...): a GoogleTest suite linking only LIBS (and the
+# test support). CLI: it runs the `pivotal` program (built first). UNIT: a unit test, fast
+# and without the simulator or the program, also run in the Debug build (label "unit":
+# scripts/test.sh builds them in build-debug/ and runs `ctest -L unit` there).
+set(PIVOTAL_UNIT_TESTS "")
 function(pivotal_test name)
+  cmake_parse_arguments(ARG "CLI;UNIT" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} pivotal_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} pivotal_test_support GTest::gtest_main)
   pivotal_warnings(${name})
-  add_dependencies(${name} pivotal)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  if(ARG_CLI)
+    add_dependencies(${name} pivotal)
+  endif()
+  if(ARG_UNIT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+    set(PIVOTAL_UNIT_TESTS ${PIVOTAL_UNIT_TESTS} ${name} PARENT_SCOPE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  endif()
 endfunction()
 
-pivotal_test(scenario_test pivotal::models)
-pivotal_test(trace_test pivotal::models)
-pivotal_test(planner_test pivotal::models)
-pivotal_test(contact_test pivotal::analysis)
-pivotal_test(motion_test pivotal::analysis)
+pivotal_test(scenario_test UNIT pivotal::models)
+pivotal_test(trace_test UNIT pivotal::models)
+pivotal_test(planner_test UNIT pivotal::analysis)  # the planner (models) and its checks (analysis)
+pivotal_test(contact_test UNIT pivotal::analysis)
+pivotal_test(motion_test UNIT pivotal::analysis)
 pivotal_test(report_test pivotal::reports)
-pivotal_test(balance_test pivotal::analysis)
-pivotal_test(support_test pivotal::analysis)
-pivotal_test(statics_test pivotal::analysis)
-pivotal_test(margins_test pivotal::analysis nlohmann_json::nlohmann_json)
-pivotal_test(identify_test pivotal::estimation nlohmann_json::nlohmann_json)
-pivotal_test(sim_box_test pivotal::models)
-pivotal_test(sim_robot_test pivotal::analysis)
-pivotal_test(cli_test pivotal::models nlohmann_json::nlohmann_json)
-pivotal_test(degrade_test pivotal::models)
+pivotal_test(balance_test UNIT pivotal::analysis)
+pivotal_test(support_test UNIT pivotal::analysis)
+pivotal_test(statics_test UNIT pivotal::analysis)
+pivotal_test(margins_test CLI pivotal::analysis nlohmann_json::nlohmann_json)
+pivotal_test(simulate_checks_test UNIT pivotal::analysis)
+pivotal_test(identify_test CLI pivotal::estimation nlohmann_json::nlohmann_json)
+pivotal_test(control_test UNIT pivotal::control)
+pivotal_test(invariants_test UNIT pivotal::analysis pivotal::control)
+pivotal_test(robot_profile_test CLI pivotal::models)
+pivotal_test(scenario_keys_test CLI pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(sim_box_test pivotal::sim)
+pivotal_test(sim_robot_test pivotal::sim pivotal::analysis)
+pivotal_test(cli_test CLI pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(degrade_test CLI pivotal::models)
+
+# The unit tests, for the Debug build: cmake --build build-debug --target pivotal_unit_tests
+add_custom_target(pivotal_unit_tests DEPENDS ${PIVOTAL_UNIT_TESTS})
 
 # Issue 9's acceptance on the family of simulated boxes: one ctest per box (its simulation,
 # then four identifications), then the aggregate over all eight (coverage, what is reported).
@@ -50,6 +71,25 @@ set_tests_properties(Family.Aggregate PROPERTIES LABELS "family" FIXTURES_REQUIR
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+# A user who only analyses logs: find_package(pivotal COMPONENTS analysis) with Simbody,
+# SUNDIALS and Ceres hidden from CMake, and no SimTK, CVODE or Ceres in its NEEDED entries.
+find_program(PIVOTAL_READELF NAMES readelf REQUIRED)
+add_test(NAME Package.AnalysisOnlyConsumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/analysis_only
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-analysis-work -DREADELF=${PIVOTAL_READELF}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_analysis_only.cmake)
+# Both consumers install the build tree: not at the same time.
+set_tests_properties(Package.FindPackageConsumer Package.AnalysisOnlyConsumer PROPERTIES RESOURCE_LOCK pivotal_install)
+# control_test runs the controllers against a fake plant: no simulator on its link line.
+add_test(NAME Link.ControlTestHasNoSimulator
+  COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/control_test.dir/link.txt
+          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|CGAL|gmp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
+# margins_test links the analysis and nothing of the simulation or the estimation.
+add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
+  COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/margins_test.dir/link.txt
+          -DREQUIRED=libpivotal_analysis -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 
 add_executable(synthetic_log synthetic_log.cpp)
 target_link_libraries(synthetic_log PRIVATE pivotal_test_support)

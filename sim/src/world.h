@@ -9,14 +9,12 @@
 
 #include "contact_force.h"
 #include "pivotal/models/robot_model.h"
+#include "pivotal/models/robot_profile.h"
 #include "pivotal/models/scenario.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
 
-struct ServoGains {
-  double kp_Nm_per_rad = 0.0;
-  double kd_Nms_per_rad = 0.0;
-};
+using namespace pivotal::models;  // the descriptions (internal header)
 
 // Stiff joint position servos, as on HRP-2's position-controlled joints:
 // tau = kp (q_ref - q) + kd (u_ref - u) + g(q), saturated at the joint's effort limit, where
@@ -64,6 +62,7 @@ struct WorldOptions {
   double box_corner_radius_m = 0.002;
   double palm_sphere_radius_m = 0.01;    // palm pads, 4 on a 4 cm square
   double palm_pad_half_m = 0.02;
+  RobotProfile profile = default_robot_profile();  // the servo gains
 };
 
 /// Contact groups (which sensor sees a contact point).
@@ -92,14 +91,12 @@ class World {
   void set_robot(SimTK::State& s, const SimTK::Transform& X_GBase, const std::vector<double>& q) const;
   void set_box(SimTK::State& s, const SimTK::Transform& X_GO) const;
   std::vector<double> joint_angles(const SimTK::State& s) const;
+  std::vector<double> joint_speeds(const SimTK::State& s) const;
 
  private:
   void build_robot(const WorldOptions& o);
   void build_box(const Scenario& sc, const WorldOptions& o);
 };
-
-/// Gains per joint, by the joint's name (legs stiffest; see world.cpp).
-ServoGains default_gains(const std::string& joint_name);
 
 SimTK::Rotation rotation(const Eigen::Matrix3d& R);
 SimTK::Transform transform(const Eigen::Isometry3d& X);
@@ -107,4 +104,4 @@ SimTK::MassProperties box_mass_properties(const BoxObject& box);
 void add_box_corners(ContactForce& contact, SimTK::MobilizedBodyIndex box, const BoxObject& b, int material, int group,
                      double radius);
 
-}  // namespace pivotal::models::sim
+}  // namespace pivotal::sim

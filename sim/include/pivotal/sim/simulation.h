@@ -1,28 +1,29 @@
 // The robot-box-floor simulation (Simbody; SUNDIALS CVODE as a second integrator).
-// This header has no Simbody types: the multibody system lives in models/src/sim/.
+// This header has no Simbody types: the multibody system lives in sim/src/.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "pivotal/control/controller.h"
 #include "pivotal/models/contact_model.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
-namespace pivotal::models {
+namespace pivotal::sim {
+
+using models::BoxObject;
+using models::ContactMaterial;
+using models::IntegratorKind;
+using models::Scenario;
+using models::Trace;
 
 /// A numerical failure of the simulation (exit 3): what failed and when.
-class SimulationError : public std::runtime_error {
- public:
-  SimulationError(double t_s, const std::string& what) : std::runtime_error(what), t_s_(t_s) {}
-  double time_s() const { return t_s_; }
-
- private:
-  double t_s_;
-};
+using SimulationError = control::PlantFailure;
 
 // ---- a box alone on the floor (the contact model's acceptance scene) ----
 struct BoxSceneOptions {
@@ -37,6 +38,8 @@ struct BoxSceneOptions {
   IntegratorKind integrator = IntegratorKind::CPodes;
   double accuracy = 1e-4;
   double control_period_s = 0.005;     // friction anchors are updated at this period
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
 };
 
 struct BoxSceneSample {
@@ -47,6 +50,7 @@ struct BoxSceneSample {
   Eigen::Vector3d floor_force_W;       // sum of the floor's contact forces on the box
 };
 
+/// Throws InputError ("box scene options") when the options are not valid.
 std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& options);
 
 // ---- the robot, the box and the floor ----
@@ -65,6 +69,8 @@ struct SimulationOptions {
   double accuracy = 0.0;       // 0: the scenario's simulation.accuracy
   double duration_s = 0.0;     // Stand tasks: how long; Pivot: 0 means the whole sequence
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second
+  /// Empty when valid, else what is wrong.
+  std::string validate() const;
 };
 
 struct SimulationResult {
@@ -78,8 +84,13 @@ struct SimulationResult {
   double sim_s = 0.0, wall_s = 0.0;
   long steps = 0, rhs_evaluations = 0;
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
+  // Pivot task: when each phase of its controller began (name, time), in phase order.
+  std::vector<std::pair<std::string, double>> phase_start_s;
+  std::string robot_profile;          // where the servo gains and the nominal posture came from
+  std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
 };
 
+/// Throws InputError ("simulation options") when the options are not valid.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);
 
-}  // namespace pivotal::models
+}  // namespace pivotal::sim

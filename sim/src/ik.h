@@ -4,9 +4,12 @@
 
 #include <Simbody.h>
 
+#include "pivotal/control/kinematics.h"
 #include "world.h"
 
-namespace pivotal::models::sim {
+namespace pivotal::sim {
+
+using namespace pivotal::models;  // the descriptions (internal header)
 
 struct IkTargets {
   SimTK::Transform X_G_lsole, X_G_rsole;        // the soles stay put
@@ -42,4 +45,21 @@ class WholeBodyIk {
   double lambda_ = -1.0;  // Levenberg-Marquardt damping, kept from one solve to the next
 };
 
-}  // namespace pivotal::models::sim
+/// Exact conversions at the boundary (Simbody's Ground is our world W): element copies,
+/// no re-orthonormalisation, so that a pose makes the round trip bit for bit.
+SimTK::Transform to_simtk(const Eigen::Isometry3d& X);
+Eigen::Isometry3d to_eigen(const SimTK::Transform& X);
+
+/// The controllers' kinematics interface on the Simbody IK.
+class SimbodyKinematics : public control::WholeBodyKinematics {
+ public:
+  explicit SimbodyKinematics(WholeBodyIk& ik) : ik_(ik) {}
+  double solve(const control::IkTargets& targets, int iterations) override;
+  std::vector<double> joint_angles() const override { return ik_.joint_angles(); }
+  Eigen::Isometry3d base() const override { return to_eigen(ik_.base()); }
+
+ private:
+  WholeBodyIk& ik_;
+};
+
+}  // namespace pivotal::sim
