@@ -3,5 +3,5 @@
 # a fake plant in a test can; run_closed_loop; the paper's force filter; the pivot task.
 # Depends on pivotal::models (descriptions, the plan) and Eigen only: no Simbody, no
 # CGAL, no Ceres. Its headers stay C++17-compatible (pivotal::sim, C++17, includes them).
-pivotal_library(control SOURCES src/force_filter.cpp src/closed_loop.cpp src/pivot_task.cpp)
+pivotal_library(control SOURCES src/force_filter.cpp src/closed_loop.cpp src/pivot_task.cpp src/impedance_grip.cpp)
 target_link_libraries(pivotal_control PUBLIC pivotal::models Eigen3::Eigen)

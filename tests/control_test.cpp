@@ -7,7 +7,9 @@
 
 #include "pivotal/control/controller.h"
 #include "pivotal/control/force_filter.h"
+#include "pivotal/control/impedance_grip.h"
 #include "pivotal/control/pivot_task.h"
+#include "pivotal/models/error.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
 
@@ -16,6 +18,63 @@ namespace {
 
 // Sums of a few dozen O(1) doubles.
 constexpr double kRoundOff = 1e-12;
+
+// Eq. (1) under a force held constant: v(t) = (u / a)(1 - e^{-at}),
+// x(t) = (u / a)(t - (1 - e^{-at}) / a), u = (f_d - f) / m, a = c / m. The discrete step
+// is exact for a held force, so after n periods it equals the closed form at n T.
+TEST(ImpedanceGrip, AHeldForceFollowsTheClosedForm) {
+  ImpedanceGripOptions o;  // the paper's scenario: m 10 kg, c 300 N s/m, f_d 25 N, 5 ms
+  ImpedanceGrip grip(o);
+  constexpr double kHeld_N = 10.0;
+  const double u = (o.force_N - kHeld_N) / o.mass_kg, a = o.damping_Ns_per_m / o.mass_kg;
+  for (int n = 1; n <= 400; ++n) {
+    grip.step(kHeld_N);
+    const double t = n * o.period_s;
+    const double v = u / a * (1 - std::exp(-a * t)), x = u / a * (t - (1 - std::exp(-a * t)) / a);
+    ASSERT_NEAR(grip.velocity_mps(), v, kRoundOff * 400) << n;
+    ASSERT_NEAR(grip.offset_m(), x, kRoundOff * 400) << n;
+  }
+  // Terminal velocity (f_d - f) / c: 50 mm/s after 2 s (60 time constants).
+  EXPECT_NEAR(grip.velocity_mps(), (o.force_N - kHeld_N) / o.damping_Ns_per_m, 1e-12);
+}
+
+TEST(ImpedanceGrip, WithoutDampingItIsConstantAcceleration) {
+  ImpedanceGripOptions o;
+  o.damping_Ns_per_m = 0.0;
+  ImpedanceGrip grip(o);
+  for (int n = 0; n < 100; ++n) grip.step(0.0);
+  const double t = 100 * o.period_s, u = o.force_N / o.mass_kg;
+  EXPECT_NEAR(grip.offset_m(), 0.5 * u * t * t, kRoundOff);
+  EXPECT_NEAR(grip.velocity_mps(), u * t, kRoundOff);
+}
+
+TEST(ImpedanceGrip, AgainstACompliantFaceSettlesAtTheDesiredForce) {
+  // A fake face 5 mm away, 2 kN/m: f = k max(0, x - gap), read each period (no filter).
+  // With no spring in eq. (1) the loop settles where f = f_d: x = gap + f_d / k.
+  constexpr double kGap_m = 0.005, kStiffness_Npm = 2000.0;
+  ImpedanceGripOptions o;
+  ImpedanceGrip grip(o);
+  double f = 0.0, f_max = 0.0;
+  for (int n = 0; n < 2000; ++n) {  // 10 s
+    grip.step(f);
+    f = kStiffness_Npm * std::max(0.0, grip.offset_m() - kGap_m);
+    f_max = std::max(f_max, f);
+  }
+  EXPECT_NEAR(f, o.force_N, 1e-6);
+  EXPECT_NEAR(grip.offset_m(), kGap_m + o.force_N / kStiffness_Npm, 1e-9);
+  // Damping ratio c / (2 sqrt(k m)) = 1.06, over-damped: the force approaches f_d from
+  // below, never past it (the hand arrives at the terminal f_d / c = 83 mm/s).
+  EXPECT_LE(f_max, o.force_N * (1.0 + 1e-9));
+}
+
+TEST(ImpedanceGrip, RefusesInvalidOptions) {
+  ImpedanceGripOptions o;
+  o.mass_kg = 0.0;
+  EXPECT_THROW(ImpedanceGrip{o}, InputError);
+  o = {};
+  o.period_s = -1.0;
+  EXPECT_FALSE(o.validate().empty());
+}
 
 TEST(ForceFilter, IsTheMeanOfTheLastNSamples) {
   constexpr int kN = 20;

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "pivotal/analysis/motion.h"
+#include "pivotal/models/error.h"
 #include "pivotal/models/trace.h"
 
 namespace pivotal::analysis {
@@ -109,6 +110,14 @@ TEST(Motion, HalfFitsCarryIndependentNoiseAndTheScatterIsTheNoise) {
   EXPECT_LT(std::abs(rho_ab), 0.35) << rho_ab;
   EXPECT_GT(rho_fa, 0.5) << rho_fa;
   EXPECT_NEAR(full.orientation_noise_rad, kNoise_deg * M_PI / 180.0, 0.1 * kNoise_deg * M_PI / 180.0);
+}
+
+TEST(Motion, InvalidOptionsAreAnInputError) {
+  const auto log = pose_log(0.0, 0.0, 4);
+  MotionOptions o;
+  o.rate_half_window_s = 0.5 * o.half_window_s;  // the rate window must be at least the pose window
+  EXPECT_THROW(object_motion(log, o), InputError);
+  EXPECT_THROW(object_motion_half(log, 1, o), InputError);
 }
 
 }  // namespace

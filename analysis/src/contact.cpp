@@ -1,5 +1,7 @@
 #include "pivotal/analysis/contact.h"
 
+#include "pivotal/models/error.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -86,6 +88,7 @@ ContactState classify_contact(const models::BoxObject& box, const Eigen::Matrix3
 ContactSeries classify_contact_series(const models::BoxObject& box, const std::vector<double>& t_s,
                                       const std::vector<Eigen::Matrix3d>& R_WO, const std::vector<Eigen::Vector3d>& p_WO,
                                       const ContactOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError("contact options", 0, 0, why);
   const std::size_t n = t_s.size();
   ContactSeries out;
   out.state.resize(n);

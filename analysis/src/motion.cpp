@@ -1,5 +1,7 @@
 #include "pivotal/analysis/motion.h"
 
+#include "pivotal/models/error.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -320,6 +322,7 @@ ObjectMotion fit_motion(const Poses& s, const std::vector<double>& te, const std
 }  // namespace
 
 ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
+  if (const std::string why = opt.validate(); !why.empty()) throw InputError("motion options", 0, 0, why);
   const std::size_t n = tr.rows();
   const double* c[7];
   for (int k = 0; k < 7; ++k) c[k] = tr.column(models::kObjectPoseColumns[static_cast<std::size_t>(k)]).data();
@@ -346,6 +349,7 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
 }
 
 ObjectMotion object_motion_half(const models::Trace& tr, int parity, const MotionOptions& opt) {
+  if (const std::string why = opt.validate(); !why.empty()) throw InputError("motion options", 0, 0, why);
   parity = parity == 0 ? 0 : 1;
   const std::size_t n = tr.rows();
   const auto& t = tr.column("t");

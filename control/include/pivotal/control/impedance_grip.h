@@ -1,0 +1,47 @@
+// The paper's grip impedance, eq. (1): m x_H'' + c x_H' = f_d - f_x, x_H the hand's
+// displacement along the grasped face's inward normal (added to the hand's position
+// command), f_x the measured normal grip force (pressing positive), f_d the desired one.
+// Below f_d the hand is pushed in, above it backs off; there is no spring, so in contact
+// with a face of stiffness k the loop settles at f_x = f_d, x_H = f_d / k past first touch.
+//
+// Discretised exactly for a force held over each control period (zero-order hold): with
+// a = c / m and u = (f_d - f_x) / m,
+//   v+ = v e^{-aT} + (u / a)(1 - e^{-aT}),
+//   x+ = x + (u / a) T + (v - u / a)(1 - e^{-aT}) / a,
+// which is stable for any period (the free hand's velocity decays by e^{-aT} per period)
+// and, as c -> 0, the constant-acceleration step (a series below aT = 1e-6). The loop
+// with a stiff face and the paper's 20-sample force filter is another matter (the filter
+// delays the force by ~N T / 2): that stability is argued where the loop is closed.
+#pragma once
+
+#include <string>
+
+namespace pivotal::control {
+
+struct ImpedanceGripOptions {
+  double mass_kg = 10.0;            // m (paper's scenario: 10 kg)
+  double damping_Ns_per_m = 300.0;  // c (300 N s/m: time constant m / c = 33 ms)
+  double force_N = 25.0;            // f_d
+  double period_s = 0.005;          // the control period T
+  /// Empty when valid; else what is wrong ("expected ..."). m > 0, c >= 0, f_d >= 0, T > 0.
+  std::string validate() const;
+};
+
+class ImpedanceGrip {
+ public:
+  /// Throws InputError for invalid options.
+  explicit ImpedanceGrip(const ImpedanceGripOptions& options);
+  /// One control period with the (filtered) measured grip force; returns x_H after it.
+  double step(double measured_force_N);
+  double offset_m() const { return x_; }
+  double velocity_mps() const { return v_; }
+  void reset() { x_ = v_ = 0.0; }
+  const ImpedanceGripOptions& options() const { return o_; }
+
+ private:
+  ImpedanceGripOptions o_;
+  double decay_, gain_v_, gain_x_, gain_xv_;  // the exact step's coefficients
+  double x_ = 0.0, v_ = 0.0;
+};
+
+}  // namespace pivotal::control
