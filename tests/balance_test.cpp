@@ -1,4 +1,4 @@
-// The static balancing point: closed forms, the comparison with the paper's printed
+// The static and the dynamic balancing point: closed forms, the comparison with the paper's printed
 // eqs. (4)-(5), and random wrench sets against an independent moment balance.
 #include <gtest/gtest.h>
 
@@ -93,6 +93,56 @@ TEST(Balance, RandomWrenchesAgreeWithAnIndependentMomentBalance) {
     EXPECT_NEAR(b.p_W.x(), expected.x(), kClosedForm_m) << trial;
     EXPECT_NEAR(b.p_W.y(), expected.y(), kClosedForm_m) << trial;
     EXPECT_NEAR(b.foot_normal_N, -F.z(), 1e-9);
+  }
+}
+
+TEST(DynamicBalance, WithoutAccelerationItIsTheStaticPoint) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector3d com(0.1 * u(rng), 0.1 * u(rng), 0.7);
+    std::vector<HandForce> hands(2);
+    for (auto& h : hands) h = {{0.45, 0.2 * u(rng), 0.6}, {30 * u(rng), 30 * u(rng), 30 * u(rng)}};
+    const BalancePoint s = static_balancing_point(com, kM_R, hands);
+    const BalancePoint d = dynamic_balancing_point(com, Eigen::Vector3d::Zero(), kM_R, hands);
+    ASSERT_TRUE(s.valid && d.valid);
+    EXPECT_NEAR((s.p_W - d.p_W).norm(), 0.0, kClosedForm_m) << trial;
+  }
+}
+
+TEST(DynamicBalance, WithoutHandsItIsTheCartTableZmp) {
+  // Kajita's cart-table: x_zmp = x - z a_x / (g + a_z).
+  const Eigen::Vector3d com(0.02, -0.01, 0.7), a(0.8, -0.3, 0.5);
+  const BalancePoint d = dynamic_balancing_point(com, a, kM_R, {});
+  ASSERT_TRUE(d.valid);
+  EXPECT_NEAR(d.p_W.x(), com.x() - com.z() * a.x() / (g + a.z()), kClosedForm_m);
+  EXPECT_NEAR(d.p_W.y(), com.y() - com.z() * a.y() / (g + a.z()), kClosedForm_m);
+  EXPECT_NEAR(d.foot_normal_N, kM_R * (g + a.z()), 1e-9);
+}
+
+TEST(DynamicBalance, RandomWrenchesAndAccelerationsAgreeWithAnIndependentMomentBalance) {
+  // Independent: with the d'Alembert force -M a at the CoM, the forces on the robot are in
+  // equilibrium; the horizontal moment about the point vanishes (as in the static test).
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Eigen::Vector3d com(0.1 * u(rng), 0.1 * u(rng), 0.6 + 0.2 * u(rng)), a(2 * u(rng), 2 * u(rng), 2 * u(rng));
+    std::vector<HandForce> hands(1 + trial % 3);
+    for (auto& h : hands) {
+      h.p_W = {0.4 + 0.2 * u(rng), 0.3 * u(rng), 0.5 + 0.4 * u(rng)};
+      h.f_W = {40 * u(rng), 40 * u(rng), 40 * u(rng)};
+    }
+    const Eigen::Vector3d load = Eigen::Vector3d(0, 0, -kM_R * g) - kM_R * a;
+    Eigen::Vector3d M0 = com.cross(load), F = load;
+    for (const auto& h : hands) {
+      M0 += h.p_W.cross(-h.f_W);
+      F += -h.f_W;
+    }
+    const BalancePoint d = dynamic_balancing_point(com, a, kM_R, hands);
+    ASSERT_TRUE(d.valid);
+    EXPECT_NEAR(d.p_W.x(), -M0.y() / F.z(), kClosedForm_m) << trial;
+    EXPECT_NEAR(d.p_W.y(), M0.x() / F.z(), kClosedForm_m) << trial;
+    EXPECT_NEAR(d.foot_normal_N, -F.z(), 1e-9);
   }
 }
 

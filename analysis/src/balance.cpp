@@ -21,6 +21,25 @@ BalancePoint static_balancing_point(const Eigen::Vector3d& p_WCom, double robot_
   return b;
 }
 
+BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
+                                     std::span<const HandForce> hands, double g) {
+  const double Wz = robot_mass_kg * (g + a_WCom.z());
+  double num_x = Wz * p_WCom.x() - robot_mass_kg * p_WCom.z() * a_WCom.x();
+  double num_y = Wz * p_WCom.y() - robot_mass_kg * p_WCom.z() * a_WCom.y();
+  double den = Wz;
+  for (const auto& h : hands) {
+    num_x += -h.p_W.z() * h.f_W.x() + h.p_W.x() * h.f_W.z();
+    num_y += -h.p_W.z() * h.f_W.y() + h.p_W.y() * h.f_W.z();
+    den += h.f_W.z();
+  }
+  BalancePoint b;
+  b.foot_normal_N = den;
+  if (!(den > 0.0)) return b;
+  b.p_W = {num_x / den, num_y / den};
+  b.valid = true;
+  return b;
+}
+
 BalancePoint static_balancing_point_as_printed(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
                                                std::span<const HandForce> hands, double g) {
   // x_s - x = -sum [ z f^x + (x_i - x_s) f^z ] / (M_R g)

@@ -39,6 +39,15 @@ struct BalancePoint {
 BalancePoint static_balancing_point(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
                                     std::span<const HandForce> hands, double g = kStandardGravity_mps2);
 
+/// The dynamic balancing point (the ZMP with the hand forces): the same balance with the
+/// robot's CoM accelerating by a (world), its rate of angular momentum about the CoM
+/// neglected (the point-mass model; the arms' and trunk's rotation is what it leaves out).
+/// The robot's weight becomes M (g_vec - a), acting at the CoM:
+///   x_z = ( M (g + a_z) x - M z a_x - sum_i z_i f_i^x + sum_i x_i f_i^z ) / ( M (g + a_z) + sum_i f_i^z )
+/// and likewise for y. a = 0 is p_s; without hands it is the cart-table ZMP x - z a_x / (g + a_z).
+BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
+                                     std::span<const HandForce> hands, double g = kStandardGravity_mps2);
+
 /// The paper's eqs. (4)-(5) exactly as printed, solved for p_s (for comparison only).
 BalancePoint static_balancing_point_as_printed(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
                                                std::span<const HandForce> hands, double g = kStandardGravity_mps2);
