@@ -306,11 +306,18 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   testing::ScratchDir d;
   const auto out = d.path() / "sim";
   const auto r = testing::run_pivotal({"simulate", "paper", "--out", out.string()});
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;  // checks may fail; input and numerics may not
+  // Exit 1: in tracking mode the pivot vertex slides in step 4 (README), and only the two
+  // floor-slip checks fail.
+  ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("real time"), std::string::npos) << "progress on stderr";
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   EXPECT_EQ(s["command"], "simulate");
   EXPECT_FALSE(s["robot"]["fell"].get<bool>()) << s["robot"].dump();
+  std::vector<std::string> failed;
+  for (const auto& c : s["checks"])
+    if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
+  EXPECT_EQ(failed, (std::vector<std::string>{"object does not slip on the floor",
+                                              "margins: floor friction at the object's contact"}));
   for (const char* k : {"displacement_m", "planned_displacement_m"}) ASSERT_EQ(s["object"][k].size(), 2u);
   for (const char* k : {"mean", "min", "max"}) ASSERT_EQ(s["grasp"]["force_N"][k].size(), 2u);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "waist_shift_m"}) EXPECT_TRUE(s["balance"].contains(k));

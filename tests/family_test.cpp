@@ -132,13 +132,21 @@ TEST_P(Box, SimulateThenIdentify) {
   fs::create_directories(dir);
   json scores;
 
-  // The simulation: its own checks (slip, grip) are pinned elsewhere (cli_test and the
-  // family README); here the trace is the data. It must run to the end without a fall.
+  // The simulation runs to the end without a fall. In tracking mode (no force control
+  // yet, issue 11) the pivot vertex of five boxes slides on the floor: those exit 1 with
+  // exactly the two floor-slip checks failed (measured 2026-12-15); the other three pass.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  ASSERT_TRUE(sim.exit_code == 0 || sim.exit_code == 1) << sim.err;
+  const bool slides = box != "box_03" && box != "box_05" && box != "box_07";
+  ASSERT_EQ(sim.exit_code, slides ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
+  std::vector<std::string> failed;
+  for (const auto& c : ss["checks"])
+    if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
+  const std::vector<std::string> floor_slip = {"object does not slip on the floor",
+                                               "margins: floor friction at the object's contact"};
+  EXPECT_EQ(failed, slides ? floor_slip : std::vector<std::string>{});
   const fs::path full_trace = dir / "sim" / "trace.csv";
 
   // Acceptance 1: the full trace.
