@@ -4,23 +4,6 @@
 
 namespace pivotal::analysis {
 
-BalancePoint static_balancing_point(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
-                                    std::span<const HandForce> hands, double g) {
-  const double W = robot_mass_kg * g;
-  double num_x = W * p_WCom.x(), num_y = W * p_WCom.y(), den = W;
-  for (const auto& h : hands) {
-    num_x += -h.p_W.z() * h.f_W.x() + h.p_W.x() * h.f_W.z();
-    num_y += -h.p_W.z() * h.f_W.y() + h.p_W.y() * h.f_W.z();
-    den += h.f_W.z();
-  }
-  BalancePoint b;
-  b.foot_normal_N = den;
-  if (!(den > 0.0)) return b;
-  b.p_W = {num_x / den, num_y / den};
-  b.valid = true;
-  return b;
-}
-
 BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
                                      std::span<const HandForce> hands, double g) {
   const double Wz = robot_mass_kg * (g + a_WCom.z());
@@ -38,6 +21,13 @@ BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen:
   b.p_W = {num_x / den, num_y / den};
   b.valid = true;
   return b;
+}
+
+BalancePoint static_balancing_point(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
+                                    std::span<const HandForce> hands, double g) {
+  // The dynamic point without acceleration: the same sums, bit for bit (the acceleration
+  // terms add exact zeros).
+  return dynamic_balancing_point(p_WCom, Eigen::Vector3d::Zero(), robot_mass_kg, hands, g);
 }
 
 BalancePoint static_balancing_point_as_printed(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
