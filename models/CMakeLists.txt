@@ -2,6 +2,7 @@
 # the planner. No Simbody, no SUNDIALS, no CGAL, no Ceres.
 pivotal_library(models SOURCES
   src/error.cpp
+  src/memory.cpp
   src/io.cpp
   src/scenario.cpp
   src/trace.cpp

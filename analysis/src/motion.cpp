@@ -1,13 +1,13 @@
 #include "pivotal/analysis/motion.h"
 
 #include "pivotal/models/error.h"
+#include "pivotal/models/memory.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <sys/mman.h>
 
 namespace pivotal::analysis {
 
@@ -20,23 +20,6 @@ std::string MotionOptions::validate() const {
 }
 
 namespace {
-
-// A long log's per-sample arrays are hundreds of MB, and faulting them in 4 KB pages
-// costs more than filling them (measured here: ~12 us a page, 3 ns a byte, in a VM):
-// ask for transparent huge pages on the whole 2 MB extents of a fresh buffer before it is
-// first written. A hint: ignored where unsupported or when no huge page is free.
-void advise_huge_pages(const void* p, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  if (bytes < 4 * kHuge) return;
-  const auto b = reinterpret_cast<std::uintptr_t>(p);
-  const std::uintptr_t lo = (b + kHuge - 1) & ~(kHuge - 1), hi = (b + bytes) & ~(kHuge - 1);
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
 
 Eigen::Matrix3d exp_map(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
@@ -177,7 +160,7 @@ ObjectMotion fit_motion(const Poses& s, const std::vector<double>& te, const std
   const std::size_t n = te.size(), ns = s.t.size();
   const auto fresh = [n](auto& v) {
     v.reserve(n);
-    advise_huge_pages(v.data(), n * sizeof(v[0]));
+    models::advise_huge_pages(v.data(), n * sizeof(v[0]));
     v.resize(n);
   };
   ObjectMotion m;
@@ -330,7 +313,7 @@ ObjectMotion object_motion(const models::Trace& tr, const MotionOptions& opt) {
   s.t = tr.column("t");
   for (auto* v : {&s.qw, &s.qx, &s.qy, &s.qz, &s.px, &s.py, &s.pz}) {
     v->reserve(n);
-    advise_huge_pages(v->data(), n * sizeof(double));
+    models::advise_huge_pages(v->data(), n * sizeof(double));
     v->resize(n);
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -14,9 +14,9 @@
 #include <map>
 #include <mutex>
 #include <sstream>
-#include <sys/mman.h>
 
 #include "pivotal/models/error.h"
+#include "pivotal/models/memory.h"
 #include "sliding_median.h"
 
 namespace pivotal::estimation {
@@ -70,22 +70,6 @@ void init_logging() {
   });
 }
 
-// A long log's per-sample arrays are hundreds of MB, and faulting them in 4 KB pages
-// costs more than filling them (measured here: ~12 us a page, 3 ns a byte, in a VM):
-// ask for transparent huge pages on the whole 2 MB extents of a fresh buffer before it is
-// first written. A hint: ignored where unsupported or when no huge page is free.
-void advise_huge_pages(const void* p, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  if (bytes < 4 * kHuge) return;
-  const auto b = reinterpret_cast<std::uintptr_t>(p);
-  const std::uintptr_t lo = (b + kHuge - 1) & ~(kHuge - 1), hi = (b + bytes) & ~(kHuge - 1);
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
@@ -531,14 +515,14 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   std::vector<Fit> samples;
   std::vector<BiasCols> bias_cols;  // per sample, only when the biases are estimated
   samples.reserve(n);
-  advise_huge_pages(samples.data(), n * sizeof(Fit));
+  models::advise_huge_pages(samples.data(), n * sizeof(Fit));
   // Errors in variables: each usable sample's fixed rows again from each half's pose.
   std::vector<Fit> halves[2];
   std::vector<BiasCols> half_bias[2];
   if (out.instruments)
     for (auto& hv : halves) {
       hv.reserve(n);
-      advise_huge_pages(hv.data(), n * sizeof(Fit));
+      models::advise_huge_pages(hv.data(), n * sizeof(Fit));
     }
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
@@ -813,12 +797,12 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
   };
   // Errors in variables: sample q's normal equations from its two halves' rows,
   // (A_b^T A_a + A_a^T A_b) / 2 and (A_b^T c_a + A_a^T c_b) / 2 (symmetric; E = A^T A).
-  const auto add_instrumented = [&](std::size_t q, const Eigen::Matrix3d& J_O, double wgt, Eigen::MatrixXd& Hm,
-                                    Eigen::VectorXd& bv) {
-    const Rows ra = rows_of(halves[0][q], half_bias[0].empty() ? nullptr : &half_bias[0][q], lin, J_O, sigma_m, sigma_f);
-    const Rows rb = rows_of(halves[1][q], half_bias[1].empty() ? nullptr : &half_bias[1][q], lin, J_O, sigma_m, sigma_f);
+  const auto half_rows = [&](int h, std::size_t q, const Eigen::Matrix3d& J_O) {
+    return rows_of(halves[h][q], half_bias[h].empty() ? nullptr : &half_bias[h][q], lin, J_O, sigma_m, sigma_f);
+  };
+  const auto add_instrumented_rows = [](const Rows& ra, const Rows& rb, const Active& ac, double wgt,
+                                        Eigen::MatrixXd& Hm, Eigen::VectorXd& bv) {
     const int k = ra.m + ra.f;
-    const Active& ac = active_of(samples[q]);
     const double* A = ra.A.data();  // column-major, 6 rows
     const double* B = rb.A.data();
     const double* ca = ra.c.data();
@@ -839,6 +823,10 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
         if (b != a) Hm(ac.global[b], ac.global[a]) += v;
       }
     }
+  };
+  const auto add_instrumented = [&](std::size_t q, const Eigen::Matrix3d& J_O, double wgt, Eigen::MatrixXd& Hm,
+                                    Eigen::VectorXd& bv) {
+    add_instrumented_rows(half_rows(0, q, J_O), half_rows(1, q, J_O), active_of(samples[q]), wgt, Hm, bv);
   };
   const auto accumulate = [&](Eigen::MatrixXd& Hm, Eigen::VectorXd& bv, bool weighted) {
     Hm.setZero();
@@ -1043,10 +1031,10 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
       const Active& ac = active_of(s);
       const Vec6Max res = residual_of(r, k, ac, theta);
       if (out.instruments) {
-        // The instruments' normal equations and estimating function (A_b^T r_a + A_a^T r_b) / 2.
-        if (s.weight != 0.0) add_instrumented(q, J_O, s.weight, H, bvec);
-        const Rows ra = rows_of(halves[0][q], half_bias[0].empty() ? nullptr : &half_bias[0][q], lin, J_O, sigma_m, sigma_f);
-        const Rows rb = rows_of(halves[1][q], half_bias[1].empty() ? nullptr : &half_bias[1][q], lin, J_O, sigma_m, sigma_f);
+        // The instruments' normal equations and estimating function (A_b^T r_a + A_a^T r_b) / 2,
+        // from one evaluation of the halves' rows.
+        const Rows ra = half_rows(0, q, J_O), rb = half_rows(1, q, J_O);
+        if (s.weight != 0.0) add_instrumented_rows(ra, rb, ac, s.weight, H, bvec);
         const Vec6Max res_a = residual_of(ra, k, ac, theta), res_b = residual_of(rb, k, ac, theta);
         for (int a = 0; a < ac.na; ++a)
           gb(ac.global[a]) += s.weight * 0.5 *
