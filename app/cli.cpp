@@ -43,7 +43,7 @@ int cli_main(int argc, char** argv) {
   plan->add_option("--out", out_dir, "output directory (created if missing)")->required();
 
   auto* simulate = app.add_subcommand("simulate", "Dynamics of the robot-box-floor system with the controllers in the "
-                                                  "loop (tracking mode): trace.csv, summary.json, report.html.");
+                                                  "loop (impedance grip, eq. 1): trace.csv, summary.json, report.html.");
   simulate->add_option("SCENARIO", scenario, "built-in scenario name or YAML file")->required();
   simulate->add_option("--out", out_dir, "output directory")->required();
 

@@ -81,9 +81,11 @@ add_test(NAME Package.AnalysisOnlyConsumer
 # Both consumers install the build tree: not at the same time.
 set_tests_properties(Package.FindPackageConsumer Package.AnalysisOnlyConsumer PROPERTIES RESOURCE_LOCK pivotal_install)
 # control_test runs the controllers against a fake plant: no simulator on its link line.
+# (The balance law computes p_s with pivotal::analysis's equations, so the analysis and its
+# CGAL/GMP come along.)
 add_test(NAME Link.ControlTestHasNoSimulator
   COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/control_test.dir/link.txt
-          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|CGAL|gmp
+          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
           -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 # margins_test links the analysis and nothing of the simulation or the estimation.
 add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation

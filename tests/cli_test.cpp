@@ -84,7 +84,7 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   ScratchDir d;
   const auto out = d.path() / "o";
   const auto r = run_pivotal({"run", "--out", out.string()});
-  // In tracking mode the pivot vertex slides in step 4 (README): a failed check of the
+  // The floor contact reaches its friction cone in step 4 (README): a failed check of the
   // simulate stage, so the run fails, and says so first.
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(files_in(out), (std::vector<std::string>{"margins.csv", "plan.csv", "report.html", "residuals.csv",
@@ -100,10 +100,9 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   EXPECT_TRUE(s["stages"]["plan"]["passed"].get<bool>());
   EXPECT_EQ(s["stages"]["plan"]["files"], nlohmann::json::array({"plan.csv"}));
   EXPECT_FALSE(s["stages"]["simulate"]["passed"].get<bool>());
-  EXPECT_EQ(s["stages"]["simulate"]["why"],
-            "check failed: object does not slip on the floor; margins: floor friction at the object's contact");
+  EXPECT_EQ(s["stages"]["simulate"]["why"], "check failed: margins: floor friction at the object's contact");
   EXPECT_EQ(s["stages_not_built"], nlohmann::json::array({"validate"}));
-  EXPECT_NE(r.err.find("pivotal run: stage simulate failed: check failed: object does not slip"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pivotal run: stage simulate failed: check failed: margins: floor friction"), std::string::npos) << r.err;
   // The plan stage is the plan command's (closed form checked in Independent/Sequences).
   EXPECT_NEAR(s["plan"]["object"]["displacement_m"][0].get<double>(), 0.0906, 1e-4);
   // `run` carries the simulate keys of SPEC.md at its top level.
@@ -306,8 +305,8 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   testing::ScratchDir d;
   const auto out = d.path() / "sim";
   const auto r = testing::run_pivotal({"simulate", "paper", "--out", out.string()});
-  // Exit 1: in tracking mode the pivot vertex slides in step 4 (README), and only the two
-  // floor-slip checks fail.
+  // Exit 1: the floor contact reaches its friction cone in step 4 (README); the vertex
+  // drifts under 1 mm (the impedance grip holds 25 N), so only the friction check fails.
   ASSERT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("real time"), std::string::npos) << "progress on stderr";
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
@@ -316,8 +315,7 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   std::vector<std::string> failed;
   for (const auto& c : s["checks"])
     if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
-  EXPECT_EQ(failed, (std::vector<std::string>{"object does not slip on the floor",
-                                              "margins: floor friction at the object's contact"}));
+  EXPECT_EQ(failed, (std::vector<std::string>{"margins: floor friction at the object's contact"}));
   for (const char* k : {"displacement_m", "planned_displacement_m"}) ASSERT_EQ(s["object"][k].size(), 2u);
   for (const char* k : {"mean", "min", "max"}) ASSERT_EQ(s["grasp"]["force_N"][k].size(), 2u);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "waist_shift_m"}) EXPECT_TRUE(s["balance"].contains(k));

@@ -3,12 +3,17 @@
 // a fake plant whose closing depth has a closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
+#include "pivotal/control/balance.h"
 #include "pivotal/control/controller.h"
 #include "pivotal/control/force_filter.h"
 #include "pivotal/control/impedance_grip.h"
 #include "pivotal/control/pivot_task.h"
+#include "pivotal/models/constants.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
@@ -104,6 +109,8 @@ class PalmDepthKinematics : public WholeBodyKinematics {
   }
   std::vector<double> joint_angles() const override { return {depth_m_[kRight], depth_m_[kLeft]}; }
   Eigen::Isometry3d base() const override { return Eigen::Isometry3d::Identity(); }
+  Eigen::Vector3d com_W() const override { return {0.0, 0.0, 0.7}; }
+  double mass_kg() const override { return 58.0; }
 
  private:
   const models::Plan& plan_;
@@ -154,6 +161,7 @@ TEST(PivotTask, ClosesUntilTheFilteredGripForceThenHoldsThatDepth) {
   o.force_filter_samples = 20;
   o.grip_force_N = 25.0;
   o.settle_s = 1.0;
+  o.impedance_hand = {false, false};  // both hands held in position once closed
   constexpr double kStiffness_N_per_m = 1e4;
   PalmDepthKinematics kin(plan);
   PivotTask task(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, o);
@@ -221,6 +229,146 @@ TEST(PivotTask, RefusesInvalidOptions) {
   o.force_filter_samples = 0;
   EXPECT_EQ(o.validate(), "the force filter needs at least one sample");
   EXPECT_THROW(PivotTask(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, o), std::invalid_argument);
+}
+
+// The grip loop of eq. (1) closed on a spring face through the N-sample mean filter and
+// one period of actuation delay, linearised: the state (x_H, v_H, the filter's last N
+// readings, the depth in flight) maps linearly from one period to the next. Its spectral
+// radius says whether the loop settles (< 1) or not: a second model of the loop, written
+// here from eq. (1)'s closed form, against which the controller is run.
+double grip_loop_spectral_radius(const ImpedanceGripOptions& g, int N, double k_N_per_m) {
+  const double T = g.period_s, a = g.damping_Ns_per_m / g.mass_kg, e = std::exp(-a * T);
+  const int n = 2 + N + 1;  // x, v, N readings, the depth in flight
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd s0 = Eigen::VectorXd::Zero(n);
+    s0(j) = 1.0;
+    const double x = s0(0), v = s0(1), in_flight = s0(n - 1);
+    Eigen::VectorXd readings(N);
+    readings(0) = k_N_per_m * in_flight;  // the face pushes back on the depth commanded a period ago
+    for (int i = 1; i < N; ++i) readings(i) = s0(2 + i - 1);
+    const double u = -readings.mean() / g.mass_kg;  // (f_d - f) / m about the fixed point
+    // v(T) = v e^{-aT} + (u / a)(1 - e^{-aT});  x(T) = x + (u / a) T + (v - u / a)(1 - e^{-aT}) / a
+    const double v1 = v * e + (u / a) * (1 - e);
+    const double x1 = x + (u / a) * T + (v - u / a) * (1 - e) / a;
+    Eigen::VectorXd s1(n);
+    s1(0) = x1;
+    s1(1) = v1;
+    s1.segment(2, N) = readings;
+    s1(n - 1) = x1;
+    A.col(j) = s1;
+  }
+  return A.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// The stiffest face on which the loop settles (bisection on the spectral radius).
+double grip_loop_stiffness_limit(const ImpedanceGripOptions& g, int N) {
+  double lo = 100.0, hi = 1e6;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (grip_loop_spectral_radius(g, N, mid) < 1.0 ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+struct GripRun {
+  std::vector<double> right_force_N;  // k max(depth, 0) per tick, settle phase only
+  double left_depth_first_m = 0.0, left_depth_last_m = 0.0;
+};
+
+// The pivot task with the paper's grip (right hand eq. 1, left in position) closing on
+// spring faces of stiffness k, through a long settle phase.
+GripRun settle_on_springs(double k_N_per_m, double settle_s) {
+  const models::Plan plan = models::plan_pivot(models::paper_scenario());
+  PivotTaskOptions o;  // the paper's: m 10 kg, c 300 N s/m, f_d 25 N, N = 20, T = 5 ms
+  o.settle_s = settle_s;
+  o.balance = false;
+  PalmDepthKinematics kin(plan);
+  PivotTask task(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, o);
+  SpringFacePlant plant(k_N_per_m, plan);
+  ClosedLoopOptions lo;
+  lo.period_s = o.period_s;
+  lo.end_s = task.sequence_start_s() - o.period_s;
+  EXPECT_FALSE(run_closed_loop(plant, task, lo).failed);
+  GripRun r;
+  bool first = true;
+  for (const auto& row : plant.log)
+    if (row.phase == static_cast<double>(Phase::Settle)) {
+      r.right_force_N.push_back(k_N_per_m * std::max(row.depth_right_m, 0.0));
+      if (first) r.left_depth_first_m = row.depth_left_m, first = false;
+      r.left_depth_last_m = row.depth_left_m;
+    }
+  return r;
+}
+
+TEST(PivotTask, TheImpedanceLoopSettlesBelowTheStiffnessItsFilterAllowsAndNotAbove) {
+  ImpedanceGripOptions g;  // the paper's
+  const double k_limit = grip_loop_stiffness_limit(g, 20);
+  // The header's figure: 8.4 kN/m with the 20-sample filter; without it, 123 kN/m.
+  EXPECT_NEAR(k_limit, 8.4e3, 0.1e3);
+  EXPECT_NEAR(grip_loop_stiffness_limit(g, 1), 123e3, 1e3);
+  // Below the limit the right hand settles at f_d (eq. 1 has no spring: the force error is
+  // integrated away, exactly) while the left one holds its closing depth.
+  constexpr double kSettled_N = 0.01;  // after 3 s at a decay of ~0.97 per period at most
+  const GripRun soft = settle_on_springs(0.5 * k_limit, 3.0);
+  ASSERT_FALSE(soft.right_force_N.empty());
+  EXPECT_NEAR(soft.right_force_N.back(), g.force_N, kSettled_N);
+  EXPECT_EQ(soft.left_depth_first_m, soft.left_depth_last_m);
+  // Above it the force does not settle: over the last second it still swings by more
+  // than a fifth of f_d (the face lets go of the palm when it backs off: a limit cycle).
+  const GripRun stiff = settle_on_springs(2.0 * k_limit, 3.0);
+  const auto tail = std::vector<double>(stiff.right_force_N.end() - 200, stiff.right_force_N.end());
+  const auto [lo, hi] = std::minmax_element(tail.begin(), tail.end());
+  EXPECT_GT(*hi - *lo, 0.2 * g.force_N);
+}
+
+// The balance law against the lever rule: with the hand forces steady and the CoM
+// following its reference (one period late, and off it by a constant, as the IK's
+// trade-off leaves it), the CoM settles where the balancing point is at the centre:
+//   x* = ( c (M g + sum f^z) + sum z f^x - sum x_i f^z ) / (M g), and likewise in y.
+TEST(BalanceLaw, SettlesWhereTheLeverRulePutsTheBalancingPointAtTheCentre) {
+  BalanceOptions o;
+  const double M = o.robot_mass_kg, g = kStandardGravity_mps2;
+  const std::array<HandReading, 2> hands{HandReading{{0.45, -0.2, 0.62}, {-3.0, 25.0, 12.0}},
+                                         HandReading{{0.45, 0.2, 0.62}, {-4.0, -23.0, 15.0}}};
+  const Eigen::Vector2d c(0.01, -0.005);
+  Eigen::Vector2d expected;
+  double fz = 0;
+  for (const auto& h : hands) fz += h.f_W.z();
+  for (int k = 0; k < 2; ++k) {
+    double num = c[k] * (M * g + fz);
+    for (const auto& h : hands) num += h.p_W.z() * h.f_W[k] - h.p_W[k] * h.f_W.z();
+    expected[k] = num / (M * g);
+  }
+  constexpr double kFixedPoint_m = 1e-9;  // 30 s at the 0.5 s integral time: e^-60 of the start
+  for (const Eigen::Vector2d& bias : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.02, -0.01)}) {
+    BalanceLaw law(o);
+    Eigen::Vector2d com = c + bias;
+    for (int i = 0; i < 6000; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), hands, c) + bias;
+    EXPECT_NEAR(com.x(), expected.x(), kFixedPoint_m) << bias.transpose();
+    EXPECT_NEAR(com.y(), expected.y(), kFixedPoint_m) << bias.transpose();
+    EXPECT_NEAR(law.balancing_point().x(), c.x(), kFixedPoint_m);
+    EXPECT_NEAR(law.balancing_point().y(), c.y(), kFixedPoint_m);
+  }
+}
+
+TEST(BalanceLaw, KeepsItsReferenceWithinTheLargestOffsetWhateverTheForces) {
+  BalanceOptions o;
+  BalanceLaw law(o);
+  // A 300 N push forward at the hands' height (a sensor fault): the lever rule would put
+  // the CoM 3 m back.
+  const std::array<HandReading, 2> hands{HandReading{{0.45, -0.2, 0.62}, {300.0, 0, 0}}, HandReading{{0.45, 0.2, 0.62}, {0, 0, 0}}};
+  Eigen::Vector2d com(0, 0);
+  for (int i = 0; i < 2000; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), hands, Eigen::Vector2d::Zero());
+  EXPECT_NEAR(com.x(), o.max_offset_m, kRoundOff);
+  // The fault clears: the reference comes back at once (no wound-up integral), within
+  // the feed-forward's time constant.
+  const std::array<HandReading, 2> none{};
+  for (int i = 0; i < 400; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), none, Eigen::Vector2d::Zero());
+  EXPECT_LT(std::abs(com.x()), 0.01);
+  o.integral_s = 0.0;
+  EXPECT_EQ(o.validate(), "expected positive balance time constants (s)");
+  EXPECT_THROW(BalanceLaw{o}, InputError);
 }
 
 }  // namespace

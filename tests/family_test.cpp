@@ -132,9 +132,10 @@ TEST_P(Box, SimulateThenIdentify) {
   fs::create_directories(dir);
   json scores;
 
-  // The simulation runs to the end without a fall. In tracking mode (no force control
-  // yet, issue 11) the pivot vertex of five boxes slides on the floor: those exit 1 with
-  // exactly the two floor-slip checks failed (measured 2026-12-15); the other three pass.
+  // The simulation runs to the end without a fall. With the paper's grip (the right hand
+  // impedance-controlled, eq. 1; the left in position) the pivot vertex of five boxes
+  // slides on the floor: those exit 1 with exactly the two floor-slip checks failed
+  // (measured 2026-12-15); the other three pass.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
   const bool slides = box != "box_03" && box != "box_05" && box != "box_07";

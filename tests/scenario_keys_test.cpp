@@ -1,6 +1,5 @@
 // Scenario keys whose behaviour is not built yet are honoured or refused, never dropped
-// silently: control.balance, grasp.impedance.{hand, mass_kg, damping_Ns_per_m} and
-// pivot.step_threshold_m are listed (summary.json "ignored_inputs", stderr warning) when
+// silently: control.balance and pivot.step_threshold_m are listed (summary.json "ignored_inputs", stderr warning) when
 // set to a value other than the paper's; robot.mass_kg and robot.sole_m overrides are
 // refused by a simulation (exit 2, file:line and key).
 #include <gtest/gtest.h>
@@ -21,6 +20,7 @@ grasp:
     hand: left
     mass_kg: 12.0
     damping_Ns_per_m: 100.0
+    both_hands: false
 pivot:
   step_threshold_m: 0.1
 control:
@@ -36,10 +36,9 @@ TEST(ScenarioKeys, UnbuiltKeysSetOffThePapersValueAreListedWithTheirLines) {
     EXPECT_FALSE(in.why.empty());
     got[in.key] = {in.line, in.value};
   }
-  const std::map<std::string, std::pair<int, std::string>> expected = {
-      {"grasp.impedance.hand", {4, "left"}},           {"grasp.impedance.mass_kg", {5, "12"}},
-      {"grasp.impedance.damping_Ns_per_m", {6, "100"}}, {"pivot.step_threshold_m", {8, "0.1"}},
-      {"control.balance", {10, "false"}}};
+  // The impedance keys are honoured (the grip, eq. 1, is in the loop): not listed.
+  const std::map<std::string, std::pair<int, std::string>> expected = {{"pivot.step_threshold_m", {9, "0.1"}},
+                                                                       {"control.balance", {11, "false"}}};
   EXPECT_EQ(got, expected);
 }
 
@@ -72,24 +71,22 @@ TEST(ScenarioKeys, SimulateRefusesTheOverrideWithExit2BeforeSimulating) {
   EXPECT_NE(r.err.find(sc.string() + ":3: 'robot.sole_m': the simulation's robot is its URDF"), std::string::npos) << r.err;
 }
 
-// The whole simulation with every unbuilt key set: it runs (tracking mode, the paper's
-// verdict: exit 1 for the vertex slip), warns once per key with its file and line, and
-// lists them all in summary.json.
+// The whole simulation with every unbuilt key set: it runs (exit 1: with the left hand
+// impedance-controlled the pivot vertex slides in step 4), warns once per unbuilt key
+// with its file and line, lists them all in summary.json, and not the honoured ones.
 TEST(ScenarioKeys, SimulateWarnsAndListsEveryIgnoredKey) {
   testing::ScratchDir d;
   const auto sc = d.write("unbuilt.yaml", kUnbuilt);
   const auto out = d.path() / "o";
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  for (const char* k : {":4: 'grasp.impedance.hand' = left is ignored", ":5: 'grasp.impedance.mass_kg' = 12 is ignored",
-                        ":6: 'grasp.impedance.damping_Ns_per_m' = 100 is ignored", ":8: 'pivot.step_threshold_m' = 0.1 is ignored",
-                        ":10: 'control.balance' = false is ignored"})
+  for (const char* k : {":9: 'pivot.step_threshold_m' = 0.1 is ignored", ":11: 'control.balance' = false is ignored"})
     EXPECT_NE(r.err.find("pivotal: warning: " + sc.string() + k), std::string::npos) << k << "\n" << r.err;
+  EXPECT_EQ(r.err.find("grasp.impedance"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   std::set<std::string> keys;
   for (const auto& in : s.at("ignored_inputs")) keys.insert(in.at("key").get<std::string>());
-  EXPECT_EQ(keys, (std::set<std::string>{"grasp.impedance.hand", "grasp.impedance.mass_kg", "grasp.impedance.damping_Ns_per_m",
-                                         "pivot.step_threshold_m", "control.balance"}));
+  EXPECT_EQ(keys, (std::set<std::string>{"pivot.step_threshold_m", "control.balance"}));
 }
 
 }  // namespace

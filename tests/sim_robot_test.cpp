@@ -7,9 +7,11 @@
 #include "pivotal/analysis/support.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/robot_model.h"
+#include "pivotal/models/scenario.h"
 #include "pivotal/sim/simulation.h"
 #include "support.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -286,7 +288,7 @@ TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
 
 TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
   // The paper's claim, checked against the simulated physics: in the quasi-static hold
-  // before the sequence (the box gripped at ~27 N per hand) the static balancing point
+  // before the sequence (the box gripped at ~25 N per hand) the static balancing point
   // from the robot's CoM and the hand forces (derived eqs. 4-5, analysis/balance.h) is the
   // centre of pressure of the simulated sole forces. 5 mm: the sole pads' compliance and
   // the servos' residual sway (measured: 2.2 mm). Over the tracked sequence, which is not
@@ -313,6 +315,50 @@ TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
   ASSERT_GT(n, 0u);
   EXPECT_GT(std::sqrt(ss_printed / n), kPrintedWorseFactor * std::sqrt(ss_derived / n))
       << "rms derived " << std::sqrt(ss_derived / n) << " m, printed " << std::sqrt(ss_printed / n) << " m";
+}
+
+// The grip of eq. (1) is on the hand grasp.impedance.hand names (both with both_hands):
+// once closed, an impedance hand's depth into its face moves until its normal force is
+// f_d, and a position hand's stays where it stopped closing. Through the settle phase
+// (3.5 s: approach, close, settle), the paper's box at rest on the floor.
+TEST(SimRobot, TheImpedanceKeysNameTheForceControlledHands) {
+  // Acceptance asks 25 +- 2 N before the first step; measured: within 0.1 N.
+  constexpr double kSettledGrip_N = 1.0;
+  // A depth that moves: the impedance hand backs off the 28 N the closing overshoots to
+  // by 0.3-0.5 mm; a position hand's depth does not move at all.
+  constexpr double kMoves_m = 1e-4;
+  struct Case {
+    const char* yaml;
+    bool right, left;
+  };
+  for (const Case& c : {Case{"version: 1\n", true, false},
+                        Case{"version: 1\ngrasp: {impedance: {hand: left}}\n", false, true},
+                        Case{"version: 1\ngrasp: {impedance: {both_hands: true}}\n", true, true}}) {
+    const Scenario sc = parse_scenario(c.yaml, "grip.yaml");
+    SimulationOptions o;
+    o.task = SimulationTask::Pivot;
+    o.duration_s = 3.5;
+    const SimulationResult r = simulate(sc, o);
+    ASSERT_FALSE(r.failed) << r.failure;
+    const Trace& t = r.trace;
+    const auto& phase = t.column("phase");
+    std::size_t first = t.rows(), last = 0;
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (phase[i] == 2.0) first = std::min(first, i), last = i;
+    ASSERT_LT(first, last) << c.yaml;
+    for (const auto& [prefix, impedance] : {std::pair{"rh", c.right}, std::pair{"lh", c.left}}) {
+      const auto& depth = t.column(std::string(prefix) + "_depth");
+      const auto [lo, hi] = std::minmax_element(depth.begin() + static_cast<long>(first), depth.begin() + static_cast<long>(last) + 1);
+      // The normal force on a side face of the box at rest: |f_y|.
+      const double f = std::abs(t.column(std::string(prefix) + "_fy")[last]);
+      if (impedance) {
+        EXPECT_GT(*hi - *lo, kMoves_m) << c.yaml << prefix;
+        EXPECT_NEAR(f, sc.grasp.impedance.force_N, kSettledGrip_N) << c.yaml << prefix;
+      } else {
+        EXPECT_EQ(*hi, *lo) << c.yaml << prefix;
+      }
+    }
+  }
 }
 
 }  // namespace

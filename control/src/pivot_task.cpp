@@ -20,6 +20,21 @@ Eigen::Vector3d unit(const Eigen::Vector3d& v) {
 }
 double dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
 
+ImpedanceGripOptions grip_options(const PivotTaskOptions& o) {
+  ImpedanceGripOptions g = o.impedance;
+  g.force_N = o.grip_force_N;
+  g.period_s = o.period_s;
+  // Invalid options are refused by PivotTaskOptions::validate in the constructor's body.
+  return g.validate().empty() ? g : ImpedanceGripOptions{};
+}
+
+BalanceOptions balance_options(const PivotTaskOptions& o, const WholeBodyKinematics& kin) {
+  BalanceOptions b = o.balance_law;
+  b.robot_mass_kg = kin.mass_kg();
+  b.period_s = o.period_s;
+  return b.validate().empty() ? b : BalanceOptions{};  // the rest is refused in the body
+}
+
 }  // namespace
 
 const char* to_string(Phase p) {
@@ -43,17 +58,29 @@ std::string PivotTaskOptions::validate() const {
   if (!positive(close_speed_mps) || !positive(max_squeeze_m)) return "the closing speed and depth must be positive";
   if (!(pre_grasp_m > approach_end_m) || !(approach_end_m >= 0.0)) return "the hands must approach from outside their faces";
   if (ik_iterations_per_tick < 1) return "the IK needs at least one iteration per tick";
+  if (!positive(impedance.mass_kg) || !(impedance.damping_Ns_per_m >= 0.0) || !std::isfinite(impedance.damping_Ns_per_m))
+    return "the grip impedance needs a positive mass and a non-negative damping";
+  {
+    BalanceOptions b = balance_law;
+    b.period_s = period_s;
+    b.robot_mass_kg = 1.0;  // the kinematics' (checked there)
+    if (const std::string why = b.validate(); !why.empty()) return "balance: " + why;
+  }
   return {};
 }
 
 PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, const Eigen::Isometry3d& X_WRS,
                      WholeBodyKinematics& kinematics, const PivotTaskOptions& options)
     : plan_(plan), X_WLS_(X_WLS), X_WRS_(X_WRS), kin_(kinematics), o_(options),
-      filter_{ForceFilter(std::max(options.force_filter_samples, 1)), ForceFilter(std::max(options.force_filter_samples, 1))} {
+      filter_{ForceFilter(std::max(options.force_filter_samples, 1)), ForceFilter(std::max(options.force_filter_samples, 1))},
+      grip_{ImpedanceGrip(grip_options(options)), ImpedanceGrip(grip_options(options))},
+      balance_(balance_options(options, kinematics)) {
   if (const std::string why = o_.validate(); !why.empty()) throw std::invalid_argument("PivotTask: " + why);
   PIVOTAL_DEMAND_MSG(plan_.t_s.size() >= 2, "a plan has at least two samples");
   t_plan0_ = o_.approach_s + o_.close_s + o_.settle_s;
   depth_m_ = {-o_.pre_grasp_m, -o_.pre_grasp_m};
+  com_ref_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
+  p_s_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   phase_start_s_.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
@@ -89,7 +116,7 @@ IkTargets PivotTask::targets_at(double t) const {
   // closes a loop of gain ~ z_hand k_t / W (0.62 m x 8e4 N/m / 569 N = 87 per metre of
   // hand slip) and, in simulation, throws the robot over within a second of the grip.
   // It belongs with the force-controlled grip (eq. 1), not here.
-  tg.p_WCom_xy = Eigen::Vector2d(0, 0);
+  tg.p_WCom_xy = com_ref_;
   return tg;
 }
 
@@ -114,8 +141,17 @@ JointCommands PivotTask::step(const Sensors& s) {
       planned(0.0, h, p, n);
       // The normal force the hand exerts on its face, along the direction it pushes.
       const double f = dot(filtered_[h], n);
-      if (f >= o_.grip_force_N || depth_m_[h] >= o_.max_squeeze_m) closed_[h] = true;
-      else depth_m_[h] += o_.close_speed_mps * o_.period_s;
+      if (f >= o_.grip_force_N || depth_m_[h] >= o_.max_squeeze_m) {
+        closed_[h] = true;
+        closed_depth_m_[h] = depth_m_[h];
+      } else {
+        depth_m_[h] += o_.close_speed_mps * o_.period_s;
+      }
+    } else if (o_.impedance_hand[h]) {
+      // Eq. (1) on the filtered normal force: the hand's offset from where it closed.
+      Eigen::Vector3d p, n;
+      planned(std::max(0.0, s.t_s - t_plan0_), h, p, n);
+      depth_m_[h] = closed_depth_m_[h] + grip_[h].step(dot(filtered_[h], n));
     }
   }
   Phase next;
@@ -129,6 +165,16 @@ JointCommands PivotTask::step(const Sensors& s) {
   if (std::isnan(phase_start_s_[static_cast<std::size_t>(next)])) phase_start_s_[static_cast<std::size_t>(next)] = s.t_s;
   phase_ = next;
 
+  // Balance on the forces just filtered and the hands and CoM as last commanded.
+  const Eigen::Vector2d centre = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
+  const std::array<HandReading, 2> hands{HandReading{p_W_hand_ref_[kRight], filtered_[kRight]},
+                                         HandReading{p_W_hand_ref_[kLeft], filtered_[kLeft]}};
+  if (o_.balance) {
+    com_ref_ = balance_.step(kin_.com_W(), hands, centre);
+    p_s_ = balance_.balancing_point();
+  } else {
+    p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace
+  }
   const IkTargets tg = targets_at(t_next);
   kin_.solve(tg, o_.ik_iterations_per_tick);
   p_W_hand_ref_ = {tg.p_WRH, tg.p_WLH};
@@ -139,13 +185,17 @@ JointCommands PivotTask::step(const Sensors& s) {
 }
 
 std::vector<std::string> PivotTask::signal_names() const {
-  return {"rh_ref_x", "rh_ref_y", "rh_ref_z", "lh_ref_x", "lh_ref_y", "lh_ref_z", "phase"};
+  return {"rh_ref_x", "rh_ref_y", "rh_ref_z", "lh_ref_x", "lh_ref_y", "lh_ref_z", "rh_depth", "lh_depth", "com_ref_x", "com_ref_y", "ps_ctrl_x", "ps_ctrl_y", "phase"};
 }
 
 std::vector<double> PivotTask::signals() const {
   const auto& r = p_W_hand_ref_[kRight];
   const auto& l = p_W_hand_ref_[kLeft];
-  return {r.x(), r.y(), r.z(), l.x(), l.y(), l.z(), static_cast<double>(static_cast<int>(phase_))};
+  // A trace holds no NaN: before the first step (or with the feet pulling) the controller's
+  // balancing point is written as the CoM reference.
+  const Eigen::Vector2d ps = p_s_.allFinite() ? p_s_ : com_ref_;
+  return {r.x(), r.y(), r.z(), l.x(), l.y(), l.z(), depth_m_[kRight], depth_m_[kLeft], com_ref_.x(), com_ref_.y(),
+          ps.x(), ps.y(), static_cast<double>(static_cast<int>(phase_))};
 }
 
 }  // namespace pivotal::control

@@ -15,7 +15,8 @@ object:
 floor: {friction: 0.8}
 grasp:
   height_m: 0.62              # "The z position of contact point is set at 0.62 m"
-  impedance: {hand: right, mass_kg: 10.0, damping_Ns_per_m: 300.0, force_N: 25.0}
+  impedance: {hand: right, mass_kg: 10.0, damping_Ns_per_m: 300.0, force_N: 25.0,
+              both_hands: false}  # true: both hands on eq. (1) (not the paper's: one hand)
   friction: 1.0
 pivot:
   steps:                      # Table 2; the axes a1 = (3, -1, 0), a2 = (3, 1, 0)

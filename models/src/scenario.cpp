@@ -308,7 +308,8 @@ class Reader {
     if (k.count("height_m")) g.height_m = positive(k["height_m"], "grasp.height_m", "height in metres");
     if (k.count("friction")) g.friction = non_negative(k["friction"], "grasp.friction", "friction coefficient");
     if (k.count("impedance")) {
-      auto i = keys(k["impedance"], "grasp.impedance", {"hand", "mass_kg", "damping_Ns_per_m", "force_N"});
+      auto i = keys(k["impedance"], "grasp.impedance", {"hand", "mass_kg", "damping_Ns_per_m", "force_N", "both_hands"});
+      if (i.count("both_hands")) g.impedance.both_hands = boolean(i["both_hands"], "grasp.impedance.both_hands");
       if (i.count("hand")) {
         const std::string h = text(i["hand"], "grasp.impedance.hand");
         if (h == "right") g.impedance.hand = Hand::Right;
@@ -502,15 +503,14 @@ std::string value_text(double v) {
 }
 }  // namespace
 
-// Per key, honoured or not, and why (issue 10). The next issue builds the paper's
-// controllers: the hand-force balance (control.balance), the impedance grip (eq. 1:
-// grasp.impedance.hand, mass_kg, damping_Ns_per_m) and the robot's stepping
-// (pivot.step_threshold_m). Until then a simulated run with another value is still the
-// run a user wants to see (tracking mode), so these are not refused: they are listed in
+// Per key, honoured or not, and why. The impedance grip (eq. 1: grasp.impedance.hand,
+// mass_kg, damping_Ns_per_m, both_hands) is in the loop. Not yet: the hand-force balance
+// (control.balance: the law is built, control/balance.h, but not in the simulated loop) and
+// the robot's stepping (pivot.step_threshold_m). A simulated run with another value is
+// still the run a user wants to see, so these are not refused: they are listed in
 // summary.json "ignored_inputs" and warned on stderr, and the run goes on. The paper's
-// values (the defaults) are what the tracking mode stands in for and are not listed.
-// grasp.impedance.force_N is honoured (the closing stops at it), and the plan honours
-// step_threshold_m (its robot_steps): only the simulation ignores it.
+// values (the defaults) are what the simulation stands in for and are not listed. The plan
+// honours step_threshold_m (its robot_steps): only the simulation ignores it.
 std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
   const Scenario& paper = paper_scenario();
   std::vector<IgnoredInput> out;
@@ -520,14 +520,7 @@ std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
   };
   if (sc.control.balance != paper.control.balance)
     add("control.balance", sc.control.balance ? "true" : "false",
-        "the paper's hand-force balance is not built yet: the tracking mode holds the CoM over the soles' midpoint either way");
-  const auto& im = sc.grasp.impedance;
-  const auto& pm = paper.grasp.impedance;
-  const std::string no_impedance = "the impedance-controlled grip (eq. 1) is not built yet: both hands are position-controlled";
-  if (im.hand != pm.hand) add("grasp.impedance.hand", std::string(to_string(im.hand)), no_impedance);
-  if (im.mass_kg != pm.mass_kg) add("grasp.impedance.mass_kg", value_text(im.mass_kg), no_impedance);
-  if (im.damping_Ns_per_m != pm.damping_Ns_per_m)
-    add("grasp.impedance.damping_Ns_per_m", value_text(im.damping_Ns_per_m), no_impedance);
+        "the paper's hand-force balance is not in the simulated loop yet: the CoM is held over the soles' midpoint either way");
   if (sc.pivot.step_threshold_m != paper.pivot.step_threshold_m)
     add("pivot.step_threshold_m", value_text(sc.pivot.step_threshold_m),
         "the simulated robot does not step yet (the plan lists where it would: robot_steps)");

@@ -36,6 +36,7 @@ class WholeBodyIk {
   std::vector<double> joint_angles() const { return world_.joint_angles(state_); }
   SimTK::Transform base() const;
   const SimTK::State& state() const { return state_; }
+  const World& world() const { return world_; }
   void set(const SimTK::Transform& X_GBase, const std::vector<double>& q);
 
  private:
@@ -57,6 +58,8 @@ class SimbodyKinematics : public control::WholeBodyKinematics {
   double solve(const control::IkTargets& targets, int iterations) override;
   std::vector<double> joint_angles() const override { return ik_.joint_angles(); }
   Eigen::Isometry3d base() const override { return to_eigen(ik_.base()); }
+  Eigen::Vector3d com_W() const override;
+  double mass_kg() const override;
 
  private:
   WholeBodyIk& ik_;

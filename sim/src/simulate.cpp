@@ -327,6 +327,15 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     po.force_filter_samples = sc.control.force_filter_samples;
     po.grip_force_N = sc.grasp.impedance.force_N;
     po.settle_s = sc.simulation.settle_s;
+    const auto& im = sc.grasp.impedance;
+    po.impedance.mass_kg = im.mass_kg;
+    po.impedance.damping_Ns_per_m = im.damping_Ns_per_m;
+    // The hand-force balance (control/balance.h) is not in the simulated loop yet: centring
+    // p_s moves the CoM 20-40 mm back and, with the hands position-tracked in z, the box
+    // is lifted off the floor in steps 4-5 (measured: floor normal 0 N, 16 mm vertex drift).
+    // The CoM is held over the soles' midpoint, as in tracking mode.
+    po.balance = false;
+    po.impedance_hand = {im.both_hands || im.hand == models::Hand::Right, im.both_hands || im.hand == models::Hand::Left};
     task = std::make_unique<control::PivotTask>(plan, to_eigen(X_lsole0), to_eigen(X_rsole0), *kinematics, po);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
     task->prepare();

@@ -9,9 +9,18 @@
 //   v+ = v e^{-aT} + (u / a)(1 - e^{-aT}),
 //   x+ = x + (u / a) T + (v - u / a)(1 - e^{-aT}) / a,
 // which is stable for any period (the free hand's velocity decays by e^{-aT} per period)
-// and, as c -> 0, the constant-acceleration step (a series below aT = 1e-6). The loop
-// with a stiff face and the paper's 20-sample force filter is another matter (the filter
-// delays the force by ~N T / 2): that stability is argued where the loop is closed.
+// and, as c -> 0, the constant-acceleration step (a series below aT = 1e-6).
+//
+// The closed loop is another matter. On a face of stiffness k, eq. (1) is a mass-damper
+// pushed by k x: a second-order loop with natural frequency sqrt(k / m) and damping ratio
+// c / (2 sqrt(k m)); the paper's mean of the last 20 readings delays the force by
+// (N - 1) T / 2 = 47.5 ms and one period of actuation adds T. Linearised, with m = 10 kg,
+// c = 300 N s/m, T = 5 ms, the loop settles only for k below 8.4 kN/m with N = 20 (123 kN/m
+// with N = 1): the spectral radius of its one-period map, computed in control_test
+// (PivotTask.TheImpedanceLoopSettles...). The simulated palm on the box face, through the
+// arm's servos, measures 5-6 kN/m at 25 N (the closing's force against its depth): inside
+// the limit, settling in about 0.5 s, but with a margin of under 2; a stiffer hand or
+// wrist would need a shorter filter or more damping.
 #pragma once
 
 #include <string>

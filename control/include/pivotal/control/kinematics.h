@@ -27,6 +27,8 @@ class WholeBodyKinematics {
   virtual double solve(const IkTargets& targets, int iterations) = 0;
   virtual std::vector<double> joint_angles() const = 0;  // servo order
   virtual Eigen::Isometry3d base() const = 0;            // X_WB of the last solution
+  virtual Eigen::Vector3d com_W() const = 0;             // the robot's CoM in the last solution (its model)
+  virtual double mass_kg() const = 0;                    // the robot's mass (its model)
 };
 
 }  // namespace pivotal::control

@@ -1,13 +1,16 @@
-// The pivot task in tracking mode (no force control yet): an explicit phase machine.
+// The pivot task: an explicit phase machine, with the paper's grip (eq. 1).
 //   approach  the hands come from pre_grasp_m outside their side faces to approach_end_m
 //             outside, over approach_s;
 //   close     each hand moves into its face at close_speed_mps until its filtered wrist
 //             force along its pushing direction reaches the grip force (or it is
-//             max_squeeze_m deep), then holds that depth;
+//             max_squeeze_m deep); from then on an impedance hand (impedance_hand) holds
+//             the grip force by eq. (1), its offset added to that depth, and a position
+//             hand holds the depth;
 //   settle    both hands closed: held until the sequence starts, at
 //             approach_s + close_s + settle_s (a fixed time: close_s is the closing budget);
-//   sequence  the plan's hand trajectories, tracked in position by the whole-body IK with
-//             the CoM held over the soles' midpoint;
+//   sequence  the plan's hand trajectories, tracked by the whole-body IK (the impedance
+//             hands' depths along their faces' normals on top), with the CoM held over the
+//             soles' midpoint or, with balance, where balance.h puts it;
 //   hold      the plan's last pose, for hold_after_s.
 // Stepping (the robot's feet) comes with the next issue.
 #pragma once
@@ -15,8 +18,10 @@
 #include <array>
 #include <string>
 
+#include "pivotal/control/balance.h"
 #include "pivotal/control/controller.h"
 #include "pivotal/control/force_filter.h"
+#include "pivotal/control/impedance_grip.h"
 #include "pivotal/control/kinematics.h"
 #include "pivotal/models/planner.h"
 
@@ -43,6 +48,17 @@ struct PivotTaskOptions {
   // task, the same trajectory as with 2 steps to 0.03 mm, with 40 % fewer integrator steps
   // (more iterations per tick make the joint commands sharper, not the tracking better).
   int ik_iterations_per_tick = 1;
+  // The grip, eq. (1): once a hand has closed, the hands named here hold their grip force
+  // by the impedance law (its output added to the closing depth along the face normal);
+  // the others hold their closing depth in position (the paper: one hand of each).
+  // impedance.force_N is grip_force_N; impedance.period_s is period_s.
+  std::array<bool, 2> impedance_hand{true, false};  // [right, left]
+  ImpedanceGripOptions impedance;
+  // Balance (scenario control.balance): the CoM moves so that the static balancing point
+  // from the filtered hand forces stays at the soles' midpoint (balance.h); off, the CoM
+  // is held over the midpoint. balance_law.robot_mass_kg is the kinematics' mass.
+  bool balance = true;
+  BalanceOptions balance_law;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -80,6 +96,11 @@ class PivotTask : public Controller {
   std::array<ForceFilter, 2> filter_;
   std::array<Eigen::Vector3d, 2> filtered_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, 2> depth_m_{};
+  std::array<double, 2> closed_depth_m_{};  // where each hand stopped closing
+  std::array<ImpedanceGrip, 2> grip_;
+  BalanceLaw balance_;
+  Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p_s_ = Eigen::Vector2d::Zero();  // the controller's balancing point (trace ps_ctrl_*)
   std::array<bool, 2> closed_{false, false};
   std::array<Eigen::Vector3d, 2> p_W_hand_ref_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Phase phase_ = Phase::Approach;

@@ -52,6 +52,7 @@ struct ImpedanceGains {  // paper eq. (1): m x'' + c x' = f_d - f
   double mass_kg = 0.0;
   double damping_Ns_per_m = 0.0;
   double force_N = 0.0;     // desired grip force f_xd
+  bool both_hands = false;  // both hands impedance-controlled (not the paper's; `hand` is then moot)
 };
 
 struct GraspDescription {

@@ -57,10 +57,11 @@ std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& options);
 enum class SimulationTask {
   Stand,          // the robot alone, holding its initial posture
   StandWithBox,   // the robot in its ready posture before the box, hands off it
-  Pivot,          // `pivotal simulate`, tracking mode: the hands from the ready posture onto the
-                  // side faces, closed in position until each feels the grip force, held for
-                  // settle_s, then the plan's hand trajectories tracked in position by the
-                  // whole-body IK (CoM held over the soles), then a 1 s hold.
+  Pivot,          // `pivotal simulate`: the hands from the ready posture onto the
+                  // side faces, closed in position until each feels the grip force, then the
+                  // impedance hand(s) on eq. (1) (grasp.impedance), held for settle_s, then
+                  // the plan's hand trajectories tracked by the whole-body IK (CoM held over
+                  // the soles), then a 1 s hold.
 };
 
 struct SimulationOptions {

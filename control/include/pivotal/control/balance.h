@@ -1,0 +1,83 @@
+// The paper's balance (after Harada et al. 2005): the robot moves its CoM so that the
+// static balancing point p_s, computed from the measured hand forces (paper eqs. 4-5 as
+// derived in pivotal/analysis/balance.h), stays at the centre c of the support polygon.
+//
+// The law, per control period T, from the robot's estimate of its CoM x (its kinematic
+// model) and the filtered wrist forces:
+//   D  = p_s(x, f) - x                   the hand forces' shift of the balancing point
+//   D~ = low-pass(D, feedforward_s)      (first order, exact for a held input)
+//   I += -(T / integral_s) (p_s - c)     integral of the error
+//   x_ref = c - D~ + I                   clamped to within max_offset_m of c
+// The feed-forward is the lever rule: with the hand forces steady, x = c - D puts p_s at c
+// in one step. The integral removes what the feed-forward cannot see: the whole-body IK
+// trades the CoM task against the hands (the CoM sits some 25-50 mm from its target on the
+// paper task) and the model's CoM is not the true one.
+//
+// Stability. Let the CoM follow x_ref with the IK/servo lag (tens of ms) and let the hand
+// forces depend on the CoM through the grip: dD/dx = g (the CoM moves, the hands stay on
+// their targets only to the IK's tracking error e per metre of CoM motion, and a hand error
+// moves p_s by z_hand k_t / W per metre: 0.62 m x 8e4 N/m / 569 N = 87 with a stiff
+// grip). Quasi-statically (lags << the loop's time constants) the error p_s - c then obeys
+//   feed-forward alone: p_s - c -> -g (D~ - D), a loop gain of -g through the low-pass;
+//   integral alone: a first-order pole at -(1 + g) / integral_s.
+// Both are stable for -1 < g < 1 and slow against the lags; with the paper's eq. (1) grip
+// the normal direction is soft and e is the IK's residual (a few percent), so |g| ~ 87 e
+// is of order 1 at worst. feedforward_s = 0.2 s and integral_s = 0.5 s put the loop's
+// bandwidth at 2-5 rad/s, a decade below the 20-sample force filter's delay (47.5 ms:
+// 0.1-0.2 rad of phase there) and the servos'. max_offset_m keeps a wrong force reading
+// (a sensor fault, a lost grip) from walking the CoM out of the support polygon.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <string>
+
+namespace pivotal::control {
+
+struct BalanceOptions {
+  double robot_mass_kg = 58.0;
+  double period_s = 0.005;
+  double feedforward_s = 0.2;  // low-pass time constant on the hand forces' shift D
+  double integral_s = 0.5;     // integral time: the error's decay time with D steady
+  double max_offset_m = 0.06;  // |x_ref - c| per axis at most
+  /// Empty when valid; else what is wrong. All positive and finite.
+  std::string validate() const;
+};
+
+/// A hand on the object as the robot knows it: where (its kinematics) and the force it
+/// exerts ON the object (its wrist sensor, filtered), world.
+struct HandReading {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+};
+
+class BalanceLaw {
+ public:
+  /// Throws InputError for invalid options.
+  explicit BalanceLaw(const BalanceOptions& options);
+  /// One control period: the CoM reference (floor, world) for the next one.
+  Eigen::Vector2d step(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands,
+                       const Eigen::Vector2d& support_centre_W);
+  /// The static balancing point from the CoM and the hand readings (the law's measurement,
+  /// no state changed); NaN when the feet would have to pull.
+  Eigen::Vector2d balancing_point_of(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands) const;
+  /// Forget the state (the CoM reference starts again from the lever rule).
+  void reset();
+  const Eigen::Vector2d& reference() const { return ref_; }
+  /// The balancing point computed at the last step (NaN before the first, or when the feet
+  /// would have to pull).
+  const Eigen::Vector2d& balancing_point() const { return p_s_; }
+  const BalanceOptions& options() const { return o_; }
+
+ private:
+  BalanceOptions o_;
+  double ff_decay_ = 0.0;
+  bool started_ = false;
+  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();     // D~
+  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();  // I
+  Eigen::Vector2d ref_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p_s_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+}  // namespace pivotal::control
