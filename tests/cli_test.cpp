@@ -343,6 +343,37 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   // Where the physics took the box, against the kinematic plan (0.0906, -0.0119) m.
   EXPECT_NEAR(moved.x(), 0.0906, kPlanAgreement_m);
   EXPECT_NEAR(moved.y(), -0.0119, kPlanAgreement_m);
+
+  // The paper's figures beside the run's (summary.json "paper").
+  const auto& P = s["paper"];
+  // Fig. 9: the impedance-controlled right hand settles at f_d = 25 N before the sequence
+  // and returns to it after (the issue asks 25 +- 2 N; measured 25.0 and 25.1 N).
+  constexpr double kGripSettled_N = 2.0;
+  EXPECT_NEAR(P["grip_N"]["settled"][0].get<double>(), 25.0, kGripSettled_N);
+  EXPECT_NEAR(P["grip_N"]["after"][0].get<double>(), 25.0, kGripSettled_N);
+  // The displacement's attribution sums to the difference from the plan (the issue asks
+  // 10 %; the decomposition is an identity, so what is left is the sampling's: measured
+  // 1e-16 m). The parts are each under 2 mm on this run.
+  const auto v2 = [](const nlohmann::json& a) { return Eigen::Vector2d(a[0].get<double>(), a[1].get<double>()); };
+  const auto& a = P["displacement_attribution_m"];
+  const Eigen::Vector2d parts = v2(a["rotation"]) + v2(a["start_pose"]) + v2(a["vertex_on_floor"]) + v2(a["outside_steps"]);
+  EXPECT_LE((v2(a["difference"]) - parts).norm(), 0.1 * v2(a["difference"]).norm());
+  EXPECT_NEAR(v2(a["difference"]).x(), moved.x() - 0.090587, 1e-5);
+  // The palms stay on their contact points: measured 3.0 / 2.5 mm of drift on the faces.
+  constexpr double kPalmOnItsPoint_m = 0.01;  // the issue's 1 cm
+  for (int h = 0; h < 2; ++h) EXPECT_LT(a["hand_slip_on_face_m"][h].get<double>(), kPalmOnItsPoint_m) << h;
+  EXPECT_EQ(a["hand_slip_measured_on"], "the palm frames (rh_palm_*, lh_palm_*)");
+  // Eqs. 4-5 against the simulated CoP in the quasi-static settle: the derived form within
+  // 2 mm (measured 1.8), the printed one farther (3.1); over the sequence 5.9 against 19 mm rms.
+  const auto& e = P["eqs_4_5_against_cop_m"];
+  EXPECT_LT(e["quasi_static_derived_max"].get<double>(), 0.002);
+  EXPECT_GT(e["quasi_static_printed_max"].get<double>(), e["quasi_static_derived_max"].get<double>());
+  EXPECT_GT(e["sequence_printed_rms"].get<double>(), 2 * e["sequence_derived_rms"].get<double>());
+  // Balance is not in the loop: p_s drifts forward from its start (31 mm) to 63 mm.
+  EXPECT_FALSE(P["balancing_point_x_m"]["balance_in_loop"].get<bool>());
+  EXPECT_GT(P["balancing_point_x_m"]["max_during"].get<double>(), P["balancing_point_x_m"]["at_start"].get<double>() + 0.02);
+  EXPECT_TRUE(P["stepping"]["simulated"].is_null());
+  EXPECT_FALSE(P["stepping"]["why"].get<std::string>().empty());
 }
 
 TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {

@@ -86,6 +86,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     k.name = "margins: " + c.name;
     f.checks.push_back(k);
   }
+  f.paper = paper_figures(sc, plan, t, m, r.sequence_start_s);
   return f;
 }
 

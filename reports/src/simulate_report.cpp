@@ -8,6 +8,90 @@
 
 namespace pivotal::reports {
 
+namespace {
+
+nlohmann::json xy(const Eigen::Vector2d& v) { return nlohmann::json::array({json_number(v.x()), json_number(v.y())}); }
+nlohmann::json both(const std::array<double, 2>& a) { return nlohmann::json::array({json_number(a[0]), json_number(a[1])}); }
+
+}  // namespace
+
+// summary.json "paper": each of the paper's figures beside the simulation's, with the
+// definition used (analysis/paper_figures.h).
+nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop) {
+  if (!p.valid) return {{"why_not", p.why_not}};
+  nlohmann::json j;
+  const auto& d = p.displacement;
+  j["displacement_x_m"] = {
+      {"paper_simulated", analysis::kPaperSimulatedDisplacementX_m},
+      {"paper_hardware", analysis::kPaperHardwareDisplacementX_m},
+      {"planned", json_number(d.planned_m.x())},
+      {"simulated", json_number(d.simulated_m.x())},
+      {"definition", "the object's CoM on the floor, x, end of the run minus its start (the paper: Fig. 8, 'displaced by "
+                     "0.073 m in the x direction'; HRP-2: 'around 0.06 m')"}};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& a : d.steps)
+    steps.push_back({{"step", a.step},
+                     {"type", a.type},
+                     {"simulated_m", xy(a.simulated_m)},
+                     {"planned_m", xy(a.planned_m)},
+                     {"rotation_m", xy(a.rotation_m)},
+                     {"start_pose_m", xy(a.start_pose_m)},
+                     {"vertex_on_floor_m", xy(a.vertex_m)},
+                     {"rotation_deg", json_number(a.rotation_deg)},
+                     {"planned_rotation_deg", json_number(a.planned_rotation_deg)}});
+  j["displacement_attribution_m"] = {
+      {"difference", xy(d.simulated_m - d.planned_m)},
+      {"rotation", xy(d.rotation_m)},
+      {"start_pose", xy(d.start_pose_m)},
+      {"vertex_on_floor", xy(d.vertex_m)},
+      {"outside_steps", xy(d.outside_steps_m)},
+      {"unexplained", xy(d.unexplained_m)},
+      {"hand_slip_on_face_m", both(d.hand_slip_on_face_m)},
+      {"hand_slip_measured_on", d.hand_slip_from_palm_frames ? "the palm frames (rh_palm_*, lh_palm_*)"
+                                                             : "the hands' centres of pressure (no palm frames in the trace)"},
+      {"steps", steps},
+      {"definition",
+       "simulated minus planned CoM displacement on the floor [x, y], taken apart per step by the rigid-body identity "
+       "c_end - c_start = (R - I)(c - v)_start + (v_end - v_start) about the step's pivot vertex v: rotation = (R - R_plan)(c - v)_start "
+       "(the hands turned the box by other angles: their slip on the faces, hand_slip_on_face_m [right, left], and the grip's "
+       "compliance), start_pose = (R_plan - I)((c - v)_start - (c - v)_plan,start) (what earlier steps left), vertex_on_floor = the "
+       "vertex's drift on the floor against the plan's, outside_steps = the motion while closing, settling and holding; "
+       "unexplained = difference - their sum (the plan's and the trace's sampling)"}};
+  j["grip_N"] = {{"paper", "both contact forces stabilise around f_d at the beginning of the manipulation and decrease during it (Fig. 9)"},
+                 {"desired", p.grip_desired_N},
+                 {"settled", both(p.grip.settled_N)},
+                 {"min_during", both(p.grip.min_N)},
+                 {"max_during", both(p.grip.max_N)},
+                 {"mean_during", both(p.grip.mean_N)},
+                 {"after", both(p.grip.after_N)},
+                 {"definition", "each hand's normal force on its face [right, left]: settled = mean over the 0.5 s before the "
+                                "sequence; min/max/mean during the sequence; after = mean over the hold"}};
+  j["waist_shift_x_m"] = {{"paper", analysis::kPaperWaistShiftX_m},
+                          {"simulated", json_number(p.waist_shift_x_m)},
+                          {"balance_in_loop", balance_in_loop},
+                          {"definition", "the waist's x, its largest excursion (signed) during the sequence from where it was at "
+                                         "the sequence's start (the paper: Fig. 10, with its balance control)"}};
+  j["balancing_point_x_m"] = {
+      {"paper", "with balance, p_s is kept at the centre of the feet; without, x_s 'would keep increasing' as the arms extend (Fig. 10)"},
+      {"at_start", json_number(p.ps_x_at_start_m)},
+      {"max_during", json_number(p.ps_x_max_m)},
+      {"mean_during", json_number(p.ps_x_mean_m)},
+      {"balance_in_loop", balance_in_loop},
+      {"definition", "x_s (derived eqs. 4-5, from the simulated hand forces and CoM) minus the soles' centre, at the sequence's "
+                     "start and over it"}};
+  j["eqs_4_5_against_cop_m"] = {
+      {"quasi_static_derived_max", json_number(p.quasi_static_derived_max_m)},
+      {"quasi_static_printed_max", json_number(p.quasi_static_printed_max_m)},
+      {"sequence_derived_rms", json_number(p.sequence_derived_rms_m)},
+      {"sequence_printed_rms", json_number(p.sequence_printed_rms_m)},
+      {"definition", "|p_s - CoP of the simulated sole forces|: largest over the last 0.9 s before the sequence (quasi-static), "
+                     "rms over the sequence; derived form and the paper's as printed (opposite sign on the f^z term)"}};
+  j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
+                   {"simulated", nullptr},
+                   {"why", "the simulated robot does not step yet (resolved momentum stepping is not built)"}};
+  return j;
+}
+
 nlohmann::json simulate_summary(const models::Scenario& sc, const sim::SimulationResult& r,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s) {
@@ -48,6 +132,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
     ignored.push_back({{"key", in.key}, {"file", in.file}, {"line", in.line}, {"value", in.value}, {"why", in.why}});
   s["ignored_inputs"] = ignored;
   if (!r.warnings.empty()) s["warnings"] = r.warnings;
+  s["paper"] = paper_block(f.paper, r.balance_in_loop);
   return s;
 }
 
@@ -73,6 +158,34 @@ Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, c
   series("grip_right_N", m.series.grip_normal_N[0]);
   series("grip_left_N", m.series.grip_normal_N[1]);
   series("floor_normal_N", m.series.floor_normal_N);
+  // Figs. 8 and 10's analogues: the object's CoM displacement, simulated and planned; p_s
+  // and the robot's CoM along x with the soles' front and back.
+  if (f.paper.valid) {
+    std::vector<double> sx, sy, px, py;
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+      sx.push_back(f.paper.simulated_com_m[i].x()), sy.push_back(f.paper.simulated_com_m[i].y());
+      px.push_back(f.paper.planned_com_m[i].x()), py.push_back(f.paper.planned_com_m[i].y());
+    }
+    series("obj_com_dx", sx);
+    series("obj_com_dy", sy);
+    series("plan_com_dx", px);
+    series("plan_com_dy", py);
+  }
+  if (m.series.p_s.size() == t.rows()) {
+    std::vector<double> psx, front, back;
+    const auto& lfx = t.column("lf_x");
+    const auto& rfx = t.column("rf_x");
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+      psx.push_back(m.series.p_s[i].x());
+      const double c = 0.5 * (lfx[i] + rfx[i]);
+      front.push_back(c + 0.5 * sc.robot.sole_m.x());
+      back.push_back(c - 0.5 * sc.robot.sole_m.x());
+    }
+    series("ps_x", psx);
+    series("com_x", t.column("com_x"));
+    series("sole_front_x", front);
+    series("sole_back_x", back);
+  }
   page.data["sim_series"] = ts;
   return page;
 }

@@ -245,8 +245,8 @@
   views.simulate = function () {
     const S = summary, o = S.object, g = S.grasp.force_N, b = S.balance, p = S.performance, ts = data.sim_series;
     const pair = a => `${fixed(a[0], 1)} / ${fixed(a[1], 1)}`;
-    section("Simulation (tracking mode)",
-      el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces, closes both position-controlled hands until each feels the grip force, holds for the settle time, then tracks the planner's hand trajectories; the CoM is held over the soles. Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
+    section("Simulation",
+      el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces and closes its hands until each feels the grip force; from then on the impedance-controlled hand (eq. 1, grasp.impedance.hand; both with grasp.impedance.both_hands) holds f_d on its wrist sensor's filtered force, the other holds its closing depth. After the settle time it tracks the planner's hand trajectories; the CoM is held over the soles (the paper's hand-force balance and stepping are not in the loop yet). Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
       table(["quantity", "value"], [
         ["object CoM displacement on the floor, simulated (m)", `(${fixed(o.displacement_m[0])}, ${fixed(o.displacement_m[1])})`],
         ["the same, planned (m)", `(${fixed(o.planned_displacement_m[0])}, ${fixed(o.planned_displacement_m[1])})`],
@@ -264,12 +264,47 @@
         ["sequence starts at (s)", fixed(S.grasp.sequence_start_s, 3)],
       ]),
       ...(S.numerical_failure ? [el("p", { class: "failtxt" }, `Numerical failure at t = ${fixed(S.numerical_failure.t_s, 4)} s: ${S.numerical_failure.what}`)] : []));
+    const P = S.paper;
+    if (P && !P.why_not) {
+      const a = P.displacement_attribution_m, gp = P.grip_N, xyf = v => `(${fixed(v[0], 4)}, ${fixed(v[1], 4)})`;
+      const inLoop = P.waist_shift_x_m.balance_in_loop ? "balance in the loop" : "balance not in the loop: the CoM is held over the soles";
+      section("The paper's figures beside the simulation's",
+        el("p", { class: "note" }, "Each row: what the paper reports, what this run measured, and how it was measured (summary.json \"paper\" holds the definitions)."),
+        table(["quantity", "paper", "this run", "how"], [
+          ["object displacement x (m)", `${fixed(P.displacement_x_m.paper_simulated, 3)} simulated, ~${fixed(P.displacement_x_m.paper_hardware, 2)} HRP-2; plan ${fixed(P.displacement_x_m.planned)}`, fixed(P.displacement_x_m.simulated), "CoM on the floor, end − start"],
+          ["simulated − planned displacement (m)", "", xyf(a.difference), "sum of the four rows below (+ sampling)"],
+          ["… rotation: the hands turned the box otherwise", "", xyf(a.rotation), `hands' drift on their faces ${fixed(a.hand_slip_on_face_m[0] * 1000, 1)} / ${fixed(a.hand_slip_on_face_m[1] * 1000, 1)} mm (right / left); rotate steps ${a.steps.filter(x => x.type === "rotate").map(x => fixed(x.rotation_deg, 2) + "°").join(", ")} against ${a.steps.filter(x => x.type === "rotate").map(x => fixed(x.planned_rotation_deg, 0) + "°").join(", ")}`],
+          ["… start pose: what earlier steps left", "", xyf(a.start_pose), ""],
+          ["… pivot vertex drift on the floor", "", xyf(a.vertex_on_floor), ""],
+          ["… outside the steps (closing, settling, holding)", "", xyf(a.outside_steps), `unexplained ${xyf(a.unexplained)}`],
+          ["grip force settled before the sequence (N)", `stabilises around f_d = ${fixed(gp.desired, 0)}`, pair(gp.settled), "right / left, mean over the 0.5 s before"],
+          ["grip force during the sequence: min – max (N)", "decreases during the manipulation", `${fixed(gp.min_during[0], 1)}–${fixed(gp.max_during[0], 1)} / ${fixed(gp.min_during[1], 1)}–${fixed(gp.max_during[1], 1)}`, "right / left"],
+          ["grip force after the sequence (N)", "", pair(gp.after), "right / left, mean over the hold"],
+          ["waist shift along x (m)", fixed(P.waist_shift_x_m.paper, 3), fixed(P.waist_shift_x_m.simulated), inLoop],
+          ["balancing point x − soles' centre (m)", "kept at the centre with balance; keeps increasing without", `${fixed(P.balancing_point_x_m.at_start)} at the start, up to ${fixed(P.balancing_point_x_m.max_during)}`, inLoop],
+          ["p_s (eqs. 4–5) − simulated CoP, quasi-static max (m)", "", `${fixed(P.eqs_4_5_against_cop_m.quasi_static_derived_max)} derived, ${fixed(P.eqs_4_5_against_cop_m.quasi_static_printed_max)} as printed`, "last 0.9 s before the sequence"],
+          ["p_s − simulated CoP over the sequence, rms (m)", "", `${fixed(P.eqs_4_5_against_cop_m.sequence_derived_rms)} derived, ${fixed(P.eqs_4_5_against_cop_m.sequence_printed_rms)} as printed`, "the sequence is not quasi-static"],
+          ["stepping (m)", `steps ${fixed(P.stepping.paper_step_m, 2)} forward`, "—", P.stepping.why],
+        ]));
+    }
     checks();
-    const marks = [S.grasp.sequence_start_s];
-    const s1 = section("Forces");
+    // Every time axis carries the phases' starts (approach, close, settle, sequence, hold).
+    const marks = Object.values(S.phases || {}).length ? Object.values(S.phases) : [S.grasp.sequence_start_s];
+    const phaseNote = "Dashed vertical lines: the phases' starts (" + Object.entries(S.phases || {}).map(([k, v]) => `${k} ${fixed(v, 2)} s`).join(", ") + ").";
+    if (ts.obj_com_dx) {
+      const s0 = section("Object displacement (the paper's Fig. 8)");
+      timePlot(s0, "object CoM on the floor, from where it started", ts.t, [
+        { label: "x simulated (m)", values: ts.obj_com_dx, color: "#2f5fb3" },
+        { label: "x planned (m)", values: ts.plan_com_dx, color: "#2f5fb3", dash: [5, 3] },
+        { label: "y simulated (m)", values: ts.obj_com_dy, color: "#d9822b" },
+        { label: "y planned (m)", values: ts.plan_com_dy, color: "#d9822b", dash: [5, 3] }], "m", marks);
+      s0.append(el("p", { class: "legend" }, phaseNote));
+    }
+    const s1 = section("Forces (the paper's Fig. 9)");
     timePlot(s1, "grip: normal force of each hand on its face", ts.t, [
       { label: "right (N)", values: ts.grip_right_N, color: "#2f5fb3" },
       { label: "left (N)", values: ts.grip_left_N, color: "#d9822b" },
+      { label: "f_d (N)", values: ts.t.map(() => S.paper && S.paper.grip_N ? S.paper.grip_N.desired : null), color: "#6e7781", dash: [2, 4] },
       { label: "floor on the object, normal (N)", values: ts.floor_normal_N, color: "#1a7f37", dash: [5, 3] }], "N", marks);
     timePlot(s1, "sole forces", ts.t, [
       { label: "left sole f_z (N)", values: ts.lf_fz, color: "#2f5fb3" },
@@ -281,7 +316,14 @@
       { label: "z (m)", values: ts.obj_z, color: "#1a7f37" }], "m", marks);
     timePlot(s2, "waist", ts.t, [
       { label: "height (m)", values: ts.waist_z, color: "#2f5fb3" }], "m", marks);
-    s2.append(el("p", { class: "legend" }, "Dashed vertical line: the start of the planned sequence."));
+    if (ts.ps_x) {
+      timePlot(s2, "balancing point and CoM along x, with the soles' front and back (the paper's Fig. 10)", ts.t, [
+        { label: "x_s (m)", values: ts.ps_x, color: "#cf222e" },
+        { label: "CoM x (m)", values: ts.com_x, color: "#2f5fb3" },
+        { label: "soles' front (m)", values: ts.sole_front_x, color: "#6e7781", dash: [5, 3] },
+        { label: "soles' back (m)", values: ts.sole_back_x, color: "#6e7781", dash: [5, 3] }], "m", marks);
+    }
+    s2.append(el("p", { class: "legend" }, phaseNote));
     const own = summary;
     summary = data.margins_summary;
     views.margins(false);

@@ -68,6 +68,9 @@ struct Recorder {
         trace.add_column(c);
     if (with_box)
       for (const char* c : {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}) trace.add_column(c);
+    // The palm frames' origins (the hand links'), where a hand is, whatever its pads press.
+    if (with_box)
+      for (const char* c : {"rh_palm_x", "rh_palm_y", "rh_palm_z", "lh_palm_x", "lh_palm_y", "lh_palm_z"}) trace.add_column(c);
     if (with_box && noise_N > 0)
       for (const char* c : {"rh_true_fx", "rh_true_fy", "rh_true_fz", "lh_true_fx", "lh_true_fy", "lh_true_fz"})
         trace.add_column(c);
@@ -188,6 +191,10 @@ struct Recorder {
       }
       row.insert(row.end(), {fo[0], fo[1], fo[2], vtx[0], vtx[1], vtx[2]});
       for (int h = 0; h < 2; ++h) row.insert(row.end(), {tau[h][0], tau[h][1], tau[h][2]});
+      for (int h = 0; h < 2; ++h) {
+        const Vec3 p = w.link_in_ground(s, h == 0 ? w.robot.r_hand : w.robot.l_hand).p();
+        row.insert(row.end(), {p[0], p[1], p[2]});
+      }
       if (noise_N > 0)
         for (int h = 0; h < 2; ++h) row.insert(row.end(), {f[h][0], f[h][1], f[h][2]});
     }
@@ -309,6 +316,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   std::unique_ptr<WholeBodyIk> ik;
   std::unique_ptr<SimbodyKinematics> kinematics;
   std::unique_ptr<control::PivotTask> task;
+  bool po_balance = false;
   if (pivot) {
     plan = plan_pivot(sc);
     // The IK starts from, and is pulled towards, the robot profile's nominal posture
@@ -335,6 +343,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     // is lifted off the floor in steps 4-5 (measured: floor normal 0 N, 16 mm vertex drift).
     // The CoM is held over the soles' midpoint, as in tracking mode.
     po.balance = false;
+    po_balance = po.balance;
     po.impedance_hand = {im.both_hands || im.hand == models::Hand::Right, im.both_hands || im.hand == models::Hand::Left};
     task = std::make_unique<control::PivotTask>(plan, to_eigen(X_lsole0), to_eigen(X_rsole0), *kinematics, po);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
@@ -386,6 +395,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     res.steps = stats.steps;
     res.rhs_evaluations = stats.rhs_evaluations;
   }
+  res.balance_in_loop = pivot && po_balance;
   res.fell = plant.fell;
   res.fell_reason = plant.fell_reason;
   res.fell_t_s = plant.fell_t_s;

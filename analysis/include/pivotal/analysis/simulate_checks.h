@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/paper_figures.h"
 #include "pivotal/models/check.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
@@ -39,6 +40,7 @@ struct SimulateFigures {
   int slip_step = 0;
   double t_max_slip_s = 0.0;
   std::vector<Check> checks;
+  PaperFigures paper;  // the paper's figures beside the run's (paper_figures.h)
 };
 
 // Tolerances of the checks, each with its reason:

@@ -14,6 +14,9 @@
 
 namespace pivotal::reports {
 
+/// summary.json "paper": the paper's figures beside the run's, each with its definition.
+nlohmann::json paper_block(const analysis::PaperFigures& figures, bool balance_in_loop);
+
 nlohmann::json simulate_summary(const models::Scenario& scenario, const sim::SimulationResult& result,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s);

@@ -87,6 +87,7 @@ struct SimulationResult {
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
   // Pivot task: when each phase of its controller began (name, time), in phase order.
   std::vector<std::pair<std::string, double>> phase_start_s;
+  bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
   std::string robot_profile;          // where the servo gains and the nominal posture came from
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
 };

@@ -1,0 +1,173 @@
+#include "pivotal/analysis/paper_figures.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pivotal::analysis {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::size_t row_at(const std::vector<double>& ts, double t) {
+  const auto it = std::lower_bound(ts.begin(), ts.end(), t - 1e-9);
+  return std::min<std::size_t>(static_cast<std::size_t>(it - ts.begin()), ts.size() - 1);
+}
+
+double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
+
+}  // namespace
+
+PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan, const models::Trace& t,
+                           const MarginsSummary& m, double seq0) {
+  PaperFigures f;
+  f.grip_desired_N = sc.grasp.impedance.force_N;
+  for (const char* c : {"t", "rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "lf_x", "lf_y", "rf_x", "rf_y", "waist_x"})
+    if (t.find(c) < 0) {
+      f.why_not = std::string("the trace has no ") + c + " column";
+      return f;
+    }
+  if (t.rows() < 2 || !models::has_column_group(t, models::kObjectPoseColumns, "object pose") || plan.t_s.size() < 2) {
+    f.why_not = "the trace has no object pose (or too few rows)";
+    return f;
+  }
+  const std::size_t n = t.rows();
+  const auto& ts = t.column("t");
+  if (!(seq0 > ts.front() && seq0 < ts.back())) {
+    f.why_not = "the sequence does not start inside the trace";
+    return f;
+  }
+  f.valid = true;
+  const models::ObjectPoseColumns pose(t);
+  const Eigen::Vector3d c_O = sc.object.p_OOcm_O;
+  const auto com = [&](std::size_t i) -> Eigen::Vector3d { return pose.p_WO(i) + pose.R_WO(i) * c_O; };
+  const std::size_t i_seq = row_at(ts, seq0);
+  const std::size_t i_end_plan = row_at(ts, seq0 + plan.duration_s);
+
+  // ---- displacement, step by step ----
+  DisplacementAttribution& d = f.displacement;
+  d.simulated_m = (com(n - 1) - com(0)).head<2>();
+  d.planned_m = plan.displacement_m;
+  for (const models::PlannedStep& st : plan.steps) {
+    StepAttribution a;
+    a.step = st.index;
+    a.type = std::string(models::to_string(st.step.type));
+    const std::size_t i0 = row_at(ts, seq0 + st.t_start_s), i1 = row_at(ts, seq0 + st.t_end_s);
+    const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
+    const Eigen::Matrix3d R0 = pose.R_WO(i0), R1 = pose.R_WO(i1);
+    const Eigen::Vector3d c0 = com(i0), c1 = com(i1), v0 = pose.p_WO(i0) + R0 * v_O, v1 = pose.p_WO(i1) + R1 * v_O;
+    const std::size_t k0 = st.first_sample, k1 = st.last_sample;
+    const Eigen::Matrix3d P0 = plan.R_WO[k0], P1 = plan.R_WO[k1];
+    const Eigen::Vector3d cp0 = plan.p_WOcm[k0], cp1 = plan.p_WOcm[k1], vp0 = plan.p_WO[k0] + P0 * v_O,
+                          vp1 = plan.p_WO[k1] + P1 * v_O;
+    const Eigen::Matrix3d Rk = R1 * R0.transpose(), Rp = P1 * P0.transpose();
+    a.simulated_m = (c1 - c0).head<2>();
+    a.planned_m = (cp1 - cp0).head<2>();
+    a.rotation_m = ((Rk - Rp) * (c0 - v0)).head<2>();
+    a.start_pose_m = ((Rp - Eigen::Matrix3d::Identity()) * ((c0 - v0) - (cp0 - vp0))).head<2>();
+    a.vertex_m = ((v1 - v0) - (vp1 - vp0)).head<2>();
+    a.rotation_deg = rotation_angle_deg(Rk);
+    a.planned_rotation_deg = rotation_angle_deg(Rp);
+    d.rotation_m += a.rotation_m;
+    d.start_pose_m += a.start_pose_m;
+    d.vertex_m += a.vertex_m;
+    d.steps.push_back(a);
+  }
+  // Outside the steps: from the start to the sequence, and from its end on (the plan holds
+  // the object still there).
+  d.outside_steps_m = (com(i_seq) - com(0) + com(n - 1) - com(i_end_plan)).head<2>();
+  d.unexplained_m = (d.simulated_m - d.planned_m) - (d.rotation_m + d.start_pose_m + d.vertex_m + d.outside_steps_m);
+  // Each hand on its face, in the object frame: its largest drift from where it was at the
+  // sequence's start, during the sequence. The palm frame when the trace has it (a hand's
+  // centre of pressure also wanders over the palm as the pressure shifts), else the
+  // centre of pressure.
+  const bool palms = t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0;
+  d.hand_slip_from_palm_frames = palms;
+  for (std::size_t h = 0; h < 2; ++h) {
+    const std::string p = std::string(h == 0 ? "rh_" : "lh_") + (palms ? "palm_" : "");
+    const auto& x = t.column(p + "x");
+    const auto& y = t.column(p + "y");
+    const auto& z = t.column(p + "z");
+    const auto in_O = [&](std::size_t i) -> Eigen::Vector3d {
+      return pose.R_WO(i).transpose() * (Eigen::Vector3d(x[i], y[i], z[i]) - pose.p_WO(i));
+    };
+    const Eigen::Vector3d o0 = in_O(i_seq);
+    double worst = 0.0;
+    for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
+      const Eigen::Vector3d e = in_O(i) - o0;
+      worst = std::max(worst, std::hypot(e.x(), e.z()));  // in the face's plane (the side faces are y_O = const)
+    }
+    d.hand_slip_on_face_m[h] = worst;
+  }
+
+  // ---- Fig. 8's series ----
+  f.simulated_com_m.resize(n);
+  f.planned_com_m.resize(n);
+  const Eigen::Vector2d c_start = com(0).head<2>(), cp_start = plan.p_WOcm.front().head<2>();
+  for (std::size_t i = 0; i < n; ++i) {
+    f.simulated_com_m[i] = com(i).head<2>() - c_start;
+    const double tau = std::clamp(ts[i] - seq0, 0.0, plan.t_s.back());
+    std::size_t k = static_cast<std::size_t>(std::upper_bound(plan.t_s.begin(), plan.t_s.end(), tau) - plan.t_s.begin());
+    k = std::clamp<std::size_t>(k, 1, plan.t_s.size() - 1);
+    const double a = (tau - plan.t_s[k - 1]) / (plan.t_s[k] - plan.t_s[k - 1]);
+    f.planned_com_m[i] = ((1 - a) * plan.p_WOcm[k - 1] + a * plan.p_WOcm[k]).head<2>() - cp_start;
+  }
+
+  // ---- grip ----
+  for (std::size_t h = 0; h < 2; ++h) {
+    const auto& g = m.series.grip_normal_N[h];
+    double s = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0, after = 0;
+    std::size_t ns = 0, nq = 0, na = 0;
+    for (std::size_t i = 0; i < n && i < g.size(); ++i) {
+      if (std::isnan(g[i])) continue;
+      if (ts[i] >= seq0 - kSettledWindow_s && ts[i] < seq0) s += g[i], ++ns;
+      if (i >= i_seq && i <= i_end_plan) lo = std::min(lo, g[i]), hi = std::max(hi, g[i]), sum += g[i], ++nq;
+      if (i > i_end_plan) after += g[i], ++na;
+    }
+    f.grip.settled_N[h] = ns ? s / static_cast<double>(ns) : kNaN;
+    f.grip.min_N[h] = nq ? lo : kNaN;
+    f.grip.max_N[h] = nq ? hi : kNaN;
+    f.grip.mean_N[h] = nq ? sum / static_cast<double>(nq) : kNaN;
+    f.grip.after_N[h] = na ? after / static_cast<double>(na) : kNaN;
+  }
+
+  // ---- balance (Fig. 10) ----
+  const auto& lfx = t.column("lf_x");
+  const auto& rfx = t.column("rf_x");
+  const auto& wx = t.column("waist_x");
+  const auto centre_x = [&](std::size_t i) { return 0.5 * (lfx[i] + rfx[i]); };
+  if (m.series.p_s.size() == n) {
+    f.ps_x_at_start_m = m.series.p_s[i_seq].x() - centre_x(i_seq);
+    f.ps_x_max_m = -std::numeric_limits<double>::infinity();
+    double sum = 0;
+    for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
+      const double e = m.series.p_s[i].x() - centre_x(i);
+      f.ps_x_max_m = std::max(f.ps_x_max_m, e);
+      sum += e;
+    }
+    f.ps_x_mean_m = sum / static_cast<double>(i_end_plan - i_seq + 1);
+  }
+  for (std::size_t i = i_seq; i <= i_end_plan; ++i)
+    if (std::abs(wx[i] - wx[i_seq]) > std::abs(f.waist_shift_x_m)) f.waist_shift_x_m = wx[i] - wx[i_seq];
+
+  // ---- eqs. 4-5 against the simulated CoP ----
+  if (m.series.cop.size() == n && m.series.p_s.size() == n && m.series.p_s_printed.size() == n) {
+    double ssd = 0, ssp = 0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dd = (m.series.p_s[i] - m.series.cop[i]).norm(), dp = (m.series.p_s_printed[i] - m.series.cop[i]).norm();
+      if (ts[i] >= seq0 - kQuasiStaticWindow_s && ts[i] <= seq0) {
+        f.quasi_static_derived_max_m = std::max(f.quasi_static_derived_max_m, dd);
+        f.quasi_static_printed_max_m = std::max(f.quasi_static_printed_max_m, dp);
+      }
+      if (i >= i_seq && i <= i_end_plan) ssd += dd * dd, ssp += dp * dp, ++k;
+    }
+    f.sequence_derived_rms_m = k ? std::sqrt(ssd / static_cast<double>(k)) : kNaN;
+    f.sequence_printed_rms_m = k ? std::sqrt(ssp / static_cast<double>(k)) : kNaN;
+  }
+  return f;
+}
+
+}  // namespace pivotal::analysis
