@@ -193,7 +193,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
-  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs"})
+  for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs", "paper"})
     summary[k] = sim_s[k];
   append_prefixed(checks, "simulate", f.checks);
   stages.push_back(reports::stage_that_ran("simulate", {"trace.csv", "margins.csv"}, f.checks));

@@ -101,7 +101,11 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                  {"planned_displacement_m", {f.planned_displacement_m.x(), f.planned_displacement_m.y()}},
                  {"max_vertex_slip_m", f.max_vertex_slip_m},
                  {"slip_step", f.slip_step},
-                 {"t_max_slip_s", f.t_max_slip_s}};
+                 {"t_max_slip_s", f.t_max_slip_s},
+                 {"max_vertex_lift_m", f.max_vertex_lift_m},
+                 {"lift_step", f.lift_step},
+                 {"t_max_lift_s", f.t_max_lift_s},
+                 {"airborne_s", f.airborne_s}};
   s["robot"] = {{"fell", r.fell}};
   if (r.fell) s["robot"]["fell_reason"] = r.fell_reason, s["robot"]["fell_t_s"] = r.fell_t_s;
   s["grasp"] = {{"force_N", {{"mean", pair(f.grip_mean_N)}, {"min", pair(f.grip_min_N)}, {"max", pair(f.grip_max_N)}}},

@@ -39,6 +39,13 @@ struct SimulateFigures {
   double max_vertex_slip_m = 0.0;
   int slip_step = 0;
   double t_max_slip_s = 0.0;
+  // The pivot vertex's height above the floor during its step (the plan keeps it at 0):
+  // the largest, the step and when. A lifted box is not a sliding one.
+  double max_vertex_lift_m = 0.0;
+  int lift_step = 0;
+  double t_max_lift_s = 0.0;
+  double airborne_s = 0.0;         // time in the sequence with no floor force on the object
+  double first_airborne_t_s = -1.0;
   std::vector<Check> checks;
   PaperFigures paper;  // the paper's figures beside the run's (paper_figures.h)
 };
@@ -50,6 +57,13 @@ inline constexpr double kDisplacementTolerance_m = 0.03;
 // The object "does not slip": its pivot vertex stays within 1 mm of where its step found
 // it (the corner spheres' rolling moves it by under 0.1 mm over 5 degrees).
 inline constexpr double kMaxVertexSlip_m = 0.001;
+// The object "stays on the floor": the floor's normal force on it (fo_fz) is above
+// kLiftOff_N at every sample of the sequence but for at most kMaxAirborne_s (the 20 ms
+// contact dwell the margins use: one bounce at a landing is not a lift). The pivot
+// vertex's height is reported beside it: it also rises without a lift, when the hands
+// over-rotate a box that has already landed on its face (1.4 mm on the paper task).
+inline constexpr double kLiftOff_N = 0.5;
+inline constexpr double kMaxAirborne_s = 0.02;
 // A hand whose normal force falls below this has let go of its face.
 inline constexpr double kMinGrip_N = 1.0;
 
