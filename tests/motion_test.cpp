@@ -120,5 +120,47 @@ TEST(Motion, InvalidOptionsAreAnInputError) {
   EXPECT_THROW(object_motion_half(log, 1, o), InputError);
 }
 
+// The point acceleration (the robot CoM's, for the dynamic balancing point): a quadratic
+// in time is fitted exactly, whatever the timestamps' jitter; a sinusoid's acceleration is
+// kept to 1 - (omega w)^2 / 14 (the t^4 term's projection on the quadratic), up to the
+// next order, (omega w)^4 / 1000 or so.
+TEST(PointAcceleration, AQuadraticIsExactAndASwayIsKeptToTheClosedForm) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+  std::vector<double> t, x, y, z;
+  for (int i = 0; i < 400; ++i) {
+    const double ti = 0.005 * i + jitter(rng);
+    t.push_back(ti);
+    x.push_back(0.1 + 0.3 * ti + 0.7 * ti * ti);   // a_x = 1.4
+    y.push_back(-0.2 * ti * ti);                   // a_y = -0.4
+    z.push_back(0.7);
+  }
+  const PointAcceleration q = point_acceleration(t, x, y, z, 0.05);
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!q.valid[i]) continue;
+    ++valid;
+    EXPECT_NEAR(q.a[i].x(), 1.4, kExactAcceleration) << i;
+    EXPECT_NEAR(q.a[i].y(), -0.4, kExactAcceleration) << i;
+    EXPECT_NEAR(q.a[i].z(), 0.0, kExactAcceleration) << i;
+  }
+  EXPECT_GT(valid, 380u);  // all but the ends (2 samples a side at least)
+  EXPECT_FALSE(q.valid.front());
+  EXPECT_FALSE(q.valid.back());
+
+  // A 2 Hz sway of 3 mm on an even 5 ms grid.
+  const double w = 2 * M_PI * 2.0, A = 0.003, half = 0.05;
+  std::vector<double> ts, s, zero;
+  for (int i = 0; i < 400; ++i) ts.push_back(0.005 * i), s.push_back(A * std::sin(w * ts.back())), zero.push_back(0.0);
+  const PointAcceleration r = point_acceleration(ts, s, zero, zero, half);
+  // The least-squares fit over 21 discrete samples is not the continuous one: 1 % of slack.
+  const double kept = 1.0 - std::pow(w * half, 2) / 14.0;
+  constexpr double kDiscreteWindow = 0.01;
+  for (std::size_t i = 50; i < 350; ++i) {
+    const double truth = -w * w * s[i];
+    EXPECT_NEAR(r.a[i].x(), kept * truth, kDiscreteWindow * w * w * A) << i;
+  }
+}
+
 }  // namespace
 }  // namespace pivotal::analysis

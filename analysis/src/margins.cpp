@@ -1,4 +1,5 @@
 #include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/motion.h"
 
 #include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
@@ -102,6 +103,8 @@ std::string FrictionOptions::validate() const {
 
 std::string MarginsOptions::validate() const {
   if (const std::string e = statics.validate(); !e.empty()) return e;
+  if (!(com_acceleration_half_window_s > 0.0 && std::isfinite(com_acceleration_half_window_s)))
+    return "the CoM acceleration window must be positive";
   return friction.validate();
 }
 
@@ -221,6 +224,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
     v->assign(n, kNaN);
   s.p_s.assign(n, Eigen::Vector2d::Constant(kNaN));
   s.p_s_printed = s.p_s;
+  s.p_dyn = s.p_s;
   s.com_xy = s.p_s;
   s.cop = s.p_s;
   s.f_floor_N.assign(n, Eigen::Vector3d::Constant(kNaN));
@@ -235,8 +239,10 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   bool have_cache = false;
   Polygon poly;
   std::vector<Eigen::Vector2d> wide_points;
-  double ss_cop = 0.0;
-  std::size_t n_cop = 0;
+  double ss_cop = 0.0, ss_dyn = 0.0;
+  std::size_t n_cop = 0, n_dyn = 0;
+  const PointAcceleration a_com =
+      point_acceleration(t, tr.column("com_x"), tr.column("com_y"), tr.column("com_z"), opt.com_acceleration_half_window_s);
 
   for (std::size_t i = 0; i < n; ++i) {
     const std::array<double, 8> fk = {lfx[i], lfy[i], lfyaw[i], lfc[i], rfx[i], rfy[i], rfyaw[i], rfc[i]};
@@ -285,6 +291,18 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
         out.max_ps_minus_cop_m = std::isnan(out.max_ps_minus_cop_m) ? d : std::max(out.max_ps_minus_cop_m, d);
         ss_cop += d * d;
         ++n_cop;
+      }
+      if (a_com.valid[i]) {
+        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], M_R, hands, g);
+        if (dyn.valid) {
+          s.p_dyn[i] = dyn.p_W;
+          if (out.has_zmp) {
+            const double d = (dyn.p_W - s.cop[i]).norm();
+            out.max_pdyn_minus_cop_m = std::isnan(out.max_pdyn_minus_cop_m) ? d : std::max(out.max_pdyn_minus_cop_m, d);
+            ss_dyn += d * d;
+            ++n_dyn;
+          }
+        }
       }
       if (!poly.empty()) {
         const Margin m = signed_margin(poly, bp.p_W);
@@ -362,6 +380,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
     maxin(out.max_printed_eq3_residual_Nm, s.printed_eq3_residual_Nm[i]);
   }
   if (n_cop) out.rms_ps_minus_cop_m = std::sqrt(ss_cop / static_cast<double>(n_cop));
+  if (n_dyn) out.rms_pdyn_minus_cop_m = std::sqrt(ss_dyn / static_cast<double>(n_dyn));
 
   // ---- checks ----
   {

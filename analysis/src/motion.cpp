@@ -1,5 +1,6 @@
 #include "pivotal/analysis/motion.h"
 
+#include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/memory.h"
 
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace pivotal::analysis {
 
@@ -369,6 +371,38 @@ ObjectMotion object_motion_half(const models::Trace& tr, int parity, const Motio
     anchor[i] = std::min(r / 2, s.t.size() - 1);
   }
   return fit_motion(s, t, anchor, opt);
+}
+
+PointAcceleration point_acceleration(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,
+                                     const std::vector<double>& z, double w, int min_per_side) {
+  const std::size_t n = t.size();
+  PIVOTAL_DEMAND_MSG(x.size() == n && y.size() == n && z.size() == n && w > 0.0, "point_acceleration: columns of one length");
+  PointAcceleration out;
+  out.a.assign(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  out.valid.assign(n, false);
+  // The window [lo, hi): |t_j - t_i| <= w, the same rounding allowance on both sides (an
+  // even grid puts samples at exactly +-w, and a lopsided window biases f'' by f''').
+  const double reach = w * (1.0 + 1e-9);
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (lo < i && t[i] - t[lo] > reach) ++lo;
+    if (hi < i + 1) hi = i + 1;
+    while (hi < n && t[hi] - t[i] <= reach) ++hi;
+    if (i - lo < static_cast<std::size_t>(min_per_side) || hi - i - 1 < static_cast<std::size_t>(min_per_side)) continue;
+    // Normal equations of x(u) = c0 + c1 u + c2 u^2, u = (t - t_i) / w (scaled).
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  // columns x, y, z
+    for (std::size_t j = lo; j < hi; ++j) {
+      const double u = (t[j] - t[i]) / w;
+      const Eigen::Vector3d phi(1.0, u, u * u);
+      A += phi * phi.transpose();
+      B += phi * Eigen::RowVector3d(x[j], y[j], z[j]);
+    }
+    const Eigen::Matrix3d C = A.ldlt().solve(B);
+    out.a[i] = 2.0 * C.row(2).transpose() / (w * w);
+    out.valid[i] = out.a[i].allFinite();
+  }
+  return out;
 }
 
 }  // namespace pivotal::analysis

@@ -167,6 +167,29 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     f.sequence_derived_rms_m = k ? std::sqrt(ssd / static_cast<double>(k)) : kNaN;
     f.sequence_printed_rms_m = k ? std::sqrt(ssp / static_cast<double>(k)) : kNaN;
   }
+  if (t.find("phase") >= 0 && m.series.cop.size() == n && m.series.p_dyn.size() == n) {
+    static const char* kNames[] = {"approach", "close", "settle", "sequence", "hold"};
+    const auto& ph = t.column("phase");
+    for (int p = 0; p < 5; ++p) {
+      PaperFigures::PhaseBalance b;
+      b.phase = kNames[p];
+      double ss = 0, sd = 0;
+      std::size_t nd = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (ph[i] != p || !m.series.p_s[i].allFinite()) continue;
+        const double e = (m.series.p_s[i] - m.series.cop[i]).norm();
+        ss += e * e, b.static_max_m = std::max(b.static_max_m, e), ++b.samples;
+        if (m.series.p_dyn[i].allFinite()) {
+          const double e2 = (m.series.p_dyn[i] - m.series.cop[i]).norm();
+          sd += e2 * e2, b.dynamic_max_m = std::max(b.dynamic_max_m, e2), ++nd;
+        }
+      }
+      if (!b.samples) continue;
+      b.static_rms_m = std::sqrt(ss / static_cast<double>(b.samples));
+      b.dynamic_rms_m = nd ? std::sqrt(sd / static_cast<double>(nd)) : kNaN;
+      f.by_phase.push_back(b);
+    }
+  }
   return f;
 }
 

@@ -86,6 +86,18 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
       {"sequence_printed_rms", json_number(p.sequence_printed_rms_m)},
       {"definition", "|p_s - CoP of the simulated sole forces|: largest over the last 0.9 s before the sequence (quasi-static), "
                      "rms over the sequence; derived form and the paper's as printed (opposite sign on the f^z term)"}};
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& b : p.by_phase)
+    phases[b.phase] = {{"samples", b.samples},
+                       {"static_rms", json_number(b.static_rms_m)},
+                       {"static_max", json_number(b.static_max_m)},
+                       {"dynamic_rms", json_number(b.dynamic_rms_m)},
+                       {"dynamic_max", json_number(b.dynamic_max_m)}};
+  j["balancing_point_against_cop_by_phase_m"] = {
+      {"phases", phases},
+      {"definition", "|p - CoP of the simulated sole forces| per phase of the trace's phase column: p the static balancing point "
+                     "(derived eqs. 4-5) and the dynamic one (the same balance with the robot CoM's acceleration, a local "
+                     "quadratic over +-50 ms; its angular momentum left out)"}};
   j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
                    {"simulated", nullptr},
                    {"why", "the simulated robot does not step yet (resolved momentum stepping is not built)"}};
@@ -114,7 +126,9 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                   {"t_min_margin_s", json_number(m.margin.t_s)},
                   {"waist_shift_m", f.waist_shift_m},
                   {"max_ps_minus_cop_m", json_number(m.max_ps_minus_cop_m)},
-                  {"rms_ps_minus_cop_m", json_number(m.rms_ps_minus_cop_m)}};
+                  {"rms_ps_minus_cop_m", json_number(m.rms_ps_minus_cop_m)},
+                  {"max_dynamic_minus_cop_m", json_number(m.max_pdyn_minus_cop_m)},
+                  {"rms_dynamic_minus_cop_m", json_number(m.rms_pdyn_minus_cop_m)}};
   s["equilibrium"] = {{"max_force_residual_N", json_number(m.max_force_residual_N)},
                       {"max_moment_residual_Nm", json_number(m.max_moment_residual_Nm)}};
   s["performance"] = {{"sim_s", r.sim_s},

@@ -284,6 +284,8 @@
           ["balancing point x − soles' centre (m)", "kept at the centre with balance; keeps increasing without", `${fixed(P.balancing_point_x_m.at_start)} at the start, up to ${fixed(P.balancing_point_x_m.max_during)}`, inLoop],
           ["p_s (eqs. 4–5) − simulated CoP, quasi-static max (m)", "", `${fixed(P.eqs_4_5_against_cop_m.quasi_static_derived_max)} derived, ${fixed(P.eqs_4_5_against_cop_m.quasi_static_printed_max)} as printed`, "last 0.9 s before the sequence"],
           ["p_s − simulated CoP over the sequence, rms (m)", "", `${fixed(P.eqs_4_5_against_cop_m.sequence_derived_rms)} derived, ${fixed(P.eqs_4_5_against_cop_m.sequence_printed_rms)} as printed`, "the sequence is not quasi-static"],
+          ...Object.entries(P.balancing_point_against_cop_by_phase_m.phases).map(([ph, v]) =>
+            [`balancing point − simulated CoP, ${ph}: rms / max (mm)`, "", `static ${fixed(v.static_rms * 1000, 1)} / ${fixed(v.static_max * 1000, 1)}, dynamic ${fixed(v.dynamic_rms * 1000, 1)} / ${fixed(v.dynamic_max * 1000, 1)}`, "dynamic: with the robot CoM's acceleration"]),
           ["stepping (m)", `steps ${fixed(P.stepping.paper_step_m, 2)} forward`, "—", P.stepping.why],
         ]));
     }

@@ -56,6 +56,9 @@ struct FrictionOptions {
 struct MarginsOptions {
   StaticsOptions statics;
   FrictionOptions friction;
+  // The robot CoM's acceleration for the dynamic balancing point: a local quadratic over
+  // +-50 ms (motion.h, point_acceleration: 97 % of a 2 Hz sway's acceleration).
+  double com_acceleration_half_window_s = 0.05;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -68,6 +71,7 @@ struct MarginsSeries {
   std::vector<double> t_s;
   std::vector<Eigen::Vector2d> p_s;          // static balancing point (derived form)
   std::vector<Eigen::Vector2d> p_s_printed;  // the paper's eqs. (4)-(5) as printed
+  std::vector<Eigen::Vector2d> p_dyn;        // dynamic balancing point: p_s with the CoM's acceleration (balance.h)
   std::vector<Eigen::Vector2d> com_xy;       // robot CoM on the floor
   std::vector<double> margin_m;              // p_s to the support polygon's boundary, + inside
   std::vector<int> nearest_edge;
@@ -136,6 +140,8 @@ struct MarginsSummary {
   double t_max_printed_ps_difference_s = 0.0;
   double max_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
   double rms_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
+  double max_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();  // the dynamic one, where the CoM's acceleration is known
+  double rms_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
   Polygon worst_polygon;           // the support polygon at the minimum margin
   Polygon worst_widened_polygon;   // soles + object contact at that instant
   std::vector<Check> checks;

@@ -58,4 +58,18 @@ ObjectMotion object_motion(const models::Trace& trace, const MotionOptions& opti
 /// variables). Each fit needs min_samples_per_side rows of its parity on each side.
 ObjectMotion object_motion_half(const models::Trace& trace, int parity, const MotionOptions& options = {});
 
+/// The acceleration of a point logged as x, y, z over the times t (the robot's CoM, for the
+/// dynamic balancing point): the second derivative of a local quadratic least-squares fit
+/// over +-half_window_s on the actual timestamps. valid[i] is false without
+/// min_samples_per_side samples on each side (the log's ends, gaps). For samples dense over
+/// the window the quadratic's estimate of f'' is biased by f'''' w^2 / 14 (the t^4 term's
+/// projection): a sinusoid's acceleration is kept to 1 - (omega w)^2 / 14, 97 % for a 2 Hz
+/// sway over +-0.05 s, where the object's +-0.4 s quartic would smooth it away.
+struct PointAcceleration {
+  std::vector<Eigen::Vector3d> a;
+  std::vector<bool> valid;
+};
+PointAcceleration point_acceleration(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,
+                                     const std::vector<double>& z, double half_window_s, int min_samples_per_side = 2);
+
 }  // namespace pivotal::analysis

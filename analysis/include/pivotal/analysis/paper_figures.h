@@ -82,6 +82,14 @@ struct PaperFigures {
   // Eqs. 4-5 against the simulated CoP.
   double quasi_static_derived_max_m = 0.0, quasi_static_printed_max_m = 0.0;
   double sequence_derived_rms_m = 0.0, sequence_printed_rms_m = 0.0;
+  // Per phase of the trace's `phase` column (when it has one): the static (derived) and
+  // the dynamic balancing point (with the CoM's acceleration) against the simulated CoP.
+  struct PhaseBalance {
+    std::string phase;
+    std::size_t samples = 0;
+    double static_rms_m = 0.0, static_max_m = 0.0, dynamic_rms_m = 0.0, dynamic_max_m = 0.0;
+  };
+  std::vector<PhaseBalance> by_phase;
   // Fig. 8's analogue, per trace row: the object's CoM on the floor relative to where it
   // started, simulated and planned (the plan at t - sequence_start_s, held before and after).
   std::vector<Eigen::Vector2d> simulated_com_m, planned_com_m;
