@@ -520,7 +520,7 @@ std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
   };
   if (sc.control.balance != paper.control.balance)
     add("control.balance", sc.control.balance ? "true" : "false",
-        "the paper's hand-force balance is not in the simulated loop yet: the CoM is held over the soles' midpoint either way");
+        "the paper's hand-force balance is not in the simulated loop yet (the law is built and tested, control/balance.h; in the loop it lets the hands lift the box off its pivot, see README): the CoM is held over the soles' midpoint either way");
   if (sc.pivot.step_threshold_m != paper.pivot.step_threshold_m)
     add("pivot.step_threshold_m", value_text(sc.pivot.step_threshold_m),
         "the simulated robot does not step yet (the plan lists where it would: robot_steps)");
