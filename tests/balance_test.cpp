@@ -146,5 +146,37 @@ TEST(DynamicBalance, RandomWrenchesAndAccelerationsAgreeWithAnIndependentMomentB
   }
 }
 
+TEST(DynamicBalance, TheRateOfAngularMomentumIsTheDAlembertCoupleOfTheMomentBalance) {
+  // Independent: the inertial couple -L' joins the d'Alembert force -M a; the horizontal
+  // moment about the point still vanishes.
+  std::mt19937 rng(44);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Eigen::Vector3d com(0.1 * u(rng), 0.1 * u(rng), 0.6 + 0.2 * u(rng)), a(2 * u(rng), 2 * u(rng), 2 * u(rng)),
+        Ldot(5 * u(rng), 5 * u(rng), 5 * u(rng));
+    std::vector<HandForce> hands(trial % 3);
+    for (auto& h : hands) {
+      h.p_W = {0.4 + 0.2 * u(rng), 0.3 * u(rng), 0.5 + 0.4 * u(rng)};
+      h.f_W = {40 * u(rng), 40 * u(rng), 40 * u(rng)};
+    }
+    const Eigen::Vector3d load = Eigen::Vector3d(0, 0, -kM_R * g) - kM_R * a;
+    Eigen::Vector3d M0 = com.cross(load) - Ldot, F = load;
+    for (const auto& h : hands) {
+      M0 += h.p_W.cross(-h.f_W);
+      F += -h.f_W;
+    }
+    const BalancePoint d = dynamic_balancing_point(com, a, Ldot, kM_R, hands);
+    ASSERT_TRUE(d.valid);
+    EXPECT_NEAR(d.p_W.x(), -M0.y() / F.z(), kClosedForm_m) << trial;
+    EXPECT_NEAR(d.p_W.y(), M0.x() / F.z(), kClosedForm_m) << trial;
+  }
+  // Without hands or acceleration: a pitching trunk (L'_y > 0) moves the point back by
+  // L'_y / (M g).
+  const BalancePoint p = dynamic_balancing_point(Eigen::Vector3d(0, 0, 0.7), Eigen::Vector3d::Zero(),
+                                                 Eigen::Vector3d(0.3, 2.0, 0.0), kM_R, {});
+  EXPECT_NEAR(p.p_W.x(), -2.0 / (kM_R * g), kClosedForm_m);
+  EXPECT_NEAR(p.p_W.y(), 0.3 / (kM_R * g), kClosedForm_m);
+}
+
 }  // namespace
 }  // namespace pivotal::analysis

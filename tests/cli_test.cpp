@@ -372,16 +372,15 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   // Balance is not in the loop: p_s drifts forward from its start (31 mm) to 63 mm.
   EXPECT_FALSE(P["balancing_point_x_m"]["balance_in_loop"].get<bool>());
   EXPECT_GT(P["balancing_point_x_m"]["max_during"].get<double>(), P["balancing_point_x_m"]["at_start"].get<double>() + 0.02);
-  // The dynamic balancing point (the robot CoM's acceleration added) follows the CoP
-  // closer than the static one in every phase; in the settle 0.27 mm rms and over the
-  // sequence 1.6 mm rms (measured; the issue asks 2 mm: the approach's arm swing, 2.6 mm,
-  // and the hold's sway, 2.4 mm, exceed it: the point-mass model leaves out the rate of
-  // angular momentum).
+  // The dynamic balancing point (the robot CoM's acceleration and the rate of its angular
+  // momentum added) follows the CoP within 2 mm rms in every phase (the issue's figure;
+  // measured 0.09 mm in the settle to 1.8 mm in the hold), and closer than the static one.
+  constexpr double kDynamicAgreement_m = 0.002;
   const auto& bp = P["balancing_point_against_cop_by_phase_m"]["phases"];
-  for (const char* ph : {"approach", "close", "settle", "sequence", "hold"})
+  for (const char* ph : {"approach", "close", "settle", "sequence", "hold"}) {
+    EXPECT_LT(bp[ph]["dynamic_rms"].get<double>(), kDynamicAgreement_m) << ph;
     EXPECT_LT(bp[ph]["dynamic_rms"].get<double>(), bp[ph]["static_rms"].get<double>()) << ph;
-  EXPECT_LT(bp["settle"]["dynamic_rms"].get<double>(), 0.001);
-  EXPECT_LT(bp["sequence"]["dynamic_rms"].get<double>(), 0.002);
+  }
   EXPECT_TRUE(P["stepping"]["simulated"].is_null());
   EXPECT_FALSE(P["stepping"]["why"].get<std::string>().empty());
 }

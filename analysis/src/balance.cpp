@@ -6,9 +6,16 @@ namespace pivotal::analysis {
 
 BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
                                      std::span<const HandForce> hands, double g) {
+  return dynamic_balancing_point(p_WCom, a_WCom, Eigen::Vector3d::Zero(), robot_mass_kg, hands, g);
+}
+
+BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom,
+                                     const Eigen::Vector3d& Ldot_W, double robot_mass_kg, std::span<const HandForce> hands,
+                                     double g) {
   const double Wz = robot_mass_kg * (g + a_WCom.z());
-  double num_x = Wz * p_WCom.x() - robot_mass_kg * p_WCom.z() * a_WCom.x();
-  double num_y = Wz * p_WCom.y() - robot_mass_kg * p_WCom.z() * a_WCom.y();
+  // (Ldot = 0 adds exact zeros: the static point stays bit for bit the sums it was.)
+  double num_x = Wz * p_WCom.x() - robot_mass_kg * p_WCom.z() * a_WCom.x() - Ldot_W.y();
+  double num_y = Wz * p_WCom.y() - robot_mass_kg * p_WCom.z() * a_WCom.y() + Ldot_W.x();
   double den = Wz;
   for (const auto& h : hands) {
     num_x += -h.p_W.z() * h.f_W.x() + h.p_W.x() * h.f_W.z();

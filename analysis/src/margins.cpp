@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "pivotal/models/error.h"
@@ -185,6 +186,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   out.has_pose = models::has_column_group(tr, models::kObjectPoseColumns, "object pose");
   out.has_floor_force = models::has_column_group(tr, models::kFloorForceColumns, "floor force");
   out.has_zmp = models::has_column_group(tr, models::kZmpColumns, "centre of pressure");
+  out.has_angular_momentum = models::has_column_group(tr, models::kAngularMomentumColumns, "angular momentum");
   const std::size_t n = tr.rows();
   out.samples = n;
   // Every column once, outside the per-sample loop.
@@ -243,6 +245,11 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   std::size_t n_cop = 0, n_dyn = 0;
   const PointAcceleration a_com =
       point_acceleration(t, tr.column("com_x"), tr.column("com_y"), tr.column("com_z"), opt.com_acceleration_half_window_s);
+  // The robot's angular momentum about its CoM, when the log has it (a simulator does; a
+  // robot's log rarely): its rate enters the dynamic balancing point.
+  std::optional<PointAcceleration> L;
+  if (out.has_angular_momentum)
+    L = point_acceleration(t, tr.column("com_Lx"), tr.column("com_Ly"), tr.column("com_Lz"), opt.com_acceleration_half_window_s);
 
   for (std::size_t i = 0; i < n; ++i) {
     const std::array<double, 8> fk = {lfx[i], lfy[i], lfyaw[i], lfc[i], rfx[i], rfy[i], rfyaw[i], rfc[i]};
@@ -292,8 +299,8 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
         ss_cop += d * d;
         ++n_cop;
       }
-      if (a_com.valid[i]) {
-        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], M_R, hands, g);
+      if (a_com.valid[i] && (!L || L->valid[i])) {
+        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], L ? L->v[i] : Eigen::Vector3d::Zero(), M_R, hands, g);
         if (dyn.valid) {
           s.p_dyn[i] = dyn.p_W;
           if (out.has_zmp) {

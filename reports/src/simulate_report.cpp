@@ -96,8 +96,8 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
   j["balancing_point_against_cop_by_phase_m"] = {
       {"phases", phases},
       {"definition", "|p - CoP of the simulated sole forces| per phase of the trace's phase column: p the static balancing point "
-                     "(derived eqs. 4-5) and the dynamic one (the same balance with the robot CoM's acceleration, a local "
-                     "quadratic over +-50 ms; its angular momentum left out)"}};
+                     "(derived eqs. 4-5) and the dynamic one (the same balance with the robot CoM's acceleration and the rate "
+                     "of its angular momentum about the CoM, each from a local quadratic over +-50 ms)"}};
   j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
                    {"simulated", nullptr},
                    {"why", "the simulated robot does not step yet (resolved momentum stepping is not built)"}};

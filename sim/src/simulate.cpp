@@ -61,6 +61,8 @@ struct Recorder {
                           "rf_yaw", "rf_contact", "zmp_x", "zmp_y", "lf_fz", "rf_fz", "waist_x", "waist_y", "waist_z",
                           "waist_tilt_deg"})
       trace.add_column(c);
+    // The robot's angular momentum about its CoM (the dynamic balancing point's last term).
+    for (const char* c : {"com_Lx", "com_Ly", "com_Lz"}) trace.add_column(c);
     if (with_box)
       for (const char* c : {"obj_x", "obj_y", "obj_z", "obj_qw", "obj_qx", "obj_qy", "obj_qz", "rh_x", "rh_y", "rh_z",
                             "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx",
@@ -133,6 +135,20 @@ struct Recorder {
     const Transform Xb = w.matter.getMobilizedBody(w.base).getBodyTransform(s);
     sensed.X_WB = to_eigen(Xb);
     row.insert(row.end(), {Xb.p()[0], Xb.p()[1], Xb.p()[2], std::acos(std::clamp(Xb.R()[2][2], -1.0, 1.0)) * 180 / M_PI});
+    {  // sum over the robot's bodies of I_c w + m (p_c - c) x v_c, world
+      Vec3 L(0);
+      for (MobilizedBodyIndex b(1); b < w.matter.getNumBodies(); ++b) {
+        if (with_box && b == w.box) continue;
+        const MobilizedBody& mb = w.matter.getMobilizedBody(b);
+        const MassProperties& mp = mb.getBodyMassProperties(s);
+        const Rotation& R = mb.getBodyRotation(s);
+        const Vec3 p_c = mb.findStationLocationInGround(s, mp.getMassCenter());
+        const Vec3 v_c = mb.findStationVelocityInGround(s, mp.getMassCenter());
+        const Inertia I_c = mp.calcCentralInertia().reexpress(~R);
+        L += I_c * mb.getBodyAngularVelocity(s) + mp.getMass() * cross(p_c - com, v_c);
+      }
+      row.insert(row.end(), {L[0], L[1], L[2]});
+    }
     if (with_box) {
       const Transform Xo = w.matter.getMobilizedBody(w.box).getBodyTransform(s);
       const Quaternion q = Xo.R().convertRotationToQuaternion();

@@ -48,6 +48,15 @@ BalancePoint static_balancing_point(const Eigen::Vector3d& p_WCom, double robot_
 BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
                                      std::span<const HandForce> hands, double g = kStandardGravity_mps2);
 
+/// The same with the rate of the robot's angular momentum about its CoM, Ldot (world),
+/// which the point-mass model leaves out (the arms' swing, the trunk's rotation). From the
+/// moment balance about the CoM, L' = (p - c) x F_feet + sum (p_i - c) x (-f_i) with no
+/// horizontal moment at p, it enters as
+///   x_z -= L'_y / F_z,   y_z += L'_x / F_z,   F_z = M (g + a_z) + sum f_i^z.
+BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom,
+                                     const Eigen::Vector3d& Ldot_W, double robot_mass_kg, std::span<const HandForce> hands,
+                                     double g = kStandardGravity_mps2);
+
 /// The paper's eqs. (4)-(5) exactly as printed, solved for p_s (for comparison only).
 BalancePoint static_balancing_point_as_printed(const Eigen::Vector3d& p_WCom, double robot_mass_kg,
                                                std::span<const HandForce> hands, double g = kStandardGravity_mps2);

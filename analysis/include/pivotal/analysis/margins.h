@@ -124,6 +124,7 @@ FrictionVerdict friction_verdict(const std::vector<double>& t_s, const std::vect
 struct MarginsSummary {
   MarginsSeries series;
   bool has_pose = false, has_floor_force = false, has_zmp = false;
+  bool has_angular_momentum = false;  // com_Lx, com_Ly, com_Lz: the dynamic point includes its rate
   std::size_t samples = 0;
   std::size_t samples_outside = 0;          // margin < 0, or no balancing point, or no support
   std::size_t samples_without_support = 0;

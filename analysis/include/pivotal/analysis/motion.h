@@ -67,6 +67,7 @@ ObjectMotion object_motion_half(const models::Trace& trace, int parity, const Mo
 /// sway over +-0.05 s, where the object's +-0.4 s quartic would smooth it away.
 struct PointAcceleration {
   std::vector<Eigen::Vector3d> a;
+  std::vector<Eigen::Vector3d> v;  // the fit's first derivative (the rate of what was logged)
   std::vector<bool> valid;
 };
 PointAcceleration point_acceleration(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,

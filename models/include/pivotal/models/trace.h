@@ -23,6 +23,8 @@ inline const std::vector<std::string> kRobotComColumns = {"com_x", "com_y", "com
 inline const std::vector<std::string> kFootColumns = {"lf_x", "lf_y", "lf_yaw", "lf_contact",
                                                       "rf_x", "rf_y", "rf_yaw", "rf_contact"};
 inline const std::vector<std::string> kZmpColumns = {"zmp_x", "zmp_y"};
+// The robot's angular momentum about its CoM, world (kg m^2/s): optional, a simulator's.
+inline const std::vector<std::string> kAngularMomentumColumns = {"com_Lx", "com_Ly", "com_Lz"};
 
 // A logged quaternion is a unit quaternion if | |q| - 1 | is within this: logs print
 // 4 or more significant digits (error below 1e-4) and consumers renormalise; anything
