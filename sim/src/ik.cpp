@@ -214,28 +214,11 @@ Eigen::Isometry3d to_eigen(const Transform& X) {
 }
 
 Eigen::Vector3d SimbodyKinematics::com_W() const {
-  const World& w = ik_.world();
-  const SimTK::State& s = ik_.state();
-  Vec3 com(0);
-  double M = 0.0;
-  for (MobilizedBodyIndex b(1); b < w.matter.getNumBodies(); ++b) {
-    if (b == w.box) continue;
-    const MobilizedBody& mb = w.matter.getMobilizedBody(b);
-    const double m = mb.getBodyMass(s);
-    com += m * mb.findStationLocationInGround(s, mb.getBodyMassCenterStation(s));
-    M += m;
-  }
-  com /= M;
-  return {com[0], com[1], com[2]};
+  const Vec3 c = ik_.world().robot_com(ik_.state());
+  return {c[0], c[1], c[2]};
 }
 
-double SimbodyKinematics::mass_kg() const {
-  const World& w = ik_.world();
-  double M = 0.0;
-  for (MobilizedBodyIndex b(1); b < w.matter.getNumBodies(); ++b)
-    if (b != w.box) M += w.matter.getMobilizedBody(b).getBodyMass(ik_.state());
-  return M;
-}
+double SimbodyKinematics::mass_kg() const { return ik_.world().robot_mass_kg(ik_.state()); }
 
 double SimbodyKinematics::solve(const control::IkTargets& t, int iterations) {
   const auto v3 = [](const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); };

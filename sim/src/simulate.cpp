@@ -87,17 +87,7 @@ struct Recorder {
     row.clear();
     row.push_back(s.getTime());
     sensed.t_s = s.getTime();
-    // The robot's centre of mass (the box is a body of the same system: left out).
-    Vec3 com(0);
-    double mass = 0.0;
-    for (MobilizedBodyIndex b(1); b < w.matter.getNumBodies(); ++b) {
-      if (with_box && b == w.box) continue;
-      const MobilizedBody& mb = w.matter.getMobilizedBody(b);
-      const double m = mb.getBodyMass(s);
-      com += m * mb.findStationLocationInGround(s, mb.getBodyMassCenterStation(s));
-      mass += m;
-    }
-    com /= mass;
+    const Vec3 com = w.robot_com(s);
     row.insert(row.end(), {com[0], com[1], com[2]});
     const auto floor = w.contact->read_floor(s);
     const auto& points = w.contact->floor_points();

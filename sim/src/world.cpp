@@ -202,6 +202,26 @@ void World::build_box(const Scenario& sc, const WorldOptions& o) {
   contact->set_box(box, simtk(sc.object.size_m));
 }
 
+Vec3 World::robot_com(const State& s) const {
+  Vec3 com(0);
+  double M = 0.0;
+  for (MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+    if (box.isValid() && b == box) continue;
+    const MobilizedBody& mb = matter.getMobilizedBody(b);
+    const double m = mb.getBodyMass(s);
+    com += m * mb.findStationLocationInGround(s, mb.getBodyMassCenterStation(s));
+    M += m;
+  }
+  return com / M;
+}
+
+double World::robot_mass_kg(const State& s) const {
+  double M = 0.0;
+  for (MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
+    if (!(box.isValid() && b == box)) M += matter.getMobilizedBody(b).getBodyMass(s);
+  return M;
+}
+
 Transform World::link_in_ground(const State& s, int link) const {
   return matter.getMobilizedBody(link_body[static_cast<std::size_t>(link)]).getBodyTransform(s) *
          X_BL[static_cast<std::size_t>(link)];

@@ -92,6 +92,11 @@ class World {
   void set_box(SimTK::State& s, const SimTK::Transform& X_GO) const;
   std::vector<double> joint_angles(const SimTK::State& s) const;
   std::vector<double> joint_speeds(const SimTK::State& s) const;
+  /// The robot's centre of mass in ground (the box, a body of the same system, left out);
+  /// the state realised to Position.
+  SimTK::Vec3 robot_com(const SimTK::State& s) const;
+  /// The robot's mass (the box left out); the state realised to Instance.
+  double robot_mass_kg(const SimTK::State& s) const;
 
  private:
   void build_robot(const WorldOptions& o);
