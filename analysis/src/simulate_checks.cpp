@@ -77,34 +77,34 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   for (std::size_t h = 0; h < 2; ++h)
     f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand keeps its grip", f.grip_min_N[h], R::AtLeast,
                                   kMinGrip_N, "N", "least normal force on its face during the sequence"));
-  const bool lifted = [&] {
-    if (t.find("fo_fz") < 0) return false;
+  // The floor's force on the object over the sequence, scanned once: whether it ever lets
+  // go (the slip check's detail says so) and for how long (the next check).
+  const bool has_floor_force = t.find("fo_fz") >= 0 && i0 < n;
+  bool lifted = false;
+  if (has_floor_force) {
     const auto& fz = t.column("fo_fz");
-    for (std::size_t i = i0; i < n && ts[i] <= r.sequence_start_s + plan.duration_s; ++i)
-      if (fz[i] <= kLiftOff_N) return true;
-    return false;
-  }();
+    const double t_end = r.sequence_start_s + plan.duration_s;
+    for (std::size_t i = i0; i < n && ts[i] <= t_end; ++i) {
+      if (fz[i] > kLiftOff_N) continue;
+      lifted = true;
+      if (i == i0) continue;
+      f.airborne_s += ts[i] - ts[i - 1];
+      if (f.first_airborne_t_s < 0) f.first_airborne_t_s = ts[i];
+    }
+  }
   f.checks.push_back(make_check("object does not slip on the floor", f.max_vertex_slip_m, R::AtMost, kMaxVertexSlip_m, "m",
                                 "largest drift of the pivot vertex during its step: step " + std::to_string(f.slip_step) +
                                     " at t = " + std::to_string(f.t_max_slip_s) + " s" +
                                     (lifted ? " (the box was lifted off the floor: see 'object stays on the floor'; a lifted box "
                                               "drifts without sliding)"
                                             : "")));
-  if (t.find("fo_fz") >= 0 && i0 < n) {
-    const auto& fz = t.column("fo_fz");
-    const double t_end = r.sequence_start_s + plan.duration_s;
-    for (std::size_t i = i0 + 1; i < n && ts[i] <= t_end; ++i)
-      if (fz[i] <= kLiftOff_N) {
-        f.airborne_s += ts[i] - ts[i - 1];
-        if (f.first_airborne_t_s < 0) f.first_airborne_t_s = ts[i];
-      }
+  if (has_floor_force)
     f.checks.push_back(make_check(
         "object stays on the floor", f.airborne_s, R::AtMost, kMaxAirborne_s, "s",
         std::string("time in the sequence with the floor's normal force on the object <= 0.5 N") +
             (f.first_airborne_t_s >= 0 ? ", first at t = " + std::to_string(f.first_airborne_t_s) + " s (the hands carry the box)" : "") +
             "; the pivot vertex rose at most " + std::to_string(f.max_vertex_lift_m * 1000) + " mm above the floor (step " +
             std::to_string(f.lift_step) + ", t = " + std::to_string(f.t_max_lift_s) + " s)"));
-  }
   // The margins' checks of the same trace, friction included: the same verdict as `pivotal
   // margins trace.csv` (the grip is judged once it presses, so the hands closing on the
   // faces before the sequence are not a slip).
