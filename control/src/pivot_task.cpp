@@ -79,7 +79,8 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
   PIVOTAL_DEMAND_MSG(plan_.t_s.size() >= 2, "a plan has at least two samples");
   t_plan0_ = o_.approach_s + o_.close_s + o_.settle_s;
   depth_m_ = {-o_.pre_grasp_m, -o_.pre_grasp_m};
-  com_ref_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
+  centre_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
+  com_ref_ = centre_;
   p_s_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   phase_start_s_.fill(std::numeric_limits<double>::quiet_NaN());
 }
@@ -110,12 +111,7 @@ IkTargets PivotTask::targets_at(double t) const {
     (h == kRight ? tg.p_WRH : tg.p_WLH) = p + depth_m_[h] * n;
     (h == kRight ? tg.n_RH_W : tg.n_LH_W) = n;
   }
-  // Balance in tracking mode: the CoM held over the soles' midpoint. The paper's law
-  // (move the CoM so that the static balancing point, hand forces included, stays
-  // centred) is force feedback: with both hands position-controlled on a stiff grip it
-  // closes a loop of gain ~ z_hand k_t / W (0.62 m x 8e4 N/m / 569 N = 87 per metre of
-  // hand slip) and, in simulation, throws the robot over within a second of the grip.
-  // It belongs with the force-controlled grip (eq. 1), not here.
+  // The CoM where the balance puts it (balance.h), or over the soles' midpoint without it.
   tg.p_WCom_xy = com_ref_;
   return tg;
 }
@@ -166,11 +162,10 @@ JointCommands PivotTask::step(const Sensors& s) {
   phase_ = next;
 
   // Balance on the forces just filtered and the hands and CoM as last commanded.
-  const Eigen::Vector2d centre = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
   const std::array<HandReading, 2> hands{HandReading{p_W_hand_ref_[kRight], filtered_[kRight]},
                                          HandReading{p_W_hand_ref_[kLeft], filtered_[kLeft]}};
   if (o_.balance) {
-    com_ref_ = balance_.step(kin_.com_W(), hands, centre);
+    com_ref_ = balance_.step(kin_.com_W(), hands, centre_);
     p_s_ = balance_.balancing_point();
   } else {
     p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace

@@ -36,8 +36,10 @@
 
 namespace pivotal::analysis {
 
-inline constexpr double kPaperSimulatedDisplacementX_m = 0.073;  // "displaced by 0.073 m in the x direction"
-inline constexpr double kPaperHardwareDisplacementX_m = 0.06;    // "around 0.06 m" on HRP-2
+// The paper's figures (Yoshida et al. 2006), the plan's report's too: "displaced by
+// 0.073 m in the x direction" (simulation, Fig. 8), "around 0.06 m" on HRP-2.
+inline constexpr double kPaperSimulatedDisplacementX_m = 0.073;
+inline constexpr double kPaperHardwareDisplacementX_m = 0.06;
 inline constexpr double kPaperWaistShiftX_m = 0.015;             // Fig. 10: "shift along x axis of 0.015 m"
 inline constexpr double kPaperStepLength_m = 0.05;               // "steps forward by 50 mm"
 // The settled grip: the mean over this long before the sequence starts.

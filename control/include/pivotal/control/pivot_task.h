@@ -99,6 +99,7 @@ class PivotTask : public Controller {
   std::array<double, 2> closed_depth_m_{};  // where each hand stopped closing
   std::array<ImpedanceGrip, 2> grip_;
   BalanceLaw balance_;
+  Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();  // the soles' midpoint, where the balance puts p_s
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_s_ = Eigen::Vector2d::Zero();  // the controller's balancing point (trace ps_ctrl_*)
   std::array<bool, 2> closed_{false, false};
