@@ -84,25 +84,25 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   ScratchDir d;
   const auto out = d.path() / "o";
   const auto r = run_pivotal({"run", "--out", out.string()});
-  // The floor contact reaches its friction cone in step 4 (README): a failed check of the
-  // simulate stage, so the run fails, and says so first.
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  // Every stage passes (issue 11, acceptance 1): the robot stays up, the vertex slides under
+  // 1 mm, every contact stays inside its friction cone, the margin is positive.
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(files_in(out), (std::vector<std::string>{"margins.csv", "plan.csv", "report.html", "residuals.csv",
                                                       "summary.json", "trace.csv"}));
   const auto s = summary_of(out);
   expect_common_summary_keys(s, "run");
   EXPECT_EQ(s["scenario"], "paper");
-  EXPECT_FALSE(s["passed"].get<bool>());
+  EXPECT_TRUE(s["passed"].get<bool>());
   for (const char* k : {"plan", "simulate", "identify"}) {
     EXPECT_TRUE(s["stages"][k]["ran"].get<bool>()) << k;
     for (const char* key : {"ran", "passed", "files"}) EXPECT_TRUE(s["stages"][k].contains(key)) << k << " " << key;
   }
   EXPECT_TRUE(s["stages"]["plan"]["passed"].get<bool>());
   EXPECT_EQ(s["stages"]["plan"]["files"], nlohmann::json::array({"plan.csv"}));
-  EXPECT_FALSE(s["stages"]["simulate"]["passed"].get<bool>());
-  EXPECT_EQ(s["stages"]["simulate"]["why"], "check failed: margins: floor friction at the object's contact");
+  for (const char* k : {"plan", "simulate", "identify"}) EXPECT_TRUE(s["stages"][k]["passed"].get<bool>()) << k;
+  for (const auto& c : s["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c.dump();
   EXPECT_EQ(s["stages_not_built"], nlohmann::json::array({"validate"}));
-  EXPECT_NE(r.err.find("pivotal run: stage simulate failed: check failed: margins: floor friction"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pivotal run: paper: passed"), std::string::npos) << r.err;
   // The plan stage is the plan command's (closed form checked in Independent/Sequences).
   EXPECT_NEAR(s["plan"]["object"]["displacement_m"][0].get<double>(), 0.0906, 1e-4);
   // `run` carries the simulate keys of SPEC.md at its top level.
@@ -305,9 +305,8 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   testing::ScratchDir d;
   const auto out = d.path() / "sim";
   const auto r = testing::run_pivotal({"simulate", "paper", "--out", out.string()});
-  // Exit 1: the floor contact reaches its friction cone in step 4 (README); the vertex
-  // drifts under 1 mm (the impedance grip holds 25 N), so only the friction check fails.
-  ASSERT_EQ(r.exit_code, 1) << r.err;
+  // Exit 0: every check passes; the vertex drifts under 1 mm (the impedance grip holds 25 N).
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("real time"), std::string::npos) << "progress on stderr";
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   EXPECT_EQ(s["command"], "simulate");
@@ -315,7 +314,8 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   std::vector<std::string> failed;
   for (const auto& c : s["checks"])
     if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
-  EXPECT_EQ(failed, (std::vector<std::string>{"margins: floor friction at the object's contact"}));
+  EXPECT_EQ(failed, std::vector<std::string>{});
+  EXPECT_TRUE(s["stepping"].is_null()) << "the paper's Figs. 7-10 run does not step";
   for (const char* k : {"displacement_m", "planned_displacement_m"}) ASSERT_EQ(s["object"][k].size(), 2u);
   for (const char* k : {"mean", "min", "max"}) ASSERT_EQ(s["grasp"]["force_N"][k].size(), 2u);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "waist_shift_m"}) EXPECT_TRUE(s["balance"].contains(k));
@@ -419,6 +419,63 @@ TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
     EXPECT_GE(tr.rows(), 1u);
     EXPECT_TRUE(std::filesystem::exists(out / "report.html"));
   }
+}
+
+// Issue 11, acceptance 6: two cycles with D = 50 mm. The robot steps by D after each
+// half cycle (the plan's four robot steps: 8 foot steps), stays up, lands each sole where it
+// was sent and keeps its hands on their faces. Measured 2026-12-15: placement within 6.3 mm,
+// hands within 3.3 mm, least stability margin while stepping 44 mm; the run exits 1 on
+// contacts touching their friction cones for 35-135 ms while the robot stands on one foot
+// (the hands take part of its balance) and the box's floor force dipping for 50 ms.
+TEST(CliSimulate, TwoCyclesWalkTheBoxWithTheHandsOnIt) {
+  constexpr double kFootPlacement_m = 0.01;   // the check's own limit (simulate_checks.h)
+  constexpr double kHandsOnFaces_m = 0.01;    // the issue's figure
+  constexpr double kPlanAgreement_m = 0.03;   // as for the paper run
+  testing::ScratchDir d;
+  const auto sc = d.write("two.yaml", "version: 1\nname: two-cycles\npivot: {cycles: 2, stepping: true}\n");
+  const auto out = d.path() / "sim";
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  std::vector<std::string> failed;
+  for (const auto& c : s["checks"])
+    if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
+  EXPECT_EQ(failed, (std::vector<std::string>{"object stays on the floor", "margins: grip friction: right hand",
+                                              "margins: grip friction: left hand", "margins: floor friction at the object's contact"}));
+  const auto& st = s["stepping"];
+  ASSERT_TRUE(st.is_object()) << s.dump();
+  EXPECT_EQ(st["count"].get<int>(), 8);
+  int left = 0;
+  for (const auto& f : st["steps"]) {
+    left += f["foot"] == "left";
+    EXPECT_NEAR(std::hypot(f["planned_m"][0].get<double>(), f["planned_m"][1].get<double>()), 0.05, 1e-9);
+    EXPECT_EQ(f["min_swing_fz_N"].get<double>(), 0.0) << "the swing sole leaves the floor";
+  }
+  EXPECT_EQ(left, 4);
+  EXPECT_LT(st["max_placement_error_m"].get<double>(), kFootPlacement_m);
+  for (int h = 0; h < 2; ++h) EXPECT_LT(st["hand_drift_on_face_m"][h].get<double>(), kHandsOnFaces_m) << h;
+  EXPECT_GT(st["min_margin_m"].get<double>(), 0.0);
+  for (const char* c : {"robot steps where it was sent", "hands stay on the object while stepping", "robot stays up"}) {
+    bool found = false;
+    for (const auto& k : s["checks"])
+      if (k["name"] == c) {
+        found = true;
+        EXPECT_TRUE(k["passed"].get<bool>()) << c;
+      }
+    EXPECT_TRUE(found) << c;
+  }
+  EXPECT_TRUE(s["phases"].contains("step"));
+  const double dx = s["object"]["displacement_m"][0].get<double>() - s["object"]["planned_displacement_m"][0].get<double>();
+  EXPECT_LT(std::abs(dx), kPlanAgreement_m);
+  // The trace's plan clock stops while the robot steps.
+  const auto tr = models::read_trace_file(out / "trace.csv");
+  const auto& pt = tr.column("plan_t");
+  const auto& ph = tr.column("phase");
+  for (std::size_t i = 1; i < tr.rows(); ++i)
+    if (ph[i] == 5.0 && ph[i - 1] == 5.0) {
+      ASSERT_EQ(pt[i], pt[i - 1]) << i;
+    }
 }
 
 }  // namespace

@@ -371,5 +371,127 @@ TEST(BalanceLaw, KeepsItsReferenceWithinTheLargestOffsetWhateverTheForces) {
   EXPECT_THROW(BalanceLaw{o}, InputError);
 }
 
+// An ideal whole-body IK: it puts every target where it is asked; the CoM is the CoM target.
+class IdealKinematics : public WholeBodyKinematics {
+ public:
+  double solve(const IkTargets& t, int) override {
+    last = t;
+    com_ = Eigen::Vector3d(t.p_WCom_xy.x(), t.p_WCom_xy.y(), 0.7);
+    return 0.0;
+  }
+  std::vector<double> joint_angles() const override { return {}; }
+  Eigen::Isometry3d base() const override { return Eigen::Isometry3d::Identity(); }
+  Eigen::Vector3d com_W() const override { return com_; }
+  double mass_kg() const override { return 58.0; }
+  IkTargets last;
+
+ private:
+  Eigen::Vector3d com_ = Eigen::Vector3d(0.0, 0.0, 0.7);
+};
+
+// A plant that feels nothing: the task's schedule and targets alone.
+class NumbPlant : public Plant {
+ public:
+  explicit NumbPlant(IdealKinematics& kin) : kin_(kin) {}
+  double time_s() const override { return t_s_; }
+  Sensors sense() override {
+    Sensors s;
+    s.t_s = t_s_;
+    return s;
+  }
+  void actuate(const JointCommands&) override {}
+  void advance_to(double t_s) override { t_s_ = t_s; }
+  void record(const std::vector<double>& signals) override { log.push_back({t_s_, kin_.last, signals.back()}); }
+  struct Row {
+    double t_s;
+    IkTargets targets;
+    double phase;
+  };
+  std::vector<Row> log;
+
+ private:
+  IdealKinematics& kin_;
+  double t_s_ = 0.0;
+};
+
+// Stepping (the paper's Fig. 11) against its closed form: at each of the plan's robot steps
+// the plan's clock stops for 2 Ts + sqrt(2) Ts + 2 Tw; the CoM goes over the right sole, the
+// left sole moves D along the object's motion (lifted by the step height at mid-swing), the
+// CoM goes over it, the right sole follows, the CoM returns to the soles' middle; the hands'
+// targets stand still meanwhile.
+TEST(PivotTask, StepsByDAtThePlansRobotStepsWithTheCoMOverTheStanceSole) {
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Plan plan = models::plan_pivot(sc);
+  ASSERT_EQ(plan.robot_steps.size(), 2u);  // after steps 3 and 6 (planner_test)
+  PivotTaskOptions o;
+  o.balance = false;                  // the CoM target is the soles' middle between steps
+  o.impedance_hand = {false, false};  // a numb plant: eq. (1) would push on without end
+  o.stepping = true;
+  o.step_length_m = 0.05;
+  constexpr double kSole_y = 0.095;
+  constexpr double kRmcSettled_m = 1e-3;  // k = 20/s: e^{-20 t} of 0.1 m after 0.5 s is 5e-6 m; the quintic's lag below 1 mm
+  Eigen::Isometry3d L = Eigen::Isometry3d::Identity(), R = Eigen::Isometry3d::Identity();
+  L.translation() = Eigen::Vector3d(0.0, kSole_y, 0.0);
+  R.translation() = Eigen::Vector3d(0.0, -kSole_y, 0.0);
+  IdealKinematics kin;
+  PivotTask task(plan, L, R, kin, o);
+  NumbPlant plant(kin);
+  ClosedLoopOptions lo;
+  lo.period_s = o.period_s;
+  lo.end_s = task.end_s();
+  ASSERT_FALSE(run_closed_loop(plant, task, lo).failed);
+
+  const double Ts = o.step_shift_s, Tm = std::sqrt(2.0) * Ts, Tw = o.step_swing_s, pause = 2 * Ts + Tm + 2 * Tw;
+  const double seq0 = task.sequence_start_s();
+  const auto& tl = task.timeline();
+  ASSERT_EQ(tl.pauses.size(), 2u);
+  EXPECT_NEAR(tl.pauses[0].plan_t_s, 5.0, kRoundOff);
+  EXPECT_NEAR(tl.pauses[0].duration_s, pause, kRoundOff);
+  EXPECT_NEAR(task.end_s(), seq0 + plan.duration_s + 2 * pause + o.hold_after_s, kRoundOff);
+  const auto& ph = task.phase_start_s();
+  EXPECT_NEAR(ph[static_cast<std::size_t>(Phase::Step)], seq0 + 5.0, o.period_s + kRoundOff);
+  EXPECT_NEAR(ph[static_cast<std::size_t>(Phase::Hold)], seq0 + plan.duration_s + 2 * pause, o.period_s + kRoundOff);
+  ASSERT_EQ(task.foot_steps().size(), 4u);
+
+  const auto row_at = [&](double t) -> const NumbPlant::Row& {
+    for (const auto& r : plant.log)
+      if (r.t_s >= t - 1e-9) return r;
+    return plant.log.back();
+  };
+  Eigen::Vector2d total = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Eigen::Vector2d d = o.step_length_m * plan.robot_steps[k].object_moved_m.normalized();
+    const double a = tl.pause_start_s(k);
+    const Eigen::Vector3d L0 = row_at(a).targets.X_WLS.translation(), R0 = row_at(a).targets.X_WRS.translation();
+    // The CoM over the right sole while the left swings; the left sole lifted at mid-swing.
+    const auto& mid_left = row_at(a + Ts + 0.5 * Tw);
+    EXPECT_NEAR((mid_left.targets.p_WCom_xy - R0.head<2>()).norm(), 0.0, kRmcSettled_m) << k;
+    EXPECT_NEAR(mid_left.targets.X_WLS.translation().z() - L0.z(), o.step_height_m, 1e-3) << k;
+    EXPECT_EQ(mid_left.phase, static_cast<double>(Phase::Step));
+    // The left sole has landed D on, and the CoM is over it while the right swings.
+    const auto& mid_right = row_at(a + Ts + Tm + 1.5 * Tw);
+    const Eigen::Vector3d L1 = mid_right.targets.X_WLS.translation();
+    EXPECT_NEAR((L1 - L0).head<2>().x(), d.x(), kRoundOff) << k;
+    EXPECT_NEAR((L1 - L0).head<2>().y(), d.y(), kRoundOff) << k;
+    EXPECT_NEAR(L1.z(), L0.z(), kRoundOff);
+    EXPECT_NEAR((mid_right.targets.p_WCom_xy - L1.head<2>()).norm(), 0.0, kRmcSettled_m) << k;
+    // Both soles D on once the pause ends; the CoM back between them.
+    const auto& after = row_at(a + pause);
+    const Eigen::Vector3d R1 = after.targets.X_WRS.translation();
+    EXPECT_NEAR((R1 - R0).head<2>().x(), d.x(), kRoundOff) << k;
+    EXPECT_NEAR((R1 - R0).head<2>().y(), d.y(), kRoundOff) << k;
+    EXPECT_NEAR((after.targets.p_WCom_xy - 0.5 * (R1 + L1).head<2>()).norm(), 0.0, kRmcSettled_m) << k;
+    // The hands' targets stand still through the pause (the plan's clock stopped, nothing felt).
+    for (double u : {0.1, 0.5 * pause, pause - 0.1}) {
+      EXPECT_LT((row_at(a + u).targets.p_WRH - row_at(a).targets.p_WRH).norm(), kRoundOff) << k << " " << u;
+      EXPECT_LT((row_at(a + u).targets.p_WLH - row_at(a).targets.p_WLH).norm(), kRoundOff) << k << " " << u;
+    }
+    total += d;
+  }
+  const IkTargets& end = plant.log.back().targets;
+  EXPECT_NEAR((end.X_WLS.translation().head<2>() - Eigen::Vector2d(0.0, kSole_y) - total).norm(), 0.0, kRoundOff);
+  EXPECT_NEAR((end.X_WRS.translation().head<2>() - Eigen::Vector2d(0.0, -kSole_y) - total).norm(), 0.0, kRoundOff);
+}
+
 }  // namespace
 }  // namespace pivotal::control

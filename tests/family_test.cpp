@@ -135,8 +135,10 @@ TEST_P(Box, SimulateThenIdentify) {
   // The simulation runs to the end without a fall. With the paper's grip (the right hand
   // impedance-controlled, eq. 1; the left in position) the pivot vertex of five boxes
   // slides on the floor: those exit 1 with exactly the two floor-slip checks failed, and
-  // the hands lift three of them (boxes 01, 02, 08: 2-3.5 kg) off the floor for 0.3-2.3 s
-  // (measured 2026-12-15); the other three pass.
+  // the hands lift two of them (boxes 01, 02: 2-2.5 kg) off the floor for 0.3-2.3 s
+  // (measured 2026-12-15; the lift guard, pivot_task.h, lowers the hands but not fast
+  // enough for those); box_08 (3.5 kg) stays on the floor, its left hand at its friction
+  // cone instead; the other three pass.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
   const bool slides = box != "box_03" && box != "box_05" && box != "box_07";
@@ -149,8 +151,8 @@ TEST_P(Box, SimulateThenIdentify) {
   const std::vector<std::string> floor_slip = {"object does not slip on the floor",
                                                "margins: floor friction at the object's contact"};
   std::vector<std::string> expected_failed = slides ? floor_slip : std::vector<std::string>{};
-  if (box == "box_01" || box == "box_02" || box == "box_08")
-    expected_failed.insert(expected_failed.begin() + 1, "object stays on the floor");
+  if (box == "box_01" || box == "box_02") expected_failed.insert(expected_failed.begin() + 1, "object stays on the floor");
+  if (box == "box_08") expected_failed.insert(expected_failed.begin() + 1, "margins: grip friction: left hand");
   EXPECT_EQ(failed, expected_failed);
   const fs::path full_trace = dir / "sim" / "trace.csv";
 

@@ -388,54 +388,45 @@ std::map<std::string, bool> verdicts(const nlohmann::json& summary) {
 
 // One test, so that the paper is simulated once (~10 s): the clean trace, the same trace
 // with wrist-sensor noise, and the simulate command's own verdict on it.
-TEST(MarginsPaperTrace, OnlyTheFloorContactReachesItsConeAndNoiseMovesItsMarginByNoise) {
-  // Interval ends are pinned to two control periods (10 ms): the slide's onset moves with
-  // the integrator's rounding, not by whole periods.
-  constexpr double kIntervalEnd_s = 0.010;
+TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNoise) {
   // Noise on the forces of a real robot's wrist sensors, per component (the figure).
   constexpr double kWristNoise_N = 0.5;
   testing::ScratchDir d;
   const auto sim = d.path() / "sim";
   const auto trace = sim / "trace.csv";
   const auto r = testing::run_pivotal({"simulate", "paper", "--out", sim.string()});
-  ASSERT_EQ(r.exit_code, 1) << r.err;  // the floor contact reaches its friction cone in step 4
+  ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // The clean trace: the hands grip (their force stays inside the cone once they press);
-  // in step 4 the floor contact is at its friction cone once, for 0.125 s: the floor
-  // normal force falls to 10 N while it takes the 6 N by which the position-controlled
-  // left hand pushes less than the impedance-controlled right one.
+  // in step 4 the floor contact comes closest to its cone, at t = 9.14 s, when the floor
+  // normal force falls as it takes the few newtons by which the position-controlled left
+  // hand pushes less than the impedance-controlled right one. Before the lift guard
+  // (pivot_task.h) lowered the hands there by under 1 mm, it reached the cone for 0.125 s
+  // (9.115-9.24 s, 0.61 N).
   const auto clean = testing::run_pivotal({"margins", trace.string(), "--out", (d.path() / "clean").string()});
-  EXPECT_EQ(clean.exit_code, 1) << clean.err;
+  EXPECT_EQ(clean.exit_code, 0) << clean.err;
   const nlohmann::json s = summary_at(d.path() / "clean");
   const std::map<std::string, bool> expected = {
       {"balance: static balancing point inside the support polygon", true},
       {"support: a sole in contact at every sample", true},
       {"grip friction: right hand", true},
       {"grip friction: left hand", true},
-      {"floor friction at the object's contact", false}};
+      {"floor friction at the object's contact", true}};
   EXPECT_EQ(verdicts(s), expected);
   const auto& floor = s["friction"]["floor"];
-  ASSERT_EQ(floor["intervals"].size(), 1u) << floor.dump();
-  const std::array<std::array<double, 2>, 1> slides = {{{9.115, 9.240}}};
-  for (std::size_t k = 0; k < slides.size(); ++k) {
-    EXPECT_NEAR(floor["intervals"][k]["t_start_s"].get<double>(), slides[k][0], kIntervalEnd_s) << k;
-    EXPECT_NEAR(floor["intervals"][k]["t_end_s"].get<double>(), slides[k][1], kIntervalEnd_s) << k;
-  }
-  EXPECT_NEAR(floor["at_cone_s"].get<double>(), 0.125, 2 * kIntervalEnd_s);
+  EXPECT_EQ(floor["intervals"].size(), 0u) << floor.dump();
+  EXPECT_EQ(floor["at_cone_s"].get<double>(), 0.0);
   const auto& fc = check_named(s, "floor friction at the object's contact");
   EXPECT_EQ(fc["unit"], "s");
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
-  const std::string detail = fc["detail"];
-  EXPECT_EQ(detail.rfind("at the friction cone (sliding) for ", 0), 0u) << detail;
-  EXPECT_NE(detail.find("(1 interval; longest "), std::string::npos) << detail;
-  EXPECT_NE(detail.find(trace.string() + " line "), std::string::npos) << detail;
-  EXPECT_EQ(detail.find("e-16"), std::string::npos) << detail;  // no rounding-level number
-  // The least margins stay in the summary: the floor's 0.61 N (within the 1 N at which a
-  // contact counts as at its cone: the vertex drifts 0.7 mm, it does not slide away), and
-  // the right grip's least once it presses, 2.89 N. Pinned to 0.01 N, the rounding of the
-  // integrator's path over 14.5 s (measured 2026-12-15).
+  // The least margins stay in the summary: the floor's 1.39 N at t = 9.14 s (just outside
+  // the 1 N at which a contact counts as at its cone), and the right grip's least once it
+  // presses, 2.89 N. Pinned to 0.01 N, the rounding of the integrator's path over 14.5 s
+  // (measured 2026-12-15).
   constexpr double kMarginPin_N = 0.01;
-  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 0.61, kMarginPin_N);
+  constexpr double kTimePin_s = 0.010;  // two control periods
+  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.39, kMarginPin_N);
+  EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.14, kTimePin_s);
   EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 2.89, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
 
@@ -472,7 +463,7 @@ TEST(MarginsPaperTrace, OnlyTheFloorContactReachesItsConeAndNoiseMovesItsMarginB
   EXPECT_EQ(nr.exit_code, 0) << nr.err;
   const nlohmann::json ns = summary_at(d.path() / "noisy");
   // The contacts the clean trace keeps well inside their cones stay there; the floor
-  // contact, 0.61 N from its cone at the closest, is within the noise of it: its verdict may
+  // contact, 1.39 N from its cone at the closest, is within the noise of it: its verdict may
   // flip, but its least margin moves by no more than
   // the noise does (3 sigma of the 0.5 N on each of its three components: 2.6 N).
   auto noisy_verdicts = verdicts(ns);

@@ -50,7 +50,7 @@ models::Trace trace_of(const models::Plan& plan, const Perturbation& p) {
 TEST(PaperFigures, ThePlanAsATraceHasNothingToAttribute) {
   const models::Scenario& sc = models::paper_scenario();
   const models::Plan plan = models::plan_pivot(sc);
-  const PaperFigures f = paper_figures(sc, plan, trace_of(plan, {}), MarginsSummary{}, kSequenceStart_s);
+  const PaperFigures f = paper_figures(sc, plan, trace_of(plan, {}), MarginsSummary{}, models::PlanTimeline{kSequenceStart_s, {}});
   ASSERT_TRUE(f.valid) << f.why_not;
   const auto& d = f.displacement;
   EXPECT_NEAR((d.simulated_m - plan.displacement_m).norm(), 0.0, kExact_m);
@@ -71,7 +71,7 @@ TEST(PaperFigures, ABoxSlidingDuringAStepIsAttributedToTheVertexAndAHandsDriftIs
   p.sliding_step = 2;                                   // the rotation about near-right
   p.slide_W = Eigen::Vector3d(0.004, -0.003, 0.0);      // 5 mm on the floor
   p.right_hand_drift_O = Eigen::Vector3d(0.002, 0.0, -0.0015);  // 2.5 mm in the face's plane
-  const PaperFigures f = paper_figures(sc, plan, trace_of(plan, p), MarginsSummary{}, kSequenceStart_s);
+  const PaperFigures f = paper_figures(sc, plan, trace_of(plan, p), MarginsSummary{}, models::PlanTimeline{kSequenceStart_s, {}});
   ASSERT_TRUE(f.valid) << f.why_not;
   const auto& d = f.displacement;
   const Eigen::Vector2d slide = p.slide_W.head<2>();
@@ -90,7 +90,7 @@ TEST(PaperFigures, ATraceWithoutAPoseIsNotJudged) {
   t.add_column("t");
   t.append_row(std::vector<double>{0.0});
   const models::Scenario& sc = models::paper_scenario();
-  const PaperFigures f = paper_figures(sc, models::plan_pivot(sc), t, MarginsSummary{}, kSequenceStart_s);
+  const PaperFigures f = paper_figures(sc, models::plan_pivot(sc), t, MarginsSummary{}, models::PlanTimeline{kSequenceStart_s, {}});
   EXPECT_FALSE(f.valid);
   EXPECT_FALSE(f.why_not.empty());
 }

@@ -313,5 +313,34 @@ TEST(Planner, RobotStepsOnceTheObjectHasMovedD) {
   EXPECT_NEAR(plan.robot_steps[0].object_moved_m.norm(), 0.0914, 1e-4);
 }
 
+// The plan's clock in a run's, against hand-computed times: the sequence at 3.5 s, a 2 s
+// pause at plan time 5 and a 1 s pause at plan time 10 (the plan's end).
+TEST(PlanTimeline, StopsThePlansClockForEachPause) {
+  constexpr double kExact = 1e-12;
+  const PlanTimeline tl{3.5, {{5.0, 2.0}, {10.0, 1.0}}};
+  EXPECT_NEAR(tl.run_time(0.0, true), 3.5, kExact);
+  EXPECT_NEAR(tl.run_time(5.0, false), 8.5, kExact);   // a step ending at 5 ends before the pause
+  EXPECT_NEAR(tl.run_time(5.0, true), 10.5, kExact);   // one starting at 5 starts after it
+  EXPECT_NEAR(tl.run_time(7.0, false), 12.5, kExact);
+  EXPECT_NEAR(tl.run_time(10.0, false), 15.5, kExact);
+  EXPECT_NEAR(tl.run_time(10.0, true), 16.5, kExact);
+  EXPECT_NEAR(tl.plan_time(2.0), -1.5, kExact);        // before the sequence
+  EXPECT_NEAR(tl.plan_time(8.0), 4.5, kExact);
+  EXPECT_NEAR(tl.plan_time(9.7), 5.0, kExact);         // inside the first pause: frozen
+  EXPECT_NEAR(tl.plan_time(12.5), 7.0, kExact);
+  EXPECT_NEAR(tl.plan_time(16.0), 10.0, kExact);       // inside the last
+  EXPECT_NEAR(tl.plan_time(17.0), 10.5, kExact);
+  EXPECT_EQ(tl.pause_at(8.5), -1);                     // pauses are (start, end]
+  EXPECT_EQ(tl.pause_at(8.6), 0);
+  EXPECT_EQ(tl.pause_at(10.5), 0);
+  EXPECT_EQ(tl.pause_at(10.6), -1);
+  EXPECT_EQ(tl.pause_at(16.0), 1);
+  EXPECT_NEAR(tl.pause_start_s(1), 15.5, kExact);
+  EXPECT_NEAR(tl.total_pause_s(), 3.0, kExact);
+  // Round trip wherever the clock runs.
+  for (double tau : {0.3, 4.9, 5.1, 9.9})
+    EXPECT_NEAR(tl.plan_time(tl.run_time(tau, true)), tau, kExact) << tau;
+}
+
 }  // namespace
 }  // namespace pivotal::models

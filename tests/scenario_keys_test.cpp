@@ -1,5 +1,5 @@
 // Scenario keys whose behaviour is not built yet are honoured or refused, never dropped
-// silently: control.balance and pivot.step_threshold_m are listed (summary.json "ignored_inputs", stderr warning) when
+// silently: control.balance is listed (summary.json "ignored_inputs", stderr warning) when
 // set to a value other than the paper's; robot.mass_kg and robot.sole_m overrides are
 // refused by a simulation (exit 2, file:line and key).
 #include <gtest/gtest.h>
@@ -36,9 +36,9 @@ TEST(ScenarioKeys, UnbuiltKeysSetOffThePapersValueAreListedWithTheirLines) {
     EXPECT_FALSE(in.why.empty());
     got[in.key] = {in.line, in.value};
   }
-  // The impedance keys are honoured (the grip, eq. 1, is in the loop): not listed.
-  const std::map<std::string, std::pair<int, std::string>> expected = {{"pivot.step_threshold_m", {9, "0.1"}},
-                                                                       {"control.balance", {11, "false"}}};
+  // The impedance keys are honoured (the grip, eq. 1, is in the loop), and so is the step
+  // length D (pivot.step_threshold_m: the robot steps by it): not listed.
+  const std::map<std::string, std::pair<int, std::string>> expected = {{"control.balance", {11, "false"}}};
   EXPECT_EQ(got, expected);
 }
 
@@ -80,13 +80,30 @@ TEST(ScenarioKeys, SimulateWarnsAndListsEveryIgnoredKey) {
   const auto out = d.path() / "o";
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  for (const char* k : {":9: 'pivot.step_threshold_m' = 0.1 is ignored", ":11: 'control.balance' = false is ignored"})
-    EXPECT_NE(r.err.find("pivotal: warning: " + sc.string() + k), std::string::npos) << k << "\n" << r.err;
+  EXPECT_NE(r.err.find("pivotal: warning: " + sc.string() + ":11: 'control.balance' = false is ignored"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("grasp.impedance"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("step_threshold_m"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   std::set<std::string> keys;
   for (const auto& in : s.at("ignored_inputs")) keys.insert(in.at("key").get<std::string>());
-  EXPECT_EQ(keys, (std::set<std::string>{"pivot.step_threshold_m", "control.balance"}));
+  EXPECT_EQ(keys, (std::set<std::string>{"control.balance"}));
+}
+
+// A step longer than the simulated robot's legs allow is refused before simulating, and
+// pivot.stepping is a boolean.
+TEST(ScenarioKeys, ASimulationRefusesAStepLongerThanTheLegsAllow) {
+  const Scenario sc = parse_scenario("version: 1\npivot:\n  stepping: true\n  step_threshold_m: 0.5\n", "far.yaml");
+  try {
+    check_simulation_inputs(sc);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_NE(std::string(e.what()).find("far.yaml:4: 'pivot.step_threshold_m': the simulated robot steps by D"), std::string::npos)
+        << e.what();
+  }
+  // Without stepping, D is the plan's threshold alone.
+  EXPECT_NO_THROW(check_simulation_inputs(parse_scenario("version: 1\npivot: {stepping: false, step_threshold_m: 0.5}\n", "ok.yaml")));
+  EXPECT_THROW(parse_scenario("version: 1\npivot: {stepping: 3}\n", "b.yaml"), InputError);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R
 }  // namespace
 
 PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan, const models::Trace& t,
-                           const MarginsSummary& m, double seq0) {
+                           const MarginsSummary& m, const models::PlanTimeline& tl) {
+  const double seq0 = tl.sequence_start_s;
   PaperFigures f;
   f.grip_desired_N = sc.grasp.impedance.force_N;
   for (const char* c : {"t", "rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "lf_x", "lf_y", "rf_x", "rf_y", "waist_x"})
@@ -44,7 +45,10 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   const Eigen::Vector3d c_O = sc.object.p_OOcm_O;
   const auto com = [&](std::size_t i) -> Eigen::Vector3d { return pose.p_WO(i) + pose.R_WO(i) * c_O; };
   const std::size_t i_seq = row_at(ts, seq0);
-  const std::size_t i_end_plan = row_at(ts, seq0 + plan.duration_s);
+  const std::size_t i_end_plan = row_at(ts, tl.run_time(plan.duration_s, false));  // the plan's last motion ends
+  const std::size_t i_after = row_at(ts, tl.run_time(plan.duration_s, true));      // and any step after it
+  // A row of the sequence's motion: the plan's clock running (the robot not stepping).
+  const auto in_sequence = [&](std::size_t i) { return i >= i_seq && i <= i_end_plan && tl.pause_at(ts[i]) < 0; };
 
   // ---- displacement, step by step ----
   DisplacementAttribution& d = f.displacement;
@@ -54,7 +58,7 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     StepAttribution a;
     a.step = st.index;
     a.type = std::string(models::to_string(st.step.type));
-    const std::size_t i0 = row_at(ts, seq0 + st.t_start_s), i1 = row_at(ts, seq0 + st.t_end_s);
+    const std::size_t i0 = row_at(ts, tl.run_time(st.t_start_s, true)), i1 = row_at(ts, tl.run_time(st.t_end_s, false));
     const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
     const Eigen::Matrix3d R0 = pose.R_WO(i0), R1 = pose.R_WO(i1);
     const Eigen::Vector3d c0 = com(i0), c1 = com(i1), v0 = pose.p_WO(i0) + R0 * v_O, v1 = pose.p_WO(i1) + R1 * v_O;
@@ -75,9 +79,10 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     d.vertex_m += a.vertex_m;
     d.steps.push_back(a);
   }
-  // Outside the steps: from the start to the sequence, and from its end on (the plan holds
-  // the object still there).
-  d.outside_steps_m = (com(i_seq) - com(0) + com(n - 1) - com(i_end_plan)).head<2>();
+  // Outside the steps: from the start to the sequence, while the robot steps, and from its
+  // end on (the plan holds the object still there): all but the steps' own motion.
+  d.outside_steps_m = d.simulated_m;
+  for (const StepAttribution& a : d.steps) d.outside_steps_m -= a.simulated_m;
   d.unexplained_m = (d.simulated_m - d.planned_m) - (d.rotation_m + d.start_pose_m + d.vertex_m + d.outside_steps_m);
   // Each hand on its face, in the object frame: its largest drift from where it was at the
   // sequence's start, during the sequence. The palm frame when the trace has it (a hand's
@@ -96,6 +101,7 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     const Eigen::Vector3d o0 = in_O(i_seq);
     double worst = 0.0;
     for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
+      if (!in_sequence(i)) continue;
       const Eigen::Vector3d e = in_O(i) - o0;
       worst = std::max(worst, std::hypot(e.x(), e.z()));  // in the face's plane (the side faces are y_O = const)
     }
@@ -108,7 +114,7 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   const Eigen::Vector2d c_start = com(0).head<2>(), cp_start = plan.p_WOcm.front().head<2>();
   for (std::size_t i = 0; i < n; ++i) {
     f.simulated_com_m[i] = com(i).head<2>() - c_start;
-    const double tau = std::clamp(ts[i] - seq0, 0.0, plan.t_s.back());
+    const double tau = std::clamp(tl.plan_time(ts[i]), 0.0, plan.t_s.back());
     std::size_t k = static_cast<std::size_t>(std::upper_bound(plan.t_s.begin(), plan.t_s.end(), tau) - plan.t_s.begin());
     k = std::clamp<std::size_t>(k, 1, plan.t_s.size() - 1);
     const double a = (tau - plan.t_s[k - 1]) / (plan.t_s[k] - plan.t_s[k - 1]);
@@ -123,8 +129,8 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     for (std::size_t i = 0; i < n && i < g.size(); ++i) {
       if (std::isnan(g[i])) continue;
       if (ts[i] >= seq0 - kSettledWindow_s && ts[i] < seq0) s += g[i], ++ns;
-      if (i >= i_seq && i <= i_end_plan) lo = std::min(lo, g[i]), hi = std::max(hi, g[i]), sum += g[i], ++nq;
-      if (i > i_end_plan) after += g[i], ++na;
+      if (in_sequence(i)) lo = std::min(lo, g[i]), hi = std::max(hi, g[i]), sum += g[i], ++nq;
+      if (i > i_after) after += g[i], ++na;
     }
     f.grip.settled_N[h] = ns ? s / static_cast<double>(ns) : kNaN;
     f.grip.min_N[h] = nq ? lo : kNaN;
@@ -142,15 +148,21 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     f.ps_x_at_start_m = m.series.p_s[i_seq].x() - centre_x(i_seq);
     f.ps_x_max_m = -std::numeric_limits<double>::infinity();
     double sum = 0;
+    std::size_t k = 0;
     for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
+      if (!in_sequence(i)) continue;
       const double e = m.series.p_s[i].x() - centre_x(i);
       f.ps_x_max_m = std::max(f.ps_x_max_m, e);
-      sum += e;
+      sum += e, ++k;
     }
-    f.ps_x_mean_m = sum / static_cast<double>(i_end_plan - i_seq + 1);
+    f.ps_x_mean_m = k ? sum / static_cast<double>(k) : kNaN;
   }
-  for (std::size_t i = i_seq; i <= i_end_plan; ++i)
-    if (std::abs(wx[i] - wx[i_seq]) > std::abs(f.waist_shift_x_m)) f.waist_shift_x_m = wx[i] - wx[i_seq];
+  // The waist relative to the soles' centre (the robot may have stepped since).
+  for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
+    if (!in_sequence(i)) continue;
+    const double e = (wx[i] - centre_x(i)) - (wx[i_seq] - centre_x(i_seq));
+    if (std::abs(e) > std::abs(f.waist_shift_x_m)) f.waist_shift_x_m = e;
+  }
 
   // ---- eqs. 4-5 against the simulated CoP ----
   if (m.series.cop.size() == n && m.series.p_s.size() == n && m.series.p_s_printed.size() == n) {
@@ -162,15 +174,15 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
         f.quasi_static_derived_max_m = std::max(f.quasi_static_derived_max_m, dd);
         f.quasi_static_printed_max_m = std::max(f.quasi_static_printed_max_m, dp);
       }
-      if (i >= i_seq && i <= i_end_plan) ssd += dd * dd, ssp += dp * dp, ++k;
+      if (in_sequence(i)) ssd += dd * dd, ssp += dp * dp, ++k;
     }
     f.sequence_derived_rms_m = k ? std::sqrt(ssd / static_cast<double>(k)) : kNaN;
     f.sequence_printed_rms_m = k ? std::sqrt(ssp / static_cast<double>(k)) : kNaN;
   }
   if (t.find("phase") >= 0 && m.series.cop.size() == n && m.series.p_dyn.size() == n) {
-    static const char* kNames[] = {"approach", "close", "settle", "sequence", "hold"};
+    static const char* kNames[] = {"approach", "close", "settle", "sequence", "hold", "step"};
     const auto& ph = t.column("phase");
-    for (int p = 0; p < 5; ++p) {
+    for (int p = 0; p < 6; ++p) {
       PaperFigures::PhaseBalance b;
       b.phase = kNames[p];
       double ss = 0, sd = 0;

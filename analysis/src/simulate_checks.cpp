@@ -53,7 +53,8 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
       const auto at = [&](std::size_t i) { return on_floor(*pose, i, v_O); };
-      const double a = r.sequence_start_s + st.t_start_s, b = r.sequence_start_s + st.t_end_s;
+      const models::PlanTimeline tl = r.timeline();
+      const double a = tl.run_time(st.t_start_s, true), b = tl.run_time(st.t_end_s, false);
       const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), a) - ts.begin());
       if (k0 >= n) break;
       const Eigen::Vector2d v0 = at(k0);
@@ -83,7 +84,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   bool lifted = false;
   if (has_floor_force) {
     const auto& fz = t.column("fo_fz");
-    const double t_end = r.sequence_start_s + plan.duration_s;
+    const double t_end = r.timeline().run_time(plan.duration_s, true);
     for (std::size_t i = i0; i < n && ts[i] <= t_end; ++i) {
       if (fz[i] > kLiftOff_N) continue;
       lifted = true;
@@ -113,7 +114,70 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     k.name = "margins: " + c.name;
     f.checks.push_back(k);
   }
-  f.paper = paper_figures(sc, plan, t, m, r.sequence_start_s);
+  // The robot's steps.
+  if (!r.foot_steps.empty() && has_pose) {
+    SteppingFigures& sf = f.stepping;
+    const auto row = [&](double tq) {
+      return std::min<std::size_t>(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tq - 1e-9) - ts.begin()), n - 1);
+    };
+    const bool soles = t.find("lf_x") >= 0 && t.find("rf_x") >= 0 && t.find("lf_fz") >= 0 && t.find("rf_fz") >= 0;
+    for (const auto& fs : r.foot_steps) {
+      SteppingFigures::Step st;
+      st.foot = fs.foot;
+      st.t_start_s = fs.t_start_s;
+      st.t_end_s = fs.t_end_s;
+      st.planned_m = (fs.to_W - fs.from_W).head<2>();
+      if (soles) {
+        const std::string p = fs.foot == "left" ? "lf_" : "rf_";
+        const auto& x = t.column(p + "x");
+        const auto& y = t.column(p + "y");
+        const auto& fz = t.column(p + "fz");
+        const std::size_t i0 = row(fs.t_start_s), i1 = row(fs.t_end_s);
+        st.simulated_m = Eigen::Vector2d(x[i1] - x[i0], y[i1] - y[i0]);
+        st.placement_error_m = (st.simulated_m - st.planned_m).norm();
+        st.min_swing_fz_N = std::numeric_limits<double>::infinity();
+        for (std::size_t i = row(fs.t_start_s + 0.4 * (fs.t_end_s - fs.t_start_s)); i <= row(fs.t_start_s + 0.6 * (fs.t_end_s - fs.t_start_s)); ++i)
+          st.min_swing_fz_N = std::min(st.min_swing_fz_N, fz[i]);
+      }
+      sf.max_placement_error_m = std::max(sf.max_placement_error_m, st.placement_error_m);
+      sf.steps.push_back(st);
+    }
+    // The hands on their faces over each pause, in the object frame (the palm frames when logged).
+    const models::PlanTimeline tl = r.timeline();
+    const bool palms = t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0;
+    for (std::size_t k = 0; k < tl.pauses.size(); ++k) {
+      const double a = tl.pause_start_s(k), b = a + tl.pauses[k].duration_s;
+      sf.time_stepping_s += tl.pauses[k].duration_s;
+      const std::size_t i0 = row(a), i1 = row(b);
+      for (std::size_t h = 0; h < 2; ++h) {
+        const std::string p = std::string(h == 0 ? "rh_" : "lh_") + (palms ? "palm_" : "");
+        if (t.find(p + "x") < 0) continue;
+        const auto& x = t.column(p + "x");
+        const auto& y = t.column(p + "y");
+        const auto& z = t.column(p + "z");
+        const auto in_O = [&](std::size_t i) -> Eigen::Vector3d {
+          return pose->R_WO(i).transpose() * (Eigen::Vector3d(x[i], y[i], z[i]) - pose->p_WO(i));
+        };
+        const Eigen::Vector3d o0 = in_O(i0);
+        for (std::size_t i = i0; i <= i1; ++i) {
+          const Eigen::Vector3d e = in_O(i) - o0;
+          sf.hand_drift_on_face_m[h] = std::max(sf.hand_drift_on_face_m[h], std::hypot(e.x(), e.z()));
+        }
+      }
+      for (std::size_t i = i0; i <= i1 && i < m.series.margin_m.size(); ++i)
+        if (!std::isnan(m.series.margin_m[i]) && !(sf.min_margin_m <= m.series.margin_m[i])) sf.min_margin_m = m.series.margin_m[i];
+    }
+    f.checks.push_back(make_check("robot steps where it was sent", sf.max_placement_error_m, R::AtMost, kMaxFootPlacementError_m,
+                                  "m",
+                                  std::to_string(sf.steps.size()) +
+                                      " foot steps; the largest |landed - commanded| sole displacement on the floor"));
+    const double drift = std::max(sf.hand_drift_on_face_m[0], sf.hand_drift_on_face_m[1]);
+    f.checks.push_back(make_check("hands stay on the object while stepping", drift, R::AtMost, kMaxHandDriftWhileStepping_m, "m",
+                                  "the hands' largest drift on their faces (object frame) while the robot steps: right " +
+                                      std::to_string(sf.hand_drift_on_face_m[0] * 1000) + " mm, left " +
+                                      std::to_string(sf.hand_drift_on_face_m[1] * 1000) + " mm"));
+  }
+  f.paper = paper_figures(sc, plan, t, m, r.timeline());
   return f;
 }
 

@@ -28,6 +28,8 @@ pivot:
     - {type: incline_back, vertex: near-left,                    angle_deg:   5, duration_s: 1}
   cycles: 1
   step_threshold_m: 0.05      # D = 50 mm
+  stepping: false             # true: the robot steps by D where the plan says (Fig. 11; cycles > 1 need it). The
+                              # paper's Figs. 7-10 are the manipulation alone, its Fig. 11 a separate stepping run
 control:
   period_s: 0.005             # force sensors sampled every 5 ms
   force_filter_samples: 20    # "an average value of the last 20 samplings"

@@ -168,4 +168,42 @@ Trace plan_trace(const Plan& plan) {
   return tr;
 }
 
+double PlanTimeline::run_time(double tau, bool after_pauses) const {
+  double t = sequence_start_s + tau;
+  for (const PlanPause& p : pauses)
+    if (p.plan_t_s < tau || (after_pauses && p.plan_t_s == tau)) t += p.duration_s;
+  return t;
+}
+
+double PlanTimeline::plan_time(double t) const {
+  double tau = t - sequence_start_s;
+  for (const PlanPause& p : pauses) {
+    if (tau <= p.plan_t_s) break;
+    tau = std::max(p.plan_t_s, tau - p.duration_s);  // inside the pause: frozen at its plan time
+  }
+  return tau;
+}
+
+double PlanTimeline::pause_start_s(std::size_t k) const { return run_time(pauses.at(k).plan_t_s, false) + [&] {
+    double before = 0.0;  // pauses at the same plan time before this one
+    for (std::size_t j = 0; j < k; ++j)
+      if (pauses[j].plan_t_s == pauses[k].plan_t_s) before += pauses[j].duration_s;
+    return before;
+  }();
+}
+
+int PlanTimeline::pause_at(double t) const {
+  for (std::size_t k = 0; k < pauses.size(); ++k) {
+    const double a = pause_start_s(k);
+    if (t > a && t <= a + pauses[k].duration_s) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+double PlanTimeline::total_pause_s() const {
+  double s = 0.0;
+  for (const PlanPause& p : pauses) s += p.duration_s;
+  return s;
+}
+
 }  // namespace pivotal::models

@@ -335,7 +335,8 @@ class Reader {
   }
 
   void pivot(const YAML::Node& n, PivotSequence& p) {
-    auto k = keys(n, "pivot", {"steps", "cycles", "step_threshold_m"});
+    auto k = keys(n, "pivot", {"steps", "cycles", "step_threshold_m", "stepping"});
+    if (k.count("stepping")) p.stepping = boolean(k["stepping"], "pivot.stepping");
     if (k.count("cycles")) p.cycles = static_cast<int>(integer(k["cycles"], "pivot.cycles", 1, kMaxCycles));
     if (k.count("step_threshold_m"))
       p.step_threshold_m = positive(k["step_threshold_m"], "pivot.step_threshold_m", "distance in metres");
@@ -504,13 +505,12 @@ std::string value_text(double v) {
 }  // namespace
 
 // Per key, honoured or not, and why. The impedance grip (eq. 1: grasp.impedance.hand,
-// mass_kg, damping_Ns_per_m, both_hands) is in the loop. Not yet: the hand-force balance
-// (control.balance: the law is built, control/balance.h, but not in the simulated loop) and
-// the robot's stepping (pivot.step_threshold_m). A simulated run with another value is
-// still the run a user wants to see, so these are not refused: they are listed in
+// mass_kg, damping_Ns_per_m, both_hands) and the stepping (pivot.stepping,
+// step_threshold_m) are in the loop. Not yet: the hand-force balance (control.balance: the
+// law is built, control/balance.h, but not in the simulated loop). A simulated run with
+// another value is still the run a user wants to see, so it is not refused: it is listed in
 // summary.json "ignored_inputs" and warned on stderr, and the run goes on. The paper's
-// values (the defaults) are what the simulation stands in for and are not listed. The plan
-// honours step_threshold_m (its robot_steps): only the simulation ignores it.
+// values (the defaults) are what the simulation stands in for and are not listed.
 std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
   const Scenario& paper = paper_scenario();
   std::vector<IgnoredInput> out;
@@ -521,9 +521,6 @@ std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
   if (sc.control.balance != paper.control.balance)
     add("control.balance", sc.control.balance ? "true" : "false",
         "the paper's hand-force balance is not in the simulated loop yet (the law is built and tested, control/balance.h; in the loop it lets the hands lift the box off its pivot, see README): the CoM is held over the soles' midpoint either way");
-  if (sc.pivot.step_threshold_m != paper.pivot.step_threshold_m)
-    add("pivot.step_threshold_m", value_text(sc.pivot.step_threshold_m),
-        "the simulated robot does not step yet (the plan lists where it would: robot_steps)");
   return out;
 }
 
@@ -538,6 +535,14 @@ void check_simulation_inputs(const Scenario& sc) {
                      std::string("'") + key + "': the simulation's robot is its URDF, found an override " + found +
                          " (expected no override when simulating; it is for analysing a log of another robot)");
   };
+  // The simulated robot steps by D: a step longer than its legs allow is not a run.
+  constexpr double kMaxStep_m = 0.3;
+  if (sc.pivot.stepping && sc.pivot.step_threshold_m > kMaxStep_m) {
+    const auto it = sc.key_lines.find("pivot.step_threshold_m");
+    throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
+                     "'pivot.step_threshold_m': the simulated robot steps by D, found " + value_text(sc.pivot.step_threshold_m) +
+                         " m (expected at most 0.3 m, or pivot.stepping: false)");
+  }
   if (sc.key_lines.count("robot.mass_kg")) {
     const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
     if (sc.robot.mass_kg != model.mass_kg) refuse("robot.mass_kg", value_text(sc.robot.mass_kg) + " kg");

@@ -17,7 +17,7 @@ nlohmann::json both(const std::array<double, 2>& a) { return nlohmann::json::arr
 
 // summary.json "paper": each of the paper's figures beside the simulation's, with the
 // definition used (analysis/paper_figures.h).
-nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop) {
+nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop, const analysis::SteppingFigures& st) {
   if (!p.valid) return {{"why_not", p.why_not}};
   nlohmann::json j;
   const auto& d = p.displacement;
@@ -98,10 +98,40 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
       {"definition", "|p - CoP of the simulated sole forces| per phase of the trace's phase column: p the static balancing point "
                      "(derived eqs. 4-5) and the dynamic one (the same balance with the robot CoM's acceleration and the rate "
                      "of its angular momentum about the CoM, each from a local quadratic over +-50 ms)"}};
-  j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
-                   {"simulated", nullptr},
-                   {"why", "the simulated robot does not step yet (resolved momentum stepping is not built)"}};
+  if (st.steps.empty())
+    j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
+                     {"simulated", nullptr},
+                     {"why", "the robot did not step (pivot.stepping false, or the object never moved D)"}};
+  else {
+    nlohmann::json lengths = nlohmann::json::array();
+    for (const auto& s : st.steps) lengths.push_back(json_number(s.simulated_m.norm()));
+    j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
+                     {"simulated_steps_m", lengths},
+                     {"hand_drift_on_face_m", both(st.hand_drift_on_face_m)},
+                     {"definition", "each foot step's sole displacement on the floor (the paper: 'steps forward by 50 mm using "
+                                    "alternative foot movements, by keeping the hand on the object', Fig. 11); the hands' "
+                                    "largest drift on their faces while stepping [right, left]"}};
+  }
   return j;
+}
+
+nlohmann::json stepping_block(const analysis::SteppingFigures& st) {
+  if (st.steps.empty()) return nullptr;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& s : st.steps)
+    steps.push_back({{"foot", s.foot},
+                     {"t_start_s", s.t_start_s},
+                     {"t_end_s", s.t_end_s},
+                     {"planned_m", xy(s.planned_m)},
+                     {"simulated_m", xy(s.simulated_m)},
+                     {"placement_error_m", json_number(s.placement_error_m)},
+                     {"min_swing_fz_N", json_number(s.min_swing_fz_N)}});
+  return {{"steps", steps},
+          {"count", st.steps.size()},
+          {"time_stepping_s", st.time_stepping_s},
+          {"max_placement_error_m", json_number(st.max_placement_error_m)},
+          {"hand_drift_on_face_m", both(st.hand_drift_on_face_m)},
+          {"min_margin_m", json_number(st.min_margin_m)}};
 }
 
 nlohmann::json simulate_summary(const models::Scenario& sc, const sim::SimulationResult& r,
@@ -150,7 +180,8 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
     ignored.push_back({{"key", in.key}, {"file", in.file}, {"line", in.line}, {"value", in.value}, {"why", in.why}});
   s["ignored_inputs"] = ignored;
   if (!r.warnings.empty()) s["warnings"] = r.warnings;
-  s["paper"] = paper_block(f.paper, r.balance_in_loop);
+  s["stepping"] = stepping_block(f.stepping);
+  s["paper"] = paper_block(f.paper, r.balance_in_loop, f.stepping);
   return s;
 }
 

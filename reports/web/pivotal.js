@@ -246,7 +246,7 @@
     const S = summary, o = S.object, g = S.grasp.force_N, b = S.balance, p = S.performance, ts = data.sim_series;
     const pair = a => `${fixed(a[0], 1)} / ${fixed(a[1], 1)}`;
     section("Simulation",
-      el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces and closes its hands until each feels the grip force; from then on the impedance-controlled hand (eq. 1, grasp.impedance.hand; both with grasp.impedance.both_hands) holds f_d on its wrist sensor's filtered force, the other holds its closing depth. After the settle time it tracks the planner's hand trajectories; the CoM is held over the soles (the paper's hand-force balance and stepping are not in the loop yet). Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
+      el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces and closes its hands until each feels the grip force; from then on the impedance-controlled hand (eq. 1, grasp.impedance.hand; both with grasp.impedance.both_hands) holds f_d on its wrist sensor's filtered force, the other holds its closing depth. After the settle time it tracks the planner's hand trajectories; the CoM is held over the soles (the paper's hand-force balance is not in the loop yet), and both hands are lowered while they carry more than half the box's weight. With pivot.stepping the robot steps by D where the plan says (phase 'step'), the plan's clock stopped meanwhile. Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
       table(["quantity", "value"], [
         ["object CoM displacement on the floor, simulated (m)", `(${fixed(o.displacement_m[0])}, ${fixed(o.displacement_m[1])})`],
         ["the same, planned (m)", `(${fixed(o.planned_displacement_m[0])}, ${fixed(o.planned_displacement_m[1])})`],
@@ -286,7 +286,9 @@
           ["p_s − simulated CoP over the sequence, rms (m)", "", `${fixed(P.eqs_4_5_against_cop_m.sequence_derived_rms)} derived, ${fixed(P.eqs_4_5_against_cop_m.sequence_printed_rms)} as printed`, "the sequence is not quasi-static"],
           ...Object.entries(P.balancing_point_against_cop_by_phase_m.phases).map(([ph, v]) =>
             [`balancing point − simulated CoP, ${ph}: rms / max (mm)`, "", `static ${fixed(v.static_rms * 1000, 1)} / ${fixed(v.static_max * 1000, 1)}, dynamic ${fixed(v.dynamic_rms * 1000, 1)} / ${fixed(v.dynamic_max * 1000, 1)}`, "dynamic: with the robot CoM's acceleration"]),
-          ["stepping (m)", `steps ${fixed(P.stepping.paper_step_m, 2)} forward`, "—", P.stepping.why],
+          P.stepping.simulated_steps_m
+            ? ["stepping: each foot step (m)", `steps ${fixed(P.stepping.paper_step_m, 2)} forward`, P.stepping.simulated_steps_m.map(v => fixed(v, 3)).join(", "), `hands' drift on their faces while stepping ${fixed(P.stepping.hand_drift_on_face_m[0] * 1000, 1)} / ${fixed(P.stepping.hand_drift_on_face_m[1] * 1000, 1)} mm`]
+            : ["stepping (m)", `steps ${fixed(P.stepping.paper_step_m, 2)} forward`, "—", P.stepping.why],
         ]));
     }
     checks();

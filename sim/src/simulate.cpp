@@ -350,6 +350,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     // The CoM is held over the soles' midpoint, as in tracking mode.
     po.balance = false;
     po_balance = po.balance;
+    po.stepping = sc.pivot.stepping;
+    po.step_length_m = sc.pivot.step_threshold_m;
+    po.object_weight_N = sc.object.mass_kg * pivotal::kStandardGravity_mps2;
     po.impedance_hand = {im.both_hands || im.hand == models::Hand::Right, im.both_hands || im.hand == models::Hand::Left};
     task = std::make_unique<control::PivotTask>(plan, to_eigen(X_lsole0), to_eigen(X_rsole0), *kinematics, po);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
@@ -379,6 +382,11 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   so.max_steps_per_period = sc.simulation.max_steps_per_period;
   so.end_s = opt.duration_s > 0 ? opt.duration_s : pivot ? task->end_s() : 10.0;
   res.grasp_start_s = pivot ? task->sequence_start_s() : 0.0;
+  if (pivot) {
+    res.timeline = task->timeline();
+    for (const auto& f : task->foot_steps())
+      res.foot_steps.push_back({f.foot == control::kLeft ? "left" : "right", f.t_start_s, f.t_end_s, f.from_W, f.to_W});
+  }
   SimbodyPlant plant(w, s, so, rec, commanded_base_z);
   control::ClosedLoopOptions lo;
   lo.period_s = so.period_s;

@@ -98,8 +98,9 @@ struct PaperFigures {
 };
 
 /// The figures of a simulated run (its trace, the plan it tracked, its margins), the
-/// sequence starting at sequence_start_s.
+/// plan's clock in the trace's time by timeline (the sequence's start, the steps' pauses;
+/// the figures "during the sequence" leave the pauses out).
 PaperFigures paper_figures(const models::Scenario& scenario, const models::Plan& plan, const models::Trace& trace,
-                           const MarginsSummary& margins, double sequence_start_s);
+                           const MarginsSummary& margins, const models::PlanTimeline& timeline);
 
 }  // namespace pivotal::analysis

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,32 @@ struct SimulationOutcome {
   bool failed = false;          // the integrator gave up
   std::string failure;
   double sequence_start_s = 0.0;  // plan t = 0 in the trace's time
+  std::vector<models::PlanPause> pauses;  // where the plan's clock stopped (the robot stepping)
+  // The foot steps the controller commanded: foot, when, and the sole's start and end.
+  struct FootStep {
+    std::string foot;  // "left" | "right"
+    double t_start_s = 0.0, t_end_s = 0.0;
+    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
+  };
+  std::vector<FootStep> foot_steps;
+  models::PlanTimeline timeline() const { return {sequence_start_s, pauses}; }
+};
+
+/// The robot's steps as the trace shows them (a foot step's sole from the trace's lf_*/rf_*
+/// columns, the hands on their faces from the palm frames or the hands' points).
+struct SteppingFigures {
+  struct Step {
+    std::string foot;
+    double t_start_s = 0.0, t_end_s = 0.0;
+    Eigen::Vector2d planned_m = Eigen::Vector2d::Zero(), simulated_m = Eigen::Vector2d::Zero();  // sole on the floor, end - start
+    double placement_error_m = 0.0;  // |where the sole ended - where it was sent|, on the floor
+    double min_swing_fz_N = 0.0;      // the swing sole's least floor force mid-swing (0: it lifted)
+  };
+  std::vector<Step> steps;
+  double max_placement_error_m = 0.0;
+  std::array<double, 2> hand_drift_on_face_m{};  // right, left: largest drift in O over the steps' pauses
+  double min_margin_m = std::numeric_limits<double>::quiet_NaN();  // the least stability margin while stepping
+  double time_stepping_s = 0.0;
 };
 
 /// What a simulated run amounts to, from its trace (m: the margins of that trace).
@@ -48,6 +75,7 @@ struct SimulateFigures {
   double first_airborne_t_s = -1.0;
   std::vector<Check> checks;
   PaperFigures paper;  // the paper's figures beside the run's (paper_figures.h)
+  SteppingFigures stepping;  // empty when the robot did not step
 };
 
 // Tolerances of the checks, each with its reason:
@@ -66,6 +94,12 @@ inline constexpr double kLiftOff_N = 0.5;
 inline constexpr double kMaxAirborne_s = 0.02;
 // A hand whose normal force falls below this has let go of its face.
 inline constexpr double kMinGrip_N = 1.0;
+// Stepping. A sole lands within 1 cm of where it was sent (the servos track the IK to a
+// few mm; more is a slide on touch-down or a foot that could not reach), and the hands stay
+// within 1 cm of their points on the faces while the robot steps (the figure: the
+// hands "kept on the object"; the grip's pad is 3 cm across).
+inline constexpr double kMaxFootPlacementError_m = 0.01;
+inline constexpr double kMaxHandDriftWhileStepping_m = 0.01;
 
 /// The figures and checks of a simulated run from its trace; m = compute_margins(trace, scenario).
 SimulateFigures simulate_figures(const models::Scenario& scenario, const models::Plan& plan, const models::Trace& trace,

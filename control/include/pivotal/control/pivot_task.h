@@ -11,12 +11,26 @@
 //   sequence  the plan's hand trajectories, tracked by the whole-body IK (the impedance
 //             hands' depths along their faces' normals on top), with the CoM held over the
 //             soles' midpoint or, with balance, where balance.h puts it;
+//   step      at each of the plan's robot steps (models::RobotStepEvent: the object has
+//             moved D since the robot last stepped), with stepping on: the plan's clock
+//             stops (the hands stay on their contact points, the grip law runs on) and the
+//             robot steps by step_length_m toward the object's motion, one foot then the
+//             other, the leading foot alternating from one step to the next (the paper's
+//             Fig. 11: the CoM onto the right foot, the left foot forward, then the same
+//             for the right). The CoM follows the paper's resolved momentum law (Kajita et
+//             al. 2003), P = k M (p~ - p), towards waypoints over the stance foot: p~ moves
+//             on the quintic step profile over step_shift_s, and the reference p obeys
+//             p' = k (p~ - p). Whole-body IK does not put its CoM where it is asked (the
+//             hands and the posture pull it: 25-50 mm on the paper task), so the IK target
+//             carries an integral of the IK's own CoM error (kinematic, no dynamics in that
+//             loop): the CoM moves by the waypoints' offsets from where it stood;
 //   hold      the plan's last pose, for hold_after_s.
-// Stepping (the robot's feet) comes with the next issue.
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "pivotal/control/balance.h"
 #include "pivotal/control/controller.h"
@@ -27,8 +41,8 @@
 
 namespace pivotal::control {
 
-enum class Phase { Approach = 0, Close = 1, Settle = 2, Sequence = 3, Hold = 4 };
-inline constexpr std::size_t kPhaseCount = 5;
+enum class Phase { Approach = 0, Close = 1, Settle = 2, Sequence = 3, Hold = 4, Step = 5 };
+inline constexpr std::size_t kPhaseCount = 6;
 const char* to_string(Phase p);
 
 struct PivotTaskOptions {
@@ -59,6 +73,41 @@ struct PivotTaskOptions {
   // is held over the midpoint. balance_law.robot_mass_kg is the kinematics' mass.
   bool balance = true;
   BalanceOptions balance_law;
+  // Stepping (scenario pivot.stepping, pivot.step_threshold_m): at each of the plan's
+  // robot steps, each foot moves step_length_m along the object's motion since the last.
+  bool stepping = false;
+  double step_length_m = 0.05;    // D
+  // The CoM from the soles' middle onto a foot (quintic; foot to foot takes sqrt 2 longer):
+  // the ZMP leads the CoM by z a / g, 5.77 d z / (g T^2) at the profile's peak, 24 mm for
+  // d = 0.095 m, z = 0.8 m, T = 1.4 s (the sole's half-width is 69 mm).
+  double step_shift_s = 1.4;
+  double step_swing_s = 1.0;      // a foot's lift, travel and set-down
+  double step_height_m = 0.03;    // the swing foot's clearance at mid-swing
+  double rmc_gain_per_s = 20.0;   // k in P = k M (p~ - p): 50 ms behind the waypoints' profile
+  double ik_com_integral_s = 0.05;  // the IK CoM error's integral time (kinematic loop, one GN step per tick)
+  double ik_com_max_correction_m = 0.1;
+  // The floor carries the object (its weight on the pivot vertex, as the plan and eqs. 2-3
+  // assume): when the wrist sensors say the hands carry more than (1 - min_floor_share) of
+  // its weight (object_weight_N, the scenario's), both hands are lowered together at
+  // lift_guard_gain per newton of excess; below, they return to their targets over
+  // lift_guard_return_s. Why: the hands' height is set by the arms' compliance to within
+  // a centimetre, and against a floor the vertical load sharing is ill-conditioned (the
+  // hands' vertical stiffness, ~1e4 N/m, takes the whole weight of a 3 kg box for 3 mm):
+  // after a step the hands were measured carrying all of it, the vertex off the floor.
+  // Loop: the hands' vertical stiffness k times the gain, 1e4 x 1e-3 = 10 /s, against the
+  // 20-sample filter's 47.5 ms delay (0.48 rad there): phase margin ~60 deg. 0: off.
+  double object_weight_N = 0.0;
+  double min_floor_share = 0.5;
+  double lift_guard_gain_m_per_Ns = 1.0e-3;
+  double lift_guard_return_s = 2.0;
+  double lift_guard_max_m = 0.03;
+  // While the robot steps the object stands still, and each hand is compliant along the
+  // vertical: its height follows its vertical force's change since the step began
+  // (admittance, the same gain as the lift guard's), so that the body's motion under the
+  // fixed hand targets does not load the faces tangentially past their friction (measured
+  // without it: 15-27 N up and down on a 25 N grip, at the cone). After the step the
+  // offsets return over lift_guard_return_s.
+  double step_admittance_m_per_Ns = 1.0e-3;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -79,6 +128,15 @@ class PivotTask : public Controller {
 
   double sequence_start_s() const { return t_plan0_; }
   double end_s() const;
+  /// The plan's clock in the run's (the steps' pauses).
+  const models::PlanTimeline& timeline() const { return timeline_; }
+  /// Each planned foot step: which foot, when (run time), from and to (world).
+  struct FootStep {
+    std::size_t foot = kLeft;
+    double t_start_s = 0.0, t_end_s = 0.0;
+    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
+  };
+  const std::vector<FootStep>& foot_steps() const { return foot_steps_; }
   Phase phase() const { return phase_; }
   /// When each phase began (the tick time); NaN for a phase not reached.
   const std::array<double, kPhaseCount>& phase_start_s() const { return phase_start_s_; }
@@ -87,6 +145,7 @@ class PivotTask : public Controller {
  private:
   void planned(double tau, std::size_t hand, Eigen::Vector3d& p_W, Eigen::Vector3d& n_W) const;
   IkTargets targets_at(double t) const;
+  void step_feet_and_com(double t_next);  // the step phase's soles and CoM target at t_next
 
   const models::Plan& plan_;
   Eigen::Isometry3d X_WLS_, X_WRS_;
@@ -106,6 +165,22 @@ class PivotTask : public Controller {
   std::array<Eigen::Vector3d, 2> p_W_hand_ref_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Phase phase_ = Phase::Approach;
   std::array<double, kPhaseCount> phase_start_s_;
+  // Stepping.
+  models::PlanTimeline timeline_;
+  std::vector<FootStep> foot_steps_;
+  std::vector<Eigen::Vector2d> step_delta_W_;  // per pause: the step's displacement
+  double t_next_s_ = 0.0;                      // the time the last step's commands are for
+  int pause_ = -1;                             // the pause being stepped, or -1
+  std::array<Eigen::Isometry3d, 2> sole_at_pause_;   // [right, left] at the pause's start
+  Eigen::Vector2d com_at_pause_ = Eigen::Vector2d::Zero();    // the IK's CoM then
+  Eigen::Vector2d centre_at_pause_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d rmc_p_ = Eigen::Vector2d::Zero();           // p, the RMC reference
+  Eigen::Vector2d ik_com_bias_ = Eigen::Vector2d::Zero();     // the IK CoM error's integral
+  Eigen::Vector2d after_step_offset_ = Eigen::Vector2d::Zero();  // com_ref - centre as the last step ended
+  double t_step_end_s_ = std::numeric_limits<double>::quiet_NaN();
+  double hands_dz_m_ = 0.0;  // the lift guard's lowering of both hands (<= 0)
+  std::array<double, 2> step_dz_m_{};       // each hand's vertical admittance offset (stepping)
+  std::array<double, 2> fz_at_pause_N_{};   // each hand's vertical force as the step began
 };
 
 }  // namespace pivotal::control

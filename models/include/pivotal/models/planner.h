@@ -80,4 +80,28 @@ Plan plan_pivot(const Scenario& scenario, const PlanOptions& options = {});
 /// plan.csv: t, the object pose columns, com_obj_*, the hand contact points.
 Trace plan_trace(const Plan& plan);
 
+/// The plan's clock inside a run's: the sequence starts at sequence_start_s and the plan
+/// is held still (its clock stopped) for each pause, at the plan time where the pause
+/// falls: the robot stepping at a RobotStepEvent. A hardware log tracked without pauses
+/// has none.
+struct PlanPause {
+  double plan_t_s = 0.0;
+  double duration_s = 0.0;
+};
+struct PlanTimeline {
+  double sequence_start_s = 0.0;
+  std::vector<PlanPause> pauses;  // in plan-time order, durations positive
+  /// The run's time at plan time tau. The pauses at tau itself count when after_pauses:
+  /// a step starting at tau starts after them (true), one ending at tau ends before (false).
+  double run_time(double tau, bool after_pauses) const;
+  /// The plan's time at run time t: t - sequence_start_s less the pauses already taken,
+  /// frozen inside a pause (may be negative before the sequence).
+  double plan_time(double t) const;
+  /// The pause running at run time t (its index), or -1.
+  int pause_at(double t) const;
+  /// When pause k starts in the run's time.
+  double pause_start_s(std::size_t k) const;
+  double total_pause_s() const;
+};
+
 }  // namespace pivotal::models

@@ -77,6 +77,7 @@ struct PivotSequence {
   std::vector<PivotStep> steps;
   int cycles = 1;
   double step_threshold_m = 0.0;  // D
+  bool stepping = true;           // the simulated robot steps by D at the plan's robot steps
 };
 
 struct ControlSettings {

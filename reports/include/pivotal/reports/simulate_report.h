@@ -15,7 +15,10 @@
 namespace pivotal::reports {
 
 /// summary.json "paper": the paper's figures beside the run's, each with its definition.
-nlohmann::json paper_block(const analysis::PaperFigures& figures, bool balance_in_loop);
+nlohmann::json paper_block(const analysis::PaperFigures& figures, bool balance_in_loop,
+                           const analysis::SteppingFigures& stepping = {});
+/// summary.json "stepping": the robot's foot steps as the trace shows them (null when it did not step).
+nlohmann::json stepping_block(const analysis::SteppingFigures& stepping);
 
 nlohmann::json simulate_summary(const models::Scenario& scenario, const sim::SimulationResult& result,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,

@@ -11,6 +11,7 @@
 
 #include "pivotal/control/controller.h"
 #include "pivotal/models/contact_model.h"
+#include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
@@ -85,6 +86,14 @@ struct SimulationResult {
   double sim_s = 0.0, wall_s = 0.0;
   long steps = 0, rhs_evaluations = 0;
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
+  models::PlanTimeline timeline;  // the plan's clock in simulation time (the steps' pauses)
+  // Pivot task with stepping: each foot step commanded (foot, run times, sole from/to).
+  struct FootStep {
+    std::string foot;  // "left" | "right"
+    double t_start_s = 0.0, t_end_s = 0.0;
+    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
+  };
+  std::vector<FootStep> foot_steps;
   // Pivot task: when each phase of its controller began (name, time), in phase order.
   std::vector<std::pair<std::string, double>> phase_start_s;
   bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
