@@ -340,11 +340,12 @@ TEST(BalanceLaw, SettlesWhereTheLeverRulePutsTheBalancingPointAtTheCentre) {
     for (const auto& h : hands) num += h.p_W.z() * h.f_W[k] - h.p_W[k] * h.f_W.z();
     expected[k] = num / (M * g);
   }
-  constexpr double kFixedPoint_m = 1e-9;  // 30 s at the 0.5 s integral time: e^-60 of the start
+  constexpr double kFixedPoint_m = 1e-9;  // 60 integral times: e^-60 of the start
+  const int ticks = static_cast<int>(60.0 * o.integral_s / o.period_s);
   for (const Eigen::Vector2d& bias : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.02, -0.01)}) {
     BalanceLaw law(o);
     Eigen::Vector2d com = c + bias;
-    for (int i = 0; i < 6000; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), hands, c) + bias;
+    for (int i = 0; i < ticks; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), hands, c) + bias;
     EXPECT_NEAR(com.x(), expected.x(), kFixedPoint_m) << bias.transpose();
     EXPECT_NEAR(com.y(), expected.y(), kFixedPoint_m) << bias.transpose();
     EXPECT_NEAR(law.balancing_point().x(), c.x(), kFixedPoint_m);
@@ -361,10 +362,10 @@ TEST(BalanceLaw, KeepsItsReferenceWithinTheLargestOffsetWhateverTheForces) {
   Eigen::Vector2d com(0, 0);
   for (int i = 0; i < 2000; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), hands, Eigen::Vector2d::Zero());
   EXPECT_NEAR(com.x(), o.max_offset_m, kRoundOff);
-  // The fault clears: the reference comes back at once (no wound-up integral), within
-  // the feed-forward's time constant.
+  // The fault clears: the reference comes back at once (no wound-up integral), as fast as
+  // the feed-forward forgets the 3 m: under 1 cm after 8 of its time constants (3 e^-8 m).
   const std::array<HandReading, 2> none{};
-  for (int i = 0; i < 400; ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), none, Eigen::Vector2d::Zero());
+  for (int i = 0; i < static_cast<int>(8.0 * o.feedforward_s / o.period_s); ++i) com = law.step(Eigen::Vector3d(com.x(), com.y(), 0.7), none, Eigen::Vector2d::Zero());
   EXPECT_LT(std::abs(com.x()), 0.01);
   o.integral_s = 0.0;
   EXPECT_EQ(o.validate(), "expected positive balance time constants (s)");

@@ -398,11 +398,11 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // The clean trace: the hands grip (their force stays inside the cone once they press);
-  // in step 4 the floor contact comes closest to its cone, at t = 9.14 s, when the floor
+  // in step 4 the floor contact comes closest to its cone, at t = 9.09 s, when the floor
   // normal force falls as it takes the few newtons by which the position-controlled left
   // hand pushes less than the impedance-controlled right one. Before the lift guard
-  // (pivot_task.h) lowered the hands there by under 1 mm, it reached the cone for 0.125 s
-  // (9.115-9.24 s, 0.61 N).
+  // (pivot_task.h) lowered the hands there, it reached the cone for 0.125 s (9.115-9.24 s,
+  // 0.61 N, balance off).
   const auto clean = testing::run_pivotal({"margins", trace.string(), "--out", (d.path() / "clean").string()});
   EXPECT_EQ(clean.exit_code, 0) << clean.err;
   const nlohmann::json s = summary_at(d.path() / "clean");
@@ -419,15 +419,15 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   const auto& fc = check_named(s, "floor friction at the object's contact");
   EXPECT_EQ(fc["unit"], "s");
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
-  // The least margins stay in the summary: the floor's 1.39 N at t = 9.14 s (just outside
+  // The least margins stay in the summary: the floor's 1.14 N at t = 9.09 s (just outside
   // the 1 N at which a contact counts as at its cone), and the right grip's least once it
-  // presses, 2.89 N. Pinned to 0.01 N, the rounding of the integrator's path over 14.5 s
+  // presses, 4.80 N. Pinned to 0.01 N, the rounding of the integrator's path over 14.5 s
   // (measured 2026-12-15).
   constexpr double kMarginPin_N = 0.01;
   constexpr double kTimePin_s = 0.010;  // two control periods
-  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.39, kMarginPin_N);
-  EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.14, kTimePin_s);
-  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 2.89, kMarginPin_N);
+  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.14, kMarginPin_N);
+  EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.09, kTimePin_s);
+  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 4.80, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
 
   // `simulate` judged its trace with the same checks (analysis::simulate_figures takes
@@ -463,7 +463,7 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   EXPECT_EQ(nr.exit_code, 0) << nr.err;
   const nlohmann::json ns = summary_at(d.path() / "noisy");
   // The contacts the clean trace keeps well inside their cones stay there; the floor
-  // contact, 1.39 N from its cone at the closest, is within the noise of it: its verdict may
+  // contact, 1.14 N from its cone at the closest, is within the noise of it: its verdict may
   // flip, but its least margin moves by no more than
   // the noise does (3 sigma of the 0.5 N on each of its three components: 2.6 N).
   auto noisy_verdicts = verdicts(ns);

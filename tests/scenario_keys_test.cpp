@@ -1,7 +1,7 @@
-// Scenario keys whose behaviour is not built yet are honoured or refused, never dropped
-// silently: control.balance is listed (summary.json "ignored_inputs", stderr warning) when
-// set to a value other than the paper's; robot.mass_kg and robot.sole_m overrides are
-// refused by a simulation (exit 2, file:line and key).
+// Scenario keys are honoured or refused, never dropped silently: every simulation key is in
+// the loop now (the impedance grip, the balance, the stepping), so nothing is listed in
+// summary.json "ignored_inputs"; robot.mass_kg and robot.sole_m overrides and a step too
+// long for the legs are refused by a simulation (exit 2, file:line and key).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -27,19 +27,12 @@ control:
   balance: false
 )";
 
-TEST(ScenarioKeys, UnbuiltKeysSetOffThePapersValueAreListedWithTheirLines) {
+TEST(ScenarioKeys, EveryKeyOffThePapersValueIsHonouredNoneListed) {
   const Scenario sc = parse_scenario(kUnbuilt, "u.yaml");
-  const auto ignored = simulation_ignored_inputs(sc);
-  std::map<std::string, std::pair<int, std::string>> got;
-  for (const auto& in : ignored) {
-    EXPECT_EQ(in.file, "u.yaml");
-    EXPECT_FALSE(in.why.empty());
-    got[in.key] = {in.line, in.value};
-  }
-  // The impedance keys are honoured (the grip, eq. 1, is in the loop), and so is the step
-  // length D (pivot.step_threshold_m: the robot steps by it): not listed.
-  const std::map<std::string, std::pair<int, std::string>> expected = {{"control.balance", {11, "false"}}};
-  EXPECT_EQ(got, expected);
+  EXPECT_TRUE(simulation_ignored_inputs(sc).empty());
+  EXPECT_FALSE(sc.control.balance);
+  EXPECT_EQ(sc.grasp.impedance.hand, Hand::Left);
+  EXPECT_EQ(sc.pivot.step_threshold_m, 0.1);
 }
 
 TEST(ScenarioKeys, ThePapersOwnValuesAreNotListed) {
@@ -71,22 +64,23 @@ TEST(ScenarioKeys, SimulateRefusesTheOverrideWithExit2BeforeSimulating) {
   EXPECT_NE(r.err.find(sc.string() + ":3: 'robot.sole_m': the simulation's robot is its URDF"), std::string::npos) << r.err;
 }
 
-// The whole simulation with every unbuilt key set: it runs (exit 1: with the left hand
-// impedance-controlled the pivot vertex slides in step 4), warns once per unbuilt key
-// with its file and line, lists them all in summary.json, and not the honoured ones.
-TEST(ScenarioKeys, SimulateWarnsAndListsEveryIgnoredKey) {
+// The whole simulation with those keys set: no warning, nothing listed, and the balance off
+// shows in the summary (balance_in_loop false). Measured: exit 1, the position-controlled
+// right hand (the left is on eq. 1 with a lighter damping) at its friction cone for 50 ms.
+TEST(ScenarioKeys, SimulateHonoursTheKeysWithoutWarnings) {
   testing::ScratchDir d;
   const auto sc = d.write("unbuilt.yaml", kUnbuilt);
   const auto out = d.path() / "o";
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("pivotal: warning: " + sc.string() + ":11: 'control.balance' = false is ignored"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("grasp.impedance"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("step_threshold_m"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
-  std::set<std::string> keys;
-  for (const auto& in : s.at("ignored_inputs")) keys.insert(in.at("key").get<std::string>());
-  EXPECT_EQ(keys, (std::set<std::string>{"control.balance"}));
+  std::set<std::string> failed;
+  for (const auto& c : s["checks"])
+    if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
+  EXPECT_EQ(failed, (std::set<std::string>{"margins: grip friction: left hand"}));
+  EXPECT_TRUE(s.at("ignored_inputs").empty());
+  EXPECT_FALSE(s["paper"]["balancing_point_x_m"]["balance_in_loop"].get<bool>());
 }
 
 // A step longer than the simulated robot's legs allow is refused before simulating, and

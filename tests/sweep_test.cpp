@@ -46,18 +46,22 @@ TEST_P(SimulateSweep, FailsLoudlyOrSucceeds) {
 INSTANTIATE_TEST_SUITE_P(
     Paper, SimulateSweep,
     ::testing::Values(
-        // Halving the hand friction (1.0 -> 0.5) does not make the grip slip: the palms stay
-        // inside their cones (least grip 20 N) and, carrying less of the box, leave the
-        // floor more of its weight, so even the paper's near-slide at the floor goes away.
-        Sweep{"hand_friction_half", "grasp: {friction: 0.5}\n", 0, {}, ""},
-        // At 0.3 both palms reach their friction cones: the grip slips, and says so.
-        Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1,
-              {"margins: grip friction: right hand", "margins: grip friction: left hand"},
+        // Halving the hand friction (1.0 -> 0.5) makes the grip slip: with the balance moving
+        // the CoM back, the right palm sits at its friction cone for 1.6 s. (Without the
+        // balance in the loop it did not: the palms kept inside their cones.)
+        Sweep{"hand_friction_half", "grasp: {friction: 0.5}\n", 1, {"margins: grip friction: right hand"},
               "check failed: margins: grip friction: right hand"},
-        // A 10 kg box: the position-controlled left hand slips on its face (its normal force
-        // falls to 8.7 N while it carries the heavier box).
-        Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1, {"margins: grip friction: left hand"},
-              "check failed: margins: grip friction: left hand"},
+        // At 0.3 both palms reach their friction cones and the pivot vertex slides.
+        Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1,
+              {"object does not slip on the floor", "margins: grip friction: right hand", "margins: grip friction: left hand"},
+              "check failed: margins: grip friction: right hand"},
+        // A 10 kg box: the position-controlled left hand lets go (its normal force falls to
+        // 0.8 N), both palms slip, the vertex slides and the balancing point leaves the soles.
+        Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
+              {"left hand keeps its grip", "object does not slip on the floor",
+               "margins: balance: static balancing point inside the support polygon", "margins: grip friction: right hand",
+               "margins: grip friction: left hand"},
+              "check failed: left hand keeps its grip"},
         // A 2 kg box: the hands lift it off its pivot (no floor force for 2.4 s), and the
         // drift of its vertex is reported as that, not as a slide.
         Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1,
@@ -72,6 +76,26 @@ INSTANTIATE_TEST_SUITE_P(
         // Both hands impedance-controlled: every check holds.
         Sweep{"impedance_both", "grasp: {impedance: {both_hands: true}}\n", 0, {}, ""}),
     [](const ::testing::TestParamInfo<Sweep>& i) { return std::string(i.param.name); });
+
+// The paper's Fig. 10 claim, both ways: without its balance x_s "would keep increasing" as
+// the arms extend; with it (the paper scenario, cli_test) it stays within 15 mm of the
+// centre. Measured without: 31 mm in front of the soles' centre at the sequence's start,
+// 63 mm at the most, 46 mm on average; the waist moves 5 mm forward.
+TEST(FigTen, WithoutTheBalanceTheBalancingPointDriftsForward) {
+  constexpr double kAtStart_m = 0.031, kMax_m = 0.063;
+  constexpr double kPin_m = 0.002;  // the run's rounding across integrator paths is far below
+  testing::ScratchDir d;
+  const auto sc = d.write("off.yaml", "version: 1\nname: off\ncontrol: {balance: false}\n");
+  const auto out = d.path() / "o";
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  const auto& b = s["paper"]["balancing_point_x_m"];
+  EXPECT_FALSE(b["balance_in_loop"].get<bool>());
+  EXPECT_NEAR(b["at_start"].get<double>(), kAtStart_m, kPin_m);
+  EXPECT_NEAR(b["max_during"].get<double>(), kMax_m, kPin_m);
+  EXPECT_GT(b["max_during"].get<double>(), b["at_start"].get<double>() + 0.02) << "it drifts forward";
+}
 
 }  // namespace
 }  // namespace pivotal

@@ -59,6 +59,7 @@ std::string PivotTaskOptions::validate() const {
   if (!positive(close_speed_mps) || !positive(max_squeeze_m)) return "the closing speed and depth must be positive";
   if (!(pre_grasp_m > approach_end_m) || !(approach_end_m >= 0.0)) return "the hands must approach from outside their faces";
   if (ik_iterations_per_tick < 1) return "the IK needs at least one iteration per tick";
+  if (!positive(balance_ik_com_integral_s) || !positive(ik_com_max_correction_m)) return "the IK CoM correction needs positive gains";
   if (!(object_weight_N >= 0.0) || !std::isfinite(object_weight_N)) return "the object's weight must be non-negative";
   if (!(min_floor_share >= 0.0 && min_floor_share <= 1.0) || !positive(lift_guard_gain_m_per_Ns) || !positive(lift_guard_return_s) ||
       !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns))
@@ -67,7 +68,7 @@ std::string PivotTaskOptions::validate() const {
     if (!positive(step_length_m) || step_length_m > 0.3) return "the step length must be positive and at most 0.3 m";
     if (!positive(step_shift_s) || !positive(step_swing_s)) return "the step's shift and swing durations must be positive";
     if (!(step_height_m >= 0.0) || step_height_m > 0.2) return "the step height must be from 0 to 0.2 m";
-    if (!positive(rmc_gain_per_s) || !positive(ik_com_integral_s) || !positive(ik_com_max_correction_m))
+    if (!positive(rmc_gain_per_s) || !positive(ik_com_integral_s))
       return "the stepping CoM law needs positive gains";
   }
   if (!positive(impedance.mass_kg) || !(impedance.damping_Ns_per_m >= 0.0) || !std::isfinite(impedance.damping_Ns_per_m))
@@ -262,29 +263,40 @@ JointCommands PivotTask::step(const Sensors& s) {
     rmc_p_ = com_at_pause_;
     ik_com_bias_ = com_ref_ - com_at_pause_;  // the IK's CoM error as it stood
     fz_at_pause_N_ = {filtered_[kRight].z(), filtered_[kLeft].z()};
-  } else if (pause < 0 && pause_ >= 0) {  // a step has ended: the support is the new soles
+  }
+  const bool step_ended = pause < 0 && pause_ >= 0;
+  if (step_ended) {  // the support is the new soles
     pause_ = -1;
     centre_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
-    // The CoM target returns to the soles' middle gradually (a jump of a centimetre in one
-    // tick jolts the servos off the floor): what the IK's correction had left decays.
-    after_step_offset_ = com_ref_ - centre_;
-    t_step_end_s_ = t_next;
   }
   if (pause_ >= 0) {
     step_feet_and_com(t_next);
     p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);
   } else {
-    // After a step, the offset the step's CoM law left returns to zero over a second.
+    Eigen::Vector2d nominal;
+    if (o_.balance) {
+      nominal = balance_.step(kin_.com_W(), hands, centre_);
+      p_s_ = balance_.balancing_point();
+      // The IK leaves its CoM 25-50 mm from its target (the hands and the posture pull it):
+      // the balance asks for a CoM, so the target carries the integral of what the IK leaves.
+      ik_com_bias_ += (o_.period_s / o_.balance_ik_com_integral_s) * (nominal - kin_.com_W().head<2>());
+      const double cap = o_.ik_com_max_correction_m;
+      ik_com_bias_ = ik_com_bias_.cwiseMax(-cap).cwiseMin(cap);
+      nominal += ik_com_bias_;
+    } else {
+      nominal = centre_;
+      p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace
+    }
+    // After a step, the CoM target returns to the nominal one gradually (a jump of a
+    // centimetre in one tick jolts the servos off the floor): the offset decays.
+    if (step_ended) {
+      after_step_offset_ = com_ref_ - nominal;
+      t_step_end_s_ = t_next;
+    }
     constexpr double kAfterStepReturn_s = 0.5;
     const Eigen::Vector2d left_over =
         std::isnan(t_step_end_s_) ? Eigen::Vector2d::Zero() : Eigen::Vector2d(after_step_offset_ * std::exp(-(t_next - t_step_end_s_) / kAfterStepReturn_s));
-    if (o_.balance) {
-      com_ref_ = balance_.step(kin_.com_W(), hands, centre_) + left_over;
-      p_s_ = balance_.balancing_point();
-    } else {
-      com_ref_ = centre_ + left_over;
-      p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace
-    }
+    com_ref_ = nominal + left_over;
   }
   // The lift guard, once both hands hold the object.
   if (o_.object_weight_N > 0.0 && closed_[kRight] && closed_[kLeft] && t_next > t_plan0_) {

@@ -504,25 +504,13 @@ std::string value_text(double v) {
 }
 }  // namespace
 
-// Per key, honoured or not, and why. The impedance grip (eq. 1: grasp.impedance.hand,
-// mass_kg, damping_Ns_per_m, both_hands) and the stepping (pivot.stepping,
-// step_threshold_m) are in the loop. Not yet: the hand-force balance (control.balance: the
-// law is built, control/balance.h, but not in the simulated loop). A simulated run with
-// another value is still the run a user wants to see, so it is not refused: it is listed in
-// summary.json "ignored_inputs" and warned on stderr, and the run goes on. The paper's
-// values (the defaults) are what the simulation stands in for and are not listed.
-std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& sc) {
-  const Scenario& paper = paper_scenario();
-  std::vector<IgnoredInput> out;
-  const auto add = [&](const std::string& key, const std::string& value, const std::string& why) {
-    const auto it = sc.key_lines.find(key);
-    out.push_back({key, sc.source, it == sc.key_lines.end() ? 0 : it->second, value, why});
-  };
-  if (sc.control.balance != paper.control.balance)
-    add("control.balance", sc.control.balance ? "true" : "false",
-        "the paper's hand-force balance is not in the simulated loop yet (the law is built and tested, control/balance.h; in the loop it lets the hands lift the box off its pivot, see README): the CoM is held over the soles' midpoint either way");
-  return out;
-}
+// Per key, honoured or not, and why. Every simulation key is in the loop now: the
+// impedance grip (eq. 1: grasp.impedance.*), the hand-force balance (control.balance) and
+// the stepping (pivot.stepping, step_threshold_m). A key built later whose behaviour the
+// simulation does not have yet goes here: listed in summary.json "ignored_inputs" and warned
+// on stderr, and the run goes on (a run with another value is still the run a user wants to
+// see). The paper's values are never listed.
+std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario&) { return {}; }
 
 // Refused, not ignored: the robot's mass and sole overrides describe a robot whose log is
 // analysed; the simulated robot is its URDF. Ignoring them would let margins judge the

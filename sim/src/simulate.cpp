@@ -344,11 +344,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     const auto& im = sc.grasp.impedance;
     po.impedance.mass_kg = im.mass_kg;
     po.impedance.damping_Ns_per_m = im.damping_Ns_per_m;
-    // The hand-force balance (control/balance.h) is not in the simulated loop yet: centring
-    // p_s moves the CoM 20-40 mm back and, with the hands position-tracked in z, the box
-    // is lifted off the floor in steps 4-5 (measured: floor normal 0 N, 16 mm vertex drift).
-    // The CoM is held over the soles' midpoint, as in tracking mode.
-    po.balance = false;
+    // The hand-force balance (control/balance.h): the CoM moves so that the balancing point
+    // from the wrist sensors stays at the soles' middle (scenario control.balance).
+    po.balance = sc.control.balance;
     po_balance = po.balance;
     po.stepping = sc.pivot.stepping;
     po.step_length_m = sc.pivot.step_threshold_m;

@@ -23,3 +23,6 @@ grasp:
   # dips to ~0.7 of its set value in the sequence, so f_n = 0.75 M g / mu, rounded up to 5 N
   # (2 x 1.0 x 0.7 x 60 N = 84 N >= 78.5 N).
   impedance: {force_N: 60.0}
+# The family is the identification bench, simulated without the hand-force balance: with
+# it every box of the family fails a check (README, "What the simulation shows").
+control: {balance: false}

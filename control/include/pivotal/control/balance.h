@@ -22,10 +22,14 @@
 //   integral alone: a first-order pole at -(1 + g) / integral_s.
 // Both are stable for -1 < g < 1 and slow against the lags; with the paper's eq. (1) grip
 // the normal direction is soft and e is the IK's residual (a few percent), so |g| ~ 87 e
-// is of order 1 at worst. feedforward_s = 0.2 s and integral_s = 0.5 s put the loop's
-// bandwidth at 2-5 rad/s, a decade below the 20-sample force filter's delay (47.5 ms:
-// 0.1-0.2 rad of phase there) and the servos'. max_offset_m keeps a wrong force reading
-// (a sensor fault, a lost grip) from walking the CoM out of the support polygon.
+// is of order 1 at worst. feedforward_s = 1 s and integral_s = 2 s put the loop's bandwidth
+// at 0.5-1 rad/s. That is a decade below the robot's own slow mode, not only the filter's
+// delay: measured on the paper task, 0.2 s / 0.5 s (2-5 rad/s, fine against the 47.5 ms
+// filter) set the standing robot rocking sideways at ~2 Hz (12 rad/s), the CoP touching
+// the soles' edges (|zmp_y| 0.16 m), through the servos' and the grip's compliance that
+// this quasi-static argument leaves out; 1 s / 2 s keep |zmp_y| under 0.03 m. max_offset_m
+// keeps a wrong force reading (a sensor fault, a lost grip) from walking the CoM out of
+// the support polygon.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,8 +42,8 @@ namespace pivotal::control {
 struct BalanceOptions {
   double robot_mass_kg = 58.0;
   double period_s = 0.005;
-  double feedforward_s = 0.2;  // low-pass time constant on the hand forces' shift D
-  double integral_s = 0.5;     // integral time: the error's decay time with D steady
+  double feedforward_s = 1.0;  // low-pass time constant on the hand forces' shift D
+  double integral_s = 2.0;     // integral time: the error's decay time with D steady
   double max_offset_m = 0.06;  // |x_ref - c| per axis at most
   /// Empty when valid; else what is wrong. All positive and finite.
   std::string validate() const;

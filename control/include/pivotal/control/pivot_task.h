@@ -86,6 +86,11 @@ struct PivotTaskOptions {
   double rmc_gain_per_s = 20.0;   // k in P = k M (p~ - p): 50 ms behind the waypoints' profile
   double ik_com_integral_s = 0.05;  // the IK CoM error's integral time (kinematic loop, one GN step per tick)
   double ik_com_max_correction_m = 0.1;
+  // With balance, the same correction on the balance's CoM reference, slower than the
+  // balance's own loop (balance.h): it starts from the IK's standing error (25 mm) at t = 0.
+  // Measured on the paper task: 3 s holds p_s within 13.5 mm of the centre; without it
+  // (the balance's integral alone) 25 mm.
+  double balance_ik_com_integral_s = 3.0;
   // The floor carries the object (its weight on the pivot vertex, as the plan and eqs. 2-3
   // assume): when the wrist sensors say the hands carry more than (1 - min_floor_share) of
   // its weight (object_weight_N, the scenario's), both hands are lowered together at

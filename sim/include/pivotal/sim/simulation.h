@@ -61,8 +61,9 @@ enum class SimulationTask {
   Pivot,          // `pivotal simulate`: the hands from the ready posture onto the
                   // side faces, closed in position until each feels the grip force, then the
                   // impedance hand(s) on eq. (1) (grasp.impedance), held for settle_s, then
-                  // the plan's hand trajectories tracked by the whole-body IK (CoM held over
-                  // the soles), then a 1 s hold.
+                  // the plan's hand trajectories tracked by the whole-body IK (the CoM where
+                  // the balance puts it, control.balance; with pivot.stepping the robot
+                  // steps at the plan's robot steps), then a 1 s hold.
 };
 
 struct SimulationOptions {
