@@ -378,17 +378,14 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   EXPECT_LT(P["balancing_point_x_m"]["max_during"].get<double>(), kBalanceBound_m);
   EXPECT_LT(P["waist_shift_x_m"]["simulated"].get<double>(), 0.0) << "the waist moves back";
   // The dynamic balancing point (the robot CoM's acceleration and the rate of its angular
-  // momentum added) follows the CoP within 2 mm rms in every phase but the hold (measured
-  // 0.33 mm in the closing to 1.8 in the approach), and closer than the static one. In the
-  // hold the balanced robot sways sideways at ~3 Hz (the CoP +-8 mm) and the dynamic point
-  // is 3.2 mm rms off: the 2 mm is not met there (without balance: 1.8 mm).
+  // momentum added, the hand forces at the same +-50 ms bandwidth) follows the CoP within
+  // 2 mm rms in every phase (the figure; measured 0.33 mm in the closing, 1.06 over
+  // the sequence, 1.08 in the settle, 1.59 in the hold, 1.83 in the approach), and closer
+  // than the static one.
   constexpr double kDynamicAgreement_m = 0.002;
-  constexpr double kDynamicAgreementInTheSwayingHold_m = 0.004;
   const auto& bp = P["balancing_point_against_cop_by_phase_m"]["phases"];
   for (const char* ph : {"approach", "close", "settle", "sequence", "hold"}) {
-    EXPECT_LT(bp[ph]["dynamic_rms"].get<double>(),
-              std::string(ph) == "hold" ? kDynamicAgreementInTheSwayingHold_m : kDynamicAgreement_m)
-        << ph;
+    EXPECT_LT(bp[ph]["dynamic_rms"].get<double>(), kDynamicAgreement_m) << ph;
     EXPECT_LE(bp[ph]["dynamic_rms"].get<double>(), bp[ph]["static_rms"].get<double>()) << ph;
   }
   EXPECT_TRUE(P["stepping"]["simulated"].is_null());

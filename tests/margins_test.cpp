@@ -42,6 +42,38 @@ TEST(Margins, BalancedPaperTraceKeepsPsAtTheSoleMidpoint) {
   EXPECT_TRUE(m.widened_margin.valid());
 }
 
+// The dynamic balancing point takes every term at one bandwidth: its CoM acceleration comes
+// from a +-50 ms quadratic, so the hand forces enter through the same fit. A 40 Hz ripple of
+// +-5 N on both hands' vertical forces (a box chattering on its corners; the arms' inertia
+// takes it up, and the CoP never shows it) moves the static point by ~4 mm rms; it must move
+// the dynamic one by under a fifth of that (the 21-sample quadratic passes ~10 % at 40 Hz),
+// while a slow change of the forces passes unchanged (the fit is exact on a quadratic).
+TEST(Margins, TheDynamicPointIgnoresForceRippleFasterThanItsAccelerationWindow) {
+  constexpr double kRipple_N = 5.0, kRipple_Hz = 40.0;
+  constexpr double kPassedShare = 0.2;
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Trace clean = testing::synthetic_trace(sc, models::plan_pivot(sc), {.zmp = true});
+  models::Trace rippled = clean;
+  const auto& t = clean.column("t");
+  for (const char* c : {"rh_fz", "lh_fz"}) {
+    auto& v = rippled.columns[static_cast<std::size_t>(rippled.find(c))];
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] += kRipple_N * std::sin(2 * M_PI * kRipple_Hz * t[i]);
+  }
+  const MarginsSummary a = compute_margins(clean, sc), b = compute_margins(rippled, sc);
+  double ss_static = 0, ss_dyn = 0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!a.series.p_dyn[i].allFinite() || !b.series.p_dyn[i].allFinite()) continue;
+    ss_static += (b.series.p_s[i] - a.series.p_s[i]).squaredNorm();
+    ss_dyn += (b.series.p_dyn[i] - a.series.p_dyn[i]).squaredNorm();
+    ++k;
+  }
+  ASSERT_GT(k, t.size() / 2);
+  const double rms_static = std::sqrt(ss_static / static_cast<double>(k)), rms_dyn = std::sqrt(ss_dyn / static_cast<double>(k));
+  EXPECT_GT(rms_static, 0.002) << "the ripple reaches the static point";
+  EXPECT_LT(rms_dyn, kPassedShare * rms_static) << rms_dyn << " vs " << rms_static;
+}
+
 TEST(Margins, CoMOverASoleEdgeWithNoHandForceHasMarginZero) {
   // Through the whole pipeline: zero hand forces, the CoM over the toe edge of the soles
   // (x = L/2); then over the outer edge of the left sole in single support.

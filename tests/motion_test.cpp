@@ -145,6 +145,8 @@ TEST(PointAcceleration, AQuadraticIsExactAndASwayIsKeptToTheClosedForm) {
     EXPECT_NEAR(q.a[i].z(), 0.0, kExactAcceleration) << i;
     EXPECT_NEAR(q.v[i].x(), 0.3 + 1.4 * t[i], kExactAcceleration) << i;  // the rate, exact too
     EXPECT_NEAR(q.v[i].y(), -0.4 * t[i], kExactAcceleration) << i;
+    EXPECT_NEAR(q.p[i].x(), x[i], kExactAcceleration) << i;  // and the value: a quadratic is its own fit
+    EXPECT_NEAR(q.p[i].z(), 0.7, kExactAcceleration) << i;
   }
   EXPECT_GT(valid, 380u);  // all but the ends (2 samples a side at least)
   EXPECT_FALSE(q.valid.front());

@@ -250,6 +250,16 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   std::optional<PointAcceleration> L;
   if (out.has_angular_momentum)
     L = point_acceleration(t, tr.column("com_Lx"), tr.column("com_Ly"), tr.column("com_Lz"), opt.com_acceleration_half_window_s);
+  // Every term of the dynamic balance at the same bandwidth: the CoM's acceleration and the
+  // momentum's rate are known only as well as the +-w quadratic resolves them, so the hand
+  // forces enter fitted by the same quadratic. Faster force ripple (a box chattering on
+  // its corners, measured 3-9 N sample to sample at 200 Hz) is taken up by the arms'
+  // inertia, which the window cannot see; unsmoothed it would move p_dyn by millimetres the
+  // CoP never shows (rh_fz 5 N x 0.5 m / 570 N = 4 mm).
+  const PointAcceleration f_right = point_acceleration(t, tr.column("rh_fx"), tr.column("rh_fy"), tr.column("rh_fz"),
+                                                      opt.com_acceleration_half_window_s);
+  const PointAcceleration f_left = point_acceleration(t, tr.column("lh_fx"), tr.column("lh_fy"), tr.column("lh_fz"),
+                                                     opt.com_acceleration_half_window_s);
 
   for (std::size_t i = 0; i < n; ++i) {
     const std::array<double, 8> fk = {lfx[i], lfy[i], lfyaw[i], lfc[i], rfx[i], rfy[i], rfyaw[i], rfc[i]};
@@ -299,8 +309,10 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
         ss_cop += d * d;
         ++n_cop;
       }
-      if (a_com.valid[i] && (!L || L->valid[i])) {
-        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], L ? L->v[i] : Eigen::Vector3d::Zero(), M_R, hands, g);
+      if (a_com.valid[i] && (!L || L->valid[i]) && f_right.valid[i] && f_left.valid[i]) {
+        const std::array<HandForce, 2> hands_w = {HandForce{{rhx[i], rhy[i], rhz[i]}, f_right.p[i]},
+                                                  HandForce{{lhx[i], lhy[i], lhz[i]}, f_left.p[i]}};
+        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], L ? L->v[i] : Eigen::Vector3d::Zero(), M_R, hands_w, g);
         if (dyn.valid) {
           s.p_dyn[i] = dyn.p_W;
           if (out.has_zmp) {

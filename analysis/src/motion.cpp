@@ -380,6 +380,7 @@ PointAcceleration point_acceleration(const std::vector<double>& t, const std::ve
   PointAcceleration out;
   out.a.assign(n, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
   out.v = out.a;
+  out.p = out.a;
   out.valid.assign(n, false);
   // The window [lo, hi): |t_j - t_i| <= w, the same rounding allowance on both sides (an
   // even grid puts samples at exactly +-w, and a lopsided window biases f'' by f''').
@@ -402,7 +403,8 @@ PointAcceleration point_acceleration(const std::vector<double>& t, const std::ve
     const Eigen::Matrix3d C = A.ldlt().solve(B);
     out.a[i] = 2.0 * C.row(2).transpose() / (w * w);
     out.v[i] = C.row(1).transpose() / w;
-    out.valid[i] = out.a[i].allFinite() && out.v[i].allFinite();
+    out.p[i] = C.row(0).transpose();
+    out.valid[i] = out.a[i].allFinite() && out.v[i].allFinite() && out.p[i].allFinite();
   }
   return out;
 }

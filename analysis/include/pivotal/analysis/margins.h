@@ -57,7 +57,9 @@ struct MarginsOptions {
   StaticsOptions statics;
   FrictionOptions friction;
   // The robot CoM's acceleration for the dynamic balancing point: a local quadratic over
-  // +-50 ms (motion.h, point_acceleration: 97 % of a 2 Hz sway's acceleration).
+  // +-50 ms (motion.h, point_acceleration: 97 % of a 2 Hz sway's acceleration); the rate of
+  // its angular momentum and the hand forces come from the same fit, so that every term of
+  // the balance has one bandwidth.
   double com_acceleration_half_window_s = 0.05;
   /// Empty when valid, else what is wrong.
   std::string validate() const;

@@ -68,6 +68,7 @@ ObjectMotion object_motion_half(const models::Trace& trace, int parity, const Mo
 struct PointAcceleration {
   std::vector<Eigen::Vector3d> a;
   std::vector<Eigen::Vector3d> v;  // the fit's first derivative (the rate of what was logged)
+  std::vector<Eigen::Vector3d> p;  // the fit's value: what was logged, at the window's bandwidth
   std::vector<bool> valid;
 };
 PointAcceleration point_acceleration(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,
