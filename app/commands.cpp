@@ -110,7 +110,7 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   outcome.failure = run.result.failure;
   outcome.sequence_start_s = run.result.grasp_start_s;
   outcome.pauses = run.result.timeline.pauses;
-  for (const auto& f : run.result.foot_steps) outcome.foot_steps.push_back({f.foot, f.t_start_s, f.t_end_s, f.from_W, f.to_W});
+  outcome.foot_steps = run.result.foot_steps;
   run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
   return run;
 }

@@ -11,14 +11,36 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
+
+}  // namespace
+
 std::size_t row_at(const std::vector<double>& ts, double t) {
   const auto it = std::lower_bound(ts.begin(), ts.end(), t - 1e-9);
   return std::min<std::size_t>(static_cast<std::size_t>(it - ts.begin()), ts.size() - 1);
 }
 
-double rotation_angle_deg(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).angle() * 180.0 / M_PI; }
+bool has_palm_frames(const models::Trace& t) { return t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0; }
 
-}  // namespace
+double hand_drift_on_face_m(const models::Trace& t, const models::ObjectPoseColumns& pose, std::size_t hand, std::size_t from,
+                            std::size_t to, const std::function<bool(std::size_t)>& counted) {
+  const std::string p = std::string(hand == 0 ? "rh_" : "lh_") + (has_palm_frames(t) ? "palm_" : "");
+  if (t.find(p + "x") < 0) return 0.0;
+  const auto& x = t.column(p + "x");
+  const auto& y = t.column(p + "y");
+  const auto& z = t.column(p + "z");
+  const auto in_O = [&](std::size_t i) -> Eigen::Vector3d {
+    return pose.R_WO(i).transpose() * (Eigen::Vector3d(x[i], y[i], z[i]) - pose.p_WO(i));
+  };
+  const Eigen::Vector3d o0 = in_O(from);
+  double worst = 0.0;
+  for (std::size_t i = from; i <= to; ++i) {
+    if (counted && !counted(i)) continue;
+    const Eigen::Vector3d e = in_O(i) - o0;
+    worst = std::max(worst, std::hypot(e.x(), e.z()));
+  }
+  return worst;
+}
 
 PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan, const models::Trace& t,
                            const MarginsSummary& m, const models::PlanTimeline& tl) {
@@ -84,29 +106,10 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   d.outside_steps_m = d.simulated_m;
   for (const StepAttribution& a : d.steps) d.outside_steps_m -= a.simulated_m;
   d.unexplained_m = (d.simulated_m - d.planned_m) - (d.rotation_m + d.start_pose_m + d.vertex_m + d.outside_steps_m);
-  // Each hand on its face, in the object frame: its largest drift from where it was at the
-  // sequence's start, during the sequence. The palm frame when the trace has it (a hand's
-  // centre of pressure also wanders over the palm as the pressure shifts), else the
-  // centre of pressure.
-  const bool palms = t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0;
-  d.hand_slip_from_palm_frames = palms;
-  for (std::size_t h = 0; h < 2; ++h) {
-    const std::string p = std::string(h == 0 ? "rh_" : "lh_") + (palms ? "palm_" : "");
-    const auto& x = t.column(p + "x");
-    const auto& y = t.column(p + "y");
-    const auto& z = t.column(p + "z");
-    const auto in_O = [&](std::size_t i) -> Eigen::Vector3d {
-      return pose.R_WO(i).transpose() * (Eigen::Vector3d(x[i], y[i], z[i]) - pose.p_WO(i));
-    };
-    const Eigen::Vector3d o0 = in_O(i_seq);
-    double worst = 0.0;
-    for (std::size_t i = i_seq; i <= i_end_plan; ++i) {
-      if (!in_sequence(i)) continue;
-      const Eigen::Vector3d e = in_O(i) - o0;
-      worst = std::max(worst, std::hypot(e.x(), e.z()));  // in the face's plane (the side faces are y_O = const)
-    }
-    d.hand_slip_on_face_m[h] = worst;
-  }
+  // Each hand on its face: its largest drift from where it was at the sequence's start,
+  // during the sequence.
+  d.hand_slip_from_palm_frames = has_palm_frames(t);
+  for (std::size_t h = 0; h < 2; ++h) d.hand_slip_on_face_m[h] = hand_drift_on_face_m(t, pose, h, i_seq, i_end_plan, in_sequence);
 
   // ---- Fig. 8's series ----
   f.simulated_com_m.resize(n);

@@ -117,9 +117,6 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   // The robot's steps.
   if (!r.foot_steps.empty() && has_pose) {
     SteppingFigures& sf = f.stepping;
-    const auto row = [&](double tq) {
-      return std::min<std::size_t>(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tq - 1e-9) - ts.begin()), n - 1);
-    };
     const bool soles = t.find("lf_x") >= 0 && t.find("rf_x") >= 0 && t.find("lf_fz") >= 0 && t.find("rf_fz") >= 0;
     for (const auto& fs : r.foot_steps) {
       SteppingFigures::Step st;
@@ -132,38 +129,24 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
         const auto& x = t.column(p + "x");
         const auto& y = t.column(p + "y");
         const auto& fz = t.column(p + "fz");
-        const std::size_t i0 = row(fs.t_start_s), i1 = row(fs.t_end_s);
+        const std::size_t i0 = row_at(ts, fs.t_start_s), i1 = row_at(ts, fs.t_end_s);
         st.simulated_m = Eigen::Vector2d(x[i1] - x[i0], y[i1] - y[i0]);
         st.placement_error_m = (st.simulated_m - st.planned_m).norm();
         st.min_swing_fz_N = std::numeric_limits<double>::infinity();
-        for (std::size_t i = row(fs.t_start_s + 0.4 * (fs.t_end_s - fs.t_start_s)); i <= row(fs.t_start_s + 0.6 * (fs.t_end_s - fs.t_start_s)); ++i)
+        for (std::size_t i = row_at(ts, fs.t_start_s + 0.4 * (fs.t_end_s - fs.t_start_s)); i <= row_at(ts, fs.t_start_s + 0.6 * (fs.t_end_s - fs.t_start_s)); ++i)
           st.min_swing_fz_N = std::min(st.min_swing_fz_N, fz[i]);
       }
       sf.max_placement_error_m = std::max(sf.max_placement_error_m, st.placement_error_m);
       sf.steps.push_back(st);
     }
-    // The hands on their faces over each pause, in the object frame (the palm frames when logged).
+    // The hands on their faces over each pause.
     const models::PlanTimeline tl = r.timeline();
-    const bool palms = t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0;
     for (std::size_t k = 0; k < tl.pauses.size(); ++k) {
       const double a = tl.pause_start_s(k), b = a + tl.pauses[k].duration_s;
       sf.time_stepping_s += tl.pauses[k].duration_s;
-      const std::size_t i0 = row(a), i1 = row(b);
-      for (std::size_t h = 0; h < 2; ++h) {
-        const std::string p = std::string(h == 0 ? "rh_" : "lh_") + (palms ? "palm_" : "");
-        if (t.find(p + "x") < 0) continue;
-        const auto& x = t.column(p + "x");
-        const auto& y = t.column(p + "y");
-        const auto& z = t.column(p + "z");
-        const auto in_O = [&](std::size_t i) -> Eigen::Vector3d {
-          return pose->R_WO(i).transpose() * (Eigen::Vector3d(x[i], y[i], z[i]) - pose->p_WO(i));
-        };
-        const Eigen::Vector3d o0 = in_O(i0);
-        for (std::size_t i = i0; i <= i1; ++i) {
-          const Eigen::Vector3d e = in_O(i) - o0;
-          sf.hand_drift_on_face_m[h] = std::max(sf.hand_drift_on_face_m[h], std::hypot(e.x(), e.z()));
-        }
-      }
+      const std::size_t i0 = row_at(ts, a), i1 = row_at(ts, b);
+      for (std::size_t h = 0; h < 2; ++h)
+        sf.hand_drift_on_face_m[h] = std::max(sf.hand_drift_on_face_m[h], hand_drift_on_face_m(t, *pose, h, i0, i1));
       for (std::size_t i = i0; i <= i1 && i < m.series.margin_m.size(); ++i)
         if (!std::isnan(m.series.margin_m[i]) && !(sf.min_margin_m <= m.series.margin_m[i])) sf.min_margin_m = m.series.margin_m[i];
     }

@@ -107,7 +107,7 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
       const double a = timeline_.pause_start_s(k);
       const Eigen::Vector3d d(step_delta_W_[k].x(), step_delta_W_[k].y(), 0.0);
       for (const auto& [foot, t0] : {std::pair{kLeft, a + Ts}, std::pair{kRight, a + Ts + Tm + Tw}}) {
-        foot_steps_.push_back({foot, t0, t0 + Tw, sole[foot], sole[foot] + d});
+        foot_steps_.push_back({foot == kLeft ? "left" : "right", t0, t0 + Tw, sole[foot], sole[foot] + d});
         sole[foot] += d;
       }
     }
@@ -148,6 +148,14 @@ IkTargets PivotTask::targets_at(double t) const {
   // The CoM where the balance puts it (balance.h), or over the soles' midpoint without it.
   tg.p_WCom_xy = com_ref_;
   return tg;
+}
+
+Eigen::Vector2d PivotTask::ik_com_target(const Eigen::Vector2d& wanted, double integral_s) {
+  // The IK's CoM error, integrated: the target leads what is wanted by what the IK leaves.
+  ik_com_bias_ += (o_.period_s / integral_s) * (wanted - kin_.com_W().head<2>());
+  const double cap = o_.ik_com_max_correction_m;
+  ik_com_bias_ = ik_com_bias_.cwiseMax(-cap).cwiseMin(cap);
+  return wanted + ik_com_bias_;
 }
 
 void PivotTask::step_feet_and_com(double t_next) {
@@ -197,11 +205,7 @@ void PivotTask::step_feet_and_com(double t_next) {
   X_WLS_.translation() = pl;
   // Resolved momentum: P = k M (p~ - p), the reference CoM's rate k (p~ - p).
   rmc_p_ += o_.period_s * o_.rmc_gain_per_s * (target - rmc_p_);
-  // The IK's CoM error, integrated: the target leads the reference by what the IK leaves.
-  ik_com_bias_ += (o_.period_s / o_.ik_com_integral_s) * (rmc_p_ - kin_.com_W().head<2>());
-  const double cap = o_.ik_com_max_correction_m;
-  ik_com_bias_ = ik_com_bias_.cwiseMax(-cap).cwiseMin(cap);
-  com_ref_ = rmc_p_ + ik_com_bias_;
+  com_ref_ = ik_com_target(rmc_p_, o_.ik_com_integral_s);
 }
 
 void PivotTask::prepare() {
@@ -279,10 +283,7 @@ JointCommands PivotTask::step(const Sensors& s) {
       p_s_ = balance_.balancing_point();
       // The IK leaves its CoM 25-50 mm from its target (the hands and the posture pull it):
       // the balance asks for a CoM, so the target carries the integral of what the IK leaves.
-      ik_com_bias_ += (o_.period_s / o_.balance_ik_com_integral_s) * (nominal - kin_.com_W().head<2>());
-      const double cap = o_.ik_com_max_correction_m;
-      ik_com_bias_ = ik_com_bias_.cwiseMax(-cap).cwiseMin(cap);
-      nominal += ik_com_bias_;
+      nominal = ik_com_target(nominal, o_.balance_ik_com_integral_s);
     } else {
       nominal = centre_;
       p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace

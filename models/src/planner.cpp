@@ -184,18 +184,19 @@ double PlanTimeline::plan_time(double t) const {
   return tau;
 }
 
-double PlanTimeline::pause_start_s(std::size_t k) const { return run_time(pauses.at(k).plan_t_s, false) + [&] {
-    double before = 0.0;  // pauses at the same plan time before this one
-    for (std::size_t j = 0; j < k; ++j)
-      if (pauses[j].plan_t_s == pauses[k].plan_t_s) before += pauses[j].duration_s;
-    return before;
-  }();
+// The pauses are in plan-time order, so every pause before k has been taken when k starts.
+double PlanTimeline::pause_start_s(std::size_t k) const {
+  double taken = 0.0;
+  for (std::size_t j = 0; j < k; ++j) taken += pauses[j].duration_s;
+  return sequence_start_s + pauses.at(k).plan_t_s + taken;
 }
 
 int PlanTimeline::pause_at(double t) const {
+  double taken = 0.0;  // the pauses before k
   for (std::size_t k = 0; k < pauses.size(); ++k) {
-    const double a = pause_start_s(k);
+    const double a = sequence_start_s + pauses[k].plan_t_s + taken;
     if (t > a && t <= a + pauses[k].duration_s) return static_cast<int>(k);
+    taken += pauses[k].duration_s;
   }
   return -1;
 }

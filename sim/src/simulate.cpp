@@ -382,8 +382,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   res.grasp_start_s = pivot ? task->sequence_start_s() : 0.0;
   if (pivot) {
     res.timeline = task->timeline();
-    for (const auto& f : task->foot_steps())
-      res.foot_steps.push_back({f.foot == control::kLeft ? "left" : "right", f.t_start_s, f.t_end_s, f.from_W, f.to_W});
+    res.foot_steps = task->foot_steps();
   }
   SimbodyPlant plant(w, s, so, rec, commanded_base_z);
   control::ClosedLoopOptions lo;

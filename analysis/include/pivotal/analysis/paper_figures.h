@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -96,6 +97,20 @@ struct PaperFigures {
   // started, simulated and planned (the plan at t - sequence_start_s, held before and after).
   std::vector<Eigen::Vector2d> simulated_com_m, planned_com_m;
 };
+
+/// The first row at or after time t (to within 1 ns); the last row when there is none.
+std::size_t row_at(const std::vector<double>& ts, double t);
+
+/// Whether the trace logs both palm frames (rh_palm_*, lh_palm_*).
+bool has_palm_frames(const models::Trace& trace);
+
+/// A hand's (0 right, 1 left) largest drift on its face from where it was at row `from`,
+/// over the rows from..to that `counted` accepts (every one when empty): its point in the
+/// object frame, in the face's plane (x_O, z_O: the side faces are y_O = const). From the
+/// palm frames when the trace has both (a hand's centre of pressure also wanders over the
+/// palm as the pressure shifts), else from the hands' points; 0 when neither is logged.
+double hand_drift_on_face_m(const models::Trace& trace, const models::ObjectPoseColumns& pose, std::size_t hand,
+                            std::size_t from, std::size_t to, const std::function<bool(std::size_t)>& counted = {});
 
 /// The figures of a simulated run (its trace, the plan it tracked, its margins), the
 /// plan's clock in the trace's time by timeline (the sequence's start, the steps' pauses;

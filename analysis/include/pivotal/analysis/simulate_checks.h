@@ -28,13 +28,7 @@ struct SimulationOutcome {
   std::string failure;
   double sequence_start_s = 0.0;  // plan t = 0 in the trace's time
   std::vector<models::PlanPause> pauses;  // where the plan's clock stopped (the robot stepping)
-  // The foot steps the controller commanded: foot, when, and the sole's start and end.
-  struct FootStep {
-    std::string foot;  // "left" | "right"
-    double t_start_s = 0.0, t_end_s = 0.0;
-    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
-  };
-  std::vector<FootStep> foot_steps;
+  std::vector<models::FootStep> foot_steps;  // the foot steps the controller commanded
   models::PlanTimeline timeline() const { return {sequence_start_s, pauses}; }
 };
 

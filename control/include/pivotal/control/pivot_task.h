@@ -136,12 +136,7 @@ class PivotTask : public Controller {
   /// The plan's clock in the run's (the steps' pauses).
   const models::PlanTimeline& timeline() const { return timeline_; }
   /// Each planned foot step: which foot, when (run time), from and to (world).
-  struct FootStep {
-    std::size_t foot = kLeft;
-    double t_start_s = 0.0, t_end_s = 0.0;
-    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
-  };
-  const std::vector<FootStep>& foot_steps() const { return foot_steps_; }
+  const std::vector<models::FootStep>& foot_steps() const { return foot_steps_; }
   Phase phase() const { return phase_; }
   /// When each phase began (the tick time); NaN for a phase not reached.
   const std::array<double, kPhaseCount>& phase_start_s() const { return phase_start_s_; }
@@ -151,6 +146,9 @@ class PivotTask : public Controller {
   void planned(double tau, std::size_t hand, Eigen::Vector3d& p_W, Eigen::Vector3d& n_W) const;
   IkTargets targets_at(double t) const;
   void step_feet_and_com(double t_next);  // the step phase's soles and CoM target at t_next
+  // The IK's CoM target for a wanted CoM: with the integral (over integral_s) of the CoM
+  // error the IK leaves, capped at ik_com_max_correction_m.
+  Eigen::Vector2d ik_com_target(const Eigen::Vector2d& wanted, double integral_s);
 
   const models::Plan& plan_;
   Eigen::Isometry3d X_WLS_, X_WRS_;
@@ -172,7 +170,7 @@ class PivotTask : public Controller {
   std::array<double, kPhaseCount> phase_start_s_;
   // Stepping.
   models::PlanTimeline timeline_;
-  std::vector<FootStep> foot_steps_;
+  std::vector<models::FootStep> foot_steps_;
   std::vector<Eigen::Vector2d> step_delta_W_;  // per pause: the step's displacement
   double t_next_s_ = 0.0;                      // the time the last step's commands are for
   int pause_ = -1;                             // the pause being stepped, or -1

@@ -104,4 +104,12 @@ struct PlanTimeline {
   double total_pause_s() const;
 };
 
+/// A foot step a controller commanded while the plan's clock stood still: which foot
+/// ("left" | "right"), when (run time), and where its sole went from and to (world).
+struct FootStep {
+  std::string foot;
+  double t_start_s = 0.0, t_end_s = 0.0;
+  Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
+};
+
 }  // namespace pivotal::models

@@ -88,13 +88,7 @@ struct SimulationResult {
   long steps = 0, rhs_evaluations = 0;
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
   models::PlanTimeline timeline;  // the plan's clock in simulation time (the steps' pauses)
-  // Pivot task with stepping: each foot step commanded (foot, run times, sole from/to).
-  struct FootStep {
-    std::string foot;  // "left" | "right"
-    double t_start_s = 0.0, t_end_s = 0.0;
-    Eigen::Vector3d from_W = Eigen::Vector3d::Zero(), to_W = Eigen::Vector3d::Zero();
-  };
-  std::vector<FootStep> foot_steps;
+  std::vector<models::FootStep> foot_steps;  // pivot task with stepping: each foot step commanded
   // Pivot task: when each phase of its controller began (name, time), in phase order.
   std::vector<std::pair<std::string, double>> phase_start_s;
   bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
