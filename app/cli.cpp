@@ -12,16 +12,6 @@
 
 namespace pivotal::app {
 
-namespace {
-
-int not_built(const std::string& command) {
-  std::cerr << "pivotal: error: '" << command
-            << "' is not implemented yet in this version (built so far: plan, simulate, margins, identify, inspect)\n";
-  return kBadInput;
-}
-
-}  // namespace
-
 int cli_main(int argc, char** argv) {
   CLI::App app{"Pivotal: verification and analysis of whole-body pivoting manipulation by humanoid robots.\n"
                "Plans, simulates and analyses pivot sequences (Yoshida et al. 2006).",
@@ -34,7 +24,7 @@ int cli_main(int argc, char** argv) {
   std::vector<std::string> require;
 
   auto* run = app.add_subcommand("run", "The main job: plan, simulate, analyse, identify the object from the simulated "
-                                        "log, report (validate is not built yet).");
+                                        "log, validate against the reference (the paper's figures), report.");
   run->add_option("SCENARIO", scenario, "built-in scenario name (paper) or a scenario YAML file")->capture_default_str();
   run->add_option("--out", out_dir, "output directory (created if missing)")->default_val("pivotal-out");
 
@@ -75,9 +65,14 @@ int cli_main(int argc, char** argv) {
           "RAD/S2"));
   identify->add_option("--out", out_dir, "output directory")->required();
 
-  auto* validate = app.add_subcommand("validate", "Compare a trace with a reference (not built yet).");
-  validate->add_option("TRACE", trace, "trace CSV")->required();
-  validate->add_option("--reference", reference, "reference trace or figures")->required();
+  auto* validate = app.add_subcommand("validate", "Compare a trace with a reference trace (aligned in time, signal by "
+                                                  "signal) or with reference figures, each with its tolerance.");
+  validate->add_option("TRACE", trace, "trace or log CSV")->required();
+  validate->add_option("--reference", reference,
+                       "a reference trace (.csv, default tolerances), a reference file (.yaml: kind trace or figures), "
+                       "or paper-figures (the paper's, built in)")
+      ->required();
+  validate->add_option("--scenario", scenario_opt, "robot and object description (default: paper)");
   validate->add_option("--out", out_dir, "output directory")->required();
 
   auto* inspect = app.add_subcommand("inspect", "Read and validate a trace or log CSV; print what it holds.");
@@ -109,7 +104,7 @@ int cli_main(int argc, char** argv) {
     if (*simulate) return simulate_command(scenario, out_dir);
     if (*margins) return margins_command(trace, scenario_opt, out_dir);
     if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, out_dir);
-    if (*validate) return not_built("validate");
+    if (*validate) return validate_command(trace, reference, scenario_opt, out_dir);
   } catch (const InputError& e) {
     std::cerr << "pivotal: error: " << e.what() << "\n";
     return kBadInput;

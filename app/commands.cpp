@@ -28,6 +28,9 @@
 #include "pivotal/reports/report.h"
 #include "pivotal/reports/run_report.h"
 #include "pivotal/reports/simulate_report.h"
+#include "pivotal/reports/validate_report.h"
+#include "pivotal/analysis/validate.h"
+#include "pivotal/models/reference.h"
 #include "pivotal/sim/simulation.h"
 
 namespace pivotal::app {
@@ -115,6 +118,30 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   return run;
 }
 
+
+// Validates a trace against a reference (analysis/validate.h): the reference trace is
+// read here when the reference is one.
+analysis::ValidateSummary validate_trace(const models::Trace& trace, const models::Scenario& sc, const models::Reference& ref) {
+  if (ref.kind == models::Reference::Kind::Trace) {
+    const models::Trace reference = models::read_trace_file(ref.trace_path);
+    return analysis::validate_against_trace(trace, reference, sc, ref);
+  }
+  return analysis::validate_against_figures(trace, sc, ref);
+}
+
+std::string describe_validation(const analysis::ValidateSummary& v) {
+  std::ostringstream s;
+  s << count_passed(v.checks) << "/" << v.checks.size() << " checks passed against " << v.reference_source;
+  if (v.kind == models::Reference::Kind::Trace) {
+    s << " (" << v.signals.size() << " signals compared";
+    if (!v.align_signal.empty()) s << "; shift " << v.shift_s << " s by " << v.align_signal << ", correlation " << v.correlation;
+    s << ")";
+  } else {
+    s << " (" << v.figures.size() << " figures)";
+  }
+  return s.str();
+}
+
 }  // namespace
 
 int plan_command(const std::string& scenario, const std::string& out_dir) {
@@ -137,9 +164,11 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
   models::check_simulation_inputs(sc);
+  // The reference is read before anything runs: a bad one is bad input (exit 2).
+  const models::Reference ref = models::load_reference(sc.validation_reference);
   const std::filesystem::path out(out_dir);
   ensure_output_dir(out);
-  const nlohmann::json inputs = {{"scenario", sc.source}};
+  const nlohmann::json inputs = {{"scenario", sc.source}, {"reference", ref.source}};
   std::vector<Check> checks;
   std::vector<reports::Stage> stages;
   nlohmann::json parts = nlohmann::json::object();
@@ -150,8 +179,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     nlohmann::json s = reports::summary_base("run", sc.name, inputs, checks, seconds_since(t0));
     for (const auto& [k, val] : summary.items()) s[k] = val;
     s["stages"] = reports::stages_json(stages);
-    s["stages_not_built"] = {"validate"};
     s["passed"] = v.passed && all_passed(checks);
+    s["headline"] = reports::run_headline(s);
     reports::Page page;
     page.title = "Pivotal run — " + sc.name;
     page.view = "run";
@@ -160,6 +189,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     write_file_atomic(out / "report.html", reports::render_html(page));
     reports::write_json_file(out / "summary.json", s);
     const std::size_t passed = count_passed(checks);
+    std::cerr << "pivotal run: " << sc.name << ": " << s["headline"].get<std::string>() << "\n";
     std::cerr << "pivotal run: " << sc.name << ": " << (s["passed"].get<bool>() ? "passed" : "FAILED") << ", " << passed
               << "/" << checks.size() << " checks passed; wrote " << (out / "summary.json").string()
               << ", report.html and the stages' files\n";
@@ -182,6 +212,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   if (!stages.back().passed) {
     stages.push_back(reports::stage_not_run("simulate", "the plan failed a check: the sequence cannot be carried out"));
     stages.push_back(reports::stage_not_run("identify", "nothing simulated to identify from"));
+    stages.push_back(reports::stage_not_run("validate", "nothing simulated to validate"));
     return finish();
   }
 
@@ -212,6 +243,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     stages.back().numerical_failure = true;
     stages.back().why = why.str();
     stages.push_back(reports::stage_not_run("identify", "the simulation failed numerically: no complete log to identify from"));
+    stages.push_back(reports::stage_not_run("validate", "the simulation failed numerically: no complete trace to validate"));
     return finish();
   }
 
@@ -238,6 +270,19 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     s.ran = true;
     s.numerical_failure = true;
     stages.push_back(s);
+  }
+
+  // 4. Validate the simulated trace against the reference (the paper's figures unless the
+  // scenario names another).
+  {
+    const analysis::ValidateSummary v = validate_trace(r.trace, sc, ref);
+    nlohmann::json v_s = reports::validate_summary(sc, ref, v, {{"trace", (out / "trace.csv").string()}, {"reference", ref.source}}, 0.0);
+    write_file_atomic(out / "validate.csv", reports::validate_csv(v));
+    parts["validate"] = reports::validate_page(sc, v, v_s).data;
+    summary["validate"] = v_s;
+    append_prefixed(checks, "validate", v.checks);
+    stages.push_back(reports::stage_that_ran("validate", {"validate.csv"}, v.checks));
+    std::cerr << "pivotal run: validate: " << describe_validation(v) << "\n";
   }
   return finish();
 }
@@ -292,7 +337,7 @@ int margins_command(const std::string& trace_path, const std::string& scenario_a
   nlohmann::json summary = reports::margins_summary(sc, m, {{"trace", trace_path}, {"scenario", sc.source}}, 0.0);
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::margins_page(sc, m, summary)));
+  write_file_atomic(out / "report.html", reports::render_html(reports::margins_page(sc, m, summary, &tr)));
   reports::write_json_file(out / "summary.json", summary);
   const std::size_t passed = count_passed(m.checks);
   char line[256];
@@ -369,6 +414,30 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   std::cerr << line.str() << "; wrote " << (out / "summary.json").string() << ", residuals.csv, report.html\n";
   report_failed_checks("identify", r.checks);
   return all_passed(r.checks) ? kOk : kCheckFailed;
+}
+
+int validate_command(const std::string& trace_path, const std::string& reference_arg, const std::string& scenario_arg,
+                     const std::string& out_dir) {
+  const auto t0 = Clock::now();
+  const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
+  const models::Reference ref = models::load_reference(reference_arg);
+  const models::Trace trace = models::read_trace_file(trace_path);
+  const analysis::ValidateSummary v = validate_trace(trace, sc, ref);
+  const std::filesystem::path out(out_dir);
+  ensure_output_dir(out);
+  nlohmann::json summary = reports::validate_summary(
+      sc, ref, v, {{"trace", trace_path}, {"reference", reference_arg}, {"scenario", sc.source}}, 0.0);
+  write_file_atomic(out / "validate.csv", reports::validate_csv(v));
+  summary["wall_s"] = seconds_since(t0);
+  write_file_atomic(out / "report.html", reports::render_html(reports::validate_page(sc, v, summary)));
+  reports::write_json_file(out / "summary.json", summary);
+  std::cerr << "pivotal validate: " << describe_validation(v) << "; wrote " << (out / "summary.json").string()
+            << ", validate.csv, report.html\n";
+  if (!v.only_in_trace.empty() || !v.only_in_reference.empty())
+    std::cerr << "pivotal validate: " << v.only_in_trace.size() << " signal(s) only in the trace, " << v.only_in_reference.size()
+              << " only in the reference (listed in summary.json comparison)\n";
+  report_failed_checks("validate", v.checks);
+  return all_passed(v.checks) ? kOk : kCheckFailed;
 }
 
 int inspect_command(const std::string& trace_path, const std::vector<std::string>& require) {

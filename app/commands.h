@@ -15,6 +15,8 @@ int run_command(const std::string& scenario, const std::string& out_dir);
 int margins_command(const std::string& trace, const std::string& scenario, const std::string& out_dir);
 int identify_command(const std::string& log, const std::string& scenario, const std::string& mass_prior, bool hand_bias,
                      double max_angular_acceleration_radps2, bool dynamics, const std::string& out_dir);
+int validate_command(const std::string& trace, const std::string& reference, const std::string& scenario,
+                     const std::string& out_dir);
 int inspect_command(const std::string& trace, const std::vector<std::string>& require);
 
 }  // namespace pivotal::app

@@ -10,7 +10,8 @@ pivotal_library(models SOURCES
   src/contact_model.cpp
   src/robot_model.cpp
   src/robot_profile.cpp
-  src/integrator_kind.cpp)
+  src/integrator_kind.cpp
+  src/reference.cpp)
 target_link_libraries(pivotal_models PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 find_package(urdfdom CONFIG REQUIRED)  # no version file: a version request fails (DEPENDENCIES.md)
 target_link_libraries(pivotal_models PRIVATE urdfdom::urdfdom_model)
@@ -20,3 +21,6 @@ install(FILES robots/hrp2_like.urdf robots/hrp2_like.profile.yaml robots/README.
 
 pivotal_embed(pivotal_models pivotal_paper_yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper.yaml)
 install(FILES scenarios/paper.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/scenarios)
+
+pivotal_embed(pivotal_models pivotal_paper_figures_yaml ${CMAKE_CURRENT_SOURCE_DIR}/references/paper_figures.yaml)
+install(FILES references/paper_figures.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/references)

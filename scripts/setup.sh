@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsimbody-dev libsundials-dev libceres-dev libcgal-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium  # tests/browser opens the reports in it, headless (its fonts come with it)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -50,6 +50,7 @@ pivotal_test(sim_box_test pivotal::sim)
 pivotal_test(sim_robot_test pivotal::sim pivotal::analysis)
 pivotal_test(cli_test CLI pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test CLI pivotal::models)
+pivotal_test(validate_test UNIT pivotal::analysis)
 
 # The unit tests, for the Debug build: cmake --build build-debug --target pivotal_unit_tests
 add_custom_target(pivotal_unit_tests DEPENDS ${PIVOTAL_UNIT_TESTS})
@@ -95,6 +96,12 @@ add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
           -DREQUIRED=libpivotal_analysis -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
           -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 
+# The regression reference: this build's paper run against the checked-in one.
+add_test(NAME Regression.PaperRun
+  COMMAND ${CMAKE_COMMAND} -DPIVOTAL=$<TARGET_FILE:pivotal> -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/data/paper_regression.yaml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/regression-work -P ${CMAKE_CURRENT_SOURCE_DIR}/regression.cmake)
+set_tests_properties(Regression.PaperRun PROPERTIES LABELS "slow" TIMEOUT 300)
+
 add_executable(synthetic_log synthetic_log.cpp)
 target_link_libraries(synthetic_log PRIVATE pivotal_test_support)
 pivotal_warnings(synthetic_log)
@@ -106,3 +113,6 @@ pivotal_warnings(degrade_log)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cvode/CMakeLists.txt AND TARGET pivotal_cvode)
   add_subdirectory(cvode)
 endif()
+
+# The reports in a real browser (Debian chromium, headless): tests/browser/README.md.
+add_subdirectory(browser)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <regex>
+#include <sstream>
 #include <Eigen/Geometry>
 
 #include "pivotal/models/trace.h"
@@ -88,20 +90,26 @@ TEST(Cli, RunDefaultsToThePaperAndChainsTheStages) {
   // 1 mm, every contact stays inside its friction cone, the margin is positive.
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(files_in(out), (std::vector<std::string>{"margins.csv", "plan.csv", "report.html", "residuals.csv",
-                                                      "summary.json", "trace.csv"}));
+                                                      "summary.json", "trace.csv", "validate.csv"}));
   const auto s = summary_of(out);
   expect_common_summary_keys(s, "run");
   EXPECT_EQ(s["scenario"], "paper");
   EXPECT_TRUE(s["passed"].get<bool>());
-  for (const char* k : {"plan", "simulate", "identify"}) {
+  for (const char* k : {"plan", "simulate", "identify", "validate"}) {
     EXPECT_TRUE(s["stages"][k]["ran"].get<bool>()) << k;
     for (const char* key : {"ran", "passed", "files"}) EXPECT_TRUE(s["stages"][k].contains(key)) << k << " " << key;
   }
   EXPECT_TRUE(s["stages"]["plan"]["passed"].get<bool>());
   EXPECT_EQ(s["stages"]["plan"]["files"], nlohmann::json::array({"plan.csv"}));
-  for (const char* k : {"plan", "simulate", "identify"}) EXPECT_TRUE(s["stages"][k]["passed"].get<bool>()) << k;
+  for (const char* k : {"plan", "simulate", "identify", "validate"}) EXPECT_TRUE(s["stages"][k]["passed"].get<bool>()) << k;
   for (const auto& c : s["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c.dump();
-  EXPECT_EQ(s["stages_not_built"], nlohmann::json::array({"validate"}));
+  EXPECT_FALSE(s.contains("stages_not_built"));
+  // Validated against the paper's figures (models/references/paper_figures.yaml): one
+  // check per figure, every one evaluated.
+  EXPECT_EQ(s["stages"]["validate"]["files"], nlohmann::json::array({"validate.csv"}));
+  EXPECT_EQ(s["validate"]["reference"]["source"], "paper-figures");
+  EXPECT_EQ(s["validate"]["comparison"]["figures"].size(), 8u);
+  for (const auto& f : s["validate"]["comparison"]["figures"]) EXPECT_TRUE(f["why_not"].is_null()) << f.dump();
   EXPECT_NE(r.err.find("pivotal run: paper: passed"), std::string::npos) << r.err;
   // The plan stage is the plan command's (closed form checked in Independent/Sequences).
   EXPECT_NEAR(s["plan"]["object"]["displacement_m"][0].get<double>(), 0.0906, 1e-4);
@@ -146,6 +154,33 @@ TEST(Cli, RunWhoseIdentificationFailsFails) {
   for (const auto& c : s["checks"])
     if (c["name"].get<std::string>().rfind("identify", 0) == 0 && !c["passed"].get<bool>()) failed_identify_check = true;
   EXPECT_TRUE(failed_identify_check);
+}
+
+// A run whose robot falls (issue 12, acceptance 4): a 30 kg box inclined 25 degrees with
+// the balance off tips the robot over within the incline; the run exits 1, its verdict's
+// first sentence is the fall, and the report carries it.
+TEST(Cli, RunWhoseRobotFallsSaysSoFirst) {
+  ScratchDir d;
+  const auto sc = d.write("steep.yaml",
+                          "version: 1\nname: steep-incline\nobject: {mass_kg: 30}\ncontrol: {balance: false}\npivot:\n  steps:\n"
+                          "    - {type: incline, vertex: near-right, axis: [3, -1, 0], angle_deg: 25, duration_s: 1}\n"
+                          "    - {type: incline_back, vertex: near-right, angle_deg: -25, duration_s: 1}\n");
+  const auto out = d.path() / "o";
+  const auto r = run_pivotal({"run", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto s = summary_of(out);
+  EXPECT_FALSE(s["passed"].get<bool>());
+  ASSERT_TRUE(s["robot"]["fell"].get<bool>());
+  // It falls during the incline (the sequence starts at 3.5 s, the incline lasts 1 s) or
+  // just after it; 30 deg of base tilt is the fall criterion (sim/simulation.h).
+  EXPECT_GT(s["robot"]["fell_t_s"].get<double>(), 3.5);
+  EXPECT_LT(s["robot"]["fell_t_s"].get<double>(), 6.0);
+  const std::string headline = s["headline"].get<std::string>();
+  EXPECT_EQ(headline.rfind("The robot fell at t = ", 0), 0u) << headline;
+  EXPECT_NE(headline.find("tilted"), std::string::npos) << headline;
+  EXPECT_FALSE(s["stages"]["simulate"]["passed"].get<bool>());
+  EXPECT_NE(r.err.find("pivotal run: steep-incline: The robot fell at t = "), std::string::npos) << r.err;
+  EXPECT_NE(read_file(out / "report.html").find(headline), std::string::npos);
 }
 
 // A numerical failure of a stage (SPEC: exit 3): the integrator may take only 3 internal
@@ -279,14 +314,70 @@ TEST(Cli, HelpOnEveryCommandAndVersion) {
   EXPECT_TRUE(std::regex_search(v.out, std::regex(R"(\d+\.\d+\.\d+)"))) << v.out;
 }
 
-TEST(Cli, CommandsNotBuiltYetSaySo) {
+// `pivotal validate` as a user runs it: a trace against itself (exit 0, the files of
+// SPEC.md), against a copy with one signal moved beyond its tolerance (exit 1, failing on
+// that signal alone), against the paper's figures; bad references exit 2 naming the file.
+TEST(Cli, ValidateATraceAgainstItselfACopyAndThePaperFigures) {
   ScratchDir d;
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"validate", "t.csv", "--reference", "r", "--out", (d.path() / "o").string()}}) {
-    const auto r = run_pivotal(args);
-    EXPECT_EQ(r.exit_code, 2) << args[0];
-    EXPECT_NE(r.err.find("not implemented yet"), std::string::npos) << r.err;
+  const auto sim = d.path() / "sim";
+  ASSERT_EQ(run_pivotal({"simulate", "paper", "--out", sim.string()}).exit_code, 0);
+  const std::string trace = (sim / "trace.csv").string();
+  const auto self = d.path() / "self";
+  const auto r = run_pivotal({"validate", trace, "--reference", trace, "--out", self.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_in(self), (std::vector<std::string>{"report.html", "summary.json", "validate.csv"}));
+  const auto s = summary_of(self);
+  expect_common_summary_keys(s, "validate");
+  EXPECT_EQ(s["comparison"]["kind"], "trace");
+  EXPECT_EQ(s["comparison"]["shift_s"].get<double>(), 0.0);
+  EXPECT_GE(s["comparison"]["signals"].size(), 14u);
+  EXPECT_NE(read_file(self / "report.html").find("\"view\":\"validate\""), std::string::npos);
+  // The identify and validate pages draw nothing in 3D: three.js stays out of them.
+  EXPECT_EQ(read_file(self / "report.html").find("Three.js Authors"), std::string::npos);
+
+  // One signal beyond its tolerance: the object's x moved 5 cm in the last quarter.
+  const std::string text = read_file(sim / "trace.csv");
+  std::istringstream in(text);
+  std::string header, line, moved;
+  std::getline(in, header);
+  std::vector<std::string> cols;
+  {
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
   }
+  const std::size_t obj_z = static_cast<std::size_t>(std::find(cols.begin(), cols.end(), "obj_z") - cols.begin());
+  ASSERT_LT(obj_z, cols.size());
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  moved = header + "\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::vector<std::string> f;
+    std::stringstream ls(rows[i]);
+    for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+    if (i > 3 * rows.size() / 4) f[obj_z] = std::to_string(std::stod(f[obj_z]) + 0.05);
+    for (std::size_t k = 0; k < f.size(); ++k) moved += (k ? "," : "") + f[k];
+    moved += "\n";
+  }
+  const auto moved_csv = d.write("moved.csv", moved);
+  const auto bad = d.path() / "bad";
+  const auto rb = run_pivotal({"validate", moved_csv.string(), "--reference", trace, "--out", bad.string()});
+  EXPECT_EQ(rb.exit_code, 1) << rb.err;
+  for (const auto& c : summary_of(bad)["checks"])
+    EXPECT_EQ(c["passed"].get<bool>(), c["name"].get<std::string>().rfind("obj_z:", 0) != 0) << c.dump();
+
+  const auto fig = d.path() / "fig";
+  const auto rf = run_pivotal({"validate", trace, "--reference", "paper-figures", "--out", fig.string()});
+  EXPECT_EQ(rf.exit_code, 0) << rf.err;
+  EXPECT_EQ(summary_of(fig)["comparison"]["kind"], "figures");
+
+  const auto bad_ref = d.write("ref.yaml", "version: 1\nkind: figures\nfigures:\n  - {name: a, signal: obj_x, statistic: mode, at_most: 1, why: w}\n");
+  const auto r2 = run_pivotal({"validate", trace, "--reference", bad_ref.string(), "--out", (d.path() / "x").string()});
+  EXPECT_EQ(r2.exit_code, 2);
+  EXPECT_NE(r2.err.find("ref.yaml:4"), std::string::npos) << r2.err;
+  EXPECT_NE(r2.err.find("expected final, mean"), std::string::npos) << r2.err;
+  const auto r3 = run_pivotal({"validate", trace, "--reference", (d.path() / "none.csv").string(), "--out", (d.path() / "y").string()});
+  EXPECT_EQ(r3.exit_code, 2);
+  EXPECT_NE(r3.err.find("none.csv"), std::string::npos) << r3.err;
 }
 
 }  // namespace

@@ -34,7 +34,10 @@ void track(Extremum& e, double v, double t, std::size_t i) {
 
 std::string at(const models::Trace& tr, double t, std::size_t i) {
   std::ostringstream s;
-  s << "t = " << t << " s (" << tr.source << " line " << tr.line_of_row(i) << ")";
+  s << "t = " << t << " s";
+  // A trace read from a file names its line; one built in memory (a simulation before its
+  // trace is written) has no file to name.
+  if (!tr.source.empty()) s << " (" << tr.source << " line " << tr.line_of_row(i) << ")";
   return s.str();
 }
 
@@ -44,6 +47,7 @@ Check extremum_check(const models::Trace& tr, const std::string& name, const Ext
   if (e.first_negative_t_s) detail += "; first below zero at " + at(tr, *e.first_negative_t_s, e.first_negative_index);
   Check c = make_check(name, e.value, Check::Relation::AtLeast, 0.0, unit, detail);
   if (!e.valid()) c.passed = false;
+  c.t_s = e.first_negative_t_s ? *e.first_negative_t_s : e.t_s;  // where it first failed, else the least
   return c;
 }
 
@@ -86,6 +90,7 @@ Check friction_check(const models::Trace& tr, const std::string& name, const Fri
   // Decided by the intervals, not by their total (a one-sample run lasts 0 s), and no
   // margin at all is no verdict.
   c.passed = v.intervals.empty() && v.margin_samples > 0;
+  if (!v.intervals.empty()) c.t_s = v.intervals.front().t_first_s;
   return c;
 }
 
@@ -405,6 +410,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   {
     Check c = extremum_check(tr, "balance: static balancing point inside the support polygon", out.margin, "m",
                              "signed distance from p_s to the boundary of the soles' convex hull, positive inside");
+    c.signal = "margin_m";
     if (out.samples_lifting_feet) {
       c.passed = false;
       c.detail += "; at " + std::to_string(out.samples_lifting_feet) +

@@ -114,6 +114,11 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   // ---- Fig. 8's series ----
   f.simulated_com_m.resize(n);
   f.planned_com_m.resize(n);
+  f.simulated_yaw_deg.resize(n);
+  f.planned_yaw_deg.resize(n);
+  // Headings (the object's x axis on the floor), unwrapped, from where each started.
+  const auto heading = [](const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI; };
+  const auto unwrap = [](double prev, double now) { return prev + std::remainder(now - prev, 360.0); };
   const Eigen::Vector2d c_start = com(0).head<2>(), cp_start = plan.p_WOcm.front().head<2>();
   for (std::size_t i = 0; i < n; ++i) {
     f.simulated_com_m[i] = com(i).head<2>() - c_start;
@@ -122,6 +127,13 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     k = std::clamp<std::size_t>(k, 1, plan.t_s.size() - 1);
     const double a = (tau - plan.t_s[k - 1]) / (plan.t_s[k] - plan.t_s[k - 1]);
     f.planned_com_m[i] = ((1 - a) * plan.p_WOcm[k - 1] + a * plan.p_WOcm[k]).head<2>() - cp_start;
+    const double ys = heading(pose.R_WO(i)), yp = heading(a < 0.5 ? plan.R_WO[k - 1] : plan.R_WO[k]);
+    f.simulated_yaw_deg[i] = i == 0 ? ys : unwrap(f.simulated_yaw_deg[i - 1], ys);
+    f.planned_yaw_deg[i] = i == 0 ? yp : unwrap(f.planned_yaw_deg[i - 1], yp);
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    f.simulated_yaw_deg[i] -= f.simulated_yaw_deg[0];
+    f.planned_yaw_deg[i] -= f.planned_yaw_deg[0];
   }
 
   // ---- grip ----

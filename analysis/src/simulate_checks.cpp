@@ -50,6 +50,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   // The pivot vertex of each step, from the simulated pose, against where it was at the
   // step's start.
   if (has_pose) {
+    f.vertex_drift_m.assign(n, std::numeric_limits<double>::quiet_NaN());
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
       const auto at = [&](std::size_t i) { return on_floor(*pose, i, v_O); };
@@ -60,6 +61,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
       const Eigen::Vector2d v0 = at(k0);
       for (std::size_t k = k0; k < n && ts[k] <= b; ++k) {
         const double d = (at(k) - v0).norm();
+        f.vertex_drift_m[k] = d;
         if (d > f.max_vertex_slip_m) f.max_vertex_slip_m = d, f.slip_step = st.index, f.t_max_slip_s = ts[k];
         const double z = (pose->p_WO(k) + pose->R_WO(k) * v_O).z();
         if (z > f.max_vertex_lift_m) f.max_vertex_lift_m = z, f.lift_step = st.index, f.t_max_lift_s = ts[k];
@@ -70,6 +72,8 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   f.checks.push_back(make_check("robot stays up", r.fell ? 1.0 : 0.0, R::AtMost, 0.0, "falls",
                                 r.fell ? "the robot fell at t = " + std::to_string(r.fell_t_s) + " s: " + r.fell_reason
                                        : "no fall: base upright, soles on the floor, base where the controller holds it"));
+  if (r.fell) f.checks.back().t_s = r.fell_t_s;
+  f.checks.back().signal = "margin_m";
   f.checks.push_back(make_check("integration completed", r.failed ? 1.0 : 0.0, R::AtMost, 0.0, "failures",
                                 r.failed ? r.failure : "the integrator reached the end of the sequence"));
   const double err = (f.displacement_m - f.planned_displacement_m).norm();
@@ -78,6 +82,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   for (std::size_t h = 0; h < 2; ++h)
     f.checks.push_back(make_check(std::string(h == 0 ? "right" : "left") + " hand keeps its grip", f.grip_min_N[h], R::AtLeast,
                                   kMinGrip_N, "N", "least normal force on its face during the sequence"));
+  for (std::size_t h = 0; h < 2; ++h) f.checks[f.checks.size() - 2 + h].signal = h == 0 ? "grip_right_N" : "grip_left_N";
   // The floor's force on the object over the sequence, scanned once: whether it ever lets
   // go (the slip check's detail says so) and for how long (the next check).
   const bool has_floor_force = t.find("fo_fz") >= 0 && i0 < n;
@@ -99,6 +104,8 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
                                     (lifted ? " (the box was lifted off the floor: see 'object stays on the floor'; a lifted box "
                                               "drifts without sliding)"
                                             : "")));
+  f.checks.back().t_s = f.max_vertex_slip_m > 0 ? f.t_max_slip_s : std::numeric_limits<double>::quiet_NaN();
+  f.checks.back().signal = "vertex_drift_m";
   if (has_floor_force)
     f.checks.push_back(make_check(
         "object stays on the floor", f.airborne_s, R::AtMost, kMaxAirborne_s, "s",

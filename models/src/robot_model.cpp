@@ -109,6 +109,33 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source) 
                                              "inequality (expected a physical rigid body)");
       }
     }
+    for (const auto& v : l->visual_array) {
+      if (!v || !v->geometry) continue;
+      RobotVisual vis;
+      vis.X_LV = iso(v->origin);
+      switch (v->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*v->geometry);
+          vis.shape = RobotVisual::Shape::Box, vis.size_m = {b.dim.x, b.dim.y, b.dim.z};
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& c = static_cast<const urdf::Cylinder&>(*v->geometry);
+          vis.shape = RobotVisual::Shape::Cylinder, vis.radius_m = c.radius, vis.length_m = c.length;
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          vis.shape = RobotVisual::Shape::Sphere, vis.radius_m = static_cast<const urdf::Sphere&>(*v->geometry).radius;
+          break;
+        case urdf::Geometry::MESH: {
+          const auto& m = static_cast<const urdf::Mesh&>(*v->geometry);
+          vis.shape = RobotVisual::Shape::Mesh, vis.filename = m.filename, vis.scale = {m.scale.x, m.scale.y, m.scale.z};
+          break;
+        }
+        default: continue;
+      }
+      link.visuals.push_back(vis);
+    }
     const int self = static_cast<int>(r.links.size());
     r.links.push_back(link);
     // Children in a geometric order, not urdfdom's (which sorts by joint name): moving

@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "yaml_reader.h"
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -30,131 +32,19 @@ constexpr double kMaxAngle_deg = 360.0;
 // An axis shorter than this is "of zero length": its direction is noise.
 constexpr double kMinAxisNorm = 1e-9;
 
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "an undefined value";
-  }
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using detail::describe;
+using detail::fmt;
 
 // Reads one YAML document into a Scenario, naming the file, line and key of every
 // problem. Sections and keys it does not see keep the values already in the Scenario.
-class Reader {
+class Reader : public detail::YamlReader {
  public:
-  Reader(std::string file, std::string base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
-    const auto m = at.Mark();
-    const int line = m.line >= 0 ? m.line + 1 : 0;
-    const int col = m.column >= 0 ? m.column + 1 : 0;
-    throw InputError(file_, line, col, key.empty() ? problem : "'" + key + "': " + problem);
-  }
-
-  int line_of(const YAML::Node& n) const { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
-  // The keys of `map`, each checked against `allowed`; duplicates and unknown keys fail.
-  std::map<std::string, YAML::Node> keys(const YAML::Node& map, const std::string& path,
-                                         std::initializer_list<const char*> allowed) {
-    if (!map.IsMap()) fail(map, path, "expected a mapping, found " + describe(map));
-    std::map<std::string, YAML::Node> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) fail(it->first, path, "expected a key name, found " + describe(it->first));
-      const std::string k = it->first.Scalar();
-      const std::string full = path.empty() ? k : path + "." + k;
-      bool known = false;
-      for (const char* a : allowed) known = known || k == a;
-      if (!known) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(it->first, full, "unknown key (expected one of: " + list + ")");
-      }
-      if (out.count(k)) fail(it->first, full, "appears twice");
-      out.emplace(k, it->second);
-      lines_[full] = line_of(it->first);
-    }
-    return out;
-  }
-
-  double number(const YAML::Node& n, const std::string& key) {
-    if (!n.IsScalar()) fail(n, key, "expected a number, found " + describe(n));
-    std::string_view s = n.Scalar();
-    // YAML's spellings of the non-finite values, with or without a sign.
-    std::string_view unsigned_part = s;
-    if (!unsigned_part.empty() && (unsigned_part.front() == '+' || unsigned_part.front() == '-'))
-      unsigned_part.remove_prefix(1);
-    for (const char* nf : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF"})
-      if (unsigned_part == nf) fail(n, key, "expected a finite number, found " + describe(n));
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);  // from_chars takes no '+'; '-' it reads itself
-    double v = 0.0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-      fail(n, key, "expected a number, found " + describe(n));
-    if (!std::isfinite(v)) fail(n, key, "expected a finite number, found " + describe(n));
-    return v;
-  }
-
-  double positive(const YAML::Node& n, const std::string& key, const char* what) {
-    const double v = number(n, key);
-    if (!(v > 0.0)) fail(n, key, std::string("expected a positive ") + what + ", found " + fmt(v));
-    return v;
-  }
-
-  double non_negative(const YAML::Node& n, const std::string& key, const char* what) {
-    const double v = number(n, key);
-    if (v < 0.0) fail(n, key, std::string("expected a non-negative ") + what + ", found " + fmt(v));
-    return v;
-  }
-
-  long integer(const YAML::Node& n, const std::string& key, long lo, long hi) {
-    if (!n.IsScalar()) fail(n, key, "expected a whole number, found " + describe(n));
-    const std::string& s = n.Scalar();
-    long v = 0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
-      fail(n, key, "expected a whole number, found " + describe(n));
-    if (v < lo || v > hi)
-      fail(n, key, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                       ", found " + std::to_string(v));
-    return v;
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& key) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      if (s == "true" || s == "True" || s == "TRUE") return true;
-      if (s == "false" || s == "False" || s == "FALSE") return false;
-    }
-    fail(n, key, "expected true or false, found " + describe(n));
-  }
-
-  std::string text(const YAML::Node& n, const std::string& key) {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, key, "expected a name, found " + describe(n));
-    return n.Scalar();
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> vector(const YAML::Node& n, const std::string& key) {
-    if (!n.IsSequence() || n.size() != N)
-      fail(n, key, "expected a list of " + std::to_string(N) + " numbers, found " +
-                       (n.IsSequence() ? "a list of " + std::to_string(n.size()) : describe(n)));
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = number(n[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
+  Reader(std::string file, std::string base_dir) : YamlReader(std::move(file)), base_dir_(std::move(base_dir)) {}
 
   void read(const YAML::Node& root, Scenario& sc) {
     if (!root.IsMap()) fail(root, "", "expected a scenario mapping with 'version: 1', found " + describe(root));
     auto top = keys(root, "", {"version", "name", "robot", "object", "floor", "grasp", "pivot", "control",
-                               "simulation"});
+                               "simulation", "validation"});
     if (!top.count("version")) fail(root, "version", "missing (expected 'version: 1' at the top)");
     if (integer(top["version"], "version", 1, 1000) != 1)
       fail(top["version"], "version", "unsupported version (expected 1)");
@@ -174,6 +64,15 @@ class Reader {
         sc.control.force_filter_samples =
             static_cast<int>(integer(c["force_filter_samples"], "control.force_filter_samples", 1, 100000));
       if (c.count("balance")) sc.control.balance = boolean(c["balance"], "control.balance");
+    }
+    if (top.count("validation")) {
+      auto v = keys(top["validation"], "validation", {"reference"});
+      if (v.count("reference")) {
+        const std::string r = text(v["reference"], "validation.reference");
+        std::filesystem::path p(r);
+        if (r != "paper-figures" && p.is_relative()) p = std::filesystem::path(base_dir_) / p;
+        sc.validation_reference = r == "paper-figures" ? r : p.string();
+      }
     }
     if (top.count("simulation")) {
       auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "max_steps_per_period", "contact", "sensor_noise"});
@@ -407,21 +306,13 @@ class Reader {
                                                   " m (expected a contact point on the side faces)");
   }
 
-  std::string file_;
   std::string base_dir_;
-  std::map<std::string, int> lines_;
 };
 
 Scenario parse_over(const Scenario& base, std::string_view yaml_text, const std::string& source,
                     const std::string& base_dir) {
   Scenario sc = base;
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
-                     "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::load_yaml(yaml_text, source);
   Reader r(source, base_dir);
   r.read(root, sc);
   sc.source = source;

@@ -143,6 +143,7 @@ Page identify_page(const models::Scenario& sc, const estimation::IdentifySummary
   Page page;
   page.title = "Object identification — " + sc.name;
   page.view = "identify";
+  page.needs_3d = false;  // residual plots only
   page.data["summary"] = summary;
   const std::size_t n = r.t_s.size();
   std::vector<std::size_t> outliers;

@@ -1,5 +1,7 @@
 #include "pivotal/reports/margins_report.h"
 
+#include "replay.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -68,8 +70,8 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
                      {"note",
                       "a contact slides when its force is on the friction cone (mu f_n - |f_t| = 0); it is judged at "
                       "the cone where f_n >= the minimum and the margin is within max(tolerance, share x mu f_n) of "
-                      "0, or outside it by more than that wherever |f| >= min_measured_force_N, for at least "
-                      "min_duration_s; min_margin_N is the least margin over every sample, judged or not"}}}};
+                      "0, or outside it by more than that wherever |f| >= the least measured force, for at least "
+                      "the least duration; the least margin is over every sample, judged or not"}}}};
   s["equilibrium"] = {
       {"max_force_residual_N", num(m.max_force_residual_N)},
       {"max_moment_residual_Nm", num(m.max_moment_residual_Nm)},
@@ -77,7 +79,7 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
       {"printed_eq3_max_residual_Nm", num(m.max_printed_eq3_residual_Nm)},
       {"note",
        "Eq. (3) as printed omits the floor reaction's moment, so it holds only about the contact vertex; "
-       "printed_eq3_max_residual_Nm is what it leaves when evaluated about the world origin."}};
+       "about the world origin it leaves a residual (the largest is in the table above)."}};
   s["balancing_point"] = {
       {"printed_eq4_5_max_difference_m", m.max_printed_ps_difference_m},
       {"printed_eq4_5_t_max_difference_s", m.t_max_printed_ps_difference_s},
@@ -146,8 +148,13 @@ std::string margins_csv(const analysis::MarginsSummary& m) {
   return out;
 }
 
-Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary) {
+Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary,
+                  const models::Trace* trace) {
   Page page;
+  if (trace) {
+    page.data["replay"] = replay_json(*trace, sc, &m);
+    page.data["marks"] = phase_marks(*trace);
+  }
   page.title = "Stability margins — " + sc.name;
   page.view = "margins";
   nlohmann::json& d = page.data;

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "pivotal/models/io.h"
 
@@ -90,14 +92,18 @@ std::vector<std::size_t> plot_rows(std::size_t n, std::size_t max_samples, const
 
 nlohmann::json checks_json(const std::vector<Check>& checks) {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& c : checks)
-    a.push_back({{"name", c.name},
-                 {"value", json_number(c.value)},
-                 {"limit", json_number(c.limit)},
-                 {"passed", c.passed},
-                 {"relation", c.relation == Check::Relation::AtMost ? "<=" : ">="},
-                 {"unit", c.unit},
-                 {"detail", c.detail}});
+  for (const auto& c : checks) {
+    nlohmann::json j = {{"name", c.name},
+                        {"value", json_number(c.value)},
+                        {"limit", json_number(c.limit)},
+                        {"passed", c.passed},
+                        {"relation", c.relation == Check::Relation::AtMost ? "<=" : ">="},
+                        {"unit", c.unit},
+                        {"detail", c.detail}};
+    if (std::isfinite(c.t_s)) j["t_s"] = c.t_s;
+    if (!c.signal.empty()) j["signal"] = c.signal;
+    a.push_back(std::move(j));
+  }
   return a;
 }
 
@@ -108,10 +114,26 @@ nlohmann::json summary_base(const std::string& command, const std::string& scena
           {"wall_s", json_number(wall_s)}};
 }
 
+namespace {
+
+// Rounds every floating-point number of j to kPageSignificantDigits (in place).
+void round_numbers(nlohmann::json& j) {
+  if (j.is_number_float()) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.*g", kPageSignificantDigits, j.get<double>());
+    j = std::strtod(b, nullptr);
+  } else if (j.is_structured()) {
+    for (auto& x : j) round_numbers(x);
+  }
+}
+
+}  // namespace
+
 std::string render_html(const Page& page) {
   std::string html(pivotal_web_template_view());
-  const std::string data = nlohmann::json{{"view", page.view}, {"title", page.title}, {"data", page.data}}.dump(
-      -1, ' ', false, nlohmann::json::error_handler_t::replace);
+  nlohmann::json doc = {{"view", page.view}, {"title", page.title}, {"data", page.data}};
+  round_numbers(doc["data"]);
+  const std::string data = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string title;
   for (char c : page.title) {
     if (c == '<') title += "&lt;";
@@ -122,7 +144,8 @@ std::string render_html(const Page& page) {
   replace_once(html, "@PIVOTAL_TITLE@", title);
   replace_once(html, "/*@PIVOTAL_UPLOT_CSS@*/", pivotal_web_uplot_css_view());
   replace_once(html, "/*@PIVOTAL_UPLOT_JS@*/", script_safe(pivotal_web_uplot_js_view()));
-  replace_once(html, "/*@PIVOTAL_THREE_JS@*/", script_safe(pivotal_web_three_js_view()));
+  // A page without a 3D view goes without three.js (650 KiB).
+  replace_once(html, "/*@PIVOTAL_THREE_JS@*/", page.needs_3d ? script_safe(pivotal_web_three_js_view()) : std::string());
   replace_once(html, "/*@PIVOTAL_APP_JS@*/", script_safe(pivotal_web_app_view()));
   replace_once(html, "@PIVOTAL_DATA@", json_safe(data));
   return html;

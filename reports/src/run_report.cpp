@@ -1,6 +1,37 @@
 #include "pivotal/reports/run_report.h"
 
+#include <cstdio>
+
 namespace pivotal::reports {
+
+std::string run_headline(const nlohmann::json& s) {
+  char b[512];
+  if (s.contains("robot") && s["robot"].value("fell", false)) {
+    std::snprintf(b, sizeof b, "The robot fell at t = %.2f s: %s.", s["robot"].value("fell_t_s", 0.0),
+                  s["robot"].value("fell_reason", std::string("no reason recorded")).c_str());
+    return b;
+  }
+  std::size_t failed = 0;
+  for (const auto& c : s["checks"]) failed += c.value("passed", false) ? 0 : 1;
+  for (const auto& [name, st] : s["stages"].items()) {
+    if (st.value("numerical_failure", false)) return "The " + name + " stage failed numerically: " + st.value("why", std::string()) + ".";
+  }
+  for (const auto& [name, st] : s["stages"].items())
+    if (!st.value("ran", false)) return "The " + name + " stage did not run: " + st.value("why", std::string()) + ".";
+  if (s.value("passed", false)) {
+    std::snprintf(b, sizeof b, "Every stage ran and all %zu checks held.", s["checks"].size());
+    return b;
+  }
+  std::snprintf(b, sizeof b, "%zu of %zu checks failed", failed, s["checks"].size());
+  std::string out = b;
+  std::string first;
+  for (const auto& c : s["checks"])
+    if (!c.value("passed", false)) {
+      first = c.value("name", std::string());
+      break;
+    }
+  return out + (first.empty() ? "." : ", first: " + first + ".");
+}
 
 Stage stage_that_ran(std::string name, std::vector<std::string> files, const std::vector<Check>& checks) {
   Stage s;

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "pivotal/reports/margins_report.h"
+#include "pivotal/models/planner.h"
+#include "replay.h"
 
 namespace pivotal::reports {
 
@@ -188,7 +190,22 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
 Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, const analysis::MarginsSummary& m,
                    const analysis::SimulateFigures& f, const nlohmann::json& summary) {
   // The margins view of the simulated trace (its own summary beside the simulation's).
-  Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0));
+  Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0), &r.trace);
+  // The bands on every time axis: the phases, the plan's steps (in the run's time: the
+  // plan's clock stops while the robot steps) and the foot steps.
+  {
+    nlohmann::json& marks = page.data["marks"];
+    const models::Plan plan = models::plan_pivot(sc);
+    const models::PlanTimeline& tl = r.timeline;
+    for (const auto& st : plan.steps)
+      marks.push_back({{"kind", "step"},
+                       {"label", "step " + std::to_string(st.index) + " " + std::string(models::to_string(st.step.type)) + " " +
+                                     std::string(models::to_string(st.step.vertex))},
+                       {"t_start_s", tl.run_time(st.t_start_s, true)},
+                       {"t_end_s", tl.run_time(st.t_end_s, false)}});
+    for (const auto& fs : r.foot_steps)
+      marks.push_back({{"kind", "foot_step"}, {"label", fs.foot + " foot"}, {"t_start_s", fs.t_start_s}, {"t_end_s", fs.t_end_s}});
+  }
   page.title = "Simulation — " + sc.name;
   page.view = "simulate";
   page.data["margins_summary"] = page.data["summary"];
@@ -206,7 +223,19 @@ Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, c
   for (const char* c : {"t", "lf_fz", "rf_fz", "waist_z", "waist_tilt_deg", "obj_x", "obj_y", "obj_z"}) series(c, t.column(c));
   series("grip_right_N", m.series.grip_normal_N[0]);
   series("grip_left_N", m.series.grip_normal_N[1]);
+  {  // the tangential part of each hand's force on its face: sqrt(|f|^2 - f_n^2)
+    for (std::size_t h = 0; h < 2; ++h) {
+      std::vector<double> ft(t.rows(), std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t i = 0; i < t.rows() && i < m.series.grip_force_N[h].size(); ++i) {
+        const double a = m.series.grip_force_N[h][i], b = m.series.grip_normal_N[h][i];
+        if (std::isfinite(a) && std::isfinite(b)) ft[i] = std::sqrt(std::max(0.0, a * a - b * b));
+      }
+      series(h == 0 ? "grip_right_tangential_N" : "grip_left_tangential_N", ft);
+    }
+  }
   series("floor_normal_N", m.series.floor_normal_N);
+  if (f.vertex_drift_m.size() == t.rows()) series("vertex_drift_m", f.vertex_drift_m);
+  if (t.has("zmp_x")) series("cop_x", t.column("zmp_x")), series("cop_y", t.column("zmp_y"));
   // Figs. 8 and 10's analogues: the object's CoM displacement, simulated and planned; p_s
   // and the robot's CoM along x with the soles' front and back.
   if (f.paper.valid) {
@@ -219,6 +248,8 @@ Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, c
     series("obj_com_dy", sy);
     series("plan_com_dx", px);
     series("plan_com_dy", py);
+    series("obj_yaw_deg", f.paper.simulated_yaw_deg);
+    series("plan_yaw_deg", f.paper.planned_yaw_deg);
   }
   if (m.series.p_s.size() == t.rows()) {
     std::vector<double> psx, front, back;

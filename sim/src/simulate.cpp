@@ -59,7 +59,7 @@ struct Recorder {
       : w(world), with_box(box), signals(signal_names.size()), noise_N(noise), rng(seed) {
     for (const char* c : {"t", "com_x", "com_y", "com_z", "lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y",
                           "rf_yaw", "rf_contact", "zmp_x", "zmp_y", "lf_fz", "rf_fz", "waist_x", "waist_y", "waist_z",
-                          "waist_tilt_deg"})
+                          "waist_tilt_deg", "waist_qw", "waist_qx", "waist_qy", "waist_qz"})
       trace.add_column(c);
     // The robot's angular momentum about its CoM (the dynamic balancing point's last term).
     for (const char* c : {"com_Lx", "com_Ly", "com_Lz"}) trace.add_column(c);
@@ -125,6 +125,10 @@ struct Recorder {
     const Transform Xb = w.matter.getMobilizedBody(w.base).getBodyTransform(s);
     sensed.X_WB = to_eigen(Xb);
     row.insert(row.end(), {Xb.p()[0], Xb.p()[1], Xb.p()[2], std::acos(std::clamp(Xb.R()[2][2], -1.0, 1.0)) * 180 / M_PI});
+    {  // the base's orientation (for the report's replay: the root link in the world)
+      const Quaternion q = Xb.R().convertRotationToQuaternion();
+      row.insert(row.end(), {q[0], q[1], q[2], q[3]});
+    }
     {  // sum over the robot's bodies of I_c w + m (p_c - c) x v_c, world
       Vec3 L(0);
       for (MobilizedBodyIndex b(1); b < w.matter.getNumBodies(); ++b) {

@@ -96,6 +96,8 @@ struct PaperFigures {
   // Fig. 8's analogue, per trace row: the object's CoM on the floor relative to where it
   // started, simulated and planned (the plan at t - sequence_start_s, held before and after).
   std::vector<Eigen::Vector2d> simulated_com_m, planned_com_m;
+  // The object's heading from where it started (deg, unwrapped), simulated and planned.
+  std::vector<double> simulated_yaw_deg, planned_yaw_deg;
 };
 
 /// The first row at or after time t (to within 1 ns); the last row when there is none.

@@ -58,6 +58,7 @@ struct SimulateFigures {
   // The pivot vertex on the floor: how far it moved during its step (the plan keeps it
   // fixed; more is slip), the worst step, and when.
   double max_vertex_slip_m = 0.0;
+  std::vector<double> vertex_drift_m;  // per trace row: the drift in its step so far (NaN outside the steps)
   int slip_step = 0;
   double t_max_slip_s = 0.0;
   // The pivot vertex's height above the floor during its step (the plan keeps it at 0):

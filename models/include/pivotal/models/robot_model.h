@@ -16,6 +16,17 @@
 
 namespace pivotal::models {
 
+/// A link's visual shape as its URDF gives it (for the report's 3D replay; the simulation
+/// uses the inertias and the documented frames, never these).
+struct RobotVisual {
+  enum class Shape { Box, Cylinder, Sphere, Mesh } shape = Shape::Box;
+  Eigen::Isometry3d X_LV = Eigen::Isometry3d::Identity();  // in the link's frame
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();          // box
+  double radius_m = 0.0, length_m = 0.0;                     // cylinder (along z), sphere
+  std::string filename;                                      // mesh
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();           // mesh
+};
+
 struct RobotLink {
   std::string name;
   int parent = -1;                      // index of the parent link; -1 for the root
@@ -27,6 +38,7 @@ struct RobotLink {
   double mass_kg = 0.0;
   Eigen::Vector3d com_L = Eigen::Vector3d::Zero();          // in the link's frame
   Eigen::Matrix3d inertia_com_L = Eigen::Matrix3d::Zero();  // about the CoM, link frame axes
+  std::vector<RobotVisual> visuals;
 };
 
 struct RobotModel {

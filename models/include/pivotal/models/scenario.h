@@ -113,6 +113,10 @@ struct Scenario {
   PivotSequence pivot;
   ControlSettings control;
   SimulationSettings simulation;
+  // What `pivotal run` validates the simulated trace against (models/reference.h): the
+  // paper's figures unless the file's `validation: {reference: PATH}` names another
+  // (a path relative to the scenario file's folder).
+  std::string validation_reference = "paper-figures";
   std::map<std::string, int> key_lines;  // the keys the file set ("grasp.impedance.hand"), and their lines
 };
 

@@ -16,6 +16,8 @@ nlohmann::json margins_summary(const models::Scenario& scenario, const analysis:
 /// margins.csv: t ps_x ps_y margin_m support (SPEC.md), then the other series.
 std::string margins_csv(const analysis::MarginsSummary& m);
 
-Page margins_page(const models::Scenario& scenario, const analysis::MarginsSummary& m, const nlohmann::json& summary);
+/// `trace`, when given, adds the 3D replay and the phase bands (reports/web/DATA.md).
+Page margins_page(const models::Scenario& scenario, const analysis::MarginsSummary& m, const nlohmann::json& summary,
+                  const models::Trace* trace = nullptr);
 
 }  // namespace pivotal::reports

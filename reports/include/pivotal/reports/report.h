@@ -24,7 +24,13 @@ struct Page {
   std::string title;
   std::string view;     // which renderer of pivotal.js draws the data ("plan", ...)
   nlohmann::json data;  // embedded as JSON; the summary is data["summary"]
+  bool needs_3d = true;  // three.js is inlined only where a view draws with it
 };
+
+/// The page's numbers are embedded at this many significant digits (the CSV files and
+/// summary.json keep every digit): 1e-6 of a value is below what a plot or a table shows,
+/// and the page is half the size of one at 17 digits.
+inline constexpr int kPageSignificantDigits = 6;
 
 /// One self-contained HTML file: template, inlined libraries, the data as JSON.
 std::string render_html(const Page& page);

@@ -39,4 +39,10 @@ RunVerdict run_verdict(const std::vector<Stage>& stages);
 /// "numerical_failure": true where it gave up numerically).
 nlohmann::json stages_json(const std::vector<Stage>& stages);
 
+/// The run's verdict in one sentence, for the first line of its report and of stderr:
+/// a fall first ("The robot fell at t = 5.05 s: ..."), else a numerical failure, else the
+/// first failed stage and how many checks failed, else that every check held. `summary`
+/// is the run's summary.json content ("robot", "stages", "checks", "passed").
+std::string run_headline(const nlohmann::json& summary);
+
 }  // namespace pivotal::reports
