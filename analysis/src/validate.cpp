@@ -193,16 +193,18 @@ SignalSet trace_signals(const models::Trace& tr, const models::Scenario& sc) {
 }
 
 const std::vector<models::SignalTolerance>& default_signal_tolerances() {
-  // Regression defaults: the same scenario through another integrator, accuracy or
-  // version of the code. Two such runs agree to the integrator's accuracy (1e-4) only
-  // while no contact event moves; the box's and the soles' stick-slip switches and the
-  // hands' contact pads can fall a control tick (5 ms) apart, and that moves the object
-  // by up to a few mm and a grip force by a few N for a tick or two. So the rms and the
-  // final value are held tight and the largest error looser.
-  static const std::string pos = "positions: the compliant contacts' stick-slip may switch a control tick apart (mm over a tick); "
-                                 "rms and final value from the integrator's accuracy";
-  static const std::string ang = "heading: as the positions, 1 mm over the box's 0.2 m depth is 0.3 deg";
-  static const std::string force = "grip and balance: a contact pad's force steps by a few N when it switches a tick apart";
+  // Defaults for two runs of one scenario (another integrator, accuracy, version or
+  // machine). Measured on the paper run (2026-12-19): CVODE against CPodes, and accuracy
+  // 1e-4 against 1e-5, differ by at most 1e-5 m in any position, 5e-4 deg in the heading
+  // and 0.06 N in a grip. The defaults are 100 times looser than that: a trace within them
+  // shows the same motion to the millimetre, the scale of the checks' own limits (the pivot
+  // vertex's 1 mm, a foot step's 1 cm). A tight regression gives its own tolerances
+  // (tests/data/paper_regression.yaml); a hardware log against a simulation, looser ones.
+  static const std::string pos = "default: 100x the difference between two integrators on the paper run (1e-5 m); "
+                                 "millimetres, the scale of the checks' limits";
+  static const std::string ang = "default: 1 mm over the box's 0.2 m depth is 0.3 deg; two integrators differ by 5e-4 deg";
+  static const std::string force = "default: two integrators differ by 0.06 N in a grip, 2e-5 m in p_s; a grip's own "
+                                   "chatter on its contact pads is a few N";
   static const std::vector<models::SignalTolerance> t = {
       {"obj_com_dx", 2e-3, 5e-3, 3e-3, "m", pos},   {"obj_com_dy", 2e-3, 5e-3, 3e-3, "m", pos},
       {"obj_yaw_deg", 0.3, 1.0, 0.5, "deg", ang},   {"obj_z", 1e-3, 3e-3, 1e-3, "m", pos},
