@@ -23,7 +23,7 @@ std::size_t row_at(const std::vector<double>& ts, double t) {
 bool has_palm_frames(const models::Trace& t) { return t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0; }
 
 double hand_drift_on_face_m(const models::Trace& t, const models::ObjectPoseColumns& pose, std::size_t hand, std::size_t from,
-                            std::size_t to, const std::function<bool(std::size_t)>& counted) {
+                            std::size_t to, const std::function<bool(std::size_t)>& counted, std::vector<double>* series) {
   const std::string p = std::string(hand == 0 ? "rh_" : "lh_") + (has_palm_frames(t) ? "palm_" : "");
   if (t.find(p + "x") < 0) return 0.0;
   const auto& x = t.column(p + "x");
@@ -38,6 +38,7 @@ double hand_drift_on_face_m(const models::Trace& t, const models::ObjectPoseColu
     if (counted && !counted(i)) continue;
     const Eigen::Vector3d e = in_O(i) - o0;
     worst = std::max(worst, std::hypot(e.x(), e.z()));
+    if (series && i < series->size()) (*series)[i] = std::hypot(e.x(), e.z());
   }
   return worst;
 }
@@ -109,7 +110,10 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   // Each hand on its face: its largest drift from where it was at the sequence's start,
   // during the sequence.
   d.hand_slip_from_palm_frames = has_palm_frames(t);
-  for (std::size_t h = 0; h < 2; ++h) d.hand_slip_on_face_m[h] = hand_drift_on_face_m(t, pose, h, i_seq, i_end_plan, in_sequence);
+  for (std::size_t h = 0; h < 2; ++h) {
+    f.hand_drift_m[h].assign(n, std::numeric_limits<double>::quiet_NaN());
+    d.hand_slip_on_face_m[h] = hand_drift_on_face_m(t, pose, h, i_seq, i_end_plan, in_sequence, &f.hand_drift_m[h]);
+  }
 
   // ---- Fig. 8's series ----
   f.simulated_com_m.resize(n);

@@ -249,6 +249,8 @@ Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, c
     series("plan_com_dx", px);
     series("plan_com_dy", py);
     series("obj_yaw_deg", f.paper.simulated_yaw_deg);
+    if (f.paper.hand_drift_m[0].size() == t.rows()) series("hand_drift_right_m", f.paper.hand_drift_m[0]);
+    if (f.paper.hand_drift_m[1].size() == t.rows()) series("hand_drift_left_m", f.paper.hand_drift_m[1]);
     series("plan_yaw_deg", f.paper.planned_yaw_deg);
   }
   if (m.series.p_s.size() == t.rows()) {

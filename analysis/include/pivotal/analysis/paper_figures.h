@@ -98,6 +98,9 @@ struct PaperFigures {
   std::vector<Eigen::Vector2d> simulated_com_m, planned_com_m;
   // The object's heading from where it started (deg, unwrapped), simulated and planned.
   std::vector<double> simulated_yaw_deg, planned_yaw_deg;
+  // Each hand's drift on its face from where it was at the sequence's start, per trace row
+  // during the sequence (NaN elsewhere): right, left.
+  std::array<std::vector<double>, 2> hand_drift_m;
 };
 
 /// The first row at or after time t (to within 1 ns); the last row when there is none.
@@ -111,8 +114,10 @@ bool has_palm_frames(const models::Trace& trace);
 /// object frame, in the face's plane (x_O, z_O: the side faces are y_O = const). From the
 /// palm frames when the trace has both (a hand's centre of pressure also wanders over the
 /// palm as the pressure shifts), else from the hands' points; 0 when neither is logged.
+/// `series`, when given (one entry per trace row), receives each counted row's drift.
 double hand_drift_on_face_m(const models::Trace& trace, const models::ObjectPoseColumns& pose, std::size_t hand,
-                            std::size_t from, std::size_t to, const std::function<bool(std::size_t)>& counted = {});
+                            std::size_t from, std::size_t to, const std::function<bool(std::size_t)>& counted = {},
+                            std::vector<double>* series = nullptr);
 
 /// The figures of a simulated run (its trace, the plan it tracked, its margins), the
 /// plan's clock in the trace's time by timeline (the sequence's start, the steps' pauses;
