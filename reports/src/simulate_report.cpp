@@ -169,7 +169,12 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                       {"integrator", std::string(models::to_string(sc.simulation.integrator))},
                       {"accuracy", sc.simulation.accuracy},
                       {"steps", r.steps},
-                      {"rhs_evaluations", r.rhs_evaluations}};
+                      {"rhs_evaluations", r.rhs_evaluations},
+                      {"jacobian_evaluations", r.jacobian_evaluations},
+                      {"linear_setups", r.linear_setups},
+                      {"steps_per_simulated_s", json_number(r.sim_s > 0 ? static_cast<double>(r.steps) / r.sim_s : 0.0)},
+                      {"rhs_evaluations_per_step",
+                       json_number(r.steps > 0 ? static_cast<double>(r.rhs_evaluations) / static_cast<double>(r.steps) : 0.0)}};
   if (r.failed) s["numerical_failure"] = {{"what", r.failure}, {"t_s", r.failure_t_s}};
   // The pivot task's phases (approach, close, settle, sequence, hold): when each began.
   nlohmann::json phases = nlohmann::json::object();

@@ -409,6 +409,8 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     const StepperStats stats = plant.stats();
     res.steps = stats.steps;
     res.rhs_evaluations = stats.rhs_evaluations;
+    res.jacobian_evaluations = stats.jacobian_evaluations;
+    res.linear_setups = stats.linear_setups;
   }
   res.balance_in_loop = pivot && po_balance;
   res.fell = plant.fell;

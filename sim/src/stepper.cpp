@@ -36,6 +36,20 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     for (int i = state.getNQ(); i < state.getNQ() + state.getNU(); ++i)
       co.absolute_tolerances[static_cast<std::size_t>(i)] = o.accuracy * 1e-2 / T;
     co.max_steps = o.max_steps_per_period;
+    // Newton matrix and Jacobian reuse (issue 13). CVODE's defaults rebuild the
+    // difference-quotient Jacobian every 51 steps (one evaluation costs n + 1 right-hand
+    // sides, n = 86) and refactorise whenever gamma = h b0 moves 30 % — which the 5 ms
+    // control ticks' cut-short steps do about twice a tick. Measured on the paper run
+    // (2026-12-19, this machine): 552 Jacobians, 7,638 factorisations, RTF 1.36 with the
+    // defaults; 21 Jacobians, 1,907 factorisations, RTF 2.74 with these, the error control
+    // unchanged; the run differs from the defaults' by at most 1.3e-5 m in the box's CoM,
+    // 4.6e-5 m in the robot's, 0.06 N in a grip: the size of the difference between
+    // accuracy 1e-4 and 1e-5 (tests/data/paper_regression.yaml), so within the run's own
+    // integration error. A stale matrix only slows Newton's convergence (CVODE refreshes it
+    // on a convergence failure); it never loosens the error test.
+    co.linear_setup_frequency = kCvodeLinearSetupFrequency;
+    co.jacobian_frequency = kCvodeJacobianFrequency;
+    co.delta_gamma_max_setup = kCvodeDeltaGammaMaxSetup;
     cv_ = std::make_unique<cvode::Integrator>(static_cast<std::size_t>(n), rhs, co);
     y_.resize(static_cast<std::size_t>(n));
     system.realize(state, Stage::Acceleration);
@@ -120,6 +134,8 @@ StepperStats Stepper::stats() const {
     const auto st = cv_->stats();
     stats.steps = st.steps;
     stats.rhs_evaluations = st.rhs_evaluations;
+    stats.jacobian_evaluations = st.jacobian_evaluations;
+    stats.linear_setups = st.linear_setups;
   } else {
     stats.steps = integ_->getNumStepsTaken();
     stats.rhs_evaluations = integ_->getNumRealizations();

@@ -22,9 +22,18 @@ struct StepperOptions {
   long max_steps_per_period = 20000;  // more internal steps in one control period: a failure
 };
 
+// CVODE's matrix reuse (stepper.cpp argues the figures): steps between Newton-matrix
+// setups, steps between Jacobian evaluations, and the relative change of gamma that
+// forces a setup.
+inline constexpr long kCvodeLinearSetupFrequency = 100;
+inline constexpr long kCvodeJacobianFrequency = 2000;
+inline constexpr double kCvodeDeltaGammaMaxSetup = 1.0;
+
 struct StepperStats {
   long steps = 0;
   long rhs_evaluations = 0;
+  long jacobian_evaluations = 0;  // CVODE: difference-quotient Jacobians (0 for Simbody's integrators)
+  long linear_setups = 0;         // CVODE: factorisations of the Newton matrix
 };
 
 /// Integrates the system one control period at a time. The state it advances is

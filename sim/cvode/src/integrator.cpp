@@ -70,6 +70,7 @@ struct Workspace {
     CVodeGetNumNonlinSolvIters(cvode, &s.nonlinear_iterations);
     CVodeGetNumErrTestFails(cvode, &s.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(cvode, &s.convergence_failures);
+    CVodeGetNumLinSolvSetups(cvode, &s.linear_setups);
     current = s;
   }
 };
@@ -148,6 +149,9 @@ void validate(std::size_t n, const Integrator::Rhs& rhs, const Options& o) {
   if (o.max_steps <= 0) fail("max_steps must be > 0, got " + std::to_string(o.max_steps));
   if (!(o.max_step_s >= 0.0)) fail("max_step_s must be >= 0 (0: no limit), got " + str(o.max_step_s));
   if (o.max_order < 1 || o.max_order > 5) fail("max_order must be in 1..5 (BDF), got " + std::to_string(o.max_order));
+  if (o.linear_setup_frequency < 0) fail("linear_setup_frequency must be >= 0 (0: CVODE's default), got " + std::to_string(o.linear_setup_frequency));
+  if (o.jacobian_frequency < 0) fail("jacobian_frequency must be >= 0 (0: CVODE's default), got " + std::to_string(o.jacobian_frequency));
+  if (!(o.delta_gamma_max_setup >= 0.0)) fail("delta_gamma_max_setup must be >= 0 (0: CVODE's default), got " + str(o.delta_gamma_max_setup));
 }
 
 }  // namespace
@@ -202,6 +206,13 @@ void Integrator::reset(double t0, const double* y0) {
     // Jacobian function: CVODE uses difference quotients.
     check(d, CVodeSetLinearSolver(d.cvode, d.linear_solver, d.jacobian), "CVodeSetLinearSolver",
           CVodeGetLinReturnFlagName);
+    if (d.options.linear_setup_frequency > 0)
+      check(d, CVodeSetLSetupFrequency(d.cvode, d.options.linear_setup_frequency), "CVodeSetLSetupFrequency");
+    if (d.options.jacobian_frequency > 0)
+      check(d, CVodeSetJacEvalFrequency(d.cvode, d.options.jacobian_frequency), "CVodeSetJacEvalFrequency",
+            CVodeGetLinReturnFlagName);
+    if (d.options.delta_gamma_max_setup > 0.0)
+      check(d, CVodeSetDeltaGammaMaxLSetup(d.cvode, d.options.delta_gamma_max_setup), "CVodeSetDeltaGammaMaxLSetup");
     d.initialized = true;
   } else {
     // CVodeReInit zeroes CVODE's counters (and the next step its linear solver's):
@@ -212,6 +223,7 @@ void Integrator::reset(double t0, const double* y0) {
     d.previous.nonlinear_iterations += c.nonlinear_iterations;
     d.previous.error_test_failures += c.error_test_failures;
     d.previous.convergence_failures += c.convergence_failures;
+    d.previous.linear_setups += c.linear_setups;
     d.current = Stats{};
     check(d, CVodeReInit(d.cvode, t0, d.y), "CVodeReInit");
   }
@@ -266,6 +278,7 @@ Stats Integrator::stats() const {
   s.nonlinear_iterations = d.previous.nonlinear_iterations + d.current.nonlinear_iterations;
   s.error_test_failures = d.previous.error_test_failures + d.current.error_test_failures;
   s.convergence_failures = d.previous.convergence_failures + d.current.convergence_failures;
+  s.linear_setups = d.previous.linear_setups + d.current.linear_setups;
   return s;
 }
 

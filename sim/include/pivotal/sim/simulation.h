@@ -86,6 +86,7 @@ struct SimulationResult {
   double failure_t_s = 0.0;
   double sim_s = 0.0, wall_s = 0.0;
   long steps = 0, rhs_evaluations = 0;
+  long jacobian_evaluations = 0, linear_setups = 0;  // CVODE's (0 for Simbody's integrators)
   double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
   models::PlanTimeline timeline;  // the plan's clock in simulation time (the steps' pauses)
   std::vector<models::FootStep> foot_steps;  // pivot task with stepping: each foot step commanded

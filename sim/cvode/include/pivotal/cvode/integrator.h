@@ -26,6 +26,11 @@ struct Options {
   long max_steps = 100000;           // > 0, internal steps per advance() call
   double max_step_s = 0.0;           // >= 0; 0: no limit
   int max_order = 5;                 // BDF order, 1..5
+  // How long CVODE reuses its Newton matrix I - gamma J and its Jacobian J (0: CVODE's
+  // defaults, 20 steps, 51 steps, and a refactorisation once gamma changes by 30 %).
+  long linear_setup_frequency = 0;     // >= 0, steps between matrix setups (CVodeSetLSetupFrequency)
+  long jacobian_frequency = 0;         // >= 0, steps between Jacobian evaluations (CVodeSetJacEvalFrequency)
+  double delta_gamma_max_setup = 0.0;  // >= 0, relative change of gamma that forces a setup (CVodeSetDeltaGammaMaxLSetup)
 };
 
 /// Counters cumulative since construction (summed over reset()s).
@@ -36,6 +41,7 @@ struct Stats {
   long nonlinear_iterations = 0;
   long error_test_failures = 0;
   long convergence_failures = 0;  // of the nonlinear (Newton) solver
+  long linear_setups = 0;         // factorisations of the Newton matrix
 };
 
 class PIVOTAL_CVODE_API Integrator {
