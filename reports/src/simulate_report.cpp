@@ -175,6 +175,11 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                       {"steps_per_simulated_s", json_number(r.sim_s > 0 ? static_cast<double>(r.steps) / r.sim_s : 0.0)},
                       {"rhs_evaluations_per_step",
                        json_number(r.steps > 0 ? static_cast<double>(r.rhs_evaluations) / static_cast<double>(r.steps) : 0.0)}};
+  {
+    nlohmann::json w = nlohmann::json::object();
+    for (const auto& [name, wall] : r.phase_wall_s) w[name] = wall;
+    s["performance"]["wall_s_by_phase"] = w;
+  }
   if (r.failed) s["numerical_failure"] = {{"what", r.failure}, {"t_s", r.failure_t_s}};
   // The pivot task's phases (approach, close, settle, sequence, hold): when each began.
   nlohmann::json phases = nlohmann::json::object();

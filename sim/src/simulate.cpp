@@ -393,8 +393,14 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   lo.period_s = so.period_s;
   lo.end_s = so.end_s;
   double last_progress = 0.0;
+  // Wall time per phase of the task: each tick's (integration, control, recording) goes
+  // to the phase the task is in after it.
+  std::array<double, control::kPhaseCount> phase_wall_s{};
+  double last_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   lo.after_record = [&](double t_s) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (pivot) phase_wall_s[static_cast<std::size_t>(task->phase())] += wall - last_wall;
+    last_wall = wall;
     if (opt.progress && wall - last_progress >= 1.0) {
       opt.progress(t_s, wall);
       last_progress = wall;
@@ -419,7 +425,10 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   if (pivot)
     for (std::size_t k = 0; k < control::kPhaseCount; ++k) {
       const double t = task->phase_start_s()[k];
-      if (!std::isnan(t)) res.phase_start_s.emplace_back(control::to_string(static_cast<control::Phase>(k)), t);
+      if (!std::isnan(t)) {
+        res.phase_start_s.emplace_back(control::to_string(static_cast<control::Phase>(k)), t);
+        res.phase_wall_s.emplace_back(control::to_string(static_cast<control::Phase>(k)), phase_wall_s[k]);
+      }
     }
   res.trace = std::move(rec.trace);
   res.sim_s = res.trace.rows() ? res.trace.column("t").back() : 0.0;

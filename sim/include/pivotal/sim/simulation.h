@@ -92,6 +92,7 @@ struct SimulationResult {
   std::vector<models::FootStep> foot_steps;  // pivot task with stepping: each foot step commanded
   // Pivot task: when each phase of its controller began (name, time), in phase order.
   std::vector<std::pair<std::string, double>> phase_start_s;
+  std::vector<std::pair<std::string, double>> phase_wall_s;  // wall time spent in each phase (s)
   bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
   std::string robot_profile;          // where the servo gains and the nominal posture came from
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
