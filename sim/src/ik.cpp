@@ -28,6 +28,44 @@ Vec3 rotation_error(const Rotation& R_cur, const Rotation& R_des) {
 }
 }  // namespace
 
+Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const State& state, const std::vector<int>& cols, Vec3& com) {
+  // J_c = sum_k (m_k / M) J_k, J_k the station Jacobian of body k's mass centre, by two
+  // products with the system Jacobian's transpose, one per row: row r is ~J applied to the
+  // forces (m_k / M) e_r at the mass centres (as spatial forces at the body origins). The
+  // station Jacobians of every body would take 3 products per body (96 here).
+  const SimbodyMatterSubsystem& m = world.matter;
+  const int nb = m.getNumBodies();
+  com = Vec3(0);
+  double M = 0;
+  Vector_<Vec3> lever(nb, Vec3(0));  // body origin -> mass centre, ground
+  Vector mass(nb, 0.0);
+  for (MobilizedBodyIndex b(1); b < nb; ++b) {
+    if (b == world.box) continue;
+    const MobilizedBody& mb = m.getMobilizedBody(b);
+    const MassProperties& mp = mb.getBodyMassProperties(state);
+    const Vec3 p = mb.findStationLocationInGround(state, mp.getMassCenter());
+    lever[b] = p - mb.getBodyOriginLocation(state);
+    mass[b] = mp.getMass();
+    com += mp.getMass() * p;
+    M += mp.getMass();
+  }
+  com /= M;
+  const int n = static_cast<int>(cols.size());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(2, n);
+  Vector_<SpatialVec> F(nb, SpatialVec(Vec3(0), Vec3(0)));
+  Vector f;
+  for (int r = 0; r < 2; ++r) {
+    for (MobilizedBodyIndex b(1); b < nb; ++b) {
+      Vec3 e(0);
+      e[r] = mass[b] / M;
+      F[b] = SpatialVec(lever[b] % e, e);
+    }
+    m.multiplyBySystemJacobianTranspose(state, F, f);
+    for (int c = 0; c < n; ++c) J(r, c) = f[cols[static_cast<std::size_t>(c)]];
+  }
+  return J;
+}
+
 double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w) {
   const SimbodyMatterSubsystem& m = world_.matter;
   const RobotModel& robot = world_.robot;
@@ -82,29 +120,9 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
         add(Eigen::Vector3d(en[0], en[1], en[2]), J.topRows(3), w.palm_normal);
       }
     }
-    {  // the robot's CoM on the floor: the mass-weighted station Jacobian of every robot body
-      Array_<MobilizedBodyIndex> bodies;
-      Array_<Vec3> stations;
-      Array_<double> masses;
-      double M = 0;
-      for (MobilizedBodyIndex b(1); b < m.getNumBodies(); ++b) {
-        if (b == world_.box) continue;
-        const MassProperties& mp = m.getMobilizedBody(b).getBodyMassProperties(state_);
-        bodies.push_back(b);
-        stations.push_back(mp.getMassCenter());
-        masses.push_back(mp.getMass());
-        M += mp.getMass();
-      }
-      Matrix JS;
-      m.calcStationJacobian(state_, bodies, stations, JS);
-      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(2, n);
-      Vec3 com(0);
-      for (std::size_t k = 0; k < bodies.size(); ++k) {
-        const Vec3 p = m.getMobilizedBody(bodies[k]).findStationLocationInGround(state_, stations[k]);
-        com += masses[k] * p / M;
-        for (int r = 0; r < 2; ++r)
-          for (int c = 0; c < n; ++c) J(r, c) += masses[k] / M * JS(static_cast<int>(3 * k) + r, cols[static_cast<std::size_t>(c)]);
-      }
+    {  // the robot's CoM on the floor
+      Vec3 com;
+      const Eigen::MatrixXd J = robot_com_xy_jacobian(world_, state_, cols, com);
       add(Eigen::Vector2d(t.com_xy[0] - com[0], t.com_xy[1] - com[1]), J, w.com);
     }
     {  // the waist upright (roll and pitch; its yaw free)

@@ -27,6 +27,11 @@ struct IkWeights {  // relative weights of the tasks
   double posture = 1.0;    // pull of the joints towards their nominal angles (1e-2 let the robot squat 20 cm to reach)
 };
 
+/// The robot's centre of mass (the box left out) into `com`, and the Jacobian of its x and
+/// y with respect to the mobilities `cols` (2 x cols.size()); the state realised to Position.
+Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const SimTK::State& state, const std::vector<int>& cols,
+                                      SimTK::Vec3& com);
+
 class WholeBodyIk {
  public:
   WholeBodyIk(const World& world, const SimTK::State& model_state, std::vector<double> nominal);
