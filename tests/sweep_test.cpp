@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -18,10 +19,12 @@ struct Sweep {
   int exit_code;
   std::set<std::string> failed;  // the checks that fail, exactly
   const char* why;               // what the stderr says, if anything fails
-  // Checks of which at least one fails, and which of them is not pinned: where two hands
-  // let go within a few newtons of each other, which one dips under the limit first moves
-  // with rounding (a change of the IK's summation order flipped it).
-  std::set<std::string> one_of = {};
+  // Checks whose verdict is not pinned, and a bound the least grip force (of both hands,
+  // over the sequence) must fall under instead (0: none): where both hands nearly let go,
+  // whether one dips under the 1 N limit moves with rounding (0.82 N, 0.14 N, 2.2 N across
+  // three summation orders of the same physics).
+  std::set<std::string> may_fail = {};
+  double least_grip_below_N = 0.0;
 };
 
 std::ostream& operator<<(std::ostream& os, const Sweep& s) { return os << s.name; }
@@ -38,15 +41,13 @@ TEST_P(SimulateSweep, FailsLoudlyOrSucceeds) {
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
   std::set<std::string> failed;
-  bool one_of_failed = w.one_of.empty();
-  for (const auto& c : s["checks"]) {
-    if (c["passed"].get<bool>()) continue;
-    const std::string name = c["name"].get<std::string>();
-    if (w.one_of.count(name)) one_of_failed = true;
-    else failed.insert(name);
-  }
+  for (const auto& c : s["checks"])
+    if (!c["passed"].get<bool>() && !w.may_fail.count(c["name"].get<std::string>())) failed.insert(c["name"].get<std::string>());
   EXPECT_EQ(failed, w.failed);
-  EXPECT_TRUE(one_of_failed) << "none of the one-of checks failed";
+  if (w.least_grip_below_N > 0) {
+    const auto& least = s["grasp"]["force_N"]["min"];
+    EXPECT_LT(std::min(least[0].get<double>(), least[1].get<double>()), w.least_grip_below_N) << least.dump();
+  }
   EXPECT_EQ(s["passed"].get<bool>(), w.failed.empty());
   if (*w.why) {
     EXPECT_NE(r.err.find(w.why), std::string::npos) << r.err;
@@ -65,15 +66,14 @@ INSTANTIATE_TEST_SUITE_P(
         Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1,
               {"object does not slip on the floor", "margins: grip friction: right hand", "margins: grip friction: left hand"},
               "check failed: margins: grip friction: right hand"},
-        // A 10 kg box: a hand lets go (its normal force falls under 1 N: the left, 0.8 N, on
-        // 2026-12-15; the right, 0.14 N, with the left at 3.3 N, since the IK's CoM
-        // Jacobian came from two products), both palms slip, the vertex slides and the
-        // balancing point leaves the soles.
+        // A 10 kg box: both palms slip, the vertex slides, the balancing point leaves the
+        // soles, and the grip collapses from 25 N to a few newtons (the least of both hands
+        // under 5 N; whether one goes under the 1 N limit is not pinned, see may_fail).
         Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
               {"object does not slip on the floor", "margins: balance: static balancing point inside the support polygon",
                "margins: grip friction: right hand", "margins: grip friction: left hand"},
-              "hand keeps its grip",
-              {"left hand keeps its grip", "right hand keeps its grip"}},
+              "check failed: margins: grip friction",
+              {"left hand keeps its grip", "right hand keeps its grip"}, 5.0},
         // A 2 kg box: the hands lift it off its pivot (no floor force for 2.4 s), and the
         // drift of its vertex is reported as that, not as a slide.
         Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1,

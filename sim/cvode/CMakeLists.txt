@@ -29,6 +29,8 @@ target_link_options(pivotal_cvode PRIVATE
   LINKER:--exclude-libs,ALL
   LINKER:-Bsymbolic
   LINKER:--no-undefined)
+# Eigen (header-only): the Newton systems' LU (src/integrator.cpp).
+target_link_libraries(pivotal_cvode PRIVATE Eigen3::Eigen)
 pivotal_warnings(pivotal_cvode)
 
 install(TARGETS pivotal_cvode EXPORT pivotal-cvode-targets

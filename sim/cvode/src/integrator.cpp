@@ -8,6 +8,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -154,6 +155,71 @@ void validate(std::size_t n, const Integrator::Rhs& rhs, const Options& o) {
   if (!(o.delta_gamma_max_setup >= 0.0)) fail("delta_gamma_max_setup must be >= 0 (0: CVODE's default), got " + str(o.delta_gamma_max_setup));
 }
 
+// CVODE's Newton systems (I - gamma J) x = b solved by Eigen's partial-pivoting LU
+// instead of SUNDIALS' own dense LU (SUNDlsMat_denseGETRF/GETRS: unblocked loops that
+// took a quarter of the paper run's time once the matrix was reused; Eigen's LU is
+// blocked and vectorised). The same factorisation in exact arithmetic; a zero pivot is
+// reported as SUNDIALS' dense solver does (recoverable: CVODE retries with a smaller step).
+struct EigenLu {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  sunindextype last_flag = 0;
+};
+
+SUNLinearSolver_Type eigen_lu_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID eigen_lu_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int eigen_lu_initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
+
+int eigen_lu_setup(SUNLinearSolver S, SUNMatrix A) {
+  auto& c = *static_cast<EigenLu*>(S->content);
+  const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(A));
+  // SUNDIALS stores a dense matrix column-major, as Eigen's default.
+  const Eigen::Map<const Eigen::MatrixXd> M(SUNDenseMatrix_Data(A), n, n);
+  c.lu.compute(M);
+  const auto d = c.lu.matrixLU().diagonal();
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (d[k] == 0.0) {
+      c.last_flag = static_cast<sunindextype>(k + 1);
+      return SUNLS_LUFACT_FAIL;
+    }
+  c.last_flag = 0;
+  return SUNLS_SUCCESS;
+}
+
+int eigen_lu_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  auto& c = *static_cast<EigenLu*>(S->content);
+  const auto n = c.lu.matrixLU().rows();
+  const Eigen::Map<const Eigen::VectorXd> rhs(N_VGetArrayPointer(b), n);
+  Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(x), n);
+  out = c.lu.solve(rhs);
+  return SUNLS_SUCCESS;
+}
+
+sunindextype eigen_lu_last_flag(SUNLinearSolver S) { return static_cast<EigenLu*>(S->content)->last_flag; }
+
+int eigen_lu_free(SUNLinearSolver S) {
+  if (S == nullptr) return SUNLS_SUCCESS;
+  delete static_cast<EigenLu*>(S->content);
+  S->content = nullptr;
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver eigen_lu_solver(SUNContext context, std::size_t n) {
+  SUNLinearSolver S = SUNLinSolNewEmpty(context);
+  if (S == nullptr) return nullptr;
+  S->ops->gettype = eigen_lu_type;
+  S->ops->getid = eigen_lu_id;
+  S->ops->initialize = eigen_lu_initialize;
+  S->ops->setup = eigen_lu_setup;
+  S->ops->solve = eigen_lu_solve;
+  S->ops->lastflag = eigen_lu_last_flag;
+  S->ops->free = eigen_lu_free;
+  auto* c = new EigenLu;
+  c->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(static_cast<Eigen::Index>(n));
+  S->content = c;
+  return S;
+}
+
 }  // namespace
 
 struct Integrator::Impl : Workspace {};
@@ -172,8 +238,8 @@ Integrator::Integrator(std::size_t n, Rhs rhs, const Options& options) : impl_(s
   N_VConst(0.0, d.y);
   d.jacobian = SUNDenseMatrix(length, length, d.context);
   if (d.jacobian == nullptr) throw std::runtime_error("pivotal::cvode: SUNDenseMatrix failed");
-  d.linear_solver = SUNLinSol_Dense(d.y, d.jacobian, d.context);
-  if (d.linear_solver == nullptr) throw std::runtime_error("pivotal::cvode: SUNLinSol_Dense failed");
+  d.linear_solver = eigen_lu_solver(d.context, n);
+  if (d.linear_solver == nullptr) throw std::runtime_error("pivotal::cvode: SUNLinSolNewEmpty failed");
   d.cvode = CVodeCreate(CV_BDF, d.context);
   if (d.cvode == nullptr) throw std::runtime_error("pivotal::cvode: CVodeCreate failed");
 
