@@ -412,6 +412,24 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   for (const char* k : {"min_margin_m", "t_min_margin_s", "waist_shift_m"}) EXPECT_TRUE(s["balance"].contains(k));
   for (const char* k : {"max_force_residual_N", "max_moment_residual_Nm"}) EXPECT_TRUE(s["equilibrium"].contains(k));
   for (const char* k : {"sim_s", "wall_s", "realtime_factor"}) EXPECT_TRUE(s["performance"][k].is_number());
+  // What a slowdown shows in (issue 13): the integrator's counts, their rates, the wall
+  // time per phase of the task, which adds up to the simulation's wall time (the set-up
+  // before the first tick and the writing after the last are outside the phases).
+  const auto& perf = s["performance"];
+  for (const char* k : {"steps", "rhs_evaluations", "jacobian_evaluations", "linear_setups", "steps_per_simulated_s",
+                        "rhs_evaluations_per_step"})
+    EXPECT_TRUE(perf[k].is_number()) << k;
+  EXPECT_GT(perf["jacobian_evaluations"].get<long>(), 0);
+  EXPECT_NEAR(perf["steps_per_simulated_s"].get<double>(), perf["steps"].get<double>() / perf["sim_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(perf["rhs_evaluations_per_step"].get<double>(), perf["rhs_evaluations"].get<double>() / perf["steps"].get<double>(),
+              1e-9);
+  double phases_wall = 0;
+  for (const char* ph : {"approach", "close", "settle", "sequence", "hold"}) {
+    ASSERT_TRUE(perf["wall_s_by_phase"][ph].is_number()) << ph;
+    phases_wall += perf["wall_s_by_phase"][ph].get<double>();
+  }
+  EXPECT_GT(phases_wall, 0.5 * perf["wall_s"].get<double>());
+  EXPECT_LE(phases_wall, perf["wall_s"].get<double>());
   // The trace passes the reader with every column the analyses need.
   models::TraceReadOptions opt;
   for (const auto* g : {&models::kObjectPoseColumns, &models::kHandPointColumns, &models::kHandForceColumns,
