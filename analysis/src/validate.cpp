@@ -479,7 +479,10 @@ ValidateSummary validate_against_figures(const models::Trace& trace, const model
     const std::string source = f.source.empty() ? "" : " (" + f.source + ")";
     std::vector<Check> cs;
     if (!why.empty()) {
-      cs.push_back(named_check(f.name, kNaN, Check::Relation::AtMost, f.tolerance.value_or(kNaN), f.unit,
+      // The limit it would have been judged against: the tolerance, else the bound given.
+      const bool at_least_only = !f.tolerance && !f.at_most && f.at_least;
+      cs.push_back(named_check(f.name, kNaN, at_least_only ? Check::Relation::AtLeast : Check::Relation::AtMost,
+                               f.tolerance ? *f.tolerance : f.at_most ? *f.at_most : f.at_least.value_or(kNaN), f.unit,
                                "not evaluated: " + why, kNaN, f.signal));
       cs.back().passed = false;
     } else {
