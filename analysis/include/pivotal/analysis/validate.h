@@ -37,9 +37,10 @@ const std::vector<std::string>& derived_signal_names();
 
 SignalSet trace_signals(const models::Trace& trace, const models::Scenario& scenario);
 
-/// The default tolerances of a trace-against-trace comparison, one per signal: the
-/// regression defaults (the same scenario through another integrator or version of the
-/// code), with their reasons.
+/// The default tolerances of a trace-against-trace comparison (a reference CSV without a
+/// reference file), one per signal, with their reasons: millimetres, about 100 times what
+/// two integrators differ by on the paper run. A tight regression or a hardware log gives
+/// its own (models/reference.h, `kind: trace`).
 const std::vector<models::SignalTolerance>& default_signal_tolerances();
 
 /// The default alignment signals, first present used.
