@@ -824,7 +824,8 @@
     const t = checkTime(c);
     const when = isNum(t) ? ` at t = ${tstr(t)}` : "";
     let what;
-    if (!isNum(c.value)) what = `could not be evaluated${c.detail ? `: ${prose(c.detail)}` : ""}`;
+    if (!isNum(c.value)) what = /^not evaluated/.test(c.detail || "") ? prose(c.detail)  // the detail says it already
+      : `could not be evaluated${c.detail ? `: ${prose(c.detail)}` : ""}`;
     else if (["falls", "failures", ""].includes(c.unit || "") && (c.value === 0 || c.value === 1)) what = prose(c.detail) || "did not hold";
     else if (c.relation === ">=") what = `was only ${qty(c.value, c.unit)} (must be at least ${qty(c.limit, c.unit, 3, true)})${when}`;
     else what = `reached ${qty(c.value, c.unit)} (limit ${qty(c.limit, c.unit, 3, true)})${when}`;
@@ -1224,6 +1225,14 @@
   };
 
   // A recorded trace against a reference: per signal its errors and their tolerances.
+  // A figure's expectation: its expected value, and/or the bounds it must keep.
+  function expectedText(x) {
+    const parts = [];
+    if (isNum(x.expected)) parts.push(qty(x.expected, x.unit, 4));
+    if (isNum(x.at_most)) parts.push(`≤ ${qty(x.at_most, x.unit, 4, true)}`);
+    if (isNum(x.at_least)) parts.push(`≥ ${qty(x.at_least, x.unit, 4, true)}`);
+    return parts.length ? parts.join(", ") : "—";
+  }
   views.validate = function (ctx) {
     const S = ctx.S, Cmp = S.comparison || {}, series = ctx.data.series;
     ctx.group = "validate";
@@ -1249,7 +1258,7 @@
     if (figs.length) section(ctx, `Figures (${figs.filter(x => x.passed).length} of ${figs.length} within tolerance)`, s => {
       s.append(table(["figure", "signal", "statistic", "window", "value", "expected", "tolerance", "", "why"],
         figs.map(x => [x.name, x.signal, String(x.statistic ?? "—").replaceAll("_", " "), Array.isArray(x.window_s) ? `${num(x.window_s[0], 4)}–${tstr(x.window_s[1])}` : "—",
-          qty(x.value, x.unit, 4), qty(x.expected, x.unit, 4), qty(x.tolerance, x.unit), passCell(x.passed), prose(x.why || "")]), i => figs[i].passed ? "" : "fail"));
+          x.why_not ? `not evaluated: ${prose(x.why_not)}` : qty(x.value, x.unit, 4), expectedText(x), qty(x.tolerance, x.unit), passCell(x.passed), prose(x.why || "")]), i => figs[i].passed ? "" : "fail"));
     }, { id: "figures" });
     checksSection(ctx);
     if (series && Array.isArray(series.t)) section(ctx, "Trace against reference", s => {
@@ -1275,7 +1284,8 @@
     const bad = [...(Cmp.signals || []), ...(Cmp.figures || [])].filter(x => x.passed === false);
     if (!bad.length) return {};
     const sentence = x => x.statistic !== undefined
-      ? `Figure ${x.name}: ${String(x.statistic).replaceAll("_", " ")} of ${x.signal} is ${qty(x.value, x.unit)}, expected ${qty(x.expected, x.unit)} ± ${qty(x.tolerance, x.unit)}${x.why ? ` (${prose(x.why)})` : ""}.`
+      ? (x.why_not ? `Figure ${x.name}: not evaluated — ${prose(x.why_not)}.`
+        : `Figure ${x.name}: ${String(x.statistic).replaceAll("_", " ")} of ${x.signal || "the phase"} is ${qty(x.value, x.unit)}, expected ${expectedText(x)}${isNum(x.tolerance) && isNum(x.expected) ? ` ± ${qty(x.tolerance, x.unit)}` : ""}${x.why ? ` (${prose(x.why)})` : ""}.`)
       : `Signal ${x.name}: largest error ${qty(x.max_abs, x.unit)} at t = ${tstr(x.t_max_s)}, rms ${qty(x.rmse, x.unit)}${x.why ? ` — ${prose(x.why)}` : ""}.`;
     return { extra: bad.map(x => {
       const p = plots.find(p => p.ctx.page === ctx.page && p.keys.includes(x.name || x.signal));
