@@ -223,7 +223,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const analysis::SimulateFigures& f = sim.figures;
   write_file_atomic(out / "margins.csv", reports::margins_csv(m));
   nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
-  parts["simulate"] = reports::simulate_page(sc, r, m, f, sim_s).data;
+  parts["simulate"] = reports::simulate_page(sc, plan, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
   for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs", "paper"})
@@ -306,7 +306,7 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
   const analysis::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, r, m, f, summary)));
+  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, plan, r, m, f, summary)));
   reports::write_json_file(out / "summary.json", summary);
   const std::size_t passed = count_passed(f.checks);
   char line[320];

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "pivotal/models/phase.h"
+
 namespace pivotal::analysis {
 
 namespace {
@@ -199,11 +201,10 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     f.sequence_printed_rms_m = k ? std::sqrt(ssp / static_cast<double>(k)) : kNaN;
   }
   if (t.find("phase") >= 0 && m.series.cop.size() == n && m.series.p_dyn.size() == n) {
-    static const char* kNames[] = {"approach", "close", "settle", "sequence", "hold", "step"};
     const auto& ph = t.column("phase");
-    for (int p = 0; p < 6; ++p) {
+    for (int p = 0; p < static_cast<int>(models::kPhaseNames.size()); ++p) {
       PaperFigures::PhaseBalance b;
-      b.phase = kNames[p];
+      b.phase = models::kPhaseNames[static_cast<std::size_t>(p)];
       double ss = 0, sd = 0;
       std::size_t nd = 0;
       for (std::size_t i = 0; i < n; ++i) {

@@ -9,6 +9,7 @@
 
 #include "pivotal/analysis/margins.h"
 #include "pivotal/models/error.h"
+#include "pivotal/models/phase.h"
 
 namespace pivotal::analysis {
 
@@ -23,9 +24,6 @@ constexpr double kMinAlignmentStep_s = 1e-3;
 constexpr double kFlatSignalStd = 1e-9;
 // A window's resolved times are matched to rows to within this (clock rounding).
 constexpr double kTimeEpsilon_s = 1e-9;
-// The phase column's codes (control::Phase): sequence, hold, step.
-constexpr double kPhaseSequence = 3, kPhaseHold = 4;
-const char* const kPhaseNames[] = {"approach", "close", "settle", "sequence", "hold", "step"};
 
 std::string num(double v) {
   std::ostringstream s;
@@ -96,7 +94,7 @@ Events trace_events(const models::Trace& tr) {
   }
   const auto& ph = tr.column("phase");
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (ph[i] == kPhaseSequence) {
+    if (ph[i] == models::kPhaseSequenceCode) {
       e.sequence_start_s = t[i];
       break;
     }
@@ -106,7 +104,7 @@ Events trace_events(const models::Trace& tr) {
   }
   e.sequence_end_s = t.back();
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > e.sequence_start_s && ph[i] == kPhaseHold) {
+    if (t[i] > e.sequence_start_s && ph[i] == models::kPhaseHoldCode) {
       e.sequence_end_s = t[i];
       break;
     }
@@ -125,7 +123,7 @@ Check named_check(const std::string& name, double value, Check::Relation rel, do
 
 const std::vector<double>* SignalSet::find(const std::string& name) const {
   const auto it = values.find(name);
-  return it == values.end() ? nullptr : &it->second;
+  return it == values.end() ? nullptr : it->second;
 }
 
 const std::vector<std::string>& derived_signal_names() {
@@ -138,11 +136,11 @@ SignalSet trace_signals(const models::Trace& tr, const models::Scenario& sc) {
   SignalSet s;
   for (std::size_t c = 0; c < tr.names.size(); ++c) {
     s.names.push_back(tr.names[c]);
-    s.values[tr.names[c]] = tr.columns[c];
+    s.values[tr.names[c]] = &tr.columns[c];
   }
   const auto add = [&](const std::string& name, std::vector<double> v, const char* unit) {
     s.names.push_back(name);
-    s.values[name] = std::move(v);
+    s.values[name] = &(s.derived[name] = std::move(v));
     s.units[name] = unit;
   };
   const std::size_t n = tr.rows();
@@ -455,9 +453,7 @@ ValidateSummary validate_against_figures(const models::Trace& trace, const model
     }
     if (why.empty()) {
       if (f.statistic == models::FigureStatistic::PhaseDuration) {
-        int code = -1;
-        for (int p = 0; p < 6; ++p)
-          if (f.phase == kPhaseNames[p]) code = p;
+        const int code = models::phase_code(f.phase);
         if (code < 0) why = "unknown phase '" + f.phase + "' (expected approach, close, settle, sequence, hold or step)";
         else if (!trace.has("phase")) why = "the trace has no phase column";
         else {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "pivotal/models/check_macros.h"
+#include "pivotal/models/phase.h"
 
 namespace pivotal::control {
 
@@ -37,16 +38,11 @@ BalanceOptions balance_options(const PivotTaskOptions& o, const WholeBodyKinemat
 
 }  // namespace
 
+static_assert(kPhaseCount == models::kPhaseNames.size(), "one name per phase (models/phase.h)");
+
 const char* to_string(Phase p) {
-  switch (p) {
-    case Phase::Approach: return "approach";
-    case Phase::Close: return "close";
-    case Phase::Settle: return "settle";
-    case Phase::Sequence: return "sequence";
-    case Phase::Hold: return "hold";
-    case Phase::Step: return "step";
-  }
-  return "?";
+  const auto k = static_cast<std::size_t>(p);
+  return k < models::kPhaseNames.size() ? models::kPhaseNames[k].data() : "?";  // the names are literals: NUL-terminated
 }
 
 std::string PivotTaskOptions::validate() const {

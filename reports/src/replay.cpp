@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "pivotal/models/phase.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/reports/report.h"
 
@@ -121,7 +122,6 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
 nlohmann::json phase_marks(const models::Trace& tr) {
   nlohmann::json marks = nlohmann::json::array();
   if (!tr.has("phase") || tr.rows() == 0) return marks;
-  static const char* kNames[] = {"approach", "close", "settle", "sequence", "hold", "step"};
   const auto& t = tr.column("t");
   const auto& ph = tr.column("phase");
   std::size_t from = 0;
@@ -129,7 +129,9 @@ nlohmann::json phase_marks(const models::Trace& tr) {
     if (i < t.size() && ph[i] == ph[from]) continue;
     const int code = static_cast<int>(ph[from]);
     marks.push_back({{"kind", "phase"},
-                     {"label", code >= 0 && code < 6 ? kNames[code] : "phase " + std::to_string(code)},
+                     {"label", code >= 0 && code < static_cast<int>(models::kPhaseNames.size())
+                                  ? std::string(models::kPhaseNames[static_cast<std::size_t>(code)])
+                                  : "phase " + std::to_string(code)},
                      {"t_start_s", t[from]},
                      {"t_end_s", i < t.size() ? t[i] : t.back()}});
     from = i;

@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "pivotal/reports/margins_report.h"
-#include "pivotal/models/planner.h"
 #include "replay.h"
 
 namespace pivotal::reports {
@@ -197,15 +196,14 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   return s;
 }
 
-Page simulate_page(const models::Scenario& sc, const sim::SimulationResult& r, const analysis::MarginsSummary& m,
-                   const analysis::SimulateFigures& f, const nlohmann::json& summary) {
+Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const sim::SimulationResult& r,
+                   const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& summary) {
   // The margins view of the simulated trace (its own summary beside the simulation's).
   Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0), &r.trace);
   // The bands on every time axis: the phases, the plan's steps (in the run's time: the
   // plan's clock stops while the robot steps) and the foot steps.
   {
     nlohmann::json& marks = page.data["marks"];
-    const models::Plan plan = models::plan_pivot(sc);
     const models::PlanTimeline& tl = r.timeline;
     for (const auto& st : plan.steps)
       marks.push_back({{"kind", "step"},

@@ -23,13 +23,22 @@
 
 namespace pivotal::analysis {
 
-/// The signals of one trace.
+/// The signals of one trace: its columns (pointing into the trace, which must outlive
+/// this) and the derived ones (held here).
 struct SignalSet {
-  std::vector<std::string> names;                    // columns in file order, then the derived ones computed
-  std::map<std::string, std::vector<double>> values;  // per row of the trace
+  std::vector<std::string> names;                           // columns in file order, then the derived ones computed
+  std::map<std::string, const std::vector<double>*> values;  // per row of the trace
+  std::map<std::string, std::vector<double>> derived;       // the derived signals' storage
   std::map<std::string, std::string> units;           // where known
   std::map<std::string, std::string> missing;         // a derived signal not computed, and why
   const std::vector<double>* find(const std::string& name) const;
+
+  // Moved, never copied: a copy's derived pointers would point into the original.
+  SignalSet() = default;
+  SignalSet(SignalSet&&) = default;
+  SignalSet& operator=(SignalSet&&) = default;
+  SignalSet(const SignalSet&) = delete;
+  SignalSet& operator=(const SignalSet&) = delete;
 };
 
 /// The derived signals' names (see above).

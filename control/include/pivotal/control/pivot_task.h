@@ -42,7 +42,7 @@
 namespace pivotal::control {
 
 enum class Phase { Approach = 0, Close = 1, Settle = 2, Sequence = 3, Hold = 4, Step = 5 };
-inline constexpr std::size_t kPhaseCount = 6;
+inline constexpr std::size_t kPhaseCount = 6;  // = models::kPhaseNames.size() (pivot_task.cpp checks)
 const char* to_string(Phase p);
 
 struct PivotTaskOptions {

@@ -24,8 +24,9 @@ nlohmann::json simulate_summary(const models::Scenario& scenario, const sim::Sim
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s);
 
-/// The simulation's figures and time series, then the margins view of its trace.
-Page simulate_page(const models::Scenario& scenario, const sim::SimulationResult& result,
+/// The simulation's figures and time series, then the margins view of its trace; `plan`
+/// is the one the simulation tracked (its steps are bands on the time axes).
+Page simulate_page(const models::Scenario& scenario, const models::Plan& plan, const sim::SimulationResult& result,
                    const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& summary);
 
 }  // namespace pivotal::reports
