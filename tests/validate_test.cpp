@@ -4,6 +4,7 @@
 // sinusoid shifted by a known, off-grid time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include "pivotal/models/planner.h"
 #include "pivotal/models/reference.h"
 #include "pivotal/models/scenario.h"
+#include "degrade.h"
 #include "synthetic.h"
 
 namespace pivotal::analysis {
@@ -203,9 +205,50 @@ TEST(Validate, AFigureOutOfToleranceFailsOnExactlyThatFigure) {
   const ValidateSummary v = validate_against_figures(paper_log(), sc, ref);
   ASSERT_EQ(v.figures.size(), 4u);
   EXPECT_EQ(failed_names(v), (std::vector<std::string>{"displacement of another box"}));
-  // The derived displacement is the plan's closed form.
-  EXPECT_NEAR(v.figures[0].value, plan.displacement_m.x(), kClosedFormTolerance_m);
+  // The derived displacement is the plan's: a value at an instant is read as the median
+  // over 0.2 s (one noisy sample is no value), at the log's start (the origin of "from
+  // where it started") and at its end; the synthetic log moves at both, so it is the plan's
+  // CoM x between the middles of those windows, within the motion over one sample at each
+  // end (the median of an even count averages two).
+  const auto window_median = [&](bool at_end, double* one_sample) {
+    std::vector<double> w;
+    for (std::size_t k = 0; k < plan.t_s.size(); ++k)
+      if (at_end ? plan.t_s[k] >= plan.t_s.back() - 0.2 - 1e-12 : plan.t_s[k] <= plan.t_s.front() + 0.2 + 1e-12)
+        w.push_back(plan.p_WOcm[k].x());
+    std::sort(w.begin(), w.end());
+    *one_sample = (w.back() - w.front()) / static_cast<double>(w.size() - 1);
+    return w[w.size() / 2];
+  };
+  double step_end = 0, step_start = 0;
+  const double expected_dx = window_median(true, &step_end) - window_median(false, &step_start);
+  EXPECT_NEAR(v.figures[0].value, expected_dx, step_end + step_start + kClosedFormTolerance_m);
   EXPECT_LT(v.figures[3].value, 0.0);
+}
+
+// A log as a robot records it (tests/degrade.h: 100 Hz with timestamp jitter and lost rows,
+// 1 mm / 0.5 deg motion-capture noise, 0.5 N wrist noise with a 1.5 N bias, force spikes
+// up to 1e6 N on 2 % of the rows): the figures read it as the clean log within its noise,
+// not its single samples (a spike made the least grip -3.9e5 N, one noisy first or last
+// pose moved the displacement by 10 mm, before levels and running medians).
+TEST(Validate, FiguresReadANoisySpikyLogAsTheCleanOne) {
+  // The clean log's figures against the degraded one's: the displacement within the
+  // noise of two 0.2 s medians of 5 mm samples (~1 mm each, x3), the least grip within
+  // the 0.5 N noise and 1.5 N bias plus their spread over a running median (3 N).
+  constexpr double kDisplacementNoise_m = 3e-3;
+  constexpr double kGripNoise_N = 3.0;
+  const models::Scenario sc = models::paper_scenario();
+  const models::Reference ref = models::parse_reference(
+      "version: 1\nkind: figures\nfigures:\n"
+      "  - {name: dx, signal: obj_com_dx, statistic: final, at_most: 1, why: w}\n"
+      "  - {name: grip, signal: grip_right_N, statistic: min, window_s: [0.5, 9.5], at_least: -1.0e9, why: w}\n",
+      "f.yaml", ".");
+  testing::DegradeOptions o;
+  o.spikes.enabled = true;
+  const ValidateSummary clean = validate_against_figures(paper_log(), sc, ref);
+  const ValidateSummary noisy = validate_against_figures(testing::degrade_to_hardware_log(paper_log(), o), sc, ref);
+  ASSERT_EQ(noisy.figures.size(), 2u);
+  EXPECT_NEAR(noisy.figures[0].value, clean.figures[0].value, kDisplacementNoise_m);
+  EXPECT_NEAR(noisy.figures[1].value, clean.figures[1].value, kGripNoise_N);
 }
 
 TEST(Validate, AFigureWhoseEventIsNotInTheLogIsNotEvaluatedAndFails) {

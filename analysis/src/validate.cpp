@@ -61,9 +61,31 @@ double stddev(const std::vector<double>& v) {
   return std::sqrt(ss / static_cast<double>(v.size() - 1));
 }
 
-std::vector<double> from_start(const std::vector<double>& v) {
+
+// A figure reads a log as a person reads its plot: a value at an instant is the median of
+// the samples over kLevelWindow_s (one motion-capture sample carries its noise: 0.5 deg on a
+// 1.2 m box is 5 mm at its CoM), and the extremes are taken on a running median over
+// kMedianSamples samples (a wrist sensor's spike is one sample; a running median of 5 keeps
+// every ramp of a clean trace as it is). Non-finite samples are left out.
+constexpr double kLevelWindow_s = 0.2;
+constexpr std::size_t kMedianSamples = 5;
+
+double median_of(std::vector<double> v) {
+  std::erase_if(v, [](double x) { return !std::isfinite(x); });
+  if (v.empty()) return kNaN;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// v less its level at the trace's start (the median over its first kLevelWindow_s).
+std::vector<double> from_start(const std::vector<double>& t, const std::vector<double>& v) {
+  std::vector<double> w;
+  for (std::size_t i = 0; i < v.size() && t[i] <= t.front() + kLevelWindow_s; ++i) w.push_back(v[i]);
+  const double v0 = median_of(std::move(w));
   std::vector<double> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - v.front();
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - v0;
   return out;
 }
 
@@ -144,6 +166,7 @@ SignalSet trace_signals(const models::Trace& tr, const models::Scenario& sc) {
     s.units[name] = unit;
   };
   const std::size_t n = tr.rows();
+  const std::vector<double>& ts = tr.column("t");
   bool pose = true;
   for (const auto& c : models::kObjectPoseColumns) pose = pose && tr.has(c);
   if (pose && n > 0) {
@@ -162,13 +185,13 @@ SignalSet trace_signals(const models::Trace& tr, const models::Scenario& sc) {
       yaw[i] = yaw[i - 1] + d;
     }
     for (double& y : yaw) y *= 180.0 / std::numbers::pi;
-    add("obj_com_dx", from_start(cx), "m");
-    add("obj_com_dy", from_start(cy), "m");
-    add("obj_yaw_deg", from_start(yaw), "deg");
+    add("obj_com_dx", from_start(ts, cx), "m");
+    add("obj_com_dy", from_start(ts, cy), "m");
+    add("obj_yaw_deg", from_start(ts, yaw), "deg");
   } else {
     for (const char* d : {"obj_com_dx", "obj_com_dy", "obj_yaw_deg"}) s.missing[d] = "the trace has no object pose (obj_*)";
   }
-  if (tr.has("waist_x") && n > 0) add("waist_dx", from_start(tr.column("waist_x")), "m");
+  if (tr.has("waist_x") && n > 0) add("waist_dx", from_start(tr.column("t"), tr.column("waist_x")), "m");
   else s.missing["waist_dx"] = "the trace has no waist_x (a simulator's column)";
   bool margins = n > 0;
   std::string lacking;
@@ -347,7 +370,7 @@ ValidateSummary validate_against_trace(const models::Trace& trace, const models:
       const auto u = A.units.find(tol.signal);
       if (u != A.units.end()) c.tolerance.unit = u->second;
     }
-    double ss = 0.0;
+    double ss = 0.0, t_final = kNaN;
     for (std::size_t i = 0; i < ta.size(); ++i) {
       if (ta[i] < out.overlap_from_s - kTimeEpsilon_s || ta[i] > out.overlap_to_s + kTimeEpsilon_s) continue;
       const double ref = interpolate(tb, *vb, ta[i] - s);
@@ -355,12 +378,20 @@ ValidateSummary validate_against_trace(const models::Trace& trace, const models:
       c.t_s.push_back(ta[i]);
       c.trace.push_back((*va)[i]);
       c.reference.push_back(ref);
+      if (!std::isfinite(e)) {  // a sample where either has no value (p_s with no sole down)
+        ++c.skipped;
+        continue;
+      }
       ss += e * e;
       if (std::abs(e) > c.max_abs || c.samples == 0) c.max_abs = std::abs(e), c.t_max_s = ta[i];
       c.final_abs = std::abs(e);
+      t_final = ta[i];
       ++c.samples;
     }
-    if (c.samples == 0) continue;
+    if (c.samples == 0) {
+      out.not_computed[tol.signal] = "no sample where both traces have a value";
+      continue;
+    }
     c.rmse = std::sqrt(ss / static_cast<double>(c.samples));
     c.passed = true;
     const std::string& u = c.tolerance.unit;
@@ -371,9 +402,11 @@ ValidateSummary validate_against_trace(const models::Trace& trace, const models:
       c.passed = c.passed && k.passed;
       out.checks.push_back(std::move(k));
     };
-    judge("rms error", c.rmse, tol.rmse, kNaN, "over " + std::to_string(c.samples) + " samples");
+    judge("rms error", c.rmse, tol.rmse, kNaN,
+          "over " + std::to_string(c.samples) + " samples" +
+              (c.skipped ? " (" + std::to_string(c.skipped) + " without a value in one of the two left out)" : ""));
     judge("largest error", c.max_abs, tol.max_abs, c.t_max_s, "at t = " + num(c.t_max_s) + " s");
-    judge("final error", c.final_abs, tol.final_abs, c.t_s.back(), "at t = " + num(c.t_s.back()) + " s");
+    judge("final error", c.final_abs, tol.final_abs, t_final, "at t = " + num(t_final) + " s");
     out.signals.push_back(std::move(c));
   }
   for (const auto& n : A.names)
@@ -383,41 +416,65 @@ ValidateSummary validate_against_trace(const models::Trace& trace, const models:
 
 namespace {
 
+// The running median of v over rows [i0, i1] (the window shrinks at the ends).
+std::vector<double> running_median(const std::vector<double>& v, std::size_t i0, std::size_t i1) {
+  std::vector<double> out;
+  out.reserve(i1 - i0 + 1);
+  const std::size_t h = kMedianSamples / 2;
+  for (std::size_t i = i0; i <= i1; ++i) {
+    const std::size_t a = std::max(i0, i >= h ? i - h : 0), b = std::min(i1, i + h);
+    out.push_back(median_of(std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(a), v.begin() + static_cast<std::ptrdiff_t>(b) + 1)));
+  }
+  return out;
+}
+
+// The level at the window's start (first) or end (last): the median over kLevelWindow_s.
+double level(const std::vector<double>& t, const std::vector<double>& v, std::size_t i0, std::size_t i1, bool at_end) {
+  std::vector<double> w;
+  for (std::size_t i = i0; i <= i1; ++i)
+    if (at_end ? t[i] >= t[i1] - kLevelWindow_s : t[i] <= t[i0] + kLevelWindow_s) w.push_back(v[i]);
+  return median_of(w);
+}
+
 // The figure's statistic over rows [i0, i1] of (t, v).
 double statistic(const models::ReferenceFigure& f, const std::vector<double>& t, const std::vector<double>& v, std::size_t i0,
                  std::size_t i1, double* t_at) {
   using S = models::FigureStatistic;
   *t_at = kNaN;
   switch (f.statistic) {
-    case S::Final: *t_at = t[i1]; return v[i1];
-    case S::Change: *t_at = t[i1]; return v[i1] - v[i0];
+    case S::Final: *t_at = t[i1]; return level(t, v, i0, i1, true);
+    case S::Change: *t_at = t[i1]; return level(t, v, i0, i1, true) - level(t, v, i0, i1, false);
     case S::Mean: {
       double m = 0.0;
-      for (std::size_t i = i0; i <= i1; ++i) m += v[i];
-      return m / static_cast<double>(i1 - i0 + 1);
+      std::size_t n = 0;
+      for (double x : running_median(v, i0, i1))
+        if (std::isfinite(x)) m += x, ++n;
+      return n ? m / static_cast<double>(n) : kNaN;
     }
     case S::Min:
-    case S::Max: {
-      std::size_t k = i0;
-      for (std::size_t i = i0; i <= i1; ++i)
-        if (f.statistic == S::Min ? v[i] < v[k] : v[i] > v[k]) k = i;
-      *t_at = t[k];
-      return v[k];
-    }
+    case S::Max:
     case S::ExtremeChange: {
-      std::size_t k = i0;
-      for (std::size_t i = i0; i <= i1; ++i)
-        if (std::abs(v[i] - v[i0]) > std::abs(v[k] - v[i0])) k = i;
-      *t_at = t[k];
-      return v[k] - v[i0];
+      const std::vector<double> m = running_median(v, i0, i1);
+      const double base = f.statistic == S::ExtremeChange ? level(t, v, i0, i1, false) : 0.0;
+      double best = kNaN;
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        if (!std::isfinite(m[k])) continue;
+        const double x = m[k] - base;
+        const bool better = std::isnan(best) || (f.statistic == S::Min ? x < best : f.statistic == S::Max ? x > best
+                                                                                                           : std::abs(x) > std::abs(best));
+        if (better) best = x, *t_at = t[i0 + k];
+      }
+      return best;
     }
     case S::Band: {
+      const std::vector<double> m = running_median(v, i0, i1);
       double worst = 0.0;
       std::vector<double> bt, bv;
       for (const auto& [bt_s, b] : f.band) bt.push_back(bt_s + t[i0]), bv.push_back(b);
-      for (std::size_t i = i0; i <= i1; ++i) {
-        if (t[i] < bt.front() || t[i] > bt.back()) continue;
-        const double d = std::abs(v[i] - interpolate(bt, bv, t[i]));
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        const std::size_t i = i0 + k;
+        if (t[i] < bt.front() || t[i] > bt.back() || !std::isfinite(m[k])) continue;
+        const double d = std::abs(m[k] - interpolate(bt, bv, t[i]));
         if (d >= worst) worst = d, *t_at = t[i];
       }
       return worst;

@@ -38,6 +38,7 @@ nlohmann::json validate_summary(const models::Scenario& sc, const models::Refere
       sig.push_back({{"name", x.tolerance.signal},
                      {"unit", x.tolerance.unit},
                      {"samples", x.samples},
+                     {"samples_skipped", x.skipped},
                      {"rmse", json_number(x.rmse)},
                      {"max_abs", json_number(x.max_abs)},
                      {"t_max_s", json_number(x.t_max_s)},

@@ -69,6 +69,7 @@ double estimate_time_shift(const std::vector<double>& t_trace, const std::vector
 struct SignalComparison {
   models::SignalTolerance tolerance;
   std::size_t samples = 0;
+  std::size_t skipped = 0;  // samples where either trace has no finite value, left out
   double rmse = 0.0, max_abs = 0.0, t_max_s = 0.0, final_abs = 0.0;  // trace - reference
   bool passed = false;
   // The compared samples: trace time, trace value, reference at (t - shift).
