@@ -114,6 +114,9 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   outcome.sequence_start_s = run.result.grasp_start_s;
   outcome.pauses = run.result.timeline.pauses;
   outcome.foot_steps = run.result.foot_steps;
+  outcome.plant = run.result.plant;
+  for (const sim::ImpliedTorque& t : run.result.implied_torques)
+    outcome.implied_torques.push_back({t.joint, t.effort_Nm, t.max_abs_Nm, t.t_s});
   run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
   return run;
 }

@@ -507,7 +507,7 @@ TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("s.yaml:3"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("expected cvode, cpodes or rk-merson"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected cvode, cpodes, rk-merson, semi-explicit-euler2 or rk3"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
 }
 

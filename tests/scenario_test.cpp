@@ -210,3 +210,31 @@ TEST(Scenario, MissingFileIsInputError) {
 
 }  // namespace
 }  // namespace pivotal::models
+
+
+namespace pivotal::models {
+namespace {
+
+// simulation.plant (models::PlantKind): the high-gain plant takes rk-merson unless the
+// file names another integrator, and refuses cvode, which does not integrate prescribed
+// motion, at the line that asks for it.
+TEST(Scenario, HighGainPlantPicksItsIntegratorAndRefusesCvode) {
+  EXPECT_EQ(parse_scenario("version: 1\n", "s.yaml").simulation.plant, PlantKind::TorqueServo);
+  EXPECT_EQ(parse_scenario("version: 1\n", "s.yaml").simulation.integrator, IntegratorKind::Cvode);
+  const Scenario hg = parse_scenario("version: 1\nsimulation: {plant: high-gain}\n", "s.yaml");
+  EXPECT_EQ(hg.simulation.plant, PlantKind::HighGain);
+  EXPECT_EQ(hg.simulation.integrator, IntegratorKind::RungeKuttaMerson);
+  EXPECT_EQ(parse_scenario("version: 1\nsimulation: {plant: high-gain, integrator: rk3}\n", "s.yaml").simulation.integrator,
+            IntegratorKind::RungeKutta3);
+  try {
+    parse_scenario("version: 1\nsimulation:\n  plant: high-gain\n  integrator: cvode\n", "s.yaml");
+    FAIL() << "cvode accepted for the high-gain plant";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_NE(std::string(e.what()).find("cvode"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_scenario("version: 1\nsimulation: {plant: position}\n", "s.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace pivotal::models

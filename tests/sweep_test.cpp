@@ -68,12 +68,16 @@ INSTANTIATE_TEST_SUITE_P(
               "check failed: margins: grip friction: right hand"},
         // A 10 kg box: both palms slip, the vertex slides, the balancing point leaves the
         // soles, and the grip collapses from 25 N to a few newtons (the least of both hands
-        // under 5 N; whether one goes under the 1 N limit is not pinned, see may_fail).
+        // under 5 N; whether one goes under the 1 N limit is not pinned, see may_fail). The
+        // robot tips at t ~ 12.9 s (p_s ~ 2 cm outside the soles); whether it bounces off
+        // both soles for a sample or two there is a matter of the integration's error (it
+        // did once the neck and finger speeds' tolerances were set by their time scales,
+        // issue 13), so that is not pinned either.
         Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
               {"object does not slip on the floor", "margins: balance: static balancing point inside the support polygon",
                "margins: grip friction: right hand", "margins: grip friction: left hand"},
               "check failed: margins: grip friction",
-              {"left hand keeps its grip", "right hand keeps its grip"}, 5.0},
+              {"left hand keeps its grip", "right hand keeps its grip", "margins: support: a sole in contact at every sample"}, 5.0},
         // A 2 kg box: the hands lift it off its pivot (no floor force for 2.4 s), and the
         // drift of its vertex is reported as that, not as a slide.
         Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1,

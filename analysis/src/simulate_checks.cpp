@@ -76,6 +76,21 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   f.checks.back().signal = "margin_m";
   f.checks.push_back(make_check("integration completed", r.failed ? 1.0 : 0.0, R::AtMost, 0.0, "failures",
                                 r.failed ? r.failure : "the integrator reached the end of the sequence"));
+  if (r.plant == "high-gain") {
+    // The high-gain plant's joints follow their references whatever it takes: the torques
+    // that took are the model's claim to check against what the motors can give.
+    double worst = 0.0, t_worst = 0.0;
+    std::string joint = "no joint with an effort limit";
+    for (const auto& it : r.implied_torques)
+      if (it.effort_Nm > 0 && it.max_abs_Nm / it.effort_Nm > worst)
+        worst = it.max_abs_Nm / it.effort_Nm, t_worst = it.t_s, joint = it.joint;
+    f.checks.push_back(make_check("joint torques within the effort limits (high-gain plant)", worst, R::AtMost, 1.0,
+                                  "of the limit",
+                                  "the largest |torque| / effort limit the prescribed joint motion took: " + joint +
+                                      " at t = " + std::to_string(t_worst) + " s (the URDF's limits)"));
+    f.checks.back().t_s = t_worst;
+    f.checks.back().signal = "torque_effort_ratio";
+  }
   const double err = (f.displacement_m - f.planned_displacement_m).norm();
   f.checks.push_back(make_check("object ends where planned", err, R::AtMost, kDisplacementTolerance_m, "m",
                                 "|simulated - planned| CoM displacement on the floor"));

@@ -7,6 +7,16 @@ std::string_view to_string(IntegratorKind k) {
     case IntegratorKind::CPodes: return "cpodes";
     case IntegratorKind::RungeKuttaMerson: return "rk-merson";
     case IntegratorKind::Cvode: return "cvode";
+    case IntegratorKind::SemiExplicitEuler2: return "semi-explicit-euler2";
+    case IntegratorKind::RungeKutta3: return "rk3";
+  }
+  return "?";
+}
+
+std::string_view to_string(PlantKind k) {
+  switch (k) {
+    case PlantKind::TorqueServo: return "torque-servo";
+    case PlantKind::HighGain: return "high-gain";
   }
   return "?";
 }

@@ -75,7 +75,7 @@ class Reader : public detail::YamlReader {
       }
     }
     if (top.count("simulation")) {
-      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "max_steps_per_period", "contact", "sensor_noise"});
+      auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "plant", "max_steps_per_period", "contact", "sensor_noise"});
       if (s.count("settle_s"))
         sc.simulation.settle_s = non_negative(s["settle_s"], "simulation.settle_s", "time in seconds");
       if (s.count("accuracy")) {
@@ -88,7 +88,29 @@ class Reader : public detail::YamlReader {
         if (k == "cvode") sc.simulation.integrator = IntegratorKind::Cvode;
         else if (k == "cpodes") sc.simulation.integrator = IntegratorKind::CPodes;
         else if (k == "rk-merson") sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
-        else fail(s["integrator"], "simulation.integrator", "expected cvode, cpodes or rk-merson, found '" + k + "'");
+        else if (k == "semi-explicit-euler2") sc.simulation.integrator = IntegratorKind::SemiExplicitEuler2;
+        else if (k == "rk3") sc.simulation.integrator = IntegratorKind::RungeKutta3;
+        else fail(s["integrator"], "simulation.integrator",
+                  "expected cvode, cpodes, rk-merson, semi-explicit-euler2 or rk3, found '" + k + "'");
+      }
+      if (s.count("plant")) {
+        const std::string k = text(s["plant"], "simulation.plant");
+        if (k == "torque-servo") sc.simulation.plant = PlantKind::TorqueServo;
+        else if (k == "high-gain") sc.simulation.plant = PlantKind::HighGain;
+        else fail(s["plant"], "simulation.plant", "expected torque-servo or high-gain, found '" + k + "'");
+      }
+      // The high-gain plant's joints follow prescribed motion, which Simbody's own
+      // integrators keep (they prescribe q(t) each step) and our CVODE path does not: its
+      // default is the explicit rk-merson (no stiff joint modes are left to need an
+      // implicit method; semi-explicit-euler2 is ~15 % faster on the paper task but keeps
+      // the momenta of a floating robot only to ~1e-3 relative at accuracy 1e-7:
+      // tests/sim_high_gain_test.cpp), and cvode is refused rather than silently wrong.
+      if (sc.simulation.plant == PlantKind::HighGain) {
+        if (!s.count("integrator")) sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+        else if (sc.simulation.integrator == IntegratorKind::Cvode)
+          fail(s["integrator"], "simulation.integrator",
+               "the high-gain plant (simulation.plant: high-gain) prescribes the joints' motion, which the cvode path does "
+               "not integrate: expected semi-explicit-euler2, rk3, rk-merson or cpodes, found 'cvode'");
       }
       if (s.count("max_steps_per_period"))
         sc.simulation.max_steps_per_period =

@@ -135,6 +135,37 @@ nlohmann::json stepping_block(const analysis::SteppingFigures& st) {
           {"min_margin_m", json_number(st.min_margin_m)}};
 }
 
+// What the joints were in this simulation (models::PlantKind), said where a reader of the
+// figures cannot miss it: the high-gain plant is a different model of the robot.
+nlohmann::json plant_block(const sim::SimulationResult& r) {
+  nlohmann::json j = {{"model", r.plant}};
+  if (r.plant != "high-gain") {
+    j["description"] = "each joint driven by its position servo's torque (PD with gravity feed-forward, saturated at the "
+                       "URDF's effort limit): the joints give under load";
+    return j;
+  }
+  j["description"] = "high-gain: each joint follows its servo's reference exactly (prescribed motion); no joint compliance "
+                     "and no effort limit in the dynamics: only the base, the object and the contacts are dynamic. The "
+                     "torques the motion took are below, against the URDF's effort limits";
+  nlohmann::json joints = nlohmann::json::array();
+  double worst = 0.0;
+  std::string worst_joint;
+  for (const auto& it : r.implied_torques) {
+    const double ratio = it.effort_Nm > 0 ? it.max_abs_Nm / it.effort_Nm : 0.0;
+    joints.push_back({{"joint", it.joint},
+                      {"max_abs_Nm", json_number(it.max_abs_Nm)},
+                      {"at_max_Nm", json_number(it.at_max_Nm)},
+                      {"t_s", it.t_s},
+                      {"effort_Nm", it.effort_Nm > 0 ? nlohmann::json(it.effort_Nm) : nlohmann::json(nullptr)},
+                      {"ratio", it.effort_Nm > 0 ? json_number(ratio) : nlohmann::json(nullptr)}});
+    if (it.effort_Nm > 0 && ratio > worst) worst = ratio, worst_joint = it.joint;
+  }
+  j["implied_torques"] = joints;
+  j["max_torque_effort_ratio"] = json_number(worst);
+  j["max_torque_effort_joint"] = worst_joint;
+  return j;
+}
+
 nlohmann::json simulate_summary(const models::Scenario& sc, const sim::SimulationResult& r,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s) {
@@ -165,7 +196,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   s["performance"] = {{"sim_s", r.sim_s},
                       {"wall_s", r.wall_s},
                       {"realtime_factor", json_number(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0)},
-                      {"integrator", std::string(models::to_string(sc.simulation.integrator))},
+                      {"integrator", r.integrator.empty() ? std::string(models::to_string(sc.simulation.integrator)) : r.integrator},
                       {"accuracy", sc.simulation.accuracy},
                       {"steps", r.steps},
                       {"rhs_evaluations", r.rhs_evaluations},
@@ -185,6 +216,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   for (const auto& [name, t] : r.phase_start_s) phases[name] = t;
   s["phases"] = phases;
   s["robot_profile"] = r.robot_profile;
+  s["plant"] = plant_block(r);
   // Scenario keys the simulation does not honour yet (models::simulation_ignored_inputs).
   nlohmann::json ignored = nlohmann::json::array();
   for (const models::IgnoredInput& in : models::simulation_ignored_inputs(sc))

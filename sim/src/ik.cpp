@@ -9,6 +9,9 @@ using namespace SimTK;
 
 WholeBodyIk::WholeBodyIk(const World& world, const State& model_state, std::vector<double> nominal)
     : world_(world), state_(model_state), nominal_(std::move(nominal)) {
+  // The IK moves the joints itself: on the high-gain plant, not after their references.
+  world_.release_prescribed(state_);
+  world_.system.realize(state_, Stage::Instance);
   state_.updU() = 0;
 }
 

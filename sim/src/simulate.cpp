@@ -79,6 +79,32 @@ struct Recorder {
     // The controller's signals (commanded palm points rh_ref_*, lh_ref_*; its phase).
     for (const std::string& c : signal_names) trace.add_column(c);
     for (int link : w.joint_link) trace.add_column("q_" + w.robot.links[static_cast<std::size_t>(link)].joint);
+    // The high-gain plant: the largest |tau| / effort limit over the joints, of the
+    // torques their prescribed motion takes (sim/README.md "Plants").
+    if (w.servo != nullptr && w.servo->prescribed()) {
+      trace.add_column("torque_effort_ratio");
+      implied.resize(w.servo->joints().size());
+      for (std::size_t j = 0; j < implied.size(); ++j) {
+        implied[j].joint = w.robot.links[static_cast<std::size_t>(w.joint_link[j])].joint;
+        implied[j].effort_Nm = w.servo->joints()[j].effort_Nm;
+      }
+    }
+  }
+  std::vector<ImpliedTorque> implied;  // the high-gain plant's: per joint, servo order
+
+  // The torques the joints' prescribed motion takes now (Simbody's motion multipliers, in
+  // u slots): each joint's largest so far, and the largest |tau| / effort over the joints.
+  double implied_torques(const State& s) {
+    w.system.realize(s, Stage::Acceleration);
+    const std::vector<double> tau = w.prescribed_joint_torques(s);
+    double worst = 0.0;
+    for (std::size_t j = 0; j < implied.size(); ++j) {
+      const double t = tau[j];
+      ImpliedTorque& it = implied[j];
+      if (std::abs(t) > it.max_abs_Nm) it.max_abs_Nm = std::abs(t), it.t_s = s.getTime(), it.at_max_Nm = t;
+      if (it.effort_Nm > 0.0) worst = std::max(worst, std::abs(t) / it.effort_Nm);
+    }
+    return worst;
   }
 
   void record(const State& s, const std::vector<double>& controller_signals) {
@@ -212,6 +238,7 @@ struct Recorder {
     sensed.q_rad = w.joint_angles(s);
     sensed.v_radps = w.joint_speeds(s);
     for (double q : sensed.q_rad) row.push_back(q);
+    if (!implied.empty()) row.push_back(implied_torques(s));
     trace.append_row(row);
   }
 };
@@ -299,6 +326,15 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   wo.sole_floor = with_friction(sc.simulation.sole_floor, sc.floor.friction);
   wo.box_floor = with_friction(sc.simulation.box_floor, sc.floor.friction);
   wo.hand_box = with_friction(sc.simulation.hand_box, sc.grasp.friction);
+  const bool high_gain = sc.simulation.plant == models::PlantKind::HighGain;
+  wo.prescribed_joints = high_gain;
+  const IntegratorKind kind = opt.integrator.value_or(sc.simulation.integrator);
+  if (high_gain && kind == IntegratorKind::Cvode)
+    throw InputError("simulation options", 0, 0,
+                     "the high-gain plant prescribes the joints' motion, which the cvode path does not integrate (expected "
+                     "semi-explicit-euler2, rk3, rk-merson or cpodes)");
+  res.plant = std::string(models::to_string(sc.simulation.plant));
+  res.integrator = std::string(models::to_string(kind));
   World w(robot, sc, wo);
   State s = w.system.getDefaultState();
 
@@ -315,7 +351,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     const auto& pose = sc.object.pose;
     w.set_box(s, Transform(Rotation(pose.yaw_rad, ZAxis), Vec3(pose.x_m, pose.y_m, -0.0003)));
   }
-  w.servo->q_ref() = q0;
+  w.servo->hold(q0);
   double commanded_base_z = -sole_mid.z() - kPreload_m;  // the IK's base height, once it runs
   w.system.realize(s, Stage::Position);
   const Transform X_lsole0 = w.link_in_ground(s, robot.l_sole), X_rsole0 = w.link_in_ground(s, robot.r_sole);
@@ -370,7 +406,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     w.set_robot(s, X_base, ik->joint_angles());
     ik->set(X_base, ik->joint_angles());
     commanded_base_z = X_base.p()[2];
-    w.servo->q_ref() = ik->joint_angles();
+    w.servo->hold(ik->joint_angles());
   }
 
   control::HoldController hold;
@@ -378,10 +414,13 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   Recorder rec(w, with_box, controller.signal_names(), sc.simulation.wrist_force_noise_N, sc.simulation.noise_seed);
   rec.size = Vec3(sc.object.size_m.x(), sc.object.size_m.y(), sc.object.size_m.z());
   StepperOptions so;
-  so.kind = opt.integrator.value_or(sc.simulation.integrator);
+  so.kind = kind;
+  so.prescribed_motion = high_gain;
   so.accuracy = opt.accuracy > 0 ? opt.accuracy : sc.simulation.accuracy;
   so.period_s = sc.control.period_s;
   so.max_steps_per_period = sc.simulation.max_steps_per_period;
+  w.system.realize(s, Stage::Position);
+  if (kind == IntegratorKind::Cvode) so.u_time_scales_s = w.velocity_error_time_scales(s, kVelocityErrorTimeScale_s);
   so.end_s = opt.duration_s > 0 ? opt.duration_s : pivot ? task->end_s() : 10.0;
   res.grasp_start_s = pivot ? task->sequence_start_s() : 0.0;
   if (pivot) {
@@ -430,6 +469,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
         res.phase_wall_s.emplace_back(control::to_string(static_cast<control::Phase>(k)), phase_wall_s[k]);
       }
     }
+  res.implied_torques = rec.implied;
   res.trace = std::move(rec.trace);
   res.sim_s = res.trace.rows() ? res.trace.column("t").back() : 0.0;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

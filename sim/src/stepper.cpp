@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace pivotal::sim {
 
@@ -13,6 +15,8 @@ using namespace SimTK;
 // then). The Simbody integrators (CPodes, RK-Merson) step on their own copy of the state.
 Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptions& o)
     : system_(system), state_(state), o_(o) {
+  if (o.kind == IntegratorKind::Cvode && o.prescribed_motion)
+    throw std::invalid_argument("the cvode path does not integrate prescribed motion (the high-gain plant)");
   if (o.kind == IntegratorKind::Cvode) {
     scratch_ = state;
     const int n = state.getNY();
@@ -28,13 +32,20 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     cvode::Options co;
     co.relative_tolerance = o.accuracy;
     // Absolute tolerances: accuracy x 1e-2 on the positions (q: m, rad; 1e-6 at accuracy
-    // 1e-4), and on the velocities that divided by a time scale (u: m/s, rad/s): a velocity
-    // error du moves a position by du T over the time scale T. Simbody weights u errors the
-    // same way with its default time scale, 0.1 s.
-    constexpr double T = 0.1;  // s
-    co.absolute_tolerances.assign(static_cast<std::size_t>(n), o.accuracy * 1e-2);
-    for (int i = state.getNQ(); i < state.getNQ() + state.getNU(); ++i)
-      co.absolute_tolerances[static_cast<std::size_t>(i)] = o.accuracy * 1e-2 / T;
+    // 1e-4), and on the velocities that divided by the time over which a velocity error
+    // moves a position (u: m/s, rad/s): kVelocityErrorTimeScale_s unless the options give
+    // one per u (a stiffly servoed light joint's velocity error dies out in far less).
+    const double atol_q = o.accuracy * 1e-2;
+    co.absolute_tolerances.assign(static_cast<std::size_t>(n), atol_q);
+    const int nq = state.getNQ(), nu = state.getNU();
+    if (!o.u_time_scales_s.empty() && static_cast<int>(o.u_time_scales_s.size()) != nu)
+      throw std::invalid_argument("StepperOptions::u_time_scales_s: " + std::to_string(o.u_time_scales_s.size()) +
+                                  " time scales for " + std::to_string(nu) + " generalized speeds");
+    for (int i = 0; i < nu; ++i) {
+      const double T = o.u_time_scales_s.empty() ? kVelocityErrorTimeScale_s : o.u_time_scales_s[static_cast<std::size_t>(i)];
+      if (!(T > 0.0)) throw std::invalid_argument("StepperOptions::u_time_scales_s: not positive at u " + std::to_string(i));
+      co.absolute_tolerances[static_cast<std::size_t>(nq + i)] = atol_q / T;
+    }
     co.max_steps = o.max_steps_per_period;
     // Newton matrix and Jacobian reuse (issue 13). CVODE's defaults rebuild the
     // difference-quotient Jacobian every 51 steps (one evaluation costs n + 1 right-hand
@@ -55,10 +66,12 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     system.realize(state, Stage::Acceleration);
     return;
   }
-  if (o.kind == IntegratorKind::CPodes)
-    integ_ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton);
-  else
-    integ_ = std::make_unique<RungeKuttaMersonIntegrator>(system);
+  switch (o.kind) {
+    case IntegratorKind::CPodes: integ_ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton); break;
+    case IntegratorKind::SemiExplicitEuler2: integ_ = std::make_unique<SemiExplicitEuler2Integrator>(system); break;
+    case IntegratorKind::RungeKutta3: integ_ = std::make_unique<RungeKutta3Integrator>(system); break;
+    default: integ_ = std::make_unique<RungeKuttaMersonIntegrator>(system); break;
+  }
   integ_->setAccuracy(o.accuracy);
   integ_->setConstraintTolerance(o.accuracy);
   integ_->setReturnEveryInternalStep(false);
@@ -108,7 +121,7 @@ void Stepper::advance_to(double t_next, bool jump) {
     // the cached forces are recomputed; a discontinuity (and the first step) restarts.
     State& s = integ_->updAdvancedState();
     const bool restart = !started_ || jump;
-    s.invalidateAllCacheAtOrAbove(restart ? Stage::Instance : Stage::Dynamics);
+    s.invalidateAllCacheAtOrAbove(restart ? Stage::Instance : o_.prescribed_motion ? Stage::Time : Stage::Dynamics);
     system_.realize(s, Stage::Acceleration);
     if (restart) integ_->reinitialize(Stage::Instance, false);
     started_ = true;

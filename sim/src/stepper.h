@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "pivotal/cvode/integrator.h"
 #include "pivotal/sim/simulation.h"
@@ -20,7 +21,19 @@ struct StepperOptions {
   double period_s = 0.005;
   double end_s = 1.0;
   long max_steps_per_period = 20000;  // more internal steps in one control period: a failure
+  // CVODE: per generalized speed u of the state, the time over which an error in it
+  // moves a position (its absolute tolerance is the positions' divided by it); empty:
+  // kVelocityErrorTimeScale_s for each (World::velocity_error_time_scales argues it).
+  std::vector<double> u_time_scales_s;
+  // The system has prescribed motion that a tick may change (the high-gain plant's joint
+  // references): each advance recomputes from Stage::Time. Not with CVODE, which does not
+  // prescribe q(t) (the constructor throws std::invalid_argument).
+  bool prescribed_motion = false;
 };
+
+// The time over which a velocity error moves a position, where nothing shorter is known
+// (Simbody's integrators weight u errors with the same default time scale).
+inline constexpr double kVelocityErrorTimeScale_s = 0.1;
 
 // CVODE's matrix reuse (stepper.cpp argues the figures): steps between Newton-matrix
 // setups, steps between Jacobian evaluations, and the relative change of gamma that

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pivotal::sim {
 
@@ -9,6 +10,38 @@ using namespace SimTK;
 
 namespace {
 Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// The high-gain plant's joint: q(t), its rate and its second derivative are the servo's
+// reference (a Pin's q is its angle, qdot = u), so the joint follows it exactly and the
+// torque it takes is a motion multiplier (SimbodyMatterSubsystem::findMotionForces). The
+// reference is a function of time alone, as Simbody requires of a prescribed position;
+// JointServo::command changes it at a control tick continuously in q, u and udot.
+class ReferenceMotion : public Motion::Custom::Implementation {
+ public:
+  ReferenceMotion(const JointServo& servo, std::size_t joint) : servo_(servo), j_(joint) {}
+  Implementation* clone() const override { return new ReferenceMotion(*this); }
+  Motion::Level getLevel(const State&) const override { return Motion::Position; }
+  void calcPrescribedPosition(const State& s, int, Real* q) const override { q[0] = at(s)[0]; }
+  void calcPrescribedPositionDot(const State& s, int, Real* qdot) const override { qdot[0] = at(s)[1]; }
+  void calcPrescribedPositionDotDot(const State& s, int, Real* qdotdot) const override { qdotdot[0] = at(s)[2]; }
+
+ private:
+  // Simbody asks for q, qdot and qdotdot in three stages of one realization: the quintic
+  // is evaluated once per time and command.
+  const Vec3& at(const State& s) const {
+    if (s.getTime() != t_ || servo_.commands() != commands_) {
+      t_ = s.getTime();
+      commands_ = servo_.commands();
+      servo_.reference(j_, t_, r_[0], r_[1], r_[2]);
+    }
+    return r_;
+  }
+  const JointServo& servo_;
+  std::size_t j_;
+  mutable double t_ = std::numeric_limits<double>::quiet_NaN();
+  mutable long commands_ = -1;
+  mutable Vec3 r_{0};
+};
 }  // namespace
 
 Transform transform(const Eigen::Isometry3d& X) { return Transform(rotation(X.linear()), simtk(X.translation())); }
@@ -66,9 +99,11 @@ void JointServo::command(double t, const std::vector<double>& q, double period) 
   q_ref_ = q;
   t_from_ = t;
   period_ = period;
+  ++commands_;
 }
 
 void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobility_forces) const {
+  if (prescribed_) return;  // the high-gain plant: the joints' Motions hold them
   // Gravity feedforward: the generalized forces of the robot's own weight, J^T F_gravity.
   Vector_<SpatialVec> weight(matter_.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
   for (MobilizedBodyIndex b : robot_bodies_) {
@@ -166,6 +201,11 @@ void World::build_robot(const WorldOptions& o) {
     if (std::find(robot_bodies.begin(), robot_bodies.end(), b) == robot_bodies.end()) robot_bodies.push_back(b);
   servo = new JointServo(matter, servo_joints, robot_bodies, 9.80665);
   Force::Custom(forces, servo);
+  if (o.prescribed_joints) {
+    servo->set_prescribed(true);
+    for (std::size_t j = 0; j < servo_joints.size(); ++j)
+      motions.push_back(Motion::Custom(matter.updMobilizedBody(servo_joints[j].body), new ReferenceMotion(*servo, j)));
+  }
   // Sole pads at the corners of each sole rectangle, their spheres touching its plane.
   const double r = o.sole_sphere_radius_m, hl = robot.sole_size_m.x() / 2 - r, hw = robot.sole_size_m.y() / 2 - r;
   for (const auto& [link, group] : {std::pair{robot.l_sole, kLeftSole}, std::pair{robot.r_sole, kRightSole}})
@@ -220,6 +260,57 @@ double World::robot_mass_kg(const State& s) const {
   for (MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
     if (!(box.isValid() && b == box)) M += matter.getMobilizedBody(b).getBodyMass(s);
   return M;
+}
+
+std::vector<double> World::velocity_error_time_scales(const State& s, double t_max_s) const {
+  // Under its servo, a joint's velocity error du relaxes at kd / I (I its inertia, kd the
+  // servo's damping: the fast root of I s^2 + kd s + kp when overdamped, kd^2 >> 4 I kp),
+  // so it moves the joint by du I / kd before it is gone; the slow root, kp / kd, then
+  // takes the position error back. An error test that charges du as if it lasted t_max_s
+  // over-weights it by t_max_s kd / I: about 1e2-1e3 on HRP-2's neck and fingers
+  // (I ~ 1e-3 kg m^2, kd 3 N m s/rad), which set CVODE's step (issue 13, measured
+  // 2026-12-19: the finger and neck speeds were the largest weighted error at 3/4 of the
+  // ticks). I is M_jj, the joint's inertia with the others held (1 / (M^-1)_jj, with them
+  // free, is smaller, so M_jj errs towards the longer time and the tighter tolerance).
+  // Only for a joint with no contact point on it or beyond it: a contact's damping and
+  // friction forces follow its velocity, so a velocity error there is a force error too
+  // (loosening the arms the same way moved the balancing point 13 mm in the palms'
+  // stick-slip as they let go, against 5e-5 m between accuracies 1e-4 and 1e-5).
+  std::vector<double> T(static_cast<std::size_t>(s.getNU()), t_max_s);
+  if (servo == nullptr) return T;
+  std::vector<MobilizedBodyIndex> carriers;
+  for (const FloorPoint& p : contact->floor_points()) carriers.push_back(p.body);
+  for (const BoxPoint& p : contact->box_points()) carriers.push_back(p.body);
+  const auto carries_contact = [&](MobilizedBodyIndex b) {
+    for (MobilizedBodyIndex c : carriers)
+      for (MobilizedBodyIndex a = c; a.isValid() && a != GroundIndex; a = matter.getMobilizedBody(a).getParentMobilizedBody().getMobilizedBodyIndex())
+        if (a == b) return true;
+    return false;
+  };
+  Matrix M;
+  matter.calcM(s, M);
+  for (const JointServo::Joint& j : servo->joints()) {
+    const double kd = j.gains.kd_Nms_per_rad;
+    if (!(kd > 0.0) || carries_contact(j.body)) continue;
+    const int u = matter.getMobilizedBody(j.body).getFirstUIndex(s);
+    T[static_cast<std::size_t>(u)] = std::min(t_max_s, M(u, u) / kd);
+  }
+  return T;
+}
+
+std::vector<double> World::prescribed_joint_torques(const State& s) const {
+  // Simbody's motion multipliers carry a constraint's sign (M udot = f - tau): what the
+  // joint applies is -tau (tests/sim_high_gain_test.cpp: with the base held still the
+  // joints take -J^T m g, the torques that cancel gravity's).
+  Vector tau;
+  matter.findMotionForces(s, tau);
+  std::vector<double> out(servo->joints().size());
+  for (std::size_t j = 0; j < out.size(); ++j) out[j] = -tau[matter.getMobilizedBody(servo->joints()[j].body).getFirstUIndex(s)];
+  return out;
+}
+
+void World::release_prescribed(State& s) const {
+  for (const Motion& m : motions) m.disable(s);
 }
 
 Transform World::link_in_ground(const State& s, int link) const {

@@ -4,6 +4,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -39,8 +40,24 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&, SimTK::Vector_<SimTK::Vec3>&,
                  SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
-  std::vector<double>& q_ref() { return q_ref_; }
+  /// Holds q from now on (no motion towards it: the initial posture).
+  void hold(const std::vector<double>& q) {
+    q_ref_ = q;
+    std::fill(u_ref_.begin(), u_ref_.end(), 0.0);
+    std::fill(a_ref_.begin(), a_ref_.end(), 0.0);
+    period_ = 0.0;
+    ++commands_;
+  }
   const std::vector<Joint>& joints() const { return joints_; }
+  /// Joint j's reference at time t: angle, speed, acceleration (what the servo tracks; on
+  /// the high-gain plant, the joint's prescribed motion).
+  void reference(std::size_t j, double t, double& q, double& u, double& a) const;
+  /// The high-gain plant: the joints follow reference() exactly (World adds a Motion per
+  /// joint) and the servo applies no torque.
+  void set_prescribed(bool prescribed) { prescribed_ = prescribed; }
+  bool prescribed() const { return prescribed_; }
+  /// Counts the commands: a reference cached at a time is stale once this changes.
+  long commands() const { return commands_; }
 
  private:
   const SimTK::SimbodyMatterSubsystem& matter_;
@@ -51,7 +68,8 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   std::vector<double> a_ref_;
   std::vector<double> q_from_, u_from_, a_from_;
   double t_from_ = 0.0, period_ = 0.0;
-  void reference(std::size_t j, double t, double& q, double& u, double& a) const;
+  bool prescribed_ = false;
+  long commands_ = 0;
 };
 
 struct WorldOptions {
@@ -63,6 +81,9 @@ struct WorldOptions {
   double palm_sphere_radius_m = 0.01;    // palm pads, 4 on a 4 cm square
   double palm_pad_half_m = 0.02;
   RobotProfile profile = default_robot_profile();  // the servo gains
+  // The high-gain plant (PlantKind::HighGain): every servoed joint follows its reference
+  // as prescribed motion instead of the servo's torque.
+  bool prescribed_joints = false;
 };
 
 /// Contact groups (which sensor sees a contact point).
@@ -92,11 +113,23 @@ class World {
   void set_box(SimTK::State& s, const SimTK::Transform& X_GO) const;
   std::vector<double> joint_angles(const SimTK::State& s) const;
   std::vector<double> joint_speeds(const SimTK::State& s) const;
+  /// The high-gain plant's joint Motions released in state s (a kinematics solver's copy:
+  /// its joints move where it puts them); nothing to release on the torque-servo plant.
+  void release_prescribed(SimTK::State& s) const;
+  std::vector<SimTK::Motion> motions;  // the high-gain plant's, servo order
+  /// The torque each joint applies to follow its prescribed motion (servo order); the
+  /// state realised to Acceleration.
+  std::vector<double> prescribed_joint_torques(const SimTK::State& s) const;
+
   /// The robot's centre of mass in ground (the box, a body of the same system, left out);
   /// the state realised to Position.
   SimTK::Vec3 robot_com(const SimTK::State& s) const;
   /// The robot's mass (the box left out); the state realised to Instance.
   double robot_mass_kg(const SimTK::State& s) const;
+  /// Per generalized speed, the time over which an error in it moves a position
+  /// (StepperOptions::u_time_scales_s): at most t_max_s, and for a servoed joint its
+  /// velocity's relaxation time M_jj / kd (world.cpp argues it); the state realised to Position.
+  std::vector<double> velocity_error_time_scales(const SimTK::State& s, double t_max_s) const;
 
  private:
   void build_robot(const WorldOptions& o);

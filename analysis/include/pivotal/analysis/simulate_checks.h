@@ -30,6 +30,16 @@ struct SimulationOutcome {
   std::vector<models::PlanPause> pauses;  // where the plan's clock stopped (the robot stepping)
   std::vector<models::FootStep> foot_steps;  // the foot steps the controller commanded
   models::PlanTimeline timeline() const { return {sequence_start_s, pauses}; }
+  // What the joints were (models::PlantKind's name). The high-gain plant's joints follow
+  // their references whatever it takes: the largest torque each took, against its limit.
+  std::string plant = "torque-servo";
+  struct JointTorque {
+    std::string joint;
+    double effort_Nm = 0.0;  // 0: no limit given
+    double max_abs_Nm = 0.0;
+    double t_s = 0.0;
+  };
+  std::vector<JointTorque> implied_torques;
 };
 
 /// The robot's steps as the trace shows them (a foot step's sole from the trace's lf_*/rf_*

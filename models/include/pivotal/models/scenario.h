@@ -86,13 +86,24 @@ struct ControlSettings {
   bool balance = true;
 };
 
-enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode };
+enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode, SemiExplicitEuler2, RungeKutta3 };
 std::string_view to_string(IntegratorKind k);
+
+// What the robot's joints are in the simulation (sim/README.md "Plants"):
+// TorqueServo: each joint driven by its position servo's torque (stiff PD with gravity
+//   feed-forward, saturated at the URDF's effort limit): the joints give under load.
+// HighGain: each joint follows the servo's reference exactly (prescribed motion, as
+//   OpenHRP and Choreonoid simulate position-controlled robots): only the base, the
+//   object and the contacts are dynamic; no joint compliance, no effort limit (the
+//   torques the motion needs are reported and checked against the limits instead).
+enum class PlantKind { TorqueServo, HighGain };
+std::string_view to_string(PlantKind k);
 
 struct SimulationSettings {
   double settle_s = 0.0;
   double accuracy = 0.0;
-  IntegratorKind integrator = IntegratorKind::Cvode;
+  IntegratorKind integrator = IntegratorKind::Cvode;  // high-gain plant: rk-merson unless set (not cvode)
+  PlantKind plant = PlantKind::TorqueServo;
   long max_steps_per_period = 20000;  // the integrator gives up (exit 3) beyond this many steps in one control period
   // Contact materials (models/contact.md argues the defaults); their friction coefficients
   // are floor.friction (soles and box on the floor) and grasp.friction (palms on the box).

@@ -76,6 +76,15 @@ struct SimulationOptions {
   std::string validate() const;
 };
 
+/// The high-gain plant: the torque a joint's prescribed motion took, at its largest.
+struct ImpliedTorque {
+  std::string joint;        // the URDF's name
+  double effort_Nm = 0.0;   // the URDF's effort limit (0: none given)
+  double max_abs_Nm = 0.0;  // the largest |tau| over the recorded samples
+  double at_max_Nm = 0.0;   // tau (signed) there
+  double t_s = 0.0;         // when
+};
+
 struct SimulationResult {
   Trace trace;                 // SPEC.md columns and what the simulator knows besides
   bool fell = false;
@@ -95,6 +104,9 @@ struct SimulationResult {
   std::vector<std::pair<std::string, double>> phase_wall_s;  // wall time spent in each phase (s)
   bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
   std::string robot_profile;          // where the servo gains and the nominal posture came from
+  std::string plant = "torque-servo";  // models::PlantKind's name: what the joints are
+  std::string integrator;              // the integrator that ran (models::IntegratorKind's name)
+  std::vector<ImpliedTorque> implied_torques;  // the high-gain plant's, servo order (empty otherwise)
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
 };
 
