@@ -31,7 +31,8 @@ Vec3 rotation_error(const Rotation& R_cur, const Rotation& R_des) {
 }
 }  // namespace
 
-Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const State& state, const std::vector<int>& cols, Vec3& com) {
+Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const State& state, const std::vector<int>& cols, Vec3& com,
+                                      bool with_jacobian) {
   // J_c = sum_k (m_k / M) J_k, J_k the station Jacobian of body k's mass centre, by two
   // products with the system Jacobian's transpose, one per row: row r is ~J applied to the
   // forces (m_k / M) e_r at the mass centres (as spatial forces at the body origins). The
@@ -55,6 +56,7 @@ Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const State& state, co
   com /= M;
   const int n = static_cast<int>(cols.size());
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(2, n);
+  if (!with_jacobian) return J;
   Vector_<SpatialVec> F(nb, SpatialVec(Vec3(0), Vec3(0)));
   Vector f;
   for (int r = 0; r < 2; ++r) {
@@ -86,13 +88,16 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
   std::vector<Eigen::MatrixXd> jac;
   std::vector<double> weight;
   // The tasks' errors and Jacobians at the current state; returns the weighted cost
-  // (the posture pull included).
-  const auto linearise = [&]() -> double {
+  // (the posture pull included). Without with_jacobians, the errors alone (the Jacobians
+  // left zero): what the acceptance test of a last iteration's step needs — the frame
+  // Jacobians are most of the IK's time.
+  const auto linearise = [&](bool with_jacobians) -> double {
     world_.system.realize(state_, Stage::Position);
     err.clear();
     jac.clear();
     weight.clear();
     const auto frame_rows = [&](int link) {
+      if (!with_jacobians) return Eigen::MatrixXd(Eigen::MatrixXd::Zero(6, n));
       Matrix JF;
       const Transform X_BL = world_.X_BL[static_cast<std::size_t>(link)];
       m.calcFrameJacobian(state_, world_.link_body[static_cast<std::size_t>(link)], X_BL.p(), JF);
@@ -125,7 +130,7 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
     }
     {  // the robot's CoM on the floor
       Vec3 com;
-      const Eigen::MatrixXd J = robot_com_xy_jacobian(world_, state_, cols, com);
+      const Eigen::MatrixXd J = robot_com_xy_jacobian(world_, state_, cols, com, with_jacobians);
       add(Eigen::Vector2d(t.com_xy[0] - com[0], t.com_xy[1] - com[1]), J, w.com);
     }
     {  // the waist upright (roll and pitch; its yaw free)
@@ -141,8 +146,9 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
     for (std::size_t j = 0; j < qj.size(); ++j) cost += w.posture * (nominal_[j] - qj[j]) * (nominal_[j] - qj[j]);
     return cost;
   };
-  double cost = linearise();
+  double cost = linearise(true);
   for (int it = 0; it < iterations; ++it) {
+    const bool another = it + 1 < iterations;  // the next iteration needs the Jacobians
     // Weighted damped least squares, with a pull of the joints towards their nominal angles.
     Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n) * lambda;
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
@@ -205,13 +211,13 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
       mb.setOneQ(state_, 0, std::clamp(mb.getOneQ(state_, 0), l.lower_rad, l.upper_rad));
     }
     // Levenberg-Marquardt acceptance: keep the step only if the cost fell.
-    const double new_cost = linearise();
+    const double new_cost = linearise(another);
     if (new_cost < cost) {
       cost = new_cost;
       lambda = std::max(w.damping, lambda * 0.3);
     } else {
       state_.updQ() = q_before;
-      cost = linearise();
+      cost = linearise(another);
       lambda = std::min(lambda * 10.0, 1e6);
     }
   }

@@ -28,9 +28,11 @@ struct IkWeights {  // relative weights of the tasks
 };
 
 /// The robot's centre of mass (the box left out) into `com`, and the Jacobian of its x and
-/// y with respect to the mobilities `cols` (2 x cols.size()); the state realised to Position.
+/// y with respect to the mobilities `cols` (2 x cols.size(); zero without with_jacobian);
+/// the state realised to Position.
 Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const SimTK::State& state, const std::vector<int>& cols,
-                                      SimTK::Vec3& com);
+                                      SimTK::Vec3& com,
+                                       bool with_jacobian = true);
 
 class WholeBodyIk {
  public:
