@@ -200,22 +200,31 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const models::Scenario sc = models::paper_scenario();
+  // The same task on the high-gain plant (joints on prescribed motion, rk-merson).
+  models::Scenario hg = sc;
+  hg.simulation.plant = models::PlantKind::HighGain;
+  hg.simulation.integrator = models::IntegratorKind::RungeKuttaMerson;
   const models::RobotModel& robot = models::builtin_robot();
   const models::RobotProfile& prof = models::builtin_robot_profile();
-  std::vector<double> ours, mj;
-  std::printf("round  pivotal simulate paper (CVODE %.0e) RTF  |  MuJoCo %s, Euler 1 ms, standing RTF  posture err (mrad)  fell  |  ratio\n",
-              sc.simulation.accuracy, mj_versionString());
+  std::vector<double> ours, ours_hg, mj;
+  std::printf("MuJoCo %s, Euler 1 ms, standing; Pivotal simulate paper at accuracy %.0e: torque-servo (CVODE), high-gain (RK-Merson)\n",
+              mj_versionString(), sc.simulation.accuracy);
+  std::printf("round  torque-servo RTF  high-gain RTF  |  MuJoCo RTF  posture err (mrad)  fell  |  torque-servo / MuJoCo  high-gain / MuJoCo\n");
+  const auto rtf = [](const sim::SimulationResult& r) { return r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0; };
   for (int k = 0; k < rounds; ++k) {
     sim::SimulationOptions o;
     o.task = sim::SimulationTask::Pivot;
     const sim::SimulationResult r = sim::simulate(sc, o);
-    const double rtf_ours = r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0;
     const MujocoRun m = run_mujoco(robot, prof, sc, 0.001, "Euler", r.sim_s);
-    ours.push_back(rtf_ours);
+    const sim::SimulationResult h = sim::simulate(hg, o);
+    ours.push_back(rtf(r));
+    ours_hg.push_back(rtf(h));
     mj.push_back(m.rtf);
-    std::printf("%5d  %8.2f%s  |  %8.2f  %8.2f  %s  |  %.3f\n", k + 1, rtf_ours, r.failed ? " (failed)" : "", m.rtf,
-                1000 * m.max_posture_error_rad, m.fell ? "yes" : "no", rtf_ours / m.rtf);
+    std::printf("%5d  %16.2f%s  %13.2f%s  |  %10.2f  %18.2f  %4s  |  %21.3f  %18.3f\n", k + 1, rtf(r), r.failed ? " (failed)" : "",
+                rtf(h), h.failed ? " (failed)" : "", m.rtf, 1000 * m.max_posture_error_rad, m.fell ? "yes" : "no", rtf(r) / m.rtf,
+                rtf(h) / m.rtf);
   }
-  std::printf("median: pivotal RTF %.2f, MuJoCo RTF %.2f, pivotal / MuJoCo %.3f\n", median(ours), median(mj), median(ours) / median(mj));
+  std::printf("median: torque-servo RTF %.2f, high-gain RTF %.2f, MuJoCo RTF %.2f; torque-servo / MuJoCo %.3f, high-gain / MuJoCo %.3f\n",
+              median(ours), median(ours_hg), median(mj), median(ours) / median(mj), median(ours_hg) / median(mj));
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <Eigen/Geometry>
 
@@ -519,6 +520,48 @@ namespace {
 
 // A numerical failure (SPEC: exit 3) leaves what was computed up to then: here the
 // integrator may take only 3 internal steps per control period, which neither can.
+// The high-gain plant (simulation.plant: high-gain) is a different model of the robot and
+// says so: summary.json `plant` names it with every joint's implied torque against its
+// limit, its check is there, the integrator that ran is rk-merson (its default), and the
+// verdict on the paper task is pinned: the stiffer hands slip and lift the box (README
+// "The two plants on the paper task"), so exit 1 with exactly those failures.
+TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
+  testing::ScratchDir d;
+  const auto sc = d.write("hg.yaml", "version: 1\nsimulation: {plant: high-gain}\n");
+  const auto out = d.path() / "o";
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto s = summary_of(out);
+  EXPECT_EQ(s["plant"]["model"], "high-gain");
+  EXPECT_EQ(s["performance"]["integrator"], "rk-merson");
+  ASSERT_EQ(s["plant"]["implied_torques"].size(), 30u);
+  const double ratio = s["plant"]["max_torque_effort_ratio"].get<double>();
+  EXPECT_GT(ratio, 0.0);
+  EXPECT_LT(ratio, 1.0);
+  std::set<std::string> failed;
+  bool torque_check = false;
+  for (const auto& c : s["checks"]) {
+    if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
+    if (c["name"] == "joint torques within the effort limits (high-gain plant)") {
+      torque_check = true;
+      EXPECT_DOUBLE_EQ(c["value"].get<double>(), ratio);
+    }
+  }
+  EXPECT_TRUE(torque_check);
+  EXPECT_EQ(failed, (std::set<std::string>{"object does not slip on the floor", "object stays on the floor",
+                                           "margins: grip friction: right hand", "margins: grip friction: left hand",
+                                           "margins: floor friction at the object's contact"}));
+  EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  // The report says so too.
+  EXPECT_NE(testing::read_file(out / "report.html").find("high-gain"), std::string::npos);
+  // cvode does not integrate prescribed motion: refused at the line that asks for it.
+  const auto bad = d.write("bad.yaml", "version: 1\nsimulation:\n  plant: high-gain\n  integrator: cvode\n");
+  const auto rb = testing::run_pivotal({"simulate", bad.string(), "--out", (d.path() / "b").string()});
+  EXPECT_EQ(rb.exit_code, 2);
+  EXPECT_NE(rb.err.find("bad.yaml:4"), std::string::npos) << rb.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path() / "b" / "summary.json"));
+}
+
 TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
   for (const char* integrator : {"cvode", "cpodes"}) {
     testing::ScratchDir d;
