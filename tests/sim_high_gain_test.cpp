@@ -37,18 +37,34 @@ constexpr double kMomentumTolerance = 1e-5;
 // The base must move by much more than the CoM tolerance, or the test could not fail.
 constexpr double kBaseMustMove_m = 1e-3;
 
-TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
+// The high-gain robot without the box, 6 m above the floor (it falls 4.9 m in a second,
+// touching nothing), at rest in pose q (all zero if empty).
+struct FloatingRobot {
   const RobotModel& robot = builtin_robot();
-  const Scenario sc = paper_scenario();
-  WorldOptions wo;
-  wo.with_box = false;
-  wo.prescribed_joints = true;
-  World w(robot, sc, wo);
-  State s = w.system.getDefaultState();
-  // 6 m above the floor: it falls 4.9 m in the second, touching nothing.
-  std::vector<double> q(w.joint_link.size(), 0.0);
-  w.set_robot(s, Transform(Vec3(0, 0, 6.0)), q);
-  w.servo->hold(q);
+  Scenario sc = paper_scenario();
+  World w;
+  State s;
+  std::vector<double> q;
+  explicit FloatingRobot(std::vector<double> pose = {})
+      : w(robot, sc, options()), s(w.system.getDefaultState()), q(std::move(pose)) {
+    if (q.empty()) q.assign(w.joint_link.size(), 0.0);
+    w.set_robot(s, Transform(Vec3(0, 0, 6.0)), q);
+    w.servo->hold(q);
+  }
+  static WorldOptions options() {
+    WorldOptions wo;
+    wo.with_box = false;
+    wo.prescribed_joints = true;
+    return wo;
+  }
+};
+
+TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
+  FloatingRobot f;
+  const RobotModel& robot = f.robot;
+  World& w = f.w;
+  State& s = f.s;
+  const std::vector<double> q = f.q;
   w.system.realize(s, Stage::Acceleration);
   const Vec3 c0 = w.robot_com(s);
   const Vec3 base0 = w.matter.getMobilizedBody(w.base).getBodyTransform(s).p();
@@ -111,18 +127,12 @@ TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
 constexpr double kFreeFallTorque_Nm = 1e-9;  // rounding of sums of ~100 N m terms
 constexpr double kHeldTorque_Nm = 1e-9;      // the same, relative to the torque (+1 N m)
 
-TEST(HighGainPlant, InFreeFallAPoseTakesNoJointTorque) {
-  const RobotModel& robot = builtin_robot();
-  const Scenario sc = paper_scenario();
-  WorldOptions wo;
-  wo.with_box = false;
-  wo.prescribed_joints = true;
-  World w(robot, sc, wo);
-  State s = w.system.getDefaultState();
-  std::vector<double> q(w.joint_link.size(), 0.0);
-  for (std::size_t j = 0; j < q.size(); ++j) q[j] = 0.1 * std::sin(static_cast<double>(j));  // a pose off symmetry
-  w.set_robot(s, Transform(Vec3(0, 0, 6.0)), q);
-  w.servo->hold(q);
+TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHeld) {
+  std::vector<double> pose(30);
+  for (std::size_t j = 0; j < pose.size(); ++j) pose[j] = 0.1 * std::sin(static_cast<double>(j));  // off symmetry
+  FloatingRobot f(pose);
+  World& w = f.w;
+  State& s = f.s;
   w.system.realize(s, Stage::Time);
   w.system.prescribeQ(s);
   w.system.realize(s, Stage::Acceleration);
