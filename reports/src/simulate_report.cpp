@@ -144,9 +144,9 @@ nlohmann::json plant_block(const sim::SimulationResult& r) {
                        "URDF's effort limit): the joints give under load";
     return j;
   }
-  j["description"] = "high-gain: each joint follows its servo's reference exactly (prescribed motion); no joint compliance "
-                     "and no effort limit in the dynamics: only the base, the object and the contacts are dynamic. The "
-                     "torques the motion took are below, against the URDF's effort limits";
+  j["description"] = "each joint follows its servo's reference exactly (prescribed motion); no joint compliance and no "
+                     "effort limit in the dynamics: only the base, the object and the contacts are dynamic; the torques the "
+                     "motion took are reported per joint, against the URDF's effort limits";
   nlohmann::json joints = nlohmann::json::array();
   double worst = 0.0;
   std::string worst_joint;
@@ -274,6 +274,8 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const s
     }
   }
   series("floor_normal_N", m.series.floor_normal_N);
+  // The high-gain plant: the largest |implied joint torque| / effort limit at each sample.
+  if (t.has("torque_effort_ratio")) series("torque_effort_ratio", t.column("torque_effort_ratio"));
   if (f.vertex_drift_m.size() == t.rows()) series("vertex_drift_m", f.vertex_drift_m);
   if (t.has("zmp_x")) series("cop_x", t.column("zmp_x")), series("cop_y", t.column("zmp_y"));
   // Figs. 8 and 10's analogues: the object's CoM displacement, simulated and planned; p_s

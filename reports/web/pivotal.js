@@ -1071,7 +1071,7 @@
     section(ctx, "Simulation", s => {
       const pl = S.plant || {};
       if (pl.model === "high-gain")
-        s.append(el("p", { class: "failtxt" }, `A different model of the robot: the high-gain plant. ${prose(pl.description)}. Largest implied torque / effort limit: ${num(pl.max_torque_effort_ratio, 3)} (${pl.max_torque_effort_joint || "—"}).`));
+        s.append(el("p", { class: "failtxt" }, `A different model of the robot: the high-gain plant — ${prose(pl.description)}. Largest implied torque / effort limit: ${num(pl.max_torque_effort_ratio, 3)} (${pl.max_torque_effort_joint || "—"}); the section "Joint torques the high-gain plant implied" shows them.`));
       s.append(el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces and closes its hands until each feels the grip force; from then on the impedance-controlled hand (eq. 1, grasp.impedance.hand; both with grasp.impedance.both_hands) holds f_d on its wrist sensor's filtered force, the other holds its closing depth. After the settle time it tracks the planner's hand trajectories; with control.balance the CoM moves so that the balancing point from the wrist sensors stays at the soles' centre (the paper's balance; off, the CoM is held over the centre), and both hands are lowered while they carry more than half the box's weight. With pivot.stepping the robot steps by D where the plan says (phase 'step'), the plan's clock stopped meanwhile. Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
         table(["quantity", "value"], [
           ["object CoM displacement on the floor, simulated", xy(o.displacement_m, "m")],
@@ -1124,6 +1124,18 @@
         { label: "right sole f_z (N)", values: ts.rf_fz, color: C.orange, key: "rf_fz" }] });
       s.append(bandNote());
     }, { id: "fig9" });
+    const plant = S.plant || {};
+    if (plant.model === "high-gain") section(ctx, "Joint torques the high-gain plant implied", s => {
+      s.append(el("p", { class: "note" }, "The joints followed their references exactly; these are the torques that took (Simbody's motion multipliers), against the URDF's effort limits. The torque-servo plant's joints would have given way at a limit instead."));
+      timePlot(ctx, s, { title: "largest |implied torque| / effort limit over the joints", y: "|τ| / limit", t, tags: ["torques"], series: [
+        { label: "largest |τ| / limit", values: ts.torque_effort_ratio, color: C.red, key: "torque_effort_ratio" },
+        ...limitSeries(ctx, ["torque_effort_ratio"], t)] });
+      const rows = (Array.isArray(plant.implied_torques) ? plant.implied_torques : []).slice()
+        .sort((a, b) => (isNum(b.ratio) ? b.ratio : -1) - (isNum(a.ratio) ? a.ratio : -1));
+      s.append(table(["joint", "largest |τ| (N m)", "at", "effort limit (N m)", "|τ| / limit"],
+        rows.map(r => [r.joint, num(r.max_abs_Nm, 4), tstr(r.t_s), isNum(r.effort_Nm) ? num(r.effort_Nm, 4) : "none given", isNum(r.ratio) ? num(r.ratio, 3) : "—"])));
+      s.append(bandNote());
+    }, { id: "torques" });
     if (ts.ps_x) section(ctx, "Balancing point, CoP and CoM along x, with the soles' front and back (the paper's Fig. 10)", s => {
       const cop = ts.cop_x || resample(get(D, "series", "t"), get(D, "series", "cop_x"), t);
       timePlot(ctx, s, { title: "balance along x", y: "x on the floor (m)", t, tags: ["balance"], series: [

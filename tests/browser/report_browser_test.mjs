@@ -32,7 +32,7 @@ const REPORT_TIMEOUT_MS = 75_000;
 const COMMAND_TIMEOUT_MS = 20_000;
 // Chromium's start until it answers Browser.getVersion.
 const LAUNCH_TIMEOUT_MS = 20_000;
-// The whole script (one mode, six reports): a backstop under ctest's 300 s for both modes
+// The whole script (one mode, seven reports): a backstop under ctest's 300 s for both modes
 // and the reports' generation; past it Chromium is killed and the script fails.
 // (A mode took 60 s with a build running alongside.)
 const OVERALL_TIMEOUT_MS = 120_000;
@@ -92,7 +92,7 @@ const MIN_REPLAY_CHANGED_PIXELS = 50;
 // The report kinds (the KIND of KIND=PATH) that always have time plots: for them, no plot
 // view is a failure. Another kind (e.g. a validate report against figures, tables only)
 // may have none.
-const KINDS_WITH_PLOTS = ["plan", "simulate", "margins", "identify", "validate", "run"];
+const KINDS_WITH_PLOTS = ["plan", "simulate", "simulate-high-gain", "margins", "identify", "validate", "run"];
 
 // URL schemes a self-contained report may load: the page itself, inline data and the
 // objects it makes. Anything else (http, https, ws, ...) is a failure.

@@ -78,15 +78,18 @@ needs() {
 make_report run run
 make_report plan plan paper
 make_report simulate simulate paper
+# The high-gain plant's page: its label and the implied joint torques' plot and table.
+printf 'version: 1\nname: paper-high-gain\nsimulation: {plant: high-gain}\n' >"$work/high-gain.yaml"
+make_report simulate-high-gain simulate "$work/high-gain.yaml"
 needs margins "$work/run/trace.csv" && make_report margins margins "$work/run/trace.csv"
 needs identify "$work/run/trace.csv" && make_report identify identify "$work/run/trace.csv"
 needs validate "$work/run/trace.csv" && needs validate "$work/simulate/trace.csv" &&
   make_report validate validate "$work/run/trace.csv" --reference "$work/simulate/trace.csv"
 
 # Every kind goes to the browser, made or not: a missing one fails in each mode too
-# ("no report at ..."), so that each mode's count covers all six.
+# ("no report at ..."), so that each mode's count covers all seven.
 reports=()
-for k in run plan simulate margins identify validate; do reports+=("$k=$work/$k/report.html"); done
+for k in run plan simulate simulate-high-gain margins identify validate; do reports+=("$k=$work/$k/report.html"); done
 
 passed=0 failed=0 rcs=()
 for mode in webgl nowebgl; do
