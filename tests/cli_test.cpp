@@ -518,8 +518,6 @@ TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
 namespace pivotal {
 namespace {
 
-// A numerical failure (SPEC: exit 3) leaves what was computed up to then: here the
-// integrator may take only 3 internal steps per control period, which neither can.
 // The high-gain plant (simulation.plant: high-gain) is a different model of the robot and
 // says so: summary.json `plant` names it with every joint's implied torque against its
 // limit, its check is there, the integrator that ran is rk-merson (its default), and the
@@ -552,8 +550,9 @@ TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
                                            "margins: grip friction: right hand", "margins: grip friction: left hand",
                                            "margins: floor friction at the object's contact"}));
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
-  // The report says so too.
-  EXPECT_NE(testing::read_file(out / "report.html").find("high-gain"), std::string::npos);
+  // The report's embedded data says so too (pivotal.js, inlined in every report, carries
+  // the word itself: the data's key and value are what the page draws its label from).
+  EXPECT_NE(testing::read_file(out / "report.html").find("\"model\":\"high-gain\""), std::string::npos);
   // cvode does not integrate prescribed motion: refused at the line that asks for it.
   const auto bad = d.write("bad.yaml", "version: 1\nsimulation:\n  plant: high-gain\n  integrator: cvode\n");
   const auto rb = testing::run_pivotal({"simulate", bad.string(), "--out", (d.path() / "b").string()});
@@ -562,6 +561,8 @@ TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
   EXPECT_FALSE(std::filesystem::exists(d.path() / "b" / "summary.json"));
 }
 
+// A numerical failure (SPEC: exit 3) leaves what was computed up to then: here the
+// integrator may take only 3 internal steps per control period, which neither can.
 TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
   for (const char* integrator : {"cvode", "cpodes"}) {
     testing::ScratchDir d;

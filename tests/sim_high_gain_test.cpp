@@ -6,11 +6,12 @@
 //   moves in reaction (and it must move: else the check says nothing);
 // - the joint torques the prescribed motion takes, in a pose held still: gravity's
 //   generalized forces J^T m g, computed by Simbody from the bodies' weights;
-// - the torque-servo plant on a quasi-static case: standing 2 s with the box beside.
+// - the torque-servo plant on a quasi-static case: standing 4 s with the box beside.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "pivotal/sim/simulation.h"
 #include "stepper.h"
@@ -23,18 +24,21 @@ using namespace SimTK;
 
 constexpr double kG = 9.80665;
 
-// The integration runs at accuracy 1e-7 for 1 s: its position error is ~1e-8 m; the
-// parabola's and the momentum's own rounding far below. 1e-6 m leaves two decades.
+// The integration runs at accuracy 1e-7 for 1 s: its position error is ~1e-8 m (measured
+// 2026-12-19: the CoM 1.1e-8 m off the parabola); rounding far below. 1e-6 m leaves two
+// decades.
 constexpr double kAccuracy = 1e-7;
 constexpr double kComTolerance_m = 1e-6;
 // Momenta of a 58 kg robot moving its arms at ~1 rad/s: ~1 kg m^2/s (angular, about the
 // CoM), ~10 kg m/s (linear, after a second's fall); integration error relative 1e-7 of
-// that, ~1e-6 (measured with RK-Merson: 7e-9 and 1e-8). 1e-5 leaves two decades.
+// that, ~1e-6 (measured 2026-12-19, RK-Merson: |L| 2.1e-7, |P - M v| 1.3e-6). 1e-5 leaves
+// a decade over the larger.
 // Measured besides, not tested: Simbody's SemiExplicitEuler2 at the same 1e-7 keeps them
 // only to 1.5e-3 and 1.4e-2 (the CoM 75 um off the parabola; at 1e-4, 2.8 mm and 0.45 kg m/s),
 // why the high-gain plant's default integrator is RK-Merson.
 constexpr double kMomentumTolerance = 1e-5;
-// The base must move by much more than the CoM tolerance, or the test could not fail.
+// The base must move by much more than the CoM tolerance, or the test could not fail
+// (measured: 13 mm).
 constexpr double kBaseMustMove_m = 1e-3;
 
 // The high-gain robot without the box, 6 m above the floor (it falls 4.9 m in a second,
@@ -59,7 +63,19 @@ struct FloatingRobot {
   }
 };
 
-TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
+// Two integrators on the same prescribed motion: RK-Merson, the plant's default, at the
+// tolerances above; and Simbody's BDF CPodes, a second algorithm, which needs a tighter
+// accuracy for the same error (measured 2026-12-19: at 1e-7 the CoM 5e-6 m off and the
+// momenta to 6.5e-4; at 1e-9, 1.5e-7 m and 2.0e-5): at 1e-9, with 1e-6 m and 1e-4.
+struct FloatingCase {
+  const char* name;
+  IntegratorKind kind;
+  double accuracy, com_m, momentum;
+};
+void PrintTo(const FloatingCase& c, std::ostream* os) { *os << c.name; }
+class HighGainFloating : public ::testing::TestWithParam<FloatingCase> {};
+
+TEST_P(HighGainFloating, ARobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
   FloatingRobot f;
   const RobotModel& robot = f.robot;
   World& w = f.w;
@@ -82,8 +98,8 @@ TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
   }
   ASSERT_EQ(swing.size(), 4u);
   StepperOptions so;
-  so.kind = IntegratorKind::RungeKuttaMerson;  // the plant's default integrator
-  so.accuracy = kAccuracy;
+  so.kind = GetParam().kind;
+  so.accuracy = GetParam().accuracy;
   so.period_s = 0.005;
   so.end_s = 1.0;
   so.prescribed_motion = true;
@@ -111,14 +127,25 @@ TEST(HighGainPlant, AFloatingRobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
         const Vec3 pb = w.matter.getMobilizedBody(w.base).getBodyTransform(st).p();
         base_motion = std::max(base_motion, (pb - base0 + Vec3(0, 0, 0.5 * kG * t * t)).norm());
       });
+  std::printf("floating: base moved %.3g m, CoM off the parabola %.3g m, |L| %.3g, |P - M v| %.3g\n", base_motion, worst_com,
+              worst_L, worst_P);
   EXPECT_GT(base_motion, kBaseMustMove_m);
-  EXPECT_LT(worst_com, kComTolerance_m);
-  EXPECT_LT(worst_L, kMomentumTolerance);
-  EXPECT_LT(worst_P, kMomentumTolerance);
+  EXPECT_LT(worst_com, GetParam().com_m);
+  EXPECT_LT(worst_L, GetParam().momentum);
+  EXPECT_LT(worst_P, GetParam().momentum);
   // The joints followed the motion they were given (one period late, the quintic's latency).
   const std::vector<double> q1 = w.joint_angles(s);
   for (std::size_t k = 0; k < swing.size(); ++k) EXPECT_NEAR(q1[swing[k]], 0.0, 1e-9) << "swing joint " << k;
 }
+
+constexpr double kCpodesAccuracy = 1e-9;
+constexpr double kCpodesMomentumTolerance = 1e-4;
+INSTANTIATE_TEST_SUITE_P(
+    Integrators, HighGainFloating,
+    ::testing::Values(
+        FloatingCase{"rk_merson", IntegratorKind::RungeKuttaMerson, kAccuracy, kComTolerance_m, kMomentumTolerance},
+        FloatingCase{"cpodes", IntegratorKind::CPodes, kCpodesAccuracy, kComTolerance_m, kCpodesMomentumTolerance}),
+    [](const ::testing::TestParamInfo<FloatingCase>& i) { return std::string(i.param.name); });
 
 // The implied torques are Simbody's motion multipliers. Two closed forms at rest (zero
 // velocities): in free fall every body accelerates at g together and a pose takes no
@@ -176,7 +203,10 @@ constexpr double kStandFrom_s = 2.0;
 constexpr double kStandCom_m = 2e-3;
 constexpr double kStandCop_m = 4e-3;
 constexpr double kStandFootLoad_N = 6.0;
-constexpr double kStandBox_m = 1e-4;  // the box stands on its own beside the robot in both
+// The box stands untouched beside the robot in both, on the same floor contact: only the
+// integrators' errors (accuracy 1e-4: ~1e-6 m) tell its poses apart. 1e-4 m leaves two
+// decades and still fails a box the robot touched (the hands stop ~3 cm from its faces).
+constexpr double kStandBox_m = 1e-4;
 
 TEST(HighGainPlant, AgreesWithTheTorqueServoPlantStandingWithTheBox) {
   Scenario hg = paper_scenario();
@@ -209,12 +239,14 @@ TEST(HighGainPlant, AgreesWithTheTorqueServoPlantStandingWithTheBox) {
   };
   for (const char* c : {"com_x", "com_y", "com_z", "zmp_x", "zmp_y", "lf_fz", "rf_fz"})
     std::printf("standing, mean over the last 2 s: %s high-gain %.6g, torque-servo %.6g\n", c, mean(high, c), mean(servo, c));
+  for (const char* c : {"obj_x", "obj_y", "obj_z"})
+    std::printf("standing, final: %s high-gain %.9g, torque-servo %.9g\n", c, last(high, c), last(servo, c));
   for (const char* c : {"com_x", "com_y", "com_z"}) EXPECT_NEAR(mean(high, c), mean(servo, c), kStandCom_m) << c;
   for (const char* c : {"zmp_x", "zmp_y"}) EXPECT_NEAR(mean(high, c), mean(servo, c), kStandCop_m) << c;
   for (const char* c : {"lf_fz", "rf_fz"}) EXPECT_NEAR(mean(high, c), mean(servo, c), kStandFootLoad_N) << c;
   for (const char* c : {"obj_x", "obj_y", "obj_z"}) EXPECT_NEAR(last(high, c), last(servo, c), kStandBox_m) << c;
-  // The torques the high-gain joints took: reported for every joint, the legs' the
-  // largest (they carry the robot), within the URDF's limits standing.
+  // The torques the high-gain joints took: reported for every joint, within the URDF's
+  // limits standing, the legs' of the size of holding the robot.
   ASSERT_EQ(high.implied_torques.size(), 30u);
   EXPECT_TRUE(servo.implied_torques.empty());
   double legs = 0.0;

@@ -87,7 +87,8 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     f.checks.push_back(make_check("joint torques within the effort limits (high-gain plant)", worst, R::AtMost, 1.0,
                                   "of the limit",
                                   "the largest |torque| / effort limit the prescribed joint motion took: " + joint +
-                                      " at t = " + std::to_string(t_worst) + " s (the URDF's limits)"));
+                                      " at t = " + std::to_string(t_worst) +
+                                      " s (the URDF's limits; at the recorded samples, every control period)"));
     f.checks.back().t_s = t_worst;
     f.checks.back().signal = "torque_effort_ratio";
   }

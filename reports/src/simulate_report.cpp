@@ -197,7 +197,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                       {"wall_s", r.wall_s},
                       {"realtime_factor", json_number(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0)},
                       {"integrator", r.integrator.empty() ? std::string(models::to_string(sc.simulation.integrator)) : r.integrator},
-                      {"accuracy", sc.simulation.accuracy},
+                      {"accuracy", r.accuracy > 0 ? r.accuracy : sc.simulation.accuracy},
                       {"steps", r.steps},
                       {"rhs_evaluations", r.rhs_evaluations},
                       {"jacobian_evaluations", r.jacobian_evaluations},

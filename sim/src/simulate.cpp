@@ -417,6 +417,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   so.kind = kind;
   so.prescribed_motion = high_gain;
   so.accuracy = opt.accuracy > 0 ? opt.accuracy : sc.simulation.accuracy;
+  res.accuracy = so.accuracy;
   so.period_s = sc.control.period_s;
   so.max_steps_per_period = sc.simulation.max_steps_per_period;
   w.system.realize(s, Stage::Position);

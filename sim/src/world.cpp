@@ -15,7 +15,8 @@ Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 // reference (a Pin's q is its angle, qdot = u), so the joint follows it exactly and the
 // torque it takes is a motion multiplier (SimbodyMatterSubsystem::findMotionForces). The
 // reference is a function of time alone, as Simbody requires of a prescribed position;
-// JointServo::command changes it at a control tick continuously in q, u and udot.
+// JointServo::command changes it at a control tick continuously in q, u and udot (when
+// the controller commands every tick: sim/README.md "Plants").
 class ReferenceMotion : public Motion::Custom::Implementation {
  public:
   ReferenceMotion(const JointServo& servo, std::size_t joint) : servo_(servo), j_(joint) {}

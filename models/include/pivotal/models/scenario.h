@@ -102,7 +102,7 @@ std::string_view to_string(PlantKind k);
 struct SimulationSettings {
   double settle_s = 0.0;
   double accuracy = 0.0;
-  IntegratorKind integrator = IntegratorKind::Cvode;  // high-gain plant: rk-merson unless set (not cvode)
+  IntegratorKind integrator = IntegratorKind::Cvode;  // a scenario file's high-gain plant: rk-merson unless it sets one; simulate() refuses cvode with it
   PlantKind plant = PlantKind::TorqueServo;
   long max_steps_per_period = 20000;  // the integrator gives up (exit 3) beyond this many steps in one control period
   // Contact materials (models/contact.md argues the defaults); their friction coefficients

@@ -106,6 +106,7 @@ struct SimulationResult {
   std::string robot_profile;          // where the servo gains and the nominal posture came from
   std::string plant = "torque-servo";  // models::PlantKind's name: what the joints are
   std::string integrator;              // the integrator that ran (models::IntegratorKind's name)
+  double accuracy = 0.0;               // the accuracy it ran at (the options' or the scenario's)
   std::vector<ImpliedTorque> implied_torques;  // the high-gain plant's, servo order (empty otherwise)
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
 };
