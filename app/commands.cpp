@@ -115,8 +115,7 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   outcome.pauses = run.result.timeline.pauses;
   outcome.foot_steps = run.result.foot_steps;
   outcome.plant = run.result.plant;
-  for (const sim::ImpliedTorque& t : run.result.implied_torques)
-    outcome.implied_torques.push_back({t.joint, t.effort_Nm, t.max_abs_Nm, t.t_s});
+  outcome.implied_torques = run.result.implied_torques;
   run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
   return run;
 }

@@ -79,11 +79,9 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   if (r.plant == "high-gain") {
     // The high-gain plant's joints follow their references whatever it takes: the torques
     // that took are the model's claim to check against what the motors can give.
-    double worst = 0.0, t_worst = 0.0;
-    std::string joint = "no joint with an effort limit";
-    for (const auto& it : r.implied_torques)
-      if (it.effort_Nm > 0 && it.max_abs_Nm / it.effort_Nm > worst)
-        worst = it.max_abs_Nm / it.effort_Nm, t_worst = it.t_s, joint = it.joint;
+    const models::ImpliedTorque* w = models::largest_effort_ratio(r.implied_torques);
+    const double worst = w ? w->ratio() : 0.0, t_worst = w ? w->t_s : 0.0;
+    const std::string joint = w ? w->joint : "no joint with an effort limit";
     f.checks.push_back(make_check("joint torques within the effort limits (high-gain plant)", worst, R::AtMost, 1.0,
                                   "of the limit",
                                   "the largest |torque| / effort limit the prescribed joint motion took: " + joint +

@@ -191,4 +191,11 @@ const RobotModel& builtin_robot() {
   return model;
 }
 
+const ImpliedTorque* largest_effort_ratio(const std::vector<ImpliedTorque>& torques) {
+  const ImpliedTorque* worst = nullptr;
+  for (const ImpliedTorque& t : torques)
+    if (t.effort_Nm > 0.0 && (worst == nullptr || t.ratio() > worst->ratio())) worst = &t;
+  return worst;
+}
+
 }  // namespace pivotal::models

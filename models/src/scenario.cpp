@@ -110,7 +110,7 @@ class Reader : public detail::YamlReader {
         else if (sc.simulation.integrator == IntegratorKind::Cvode)
           fail(s["integrator"], "simulation.integrator",
                "the high-gain plant (simulation.plant: high-gain) prescribes the joints' motion, which the cvode path does "
-               "not integrate: expected semi-explicit-euler2, rk3, rk-merson or cpodes, found 'cvode'");
+               "not integrate: expected " + std::string(kHighGainIntegrators) + ", found 'cvode'");
       }
       if (s.count("max_steps_per_period"))
         sc.simulation.max_steps_per_period =

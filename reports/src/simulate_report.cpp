@@ -148,21 +148,17 @@ nlohmann::json plant_block(const sim::SimulationResult& r) {
                      "effort limit in the dynamics: only the base, the object and the contacts are dynamic; the torques the "
                      "motion took are reported per joint, against the URDF's effort limits";
   nlohmann::json joints = nlohmann::json::array();
-  double worst = 0.0;
-  std::string worst_joint;
-  for (const auto& it : r.implied_torques) {
-    const double ratio = it.effort_Nm > 0 ? it.max_abs_Nm / it.effort_Nm : 0.0;
+  for (const auto& it : r.implied_torques)
     joints.push_back({{"joint", it.joint},
                       {"max_abs_Nm", json_number(it.max_abs_Nm)},
                       {"at_max_Nm", json_number(it.at_max_Nm)},
                       {"t_s", it.t_s},
                       {"effort_Nm", it.effort_Nm > 0 ? nlohmann::json(it.effort_Nm) : nlohmann::json(nullptr)},
-                      {"ratio", it.effort_Nm > 0 ? json_number(ratio) : nlohmann::json(nullptr)}});
-    if (it.effort_Nm > 0 && ratio > worst) worst = ratio, worst_joint = it.joint;
-  }
+                      {"ratio", it.effort_Nm > 0 ? json_number(it.ratio()) : nlohmann::json(nullptr)}});
   j["implied_torques"] = joints;
-  j["max_torque_effort_ratio"] = json_number(worst);
-  j["max_torque_effort_joint"] = worst_joint;
+  const models::ImpliedTorque* worst = models::largest_effort_ratio(r.implied_torques);
+  j["max_torque_effort_ratio"] = json_number(worst ? worst->ratio() : 0.0);
+  j["max_torque_effort_joint"] = worst ? worst->joint : std::string();
   return j;
 }
 

@@ -1068,10 +1068,10 @@
     const ts = D.sim_series || {}, t = ts.t || [];
     ctx.group = "sim";
     if (!ctx.marks) ctx.lines = Object.values(S.phases || {}).length ? Object.values(S.phases) : [get(S, "grasp", "sequence_start_s")].filter(isNum);
+    const plant = S.plant || {};
     section(ctx, "Simulation", s => {
-      const pl = S.plant || {};
-      if (pl.model === "high-gain")
-        s.append(el("p", { class: "failtxt" }, `A different model of the robot: the high-gain plant — ${prose(pl.description)}. Largest implied torque / effort limit: ${num(pl.max_torque_effort_ratio, 3)} (${pl.max_torque_effort_joint || "—"}); the section "Joint torques the high-gain plant implied" shows them.`));
+      if (plant.model === "high-gain")
+        s.append(el("p", { class: "failtxt" }, `A different model of the robot: the high-gain plant — ${prose(plant.description)}. Largest implied torque / effort limit: ${num(plant.max_torque_effort_ratio, 3)} (${plant.max_torque_effort_joint || "—"}); the section "Joint torques the high-gain plant implied" shows them.`));
       s.append(el("p", { class: "note" }, "The HRP-2-class robot in Simbody: it reaches for the box's side faces and closes its hands until each feels the grip force; from then on the impedance-controlled hand (eq. 1, grasp.impedance.hand; both with grasp.impedance.both_hands) holds f_d on its wrist sensor's filtered force, the other holds its closing depth. After the settle time it tracks the planner's hand trajectories; with control.balance the CoM moves so that the balancing point from the wrist sensors stays at the soles' centre (the paper's balance; off, the CoM is held over the centre), and both hands are lowered while they carry more than half the box's weight. With pivot.stepping the robot steps by D where the plan says (phase 'step'), the plan's clock stopped meanwhile. Contacts are compliant with true stiction (models/contact.md), so the robot can fall and the box and the grip can slip."),
         table(["quantity", "value"], [
           ["object CoM displacement on the floor, simulated", xy(o.displacement_m, "m")],
@@ -1085,7 +1085,7 @@
           ["p_s − simulated CoP: largest / rms", `${qty(b.max_ps_minus_cop_m, "m")} / ${qty(b.rms_ps_minus_cop_m, "m")}`],
           ["waist shift, largest", qty(b.waist_shift_m, "m")],
           ["object equilibrium residuals: force / moment", `${qty(get(S, "equilibrium", "max_force_residual_N"), "N")} / ${qty(get(S, "equilibrium", "max_moment_residual_Nm"), "N m")}`],
-          ["plant (what the joints are)", (S.plant && S.plant.model) || "torque-servo"],
+          ["plant (what the joints are)", plant.model || "torque-servo"],
           ["integrator, accuracy", `${p.integrator ?? "—"}, ${num(p.accuracy)}`],
           ["simulated / wall time, real-time factor", `${tstr(p.sim_s)} / ${tstr(p.wall_s)}, ${num(p.realtime_factor, 3)}×`],
           ["sequence starts at", tstr(get(S, "grasp", "sequence_start_s"))],
@@ -1124,7 +1124,6 @@
         { label: "right sole f_z (N)", values: ts.rf_fz, color: C.orange, key: "rf_fz" }] });
       s.append(bandNote());
     }, { id: "fig9" });
-    const plant = S.plant || {};
     if (plant.model === "high-gain") section(ctx, "Joint torques the high-gain plant implied", s => {
       s.append(el("p", { class: "note" }, "The joints followed their references exactly; these are the torques that took (Simbody's motion multipliers), against the URDF's effort limits. The torque-servo plant's joints would have given way at a limit instead."));
       timePlot(ctx, s, { title: "largest |implied torque| / effort limit over the joints", y: "|τ| / limit", t, tags: ["torques"], series: [

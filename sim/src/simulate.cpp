@@ -331,8 +331,8 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const IntegratorKind kind = opt.integrator.value_or(sc.simulation.integrator);
   if (high_gain && kind == IntegratorKind::Cvode)
     throw InputError("simulation options", 0, 0,
-                     "the high-gain plant prescribes the joints' motion, which the cvode path does not integrate (expected "
-                     "semi-explicit-euler2, rk3, rk-merson or cpodes)");
+                     "the high-gain plant prescribes the joints' motion, which the cvode path does not integrate (expected " +
+                         std::string(models::kHighGainIntegrators) + ")");
   res.plant = std::string(models::to_string(sc.simulation.plant));
   res.integrator = std::string(models::to_string(kind));
   World w(robot, sc, wo);

@@ -14,6 +14,7 @@
 #include "pivotal/analysis/paper_figures.h"
 #include "pivotal/models/check.h"
 #include "pivotal/models/planner.h"
+#include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
@@ -33,13 +34,7 @@ struct SimulationOutcome {
   // What the joints were (models::PlantKind's name). The high-gain plant's joints follow
   // their references whatever it takes: the largest torque each took, against its limit.
   std::string plant = "torque-servo";
-  struct JointTorque {
-    std::string joint;
-    double effort_Nm = 0.0;  // 0: no limit given
-    double max_abs_Nm = 0.0;
-    double t_s = 0.0;
-  };
-  std::vector<JointTorque> implied_torques;
+  std::vector<models::ImpliedTorque> implied_torques;
 };
 
 /// The robot's steps as the trace shows them (a foot step's sole from the trace's lf_*/rf_*

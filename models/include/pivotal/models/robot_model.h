@@ -65,4 +65,20 @@ RobotModel load_robot_urdf(const std::string& path);
 /// The built-in HRP-2-class model (models/robots/hrp2_like.urdf, compiled in).
 const RobotModel& builtin_robot();
 
+/// The largest torque a joint took over a run (the high-gain plant's, which its prescribed
+/// motion implied), against the joint's URDF effort limit.
+struct ImpliedTorque {
+  std::string joint;        // the URDF's name
+  double effort_Nm = 0.0;   // the URDF's effort limit (0: none given)
+  double max_abs_Nm = 0.0;  // the largest |tau| over the recorded samples
+  double at_max_Nm = 0.0;   // tau (signed) there
+  double t_s = 0.0;         // when
+  /// max_abs_Nm / effort_Nm; 0 without a limit.
+  double ratio() const { return effort_Nm > 0.0 ? max_abs_Nm / effort_Nm : 0.0; }
+};
+
+/// The joint whose largest torque is the largest share of its limit (joints without a
+/// limit left out); nullptr when no joint has one.
+const ImpliedTorque* largest_effort_ratio(const std::vector<ImpliedTorque>& torques);
+
 }  // namespace pivotal::models

@@ -98,6 +98,9 @@ std::string_view to_string(IntegratorKind k);
 //   torques the motion needs are reported and checked against the limits instead).
 enum class PlantKind { TorqueServo, HighGain };
 std::string_view to_string(PlantKind k);
+// The integrators that integrate the high-gain plant's prescribed motion (all but cvode),
+// as the messages that refuse cvode for it name them.
+inline constexpr std::string_view kHighGainIntegrators = "semi-explicit-euler2, rk3, rk-merson or cpodes";
 
 struct SimulationSettings {
   double settle_s = 0.0;

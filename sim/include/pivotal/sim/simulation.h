@@ -12,6 +12,7 @@
 #include "pivotal/control/controller.h"
 #include "pivotal/models/contact_model.h"
 #include "pivotal/models/planner.h"
+#include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
@@ -19,6 +20,7 @@ namespace pivotal::sim {
 
 using models::BoxObject;
 using models::ContactMaterial;
+using models::ImpliedTorque;
 using models::IntegratorKind;
 using models::Scenario;
 using models::Trace;
@@ -74,15 +76,6 @@ struct SimulationOptions {
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second
   /// Empty when valid, else what is wrong.
   std::string validate() const;
-};
-
-/// The high-gain plant: the torque a joint's prescribed motion took, at its largest.
-struct ImpliedTorque {
-  std::string joint;        // the URDF's name
-  double effort_Nm = 0.0;   // the URDF's effort limit (0: none given)
-  double max_abs_Nm = 0.0;  // the largest |tau| over the recorded samples
-  double at_max_Nm = 0.0;   // tau (signed) there
-  double t_s = 0.0;         // when
 };
 
 struct SimulationResult {
