@@ -196,17 +196,19 @@ TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHel
 // Standing with the box for 4 s, the two plants must agree where the servos' compliance
 // does not matter. The torque-servo joints sag under the robot's weight by ~1 mrad (the
 // robot profile's argument), which moves the CoM ~1 mm at the 1 m lever; the CoP follows
-// the CoM in statics. Foot loads: the split between the feet is the CoM's lateral place
-// over the 0.19 m stance, 1 mm -> 0.5 % of the weight (3 N).
+// the CoM in statics (measured 2026-12-19: CoM x 0.5 mm apart, CoP x 0.8 mm). Foot
+// loads: robot and scene are symmetric about the sagittal plane, so each sole carries half
+// the weight in both plants whatever the sagittal sag and sway (measured: equal to
+// 1e-3 N); 0.5 N (0.1 % of the weight) fails any lateral difference between the plants.
 constexpr double kStandFor_s = 4.0;
 constexpr double kStandFrom_s = 2.0;
 constexpr double kStandCom_m = 2e-3;
 constexpr double kStandCop_m = 4e-3;
-constexpr double kStandFootLoad_N = 6.0;
+constexpr double kStandFootLoad_N = 0.5;
 // The box stands untouched beside the robot in both, on the same floor contact: only the
-// integrators' errors (accuracy 1e-4: ~1e-6 m) tell its poses apart. 1e-4 m leaves two
-// decades and still fails a box the robot touched (the hands stop ~3 cm from its faces).
-constexpr double kStandBox_m = 1e-4;
+// integrators' errors tell its poses apart: at most the positions' absolute tolerance at
+// accuracy 1e-4, 1e-6 m (measured: 8e-9 m).
+constexpr double kStandBox_m = 1e-6;
 
 TEST(HighGainPlant, AgreesWithTheTorqueServoPlantStandingWithTheBox) {
   Scenario hg = paper_scenario();
