@@ -200,14 +200,15 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const models::Scenario sc = models::paper_scenario();
-  // The same task on the high-gain plant (joints on prescribed motion, rk-merson).
+  // The same task on the high-gain plant (joints on prescribed motion) with its default
+  // integrator, dopri5 on the reduced equations.
   models::Scenario hg = sc;
   hg.simulation.plant = models::PlantKind::HighGain;
-  hg.simulation.integrator = models::IntegratorKind::RungeKuttaMerson;
+  hg.simulation.integrator = models::IntegratorKind::DormandPrince;
   const models::RobotModel& robot = models::builtin_robot();
   const models::RobotProfile& prof = models::builtin_robot_profile();
   std::vector<double> ours, ours_hg, mj;
-  std::printf("MuJoCo %s, Euler 1 ms, standing; Pivotal simulate paper at accuracy %.0e: torque-servo (CVODE), high-gain (RK-Merson)\n",
+  std::printf("MuJoCo %s, Euler 1 ms, standing; Pivotal simulate paper at accuracy %.0e: torque-servo (CVODE), high-gain (dopri5)\n",
               mj_versionString(), sc.simulation.accuracy);
   std::printf("round  torque-servo RTF  high-gain RTF  |  MuJoCo RTF  posture err (mrad)  fell  |  torque-servo / MuJoCo  high-gain / MuJoCo\n");
   const auto rtf = [](const sim::SimulationResult& r) { return r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0; };

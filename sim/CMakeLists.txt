@@ -15,11 +15,15 @@ add_subdirectory(cvode)
 
 pivotal_library(sim SOURCES
   src/contact_force.cpp
+  src/point_contact.cpp
   src/stepper.cpp
   src/box_scene.cpp
   src/world.cpp
   src/simulate.cpp
-  src/ik.cpp)
+  src/ik.cpp
+  src/reduced_dynamics.cpp
+  src/robot_tree.cpp
+  src/dormand_prince.cpp)
 set_target_properties(pivotal_sim PROPERTIES CXX_STANDARD 17)
 target_compile_options(pivotal_sim PRIVATE -UNDEBUG)
 # -Wno-array-bounds: GCC 12 flags Simbody's own inline Rotation code (a strided Vec over a

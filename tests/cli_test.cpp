@@ -508,7 +508,7 @@ TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("s.yaml:3"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("expected cvode, cpodes, rk-merson, semi-explicit-euler2 or rk3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("expected cvode, cpodes, rk-merson, semi-explicit-euler2, rk3 or dopri5"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
 }
 
@@ -520,7 +520,7 @@ namespace {
 
 // The high-gain plant (simulation.plant: high-gain) is a different model of the robot and
 // says so: summary.json `plant` names it with every joint's implied torque against its
-// limit, its check is there, the integrator that ran is rk-merson (its default), and the
+// limit, its check is there, the integrator that ran is dopri5 (its default), and the
 // verdict on the paper task is pinned: the stiffer hands slip and lift the box (README
 // "The two plants on the paper task"), so exit 1 with exactly those failures.
 TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
@@ -531,7 +531,7 @@ TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto s = summary_of(out);
   EXPECT_EQ(s["plant"]["model"], "high-gain");
-  EXPECT_EQ(s["performance"]["integrator"], "rk-merson");
+  EXPECT_EQ(s["performance"]["integrator"], "dopri5");
   ASSERT_EQ(s["plant"]["implied_torques"].size(), 30u);
   const double ratio = s["plant"]["max_torque_effort_ratio"].get<double>();
   EXPECT_GT(ratio, 0.0);

@@ -215,15 +215,16 @@ TEST(Scenario, MissingFileIsInputError) {
 namespace pivotal::models {
 namespace {
 
-// simulation.plant (models::PlantKind): the high-gain plant takes rk-merson unless the
-// file names another integrator, and refuses cvode, which does not integrate prescribed
-// motion, at the line that asks for it.
+// simulation.plant (models::PlantKind): the high-gain plant takes dopri5 (its reduced
+// equations) unless the file names another integrator, and refuses cvode, which does not
+// integrate prescribed motion, at the line that asks for it; the torque-servo plant
+// refuses dopri5, which does not integrate dynamic joints.
 TEST(Scenario, HighGainPlantPicksItsIntegratorAndRefusesCvode) {
   EXPECT_EQ(parse_scenario("version: 1\n", "s.yaml").simulation.plant, PlantKind::TorqueServo);
   EXPECT_EQ(parse_scenario("version: 1\n", "s.yaml").simulation.integrator, IntegratorKind::Cvode);
   const Scenario hg = parse_scenario("version: 1\nsimulation: {plant: high-gain}\n", "s.yaml");
   EXPECT_EQ(hg.simulation.plant, PlantKind::HighGain);
-  EXPECT_EQ(hg.simulation.integrator, IntegratorKind::RungeKuttaMerson);
+  EXPECT_EQ(hg.simulation.integrator, IntegratorKind::DormandPrince);
   EXPECT_EQ(parse_scenario("version: 1\nsimulation: {plant: high-gain, integrator: rk3}\n", "s.yaml").simulation.integrator,
             IntegratorKind::RungeKutta3);
   try {
@@ -234,6 +235,13 @@ TEST(Scenario, HighGainPlantPicksItsIntegratorAndRefusesCvode) {
     EXPECT_NE(std::string(e.what()).find("cvode"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parse_scenario("version: 1\nsimulation: {plant: position}\n", "s.yaml"), InputError);
+  try {
+    parse_scenario("version: 1\nsimulation:\n  integrator: dopri5\n", "s.yaml");
+    FAIL() << "dopri5 accepted for the torque-servo plant";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("high-gain"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -6,7 +6,9 @@
 //   moves in reaction (and it must move: else the check says nothing);
 // - the joint torques the prescribed motion takes, in a pose held still: gravity's
 //   generalized forces J^T m g, computed by Simbody from the bodies' weights;
-// - the torque-servo plant on a quasi-static case: standing 4 s with the box beside.
+// - the torque-servo plant on a quasi-static case: standing 4 s with the box beside;
+// - the reduced equations dopri5 integrates (reduced_dynamics.h) against Simbody's
+//   accelerations of the same system in the same state, every kind of contact active.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +16,7 @@
 #include <ostream>
 
 #include "pivotal/sim/simulation.h"
+#include "reduced_dynamics.h"
 #include "stepper.h"
 #include "world.h"
 
@@ -35,7 +38,7 @@ constexpr double kComTolerance_m = 1e-6;
 // a decade over the larger.
 // Measured besides, not tested: Simbody's SemiExplicitEuler2 at the same 1e-7 keeps them
 // only to 1.5e-3 and 1.4e-2 (the CoM 75 um off the parabola; at 1e-4, 2.8 mm and 0.45 kg m/s),
-// why the high-gain plant's default integrator is RK-Merson.
+// why it is not the high-gain plant's default integrator.
 constexpr double kMomentumTolerance = 1e-5;
 // The base must move by much more than the CoM tolerance, or the test could not fail
 // (measured: 13 mm).
@@ -63,10 +66,12 @@ struct FloatingRobot {
   }
 };
 
-// Two integrators on the same prescribed motion: RK-Merson, the plant's default, at the
-// tolerances above; and Simbody's BDF CPodes, a second algorithm, which needs a tighter
-// accuracy for the same error (measured 2026-12-19: at 1e-7 the CoM 5e-6 m off and the
-// momenta to 6.5e-4; at 1e-9, 1.5e-7 m and 2.0e-5): at 1e-9, with 1e-6 m and 1e-4.
+// Three integrators on the same prescribed motion: dopri5 on the reduced equations, the
+// plant's default, and Simbody's RK-Merson, at the tolerances above (measured 2026-12-20,
+// dopri5: the CoM 3.4e-8 m off, |L| 9.3e-7, |P - M v| 3.0e-6, in 1/30 of RK-Merson's
+// time); and Simbody's BDF CPodes, a second algorithm, which needs a tighter accuracy for
+// the same error (measured 2026-12-19: at 1e-7 the CoM 5e-6 m off and the momenta to
+// 6.5e-4; at 1e-9, 1.5e-7 m and 2.0e-5): at 1e-9, with 1e-6 m and 1e-4.
 struct FloatingCase {
   const char* name;
   IntegratorKind kind;
@@ -126,7 +131,8 @@ TEST_P(HighGainFloating, ARobotSwingingItsArmsKeepsItsCoMOnTheParabola) {
         // The base, with the fall taken out: it moves to keep the momentum.
         const Vec3 pb = w.matter.getMobilizedBody(w.base).getBodyTransform(st).p();
         base_motion = std::max(base_motion, (pb - base0 + Vec3(0, 0, 0.5 * kG * t * t)).norm());
-      });
+      },
+      &w);
   std::printf("floating: base moved %.3g m, CoM off the parabola %.3g m, |L| %.3g, |P - M v| %.3g\n", base_motion, worst_com,
               worst_L, worst_P);
   EXPECT_GT(base_motion, kBaseMustMove_m);
@@ -143,6 +149,7 @@ constexpr double kCpodesMomentumTolerance = 1e-4;
 INSTANTIATE_TEST_SUITE_P(
     Integrators, HighGainFloating,
     ::testing::Values(
+        FloatingCase{"dopri5", IntegratorKind::DormandPrince, kAccuracy, kComTolerance_m, kMomentumTolerance},
         FloatingCase{"rk_merson", IntegratorKind::RungeKuttaMerson, kAccuracy, kComTolerance_m, kMomentumTolerance},
         FloatingCase{"cpodes", IntegratorKind::CPodes, kCpodesAccuracy, kComTolerance_m, kCpodesMomentumTolerance}),
     [](const ::testing::TestParamInfo<FloatingCase>& i) { return std::string(i.param.name); });
@@ -193,6 +200,116 @@ TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHel
   EXPECT_GT(largest_joint, 1.0);
 }
 
+// The reduced equations (base and box; joints prescribed) are the Simbody system's with
+// the joints' motion prescribed: in one state, their derivative must equal what Simbody's
+// realisation gives (its articulated-body forward dynamics, a second algorithm), down to
+// rounding. The state has every term at work: the base and the box moving and turning,
+// the joints mid-quintic (speed and acceleration), the soles on the floor, the box on
+// its corners, a palm in its side, and the bristles deflected (anchors set, then
+// everything moved a millimetre), sticking and sliding.
+// Rounding: accelerations up to ~1e3 (contact forces of ~1e3 N on kilograms), sums of
+// ~100 terms: 1e-9 relative to 1 + |ydot| (measured 2026-12-20: 6.3e-14, the largest |ydot| 155).
+constexpr double kReducedRelative = 1e-9;
+
+TEST(HighGainPlant, ReducedEquationsEqualSimbodysAccelerations) {
+  Scenario sc = paper_scenario();
+  WorldOptions wo;
+  wo.prescribed_joints = true;
+  wo.sole_floor = sc.simulation.sole_floor;
+  wo.box_floor = sc.simulation.box_floor;
+  wo.hand_box = sc.simulation.hand_box;
+  wo.sole_floor.friction = wo.box_floor.friction = 0.8;
+  wo.hand_box.friction = 1.0;
+  World w(builtin_robot(), sc, wo);
+  State s = w.system.getDefaultState();
+  ReducedDynamics rd(w);
+  // The joints move from pose a towards pose b: the state 0.4 periods into the quintic
+  // (joint speeds to ~0.2 rad/s, accelerations to ~1e2 rad/s^2); the legs straight and
+  // still (the soles flat on the floor, their bristles within their cones).
+  std::vector<double> qa(w.joint_link.size()), qb(w.joint_link.size());
+  for (std::size_t j = 0; j < qa.size(); ++j) {
+    const bool leg = w.robot.links[static_cast<std::size_t>(w.joint_link[j])].joint.find("LEG") != std::string::npos;
+    qa[j] = leg ? 0.0 : 0.05 * std::sin(1.0 + j);
+    qb[j] = leg ? 0.0 : qa[j] + 0.0005 * std::cos(2.0 * j);
+  }
+  constexpr double kPeriod_s = 0.005, kAt_s = 0.4 * kPeriod_s;
+  w.servo->hold(qa);
+  w.servo->command(0.0, qb, kPeriod_s);
+  // The base: the soles' pads 1 mm into the floor (where the zero pose puts them: found
+  // from a first placement), tilted a little.
+  std::vector<double> y(static_cast<std::size_t>(rd.size()), 0.0);
+  const auto place = [&](const Rotation& R, const Vec3& p, double* yb) {
+    const Quaternion q = R.convertRotationToQuaternion();
+    for (int k = 0; k < 4; ++k) yb[k] = q[k];
+    for (int k = 0; k < 3; ++k) yb[4 + k] = p[k];
+  };
+  const Rotation R_base(BodyRotationSequence, 0.001, XAxis, -0.002, YAxis, 0.03, ZAxis);
+  place(R_base, Vec3(0, 0, 1.0), y.data());
+  place(Rotation(), Vec3(2.0, 0, 0), y.data() + 13);  // out of the way, for now
+  rd.write(kAt_s, y, s);
+  double sole_z = Infinity;
+  for (const FloorPoint& p : w.contact->floor_points())
+    if (p.group != kBoxFloor)
+      sole_z = std::min(sole_z, (w.matter.getMobilizedBody(p.body).getBodyTransform(s) * p.station_B)[2] - p.radius);
+  place(R_base, Vec3(0, 0, 1.0 - sole_z - 0.001), y.data());
+  rd.write(kAt_s, y, s);
+  // The box: beside the right palm, its +y face 3 mm into the palm's pads.
+  const BoxPoint& pad = w.contact->box_points().front();
+  const Vec3 c = w.matter.getMobilizedBody(pad.body).getBodyTransform(s) * pad.station_B;
+  place(Rotation(), Vec3(c[0], c[1] - sc.object.size_m.y() / 2 - pad.radius + 0.003, -0.001), y.data() + 13);
+  // Speeds: the base and the box moving and turning (the base slowly: its soles stick).
+  const double u[2][6] = {{0.005, -0.008, 0.003, 0.002, -0.001, 0.0015}, {-0.1, 0.2, 0.05, 0.01, 0.03, -0.02}};
+  for (int b = 0; b < 2; ++b)
+    for (int k = 0; k < 6; ++k) y[static_cast<std::size_t>(13 * b + 7 + k)] = u[b][k];
+  rd.write(kAt_s, y, s);
+  // Anchors where the contacts are now, then everything 1 mm on: deflected bristles.
+  w.system.realize(s, Stage::Velocity);
+  w.contact->update_anchors(s);
+  y[4] += 0.0001;   // the soles' bristles within their cones (sticking)
+  y[13 + 4] += 0.001;  // the box's beyond theirs (sliding)
+  y[13 + 5] -= 0.0005;
+  rd.write(kAt_s, y, s);
+  w.system.realize(s, Stage::Acceleration);
+  int soles = 0, corners = 0, palm = 0, sliding = 0, sticking = 0;
+  for (const auto& r : {w.contact->read_floor(s), w.contact->read_box(s)})
+    for (const ContactReading& c : r) {
+      if (!c.in_contact) continue;
+      (c.sliding ? sliding : sticking)++;
+    }
+  const auto floor = w.contact->read_floor(s);
+  for (std::size_t i = 0; i < floor.size(); ++i)
+    if (floor[i].in_contact) (w.contact->floor_points()[i].group == kBoxFloor ? corners : soles)++;
+  for (const ContactReading& c : w.contact->read_box(s)) palm += c.in_contact;
+  std::printf("contacts: %d sole pads, %d box corners, %d palm pads; %d sliding, %d sticking\n", soles, corners, palm, sliding,
+              sticking);
+  ASSERT_GE(soles, 4);
+  ASSERT_GE(corners, 2);
+  ASSERT_GE(palm, 2);
+  ASSERT_GE(sliding, 1);
+  ASSERT_GE(sticking, 1);
+  // Simbody's derivative of the same 26 numbers.
+  std::vector<double> expected;
+  for (MobilizedBodyIndex b : {w.base, w.box}) {
+    const MobilizedBody& mb = w.matter.getMobilizedBody(b);
+    const Vector qd = mb.getQDotAsVector(s), ud = mb.getUDotAsVector(s);
+    for (int k = 0; k < 7; ++k) expected.push_back(qd[k]);
+    for (int k = 0; k < 6; ++k) expected.push_back(ud[k]);
+  }
+  std::vector<double> ydot(y.size());
+  rd.derivative(kAt_s, y.data(), ydot.data());
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    worst = std::max(worst, std::abs(ydot[i] - expected[i]) / (1 + std::abs(expected[i])));
+    largest = std::max(largest, std::abs(expected[i]));
+    EXPECT_NEAR(ydot[i], expected[i], kReducedRelative * (1 + std::abs(expected[i]))) << "y[" << i << "]";
+  }
+  std::printf("reduced equations against Simbody: largest |ydot| %.3g, worst relative difference %.3g\n", largest, worst);
+  // Not vacuous: the robot's base accelerates (its contacts' and its joints' reaction).
+  double base_accel = 0.0;
+  for (int k = 7; k < 13; ++k) base_accel = std::max(base_accel, std::abs(expected[static_cast<std::size_t>(k)]));
+  EXPECT_GT(base_accel, 0.1);
+}
+
 // Standing with the box for 4 s, the two plants must agree where the servos' compliance
 // does not matter. The torque-servo joints sag under the robot's weight by ~1 mrad (the
 // robot profile's argument), which moves the CoM ~1 mm at the 1 m lever; the CoP follows
@@ -213,7 +330,7 @@ constexpr double kStandBox_m = 1e-6;
 TEST(HighGainPlant, AgreesWithTheTorqueServoPlantStandingWithTheBox) {
   Scenario hg = paper_scenario();
   hg.simulation.plant = PlantKind::HighGain;
-  hg.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+  hg.simulation.integrator = IntegratorKind::DormandPrince;
   SimulationOptions o;
   o.task = SimulationTask::StandWithBox;
   o.duration_s = kStandFor_s;

@@ -37,9 +37,9 @@ control:
 simulation:
   settle_s: 1.0
   accuracy: 1.0e-4
-  integrator: cvode           # cvode (SUNDIALS BDF) | cpodes (Simbody BDF) | rk-merson, rk3, semi-explicit-euler2 (explicit)
+  integrator: cvode           # cvode (SUNDIALS BDF) | cpodes (Simbody BDF) | rk-merson, rk3, semi-explicit-euler2 (explicit) | dopri5 (high-gain only)
   plant: torque-servo         # torque-servo (joints driven by their servos' torques) | high-gain (joints follow their
-                              # references exactly: prescribed motion; integrator rk-merson unless set, never cvode)
+                              # references exactly: prescribed motion; integrator dopri5 unless set, never cvode)
   max_steps_per_period: 20000 # more internal steps in one 5 ms control period: numerical failure (exit 3)
   contact:                    # Hunt-Crossley normal + bristle friction; models/contact.md argues each
     sole_floor: {stiffness_N_per_m1_5: 2.0e6, dissipation_s_per_m: 1.0,

@@ -9,6 +9,7 @@ std::string_view to_string(IntegratorKind k) {
     case IntegratorKind::Cvode: return "cvode";
     case IntegratorKind::SemiExplicitEuler2: return "semi-explicit-euler2";
     case IntegratorKind::RungeKutta3: return "rk3";
+    case IntegratorKind::DormandPrince: return "dopri5";
   }
   return "?";
 }

@@ -90,8 +90,9 @@ class Reader : public detail::YamlReader {
         else if (k == "rk-merson") sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
         else if (k == "semi-explicit-euler2") sc.simulation.integrator = IntegratorKind::SemiExplicitEuler2;
         else if (k == "rk3") sc.simulation.integrator = IntegratorKind::RungeKutta3;
+        else if (k == "dopri5") sc.simulation.integrator = IntegratorKind::DormandPrince;
         else fail(s["integrator"], "simulation.integrator",
-                  "expected cvode, cpodes, rk-merson, semi-explicit-euler2 or rk3, found '" + k + "'");
+                  "expected cvode, cpodes, rk-merson, semi-explicit-euler2, rk3 or dopri5, found '" + k + "'");
       }
       if (s.count("plant")) {
         const std::string k = text(s["plant"], "simulation.plant");
@@ -99,18 +100,23 @@ class Reader : public detail::YamlReader {
         else if (k == "high-gain") sc.simulation.plant = PlantKind::HighGain;
         else fail(s["plant"], "simulation.plant", "expected torque-servo or high-gain, found '" + k + "'");
       }
-      // The high-gain plant's joints follow prescribed motion, which Simbody's own
-      // integrators keep (they prescribe q(t) each step) and our CVODE path does not: its
-      // default is the explicit rk-merson (no stiff joint modes are left to need an
-      // implicit method; semi-explicit-euler2 is ~15 % faster on the paper task but keeps
-      // the momenta of a floating robot only to ~1e-3 relative at accuracy 1e-7:
-      // tests/sim_high_gain_test.cpp), and cvode is refused rather than silently wrong.
+      // The high-gain plant's joints follow prescribed motion, which dopri5 (its reduced
+      // equations) and Simbody's own integrators keep and our CVODE path does not: its
+      // default is dopri5, explicit (no stiff joint modes are left to need an implicit
+      // method) and about 3x faster than Simbody's rk-merson on the paper task, which it
+      // agrees with (sim/README.md "Plants"); cvode is refused rather than silently wrong,
+      // and dopri5 on the torque-servo plant, whose joints are dynamic.
       if (sc.simulation.plant == PlantKind::HighGain) {
-        if (!s.count("integrator")) sc.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+        if (!s.count("integrator")) sc.simulation.integrator = IntegratorKind::DormandPrince;
         else if (sc.simulation.integrator == IntegratorKind::Cvode)
           fail(s["integrator"], "simulation.integrator",
                "the high-gain plant (simulation.plant: high-gain) prescribes the joints' motion, which the cvode path does "
                "not integrate: expected " + std::string(kHighGainIntegrators) + ", found 'cvode'");
+      } else if (sc.simulation.integrator == IntegratorKind::DormandPrince) {
+        fail(s["integrator"], "simulation.integrator",
+             "dopri5 integrates the high-gain plant's reduced equations (simulation.plant: high-gain), not the "
+             "torque-servo plant's dynamic joints: expected cvode, cpodes, rk-merson, semi-explicit-euler2 or rk3, "
+             "found 'dopri5'");
       }
       if (s.count("max_steps_per_period"))
         sc.simulation.max_steps_per_period =

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pivotal/models/contact_model.h"
+#include "point_contact.h"
 
 namespace pivotal::sim {
 
@@ -66,10 +67,15 @@ class ContactForce : public SimTK::Force::Custom::Implementation {
   std::vector<ContactReading> read_box(const SimTK::State& s) const;
   const std::vector<FloorPoint>& floor_points() const { return floor_; }
   const std::vector<BoxPoint>& box_points() const { return box_points_; }
+  const std::vector<ContactMaterial>& materials() const { return materials_; }
+  bool has_box() const { return has_box_; }
+  SimTK::MobilizedBodyIndex box() const { return box_; }
+  const SimTK::Vec3& box_size() const { return box_size_; }
 
  private:
   ContactReading floor_contact(const SimTK::State& s, const FloorPoint& p) const;
-  ContactReading box_contact(const SimTK::State& s, const BoxPoint& p) const;
+  ContactReading box_contact(const SimTK::State& s, const BoxPoint& p, const BoxMotion& box) const;
+  BoxMotion box_motion(const SimTK::State& s) const;
 
   const SimTK::SimbodyMatterSubsystem& matter_;
   std::vector<ContactMaterial> materials_;

@@ -251,7 +251,7 @@ struct Recorder {
 class SimbodyPlant : public control::Plant {
  public:
   SimbodyPlant(const World& w, State& s, const StepperOptions& so, Recorder& rec, double base_z_ref_m)
-      : w_(w), stepper_(w.system, s, so), rec_(rec), period_s_(so.period_s), base_z_ref_m_(base_z_ref_m) {}
+      : w_(w), stepper_(w.system, s, so, &w), rec_(rec), period_s_(so.period_s), base_z_ref_m_(base_z_ref_m) {}
 
   double time_s() const override { return stepper_.state().getTime(); }
   control::Sensors sense() override { return rec_.sensed; }
@@ -333,6 +333,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     throw InputError("simulation options", 0, 0,
                      "the high-gain plant prescribes the joints' motion, which the cvode path does not integrate (expected " +
                          std::string(models::kHighGainIntegrators) + ")");
+  if (!high_gain && kind == IntegratorKind::DormandPrince)
+    throw InputError("simulation options", 0, 0,
+                     "dopri5 integrates the high-gain plant's reduced equations, not the torque-servo plant's dynamic joints");
   res.plant = std::string(models::to_string(sc.simulation.plant));
   res.integrator = std::string(models::to_string(kind));
   World w(robot, sc, wo);

@@ -13,7 +13,7 @@ using namespace SimTK;
 // the State, ydot from realize(Acceleration) on a scratch copy. It stops at every tick
 // and restarts where a tick says the right-hand side jumped (quaternions renormalised
 // then). The Simbody integrators (CPodes, RK-Merson) step on their own copy of the state.
-Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptions& o)
+Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptions& o, const World* world)
     : system_(system), state_(state), o_(o) {
   if (o.kind == IntegratorKind::Cvode && o.prescribed_motion)
     throw std::invalid_argument("the cvode path does not integrate prescribed motion (the high-gain plant)");
@@ -66,6 +66,26 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     system.realize(state, Stage::Acceleration);
     return;
   }
+  if (o.kind == IntegratorKind::DormandPrince) {
+    if (world == nullptr || &world->system != &system || !o.prescribed_motion)
+      throw std::invalid_argument("dopri5 integrates the high-gain plant's reduced equations: its World, prescribed motion");
+    reduced_ = std::make_unique<ReducedDynamics>(*world);
+    DormandPrinceOptions dpo;
+    // The tolerances of the CVODE path (above): relative `accuracy`, absolute accuracy x
+    // 1e-2 on the positions and that over kVelocityErrorTimeScale_s on the velocities.
+    dpo.relative_tolerance = o.accuracy;
+    const double atol_q = o.accuracy * 1e-2;
+    for (int b = 0; b < reduced_->size(); b += ReducedDynamics::kFreeBodyStates)
+      for (int i = 0; i < ReducedDynamics::kFreeBodyStates; ++i)
+        dpo.absolute_tolerances.push_back(i < 7 ? atol_q : atol_q / kVelocityErrorTimeScale_s);
+    dpo.quaternions = reduced_->quaternions();
+    dpo.max_steps = o.max_steps_per_period;
+    dpo.first_step_s = o.period_s / 4;
+    dp_ = std::make_unique<DormandPrince>(static_cast<std::size_t>(reduced_->size()),
+                                          [this](double t, const double* y, double* yd) { reduced_->derivative(t, y, yd); }, dpo);
+    system.realize(state, Stage::Acceleration);
+    return;
+  }
   switch (o.kind) {
     case IntegratorKind::CPodes: integ_ = std::make_unique<CPodesIntegrator>(system, CPodes::BDF, CPodes::Newton); break;
     case IntegratorKind::SemiExplicitEuler2: integ_ = std::make_unique<SemiExplicitEuler2Integrator>(system); break;
@@ -83,7 +103,7 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
   integ_->initialize(state);
 }
 
-State& Stepper::state() { return cv_ ? state_ : integ_->updAdvancedState(); }
+State& Stepper::state() { return cv_ || dp_ ? state_ : integ_->updAdvancedState(); }
 
 void Stepper::restart_cvode() {
   system_.realize(state_, Stage::Acceleration);
@@ -113,6 +133,17 @@ void Stepper::advance_to(double t_next, bool jump) {
     Vector& Y = state_.updY();
     for (int i = 0; i < n; ++i) Y[i] = y_[static_cast<std::size_t>(i)];
     state_.setTime(t_next);
+    system_.realize(state_, Stage::Acceleration);
+    return;
+  }
+  if (dp_) {
+    // The tick may have moved the joints' references and the friction anchors: the
+    // integrator re-evaluates the right-hand side at the start of every advance.
+    reduced_->read(state_, y_);
+    dp_->reset(state_.getTime());
+    const bool ok = dp_->advance(t_next, y_);
+    reduced_->write(dp_->time(), y_, state_);
+    if (!ok) throw SimulationError(dp_->time(), "dopri5 failed: " + dp_->message());
     system_.realize(state_, Stage::Acceleration);
     return;
   }
@@ -149,6 +180,9 @@ StepperStats Stepper::stats() const {
     stats.rhs_evaluations = st.rhs_evaluations;
     stats.jacobian_evaluations = st.jacobian_evaluations;
     stats.linear_setups = st.linear_setups;
+  } else if (dp_) {
+    stats.steps = dp_->stats().steps;
+    stats.rhs_evaluations = dp_->stats().rhs_evaluations;
   } else {
     stats.steps = integ_->getNumStepsTaken();
     stats.rhs_evaluations = integ_->getNumRealizations();
@@ -157,8 +191,9 @@ StepperStats Stepper::stats() const {
 }
 
 StepperStats run(const MultibodySystem& system, State& state, const StepperOptions& o,
-                 const std::function<bool(State&)>& tick, const std::function<void(const State&)>& record) {
-  Stepper stepper(system, state, o);
+                 const std::function<bool(State&)>& tick, const std::function<void(const State&)>& record,
+                 const World* world) {
+  Stepper stepper(system, state, o, world);
   const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));
   try {
     record(stepper.state());

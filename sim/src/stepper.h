@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "pivotal/cvode/integrator.h"
+#include "dormand_prince.h"
 #include "pivotal/sim/simulation.h"
+#include "reduced_dynamics.h"
 
 namespace pivotal::sim {
 
@@ -58,7 +60,10 @@ struct StepperStats {
 /// reached.
 class Stepper {
  public:
-  Stepper(const SimTK::MultibodySystem& system, SimTK::State& state, const StepperOptions& options);
+  /// `world`: the system's World, which dopri5 (the high-gain plant's reduced equations)
+  /// needs; the other integrators work on the system alone.
+  Stepper(const SimTK::MultibodySystem& system, SimTK::State& state, const StepperOptions& options,
+          const World* world = nullptr);
   SimTK::State& state();
   void advance_to(double t_next, bool jump = false);
   StepperStats stats() const;
@@ -71,6 +76,8 @@ class Stepper {
   bool started_ = false;
   std::unique_ptr<SimTK::Integrator> integ_;   // CPodes, RK-Merson
   std::unique_ptr<cvode::Integrator> cv_;      // CVODE
+  std::unique_ptr<ReducedDynamics> reduced_;   // dopri5: the equations
+  std::unique_ptr<DormandPrince> dp_;          // dopri5: the integrator
   SimTK::State scratch_;                       // CVODE's right-hand side works on this copy
   std::vector<double> y_;
 };
@@ -81,6 +88,7 @@ class Stepper {
 /// with its history (controllers hold their outputs continuous across ticks). Throws
 /// SimulationError when the integrator fails; `state` then holds the last state reached.
 StepperStats run(const SimTK::MultibodySystem& system, SimTK::State& state, const StepperOptions& options,
-                 const std::function<bool(SimTK::State&)>& tick, const std::function<void(const SimTK::State&)>& record);
+                 const std::function<bool(SimTK::State&)>& tick, const std::function<void(const SimTK::State&)>& record,
+                 const World* world = nullptr);
 
 }  // namespace pivotal::sim

@@ -1,5 +1,7 @@
 #include "world.h"
 
+#include "pivotal/models/constants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,12 +49,9 @@ class ReferenceMotion : public Motion::Custom::Implementation {
 
 Transform transform(const Eigen::Isometry3d& X) { return Transform(rotation(X.linear()), simtk(X.translation())); }
 
-void JointServo::reference(std::size_t j, double t, double& q, double& u, double& a) const {
-  if (period_ <= 0.0) {
-    q = q_ref_[j];
-    u = a = 0.0;
-    return;
-  }
+JointServo::Basis JointServo::basis(double t) const {
+  Basis b;
+  if (period_ <= 0.0) return b;  // held
   // Quintic Hermite from (q0, u0, a0) at t_from to (q_ref, u1, a1) one period later: the
   // reference, its speed and its acceleration continuous, so the servo torques are
   // continuous with a continuous derivative (a BDF integrator keeps its order across
@@ -60,15 +59,13 @@ void JointServo::reference(std::size_t j, double t, double& q, double& u, double
   // step past the next tick and interpolate back), then held.
   const double T = period_;
   if (t - t_from_ >= T) {
-    const double dt = std::min(t - t_from_ - T, T);
-    const bool on = t - t_from_ < 2 * T;
-    q = q_ref_[j] + dt * u_ref_[j] + 0.5 * dt * dt * a_ref_[j];
-    u = on ? u_ref_[j] + dt * a_ref_[j] : 0.0;
-    a = on ? a_ref_[j] : 0.0;
-    return;
+    b.kind = Basis::Past;
+    b.dt = std::min(t - t_from_ - T, T);
+    b.on = t - t_from_ < 2 * T;
+    return b;
   }
+  b.kind = Basis::Quintic;
   const double s1 = std::clamp((t - t_from_) / T, 0.0, 1.0), s2 = s1 * s1, s3 = s2 * s1, s4 = s3 * s1, s5 = s4 * s1;
-  const double c[6] = {q_from_[j], T * u_from_[j], T * T * a_from_[j], T * T * a_ref_[j], T * u_ref_[j], q_ref_[j]};
   const double h[6] = {1 - 10 * s3 + 15 * s4 - 6 * s5,           s1 - 6 * s3 + 8 * s4 - 3 * s5,
                        0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5, 0.5 * s3 - s4 + 0.5 * s5,
                        -4 * s3 + 7 * s4 - 3 * s5,                 10 * s3 - 15 * s4 + 6 * s5};
@@ -78,11 +75,33 @@ void JointServo::reference(std::size_t j, double t, double& q, double& u, double
   const double dd[6] = {-60 * s1 + 180 * s2 - 120 * s3, -36 * s1 + 96 * s2 - 60 * s3,
                         1 - 9 * s1 + 18 * s2 - 10 * s3, 3 * s1 - 12 * s2 + 10 * s3,
                         -24 * s1 + 84 * s2 - 60 * s3,   60 * s1 - 180 * s2 + 120 * s3};
+  for (int k = 0; k < 6; ++k) {
+    b.h[k] = h[k];
+    b.d[k] = d[k];
+    b.dd[k] = dd[k];
+  }
+  return b;
+}
+
+void JointServo::reference(const Basis& b, std::size_t j, double& q, double& u, double& a) const {
+  if (b.kind == Basis::Held) {
+    q = q_ref_[j];
+    u = a = 0.0;
+    return;
+  }
+  if (b.kind == Basis::Past) {
+    q = q_ref_[j] + b.dt * u_ref_[j] + 0.5 * b.dt * b.dt * a_ref_[j];
+    u = b.on ? u_ref_[j] + b.dt * a_ref_[j] : 0.0;
+    a = b.on ? a_ref_[j] : 0.0;
+    return;
+  }
+  const double T = period_;
+  const double c[6] = {q_from_[j], T * u_from_[j], T * T * a_from_[j], T * T * a_ref_[j], T * u_ref_[j], q_ref_[j]};
   q = u = a = 0.0;
   for (int k = 0; k < 6; ++k) {
-    q += h[k] * c[k];
-    u += d[k] * c[k];
-    a += dd[k] * c[k];
+    q += b.h[k] * c[k];
+    u += b.d[k] * c[k];
+    a += b.dd[k] * c[k];
   }
   u /= T;
   a /= T * T;
@@ -131,7 +150,7 @@ void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
 
 World::World(const RobotModel& r, const Scenario& sc, const WorldOptions& o)
     : matter(system), forces(system), robot(r) {
-  Force::Gravity(forces, matter, -ZAxis, 9.80665);
+  Force::Gravity(forces, matter, -ZAxis, kStandardGravity_mps2);
   contact = new ContactForce(matter, {o.sole_floor, o.box_floor, o.hand_box});
   if (o.with_robot) build_robot(o);
   if (o.with_box) build_box(sc, o);
@@ -200,7 +219,7 @@ void World::build_robot(const WorldOptions& o) {
   std::vector<MobilizedBodyIndex> robot_bodies;
   for (const auto& b : link_body)
     if (std::find(robot_bodies.begin(), robot_bodies.end(), b) == robot_bodies.end()) robot_bodies.push_back(b);
-  servo = new JointServo(matter, servo_joints, robot_bodies, 9.80665);
+  servo = new JointServo(matter, servo_joints, robot_bodies, kStandardGravity_mps2);
   Force::Custom(forces, servo);
   if (o.prescribed_joints) {
     servo->set_prescribed(true);

@@ -51,7 +51,16 @@ class JointServo : public SimTK::Force::Custom::Implementation {
   const std::vector<Joint>& joints() const { return joints_; }
   /// Joint j's reference at time t: angle, speed, acceleration (what the servo tracks; on
   /// the high-gain plant, the joint's prescribed motion).
-  void reference(std::size_t j, double t, double& q, double& u, double& a) const;
+  void reference(std::size_t j, double t, double& q, double& u, double& a) const { reference(basis(t), j, q, u, a); }
+  /// The same for many joints at one time: the time's part computed once.
+  struct Basis {
+    enum Kind { Held, Quintic, Past } kind = Held;
+    double h[6] = {}, d[6] = {}, dd[6] = {};  // Quintic: the Hermite basis, its first and second derivatives
+    double dt = 0.0;                          // Past: time beyond the period
+    bool on = false;                          // Past: still moving
+  };
+  Basis basis(double t) const;
+  void reference(const Basis& b, std::size_t j, double& q, double& u, double& a) const;
   /// The high-gain plant: the joints follow reference() exactly (World adds a Motion per
   /// joint) and the servo applies no torque.
   void set_prescribed(bool prescribed) { prescribed_ = prescribed; }

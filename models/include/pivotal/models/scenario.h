@@ -86,7 +86,10 @@ struct ControlSettings {
   bool balance = true;
 };
 
-enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode, SemiExplicitEuler2, RungeKutta3 };
+// DormandPrince: the high-gain plant's own (sim/README.md "Plants"): Dormand-Prince 5(4) on
+// its reduced equations (the base and the object; the joints prescribed), evaluated without
+// Simbody's realisation; not for the torque-servo plant, whose joints are dynamic.
+enum class IntegratorKind { CPodes, RungeKuttaMerson, Cvode, SemiExplicitEuler2, RungeKutta3, DormandPrince };
 std::string_view to_string(IntegratorKind k);
 
 // What the robot's joints are in the simulation (sim/README.md "Plants"):
@@ -100,12 +103,12 @@ enum class PlantKind { TorqueServo, HighGain };
 std::string_view to_string(PlantKind k);
 // The integrators that integrate the high-gain plant's prescribed motion (all but cvode),
 // as the messages that refuse cvode for it name them.
-inline constexpr std::string_view kHighGainIntegrators = "semi-explicit-euler2, rk3, rk-merson or cpodes";
+inline constexpr std::string_view kHighGainIntegrators = "dopri5, semi-explicit-euler2, rk3, rk-merson or cpodes";
 
 struct SimulationSettings {
   double settle_s = 0.0;
   double accuracy = 0.0;
-  IntegratorKind integrator = IntegratorKind::Cvode;  // a scenario file's high-gain plant: rk-merson unless it sets one; simulate() refuses cvode with it
+  IntegratorKind integrator = IntegratorKind::Cvode;  // a scenario file's high-gain plant: dopri5 unless it sets one; simulate() refuses cvode with it, and dopri5 on the torque-servo plant
   PlantKind plant = PlantKind::TorqueServo;
   long max_steps_per_period = 20000;  // the integrator gives up (exit 3) beyond this many steps in one control period
   // Contact materials (models/contact.md argues the defaults); their friction coefficients
