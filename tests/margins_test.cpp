@@ -451,15 +451,16 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   const auto& fc = check_named(s, "floor friction at the object's contact");
   EXPECT_EQ(fc["unit"], "s");
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
-  // The least margins stay in the summary: the floor's 1.14 N at t = 9.09 s (just outside
+  // The least margins stay in the summary: the floor's 1.13 N at t = 9.09 s (just outside
   // the 1 N at which a contact counts as at its cone), and the right grip's least once it
   // presses, 4.79 N. Pinned to 0.01 N, the rounding of the integrator's path over 14.5 s
   // (measured 2026-12-15: 4.80 N; 2026-12-19, with the neck and finger speeds' tolerances
   // set by their time scales: 4.788 N, a change within the run's integration error, 0.055 N
-  // in a grip between accuracies 1e-4 and 1e-5).
+  // in a grip between accuracies 1e-4 and 1e-5; the floor's 1.140 N then; 2026-12-20, the
+  // IK's kinematics on the Eigen tree, the same formulas rounded otherwise: 1.127 N).
   constexpr double kMarginPin_N = 0.01;
   constexpr double kTimePin_s = 0.010;  // two control periods
-  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.14, kMarginPin_N);
+  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.13, kMarginPin_N);
   EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.09, kTimePin_s);
   EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 4.79, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
@@ -497,7 +498,7 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   EXPECT_EQ(nr.exit_code, 0) << nr.err;
   const nlohmann::json ns = summary_at(d.path() / "noisy");
   // The contacts the clean trace keeps well inside their cones stay there; the floor
-  // contact, 1.14 N from its cone at the closest, is within the noise of it: its verdict may
+  // contact, 1.13 N from its cone at the closest, is within the noise of it: its verdict may
   // flip, but its least margin moves by no more than
   // the noise does (3 sigma of the 0.5 N on each of its three components: 2.6 N).
   auto noisy_verdicts = verdicts(ns);

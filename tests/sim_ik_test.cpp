@@ -1,7 +1,8 @@
-// The IK's CoM Jacobian (sim/src/ik.h, two products with the system Jacobian's
-// transpose) against two things it did not compute: the mass-weighted station Jacobians
-// of every body (Simbody's calcStationJacobian, the IK's former formula) and central
-// differences of the CoM that Simbody computes, in a bent, tilted pose.
+// The IK's Jacobians (sim/src/ik.h TreeJacobians, on the robot's tree in Eigen) against
+// what they did not compute, in a bent, tilted pose: the CoM's against the mass-weighted
+// station Jacobians of every body (Simbody's calcStationJacobian) and central differences
+// of the CoM that Simbody computes; the palms' and soles' frames against Simbody's
+// calcFrameJacobian.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,6 +85,43 @@ TEST(IkComJacobian, AgreesWithStationJacobiansAndFiniteDifferences) {
     for (int r = 0; r < 2; ++r)
       EXPECT_NEAR(J(r, c), (plus[r] - minus[r]) / (2 * kFiniteDifferenceStep), kFiniteDifferenceTolerance)
           << "row " << r << ", mobility " << c;
+  }
+}
+
+TEST(IkFrameJacobian, AgreesWithSimbodysFrameJacobians) {
+  const RobotModel& robot = builtin_robot();
+  const Scenario sc = paper_scenario();
+  World w(robot, sc, WorldOptions{});
+  State s = w.system.getDefaultState();
+  std::vector<double> q(w.joint_link.size());
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const RobotLink& l = robot.links[static_cast<std::size_t>(w.joint_link[j])];
+    q[j] = l.lower_rad + (l.upper_rad - l.lower_rad) * (0.3 + 0.4 * std::fmod(0.618 * static_cast<double>(j + 1), 1.0));
+  }
+  const Transform X_base(Rotation(BodyRotationSequence, 0.1, XAxis, -0.2, YAxis, 0.4, ZAxis), Vec3(0.1, -0.05, 0.6));
+  w.set_robot(s, X_base, q);
+  w.system.realize(s, Stage::Position);
+  const RobotTree tree(w);
+  TreeJacobians tj(tree);
+  Eigen::Matrix3d R0;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) R0(i, k) = X_base.R()[i][k];
+  tj.at(R0, Eigen::Vector3d(0.1, -0.05, 0.6), q);
+  const int u0 = w.matter.getMobilizedBody(w.base).getFirstUIndex(s);
+  for (int link : {robot.r_hand, robot.l_hand, robot.l_sole, robot.r_sole}) {
+    const MobilizedBodyIndex b = w.link_body[static_cast<std::size_t>(link)];
+    const Vec3 station = w.X_BL[static_cast<std::size_t>(link)].p();
+    Matrix JF;
+    w.matter.calcFrameJacobian(s, b, station, JF);
+    const Vec3 p = w.matter.getMobilizedBody(b).getBodyTransform(s) * station;
+    const Eigen::MatrixXd J = tj.frame(tree.link_of(b), Eigen::Vector3d(p[0], p[1], p[2]));
+    for (int r = 0; r < 6; ++r) {
+      for (int k = 0; k < 6; ++k) EXPECT_NEAR(J(r, k), JF(r, u0 + k), kFormulaTolerance) << "link " << link << " row " << r;
+      for (std::size_t j = 0; j < w.servo->joints().size(); ++j) {
+        const int u = w.matter.getMobilizedBody(w.servo->joints()[j].body).getFirstUIndex(s);
+        EXPECT_NEAR(J(r, 6 + static_cast<int>(j)), JF(r, u), kFormulaTolerance) << "link " << link << " row " << r << " joint " << j;
+      }
+    }
   }
 }
 

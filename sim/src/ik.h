@@ -1,10 +1,12 @@
-// Whole-body inverse kinematics: weighted damped least squares on Simbody's Jacobians,
-// over the free base and every joint, on a kinematic copy of the State.
+// Whole-body inverse kinematics: weighted damped least squares over the free base and
+// every joint, its kinematics and Jacobians on the robot's tree in Eigen (robot_tree.h),
+// its result in a kinematic copy of the State.
 #pragma once
 
 #include <Simbody.h>
 
 #include "pivotal/control/kinematics.h"
+#include "robot_tree.h"
 #include "world.h"
 
 namespace pivotal::sim {
@@ -27,12 +29,26 @@ struct IkWeights {  // relative weights of the tasks
   double posture = 1.0;    // pull of the joints towards their nominal angles (1e-2 let the robot squat 20 cm to reach)
 };
 
+/// The robot's poses on its tree and their Jacobians, over the IK's mobilities: the
+/// base's angular velocity and origin velocity (ground; Simbody's Free u), then the
+/// joints in servo order.
+struct TreeJacobians {
+  const RobotTree& tree;
+  std::vector<RobotTree::Pose> pose;
+  int n = 0;
+  explicit TreeJacobians(const RobotTree& t) : tree(t), n(6 + static_cast<int>(t.links().size()) - 1) {}
+  void at(const Eigen::Matrix3d& R0, const Eigen::Vector3d& p0, const std::vector<double>& q) { tree.forward(R0, p0, q.data(), pose); }
+  /// Angular (rows 0-2) and linear (3-5) velocity of the point p_G moving with link li.
+  Eigen::MatrixXd frame(int li, const Eigen::Vector3d& p_G) const;
+  /// The robot's CoM, and the Jacobian of its x and y (2 x n; not computed without J).
+  Eigen::Vector3d com(Eigen::MatrixXd* J_xy) const;
+};
+
 /// The robot's centre of mass (the box left out) into `com`, and the Jacobian of its x and
-/// y with respect to the mobilities `cols` (2 x cols.size(); zero without with_jacobian);
-/// the state realised to Position.
+/// y with respect to the mobilities `cols` (Simbody u indices; 2 x cols.size(), zero
+/// without with_jacobian), by TreeJacobians; the state realised to Position.
 Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const SimTK::State& state, const std::vector<int>& cols,
-                                      SimTK::Vec3& com,
-                                       bool with_jacobian = true);
+                                      SimTK::Vec3& com, bool with_jacobian = true);
 
 class WholeBodyIk {
  public:
@@ -48,6 +64,7 @@ class WholeBodyIk {
 
  private:
   const World& world_;
+  RobotTree tree_;
   SimTK::State state_;
   std::vector<double> nominal_;
   double lambda_ = -1.0;  // Levenberg-Marquardt damping, kept from one solve to the next
