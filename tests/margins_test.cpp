@@ -453,16 +453,17 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
   // The least margins stay in the summary: the floor's 1.13 N at t = 9.09 s (just outside
   // the 1 N at which a contact counts as at its cone), and the right grip's least once it
-  // presses, 4.79 N. Pinned to 0.01 N, the rounding of the integrator's path over 14.5 s
-  // (measured 2026-12-15: 4.80 N; 2026-12-19, with the neck and finger speeds' tolerances
-  // set by their time scales: 4.788 N, a change within the run's integration error, 0.055 N
-  // in a grip between accuracies 1e-4 and 1e-5; the floor's 1.140 N then; 2026-12-20, the
-  // IK's kinematics on the Eigen tree, the same formulas rounded otherwise: 1.127 N).
-  constexpr double kMarginPin_N = 0.01;
+  // presses, 4.81 N. Pinned to 0.06 N, the run's own integration error in a grip (0.055 N
+  // between accuracies 1e-4 and 1e-5): a change of the integration within it moves these
+  // figures as much (measured: 2026-12-15, 4.80 N; 2026-12-19, the neck and finger speeds'
+  // tolerances set by their time scales, 4.788 N and the floor's 1.140 N; 2026-12-20, the IK
+  // on the Eigen tree, the floor's 1.127 N; CVODE on the Eigen equations, 4.828 N). The
+  // floor's pin still says "outside the 1 N": 1.13 - 0.06 > 1.
+  constexpr double kMarginPin_N = 0.06;
   constexpr double kTimePin_s = 0.010;  // two control periods
   EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.13, kMarginPin_N);
   EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.09, kTimePin_s);
-  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 4.79, kMarginPin_N);
+  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 4.81, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
 
   // `simulate` judged its trace with the same checks (analysis::simulate_figures takes

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "pivotal/models/constants.h"
+#include "free_body.h"
 #include "point_contact.h"
 
 namespace pivotal::sim {
@@ -22,68 +23,6 @@ Eigen::Matrix3d central_inertia(const MassProperties& mp) {
   return out;
 }
 
-// A free body's pose and velocity from its 13 states (Simbody's Free mobilizer with
-// identity frames: quaternion w x y z, origin, angular velocity, origin velocity; ground).
-void free_body(const double* y, Eigen::Matrix3d& R, Eigen::Vector3d& p, Eigen::Vector3d& w, Eigen::Vector3d& v) {
-  R = Eigen::Quaterniond(y[0], y[1], y[2], y[3]).normalized().toRotationMatrix();
-  p = Eigen::Vector3d(y[4], y[5], y[6]);
-  w = Eigen::Vector3d(y[7], y[8], y[9]);
-  v = Eigen::Vector3d(y[10], y[11], y[12]);
-}
-
-// qdot of that body: the quaternion's rate for a ground-frame angular velocity,
-// (1/2) (0, w) * q, and the origin's velocity; udot = (dw, a).
-void free_body_rate(const double* y, const Eigen::Vector3d& dw, const Eigen::Vector3d& a, double* yd) {
-  const double q0 = y[0];
-  const Eigen::Vector3d qv(y[1], y[2], y[3]), w(y[7], y[8], y[9]);
-  yd[0] = -0.5 * w.dot(qv);
-  const Eigen::Vector3d dqv = 0.5 * (q0 * w + w.cross(qv));
-  for (int k = 0; k < 3; ++k) {
-    yd[1 + k] = dqv[k];
-    yd[4 + k] = y[10 + k];
-    yd[7 + k] = dw[k];
-    yd[10 + k] = a[k];
-  }
-}
-
-// The Newton-Euler equations of a rigid assembly about its reference point o, for the
-// unknown acceleration (dw, a_o) of the rigid motion all its bodies share (on the robot
-// the joints' prescribed motion is the bias): the spatial inertia's rows accumulated
-// body by body and the wrench that is left once the bias accelerations are paid for.
-struct SpatialBalance {
-  double M = 0.0;
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();    // sum m r, r from o to a body's CoM
-  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();    // sum I_c + m (|r|^2 1 - r r^T): inertia about o
-  Eigen::Vector3d F = Eigen::Vector3d::Zero(), N = Eigen::Vector3d::Zero();  // applied minus bias, moment about o
-  // A body of mass m, CoM r from o, central inertia I (ground), angular velocity w, its
-  // CoM's and its angular bias accelerations b_c, b_w.
-  void body(double m, const Eigen::Vector3d& r, const Eigen::Matrix3d& I, const Eigen::Vector3d& w,
-            const Eigen::Vector3d& b_c, const Eigen::Vector3d& b_w) {
-    M += m;
-    h += m * r;
-    K += I + m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
-    const Eigen::Vector3d f = m * (Eigen::Vector3d(0, 0, -kStandardGravity_mps2) - b_c);  // weight less the bias's
-    F += f;
-    N += r.cross(f) - I * b_w - w.cross(I * w);
-  }
-  void force(const Eigen::Vector3d& r, const Eigen::Vector3d& f) {  // at r from o
-    F += f;
-    N += r.cross(f);
-  }
-  // [M 1, -[h]x; [h]x, K] (a_o, dw) = (F, N): the symmetric positive definite spatial
-  // inertia about o.
-  void solve(Eigen::Vector3d& dw, Eigen::Vector3d& a) const {
-    Eigen::Matrix<double, 6, 6> A;
-    Eigen::Matrix3d hx;
-    hx << 0, -h.z(), h.y(), h.z(), 0, -h.x(), -h.y(), h.x(), 0;
-    A << M * Eigen::Matrix3d::Identity(), -hx, hx, K;
-    Eigen::Matrix<double, 6, 1> b;
-    b << F, N;
-    const Eigen::Matrix<double, 6, 1> x = A.llt().solve(b);
-    a = x.head<3>();
-    dw = x.tail<3>();
-  }
-};
 }  // namespace
 
 ReducedDynamics::ReducedDynamics(const World& w) : w_(w), tree_(w) {
@@ -140,7 +79,7 @@ void ReducedDynamics::derivative(double t, const double* y, double* ydot) const 
   // accelerations with the base's acceleration zero.
   const std::vector<RobotTree::Link>& links = tree_.links();
   RobotTree::Pose& base = pose_[0];
-  free_body(y, base.R, base.p, m_[0].w, m_[0].v);
+  free_body(y, y + 7, base.R, base.p, m_[0].w, m_[0].v);
   m_[0].dw.setZero();
   m_[0].a.setZero();
   const JointServo::Basis reference = w_.servo->basis(t);
@@ -165,7 +104,7 @@ void ReducedDynamics::derivative(double t, const double* y, double* ydot) const 
   SpatialBalance box_eq;
   const double* yb = y + kFreeBodyStates;
   if (has_box_) {
-    free_body(yb, box.R_GO, box.p_GO, box.w_G, box.v_G);
+    free_body(yb, yb + 7, box.R_GO, box.p_GO, box.w_G, box.v_G);
     box.size_m = box_size_m_;
     const Eigen::Vector3d r = box.R_GO * box_com_O_;
     const Eigen::Matrix3d I = box.R_GO * box_I_com_O_ * box.R_GO.transpose();
@@ -214,10 +153,10 @@ void ReducedDynamics::derivative(double t, const double* y, double* ydot) const 
     }
   Eigen::Vector3d dw, a;
   robot.solve(dw, a);
-  free_body_rate(y, dw, a, ydot);
+  free_body_rate(y, y + 7, dw, a, ydot, ydot + 7);
   if (has_box_) {
     box_eq.solve(dw, a);
-    free_body_rate(yb, dw, a, ydot + kFreeBodyStates);
+    free_body_rate(yb, yb + 7, dw, a, ydot + kFreeBodyStates, ydot + kFreeBodyStates + 7);
   }
 }
 

@@ -20,7 +20,15 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
   if (o.kind == IntegratorKind::Cvode) {
     scratch_ = state;
     const int n = state.getNY();
+    // The right-hand side: the World's equations in Eigen (servo_dynamics.h, equal to
+    // Simbody's realisation to rounding: tests/sim_servo_dynamics_test.cpp) when the
+    // stepper has the World, else Simbody's realisation on a scratch copy of the state.
+    if (world != nullptr && &world->system == &system) servo_ = std::make_unique<ServoDynamics>(*world);
     const auto rhs = [this, n](double t, const double* y, double* ydot) {
+      if (servo_) {
+        servo_->derivative(t, y, ydot);
+        return 0;
+      }
       Vector& Y = scratch_.updY();
       for (int i = 0; i < n; ++i) Y[i] = y[i];
       scratch_.setTime(t);
@@ -133,7 +141,9 @@ void Stepper::advance_to(double t_next, bool jump) {
     Vector& Y = state_.updY();
     for (int i = 0; i < n; ++i) Y[i] = y_[static_cast<std::size_t>(i)];
     state_.setTime(t_next);
-    system_.realize(state_, Stage::Acceleration);
+    // Velocity: what the recorder and the controllers read (Simbody's own forward
+    // dynamics here would cost a right-hand side per tick that nothing uses).
+    system_.realize(state_, servo_ ? Stage::Velocity : Stage::Acceleration);
     return;
   }
   if (dp_) {
@@ -144,7 +154,7 @@ void Stepper::advance_to(double t_next, bool jump) {
     const bool ok = dp_->advance(t_next, y_);
     reduced_->write(dp_->time(), y_, state_);
     if (!ok) throw SimulationError(dp_->time(), "dopri5 failed: " + dp_->message());
-    system_.realize(state_, Stage::Acceleration);
+    system_.realize(state_, Stage::Velocity);
     return;
   }
   try {

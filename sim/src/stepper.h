@@ -12,6 +12,7 @@
 #include "dormand_prince.h"
 #include "pivotal/sim/simulation.h"
 #include "reduced_dynamics.h"
+#include "servo_dynamics.h"
 
 namespace pivotal::sim {
 
@@ -52,7 +53,9 @@ struct StepperStats {
 };
 
 /// Integrates the system one control period at a time. The state it advances is
-/// state(): realized to Acceleration after the constructor and after each advance_to.
+/// state(): realized to Acceleration after the constructor and after each advance_to
+/// (to Velocity where the stepper evaluates the World's equations itself: CVODE with the
+/// World, dopri5; realize it further to read accelerations or motion forces).
 /// Between two advances a controller may change what the forces depend on;
 /// advance_to(t, jump) then recomputes them, and restarts the integrator when `jump`
 /// says the right-hand side is discontinuous there (the first advance always starts it).
@@ -76,6 +79,7 @@ class Stepper {
   bool started_ = false;
   std::unique_ptr<SimTK::Integrator> integ_;   // CPodes, RK-Merson
   std::unique_ptr<cvode::Integrator> cv_;      // CVODE
+  std::unique_ptr<ServoDynamics> servo_;       // CVODE with the World: the equations
   std::unique_ptr<ReducedDynamics> reduced_;   // dopri5: the equations
   std::unique_ptr<DormandPrince> dp_;          // dopri5: the integrator
   SimTK::State scratch_;                       // CVODE's right-hand side works on this copy

@@ -1,0 +1,45 @@
+// The torque-servo plant's equations of motion in Eigen, on Simbody's own state vector
+// y = (q, u) of the World: what CVODE integrates, evaluated without realising the
+// Simbody system (each realisation was most of the run's time: issue 13). The robot's
+// joint-space mass matrix by composite rigid bodies and its bias forces by recursive
+// Newton-Euler, both in spatial vectors about the ground origin (Featherstone's
+// formulation), the servos' torques as JointServo computes them (PD on the reference,
+// gravity feed-forward, clamped at the effort limit), the contacts as ContactForce
+// applies them (point_contact.h), and the box's Newton-Euler equations. Internal header.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "robot_tree.h"
+#include "world.h"
+
+namespace pivotal::sim {
+
+class ServoDynamics {
+ public:
+  /// The World's torque-servo robot (and box, if any); throws std::invalid_argument for
+  /// what it does not model (prescribed joints, auxiliary states).
+  explicit ServoDynamics(const World& world);
+  int size() const { return nq_ + nu_; }
+  /// ydot for y, Simbody's layout (World::system's state: q then u).
+  void derivative(double t, const double* y, double* ydot) const;
+
+ private:
+  const World& w_;
+  RobotTree tree_;
+  int nq_ = 0, nu_ = 0;
+  std::vector<int> q_of_, u_of_;  // per tree link: its first q and u in y's q and u parts
+  int box_q_ = -1, box_u_ = -1;
+  double box_mass_kg_ = 0.0;
+  Eigen::Vector3d box_com_O_ = Eigen::Vector3d::Zero(), box_size_m_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d box_I_com_O_ = Eigen::Matrix3d::Zero();
+  std::vector<double> kp_, kd_, effort_;  // servo order
+  std::vector<int> dof_parent_;            // per dof (base w, base v, joints): the dof it hangs on, -1 none
+  mutable std::vector<RobotTree::Pose> pose_;
+  mutable std::vector<Eigen::Matrix<double, 6, 1>> V_, A_, S_, F_, G_;
+  mutable std::vector<Eigen::Matrix<double, 6, 6>> Ic_;
+};
+
+}  // namespace pivotal::sim
