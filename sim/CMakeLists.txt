@@ -27,6 +27,10 @@ pivotal_library(sim SOURCES
   src/dormand_prince.cpp)
 set_target_properties(pivotal_sim PROPERTIES CXX_STANDARD 17)
 target_compile_options(pivotal_sim PRIVATE -UNDEBUG)
+# -UNDEBUG would also switch Eigen's index assertions on, in our own equations of motion
+# (servo_dynamics.cpp, reduced_dynamics.cpp: most of a run's time): EIGEN_NO_DEBUG keeps
+# them off as in the other libraries' Release builds (Eigen's layout does not depend on it).
+target_compile_definitions(pivotal_sim PRIVATE $<$<NOT:$<CONFIG:Debug>>:EIGEN_NO_DEBUG>)
 # -Wno-array-bounds: GCC 12 flags Simbody's own inline Rotation code (a strided Vec over a
 # Mat33) as out of bounds once inlined into our files; the access is within the object.
 target_compile_options(pivotal_sim PRIVATE -Wno-array-bounds)
