@@ -227,21 +227,19 @@ TEST(Scenario, HighGainPlantPicksItsIntegratorAndRefusesCvode) {
   EXPECT_EQ(hg.simulation.integrator, IntegratorKind::DormandPrince);
   EXPECT_EQ(parse_scenario("version: 1\nsimulation: {plant: high-gain, integrator: rk3}\n", "s.yaml").simulation.integrator,
             IntegratorKind::RungeKutta3);
-  try {
-    parse_scenario("version: 1\nsimulation:\n  plant: high-gain\n  integrator: cvode\n", "s.yaml");
-    FAIL() << "cvode accepted for the high-gain plant";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 4);
-    EXPECT_NE(std::string(e.what()).find("cvode"), std::string::npos) << e.what();
-  }
+  // Refused at the line that asks, naming what is wrong.
+  const auto refused = [](const std::string& yaml, int line, const std::string& names) {
+    try {
+      parse_scenario(yaml, "s.yaml");
+      ADD_FAILURE() << "accepted: " << yaml;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << yaml;
+      EXPECT_NE(std::string(e.what()).find(names), std::string::npos) << e.what();
+    }
+  };
+  refused("version: 1\nsimulation:\n  plant: high-gain\n  integrator: cvode\n", 4, "cvode");
   EXPECT_THROW(parse_scenario("version: 1\nsimulation: {plant: position}\n", "s.yaml"), InputError);
-  try {
-    parse_scenario("version: 1\nsimulation:\n  integrator: dopri5\n", "s.yaml");
-    FAIL() << "dopri5 accepted for the torque-servo plant";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find("high-gain"), std::string::npos) << e.what();
-  }
+  refused("version: 1\nsimulation:\n  integrator: dopri5\n", 3, "high-gain");
 }
 
 }  // namespace

@@ -6,9 +6,8 @@
 //   moves in reaction (and it must move: else the check says nothing);
 // - the joint torques the prescribed motion takes, in a pose held still: gravity's
 //   generalized forces J^T m g, computed by Simbody from the bodies' weights;
-// - the torque-servo plant on a quasi-static case: standing 4 s with the box beside;
-// - the reduced equations dopri5 integrates (reduced_dynamics.h) against Simbody's
-//   accelerations of the same system in the same state, every kind of contact active.
+// - the torque-servo plant on a quasi-static case: standing 4 s with the box beside.
+// (The reduced equations dopri5 integrates against Simbody's: tests/sim_equations_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +15,6 @@
 #include <ostream>
 
 #include "pivotal/sim/simulation.h"
-#include "reduced_dynamics.h"
 #include "stepper.h"
 #include "world.h"
 
@@ -198,116 +196,6 @@ TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHel
     largest_joint = std::max(largest_joint, std::abs(gravity[u]));
   }
   EXPECT_GT(largest_joint, 1.0);
-}
-
-// The reduced equations (base and box; joints prescribed) are the Simbody system's with
-// the joints' motion prescribed: in one state, their derivative must equal what Simbody's
-// realisation gives (its articulated-body forward dynamics, a second algorithm), down to
-// rounding. The state has every term at work: the base and the box moving and turning,
-// the joints mid-quintic (speed and acceleration), the soles on the floor, the box on
-// its corners, a palm in its side, and the bristles deflected (anchors set, then
-// everything moved a millimetre), sticking and sliding.
-// Rounding: accelerations up to ~1e3 (contact forces of ~1e3 N on kilograms), sums of
-// ~100 terms: 1e-9 relative to 1 + |ydot| (measured 2026-12-20: 6.3e-14, the largest |ydot| 155).
-constexpr double kReducedRelative = 1e-9;
-
-TEST(HighGainPlant, ReducedEquationsEqualSimbodysAccelerations) {
-  Scenario sc = paper_scenario();
-  WorldOptions wo;
-  wo.prescribed_joints = true;
-  wo.sole_floor = sc.simulation.sole_floor;
-  wo.box_floor = sc.simulation.box_floor;
-  wo.hand_box = sc.simulation.hand_box;
-  wo.sole_floor.friction = wo.box_floor.friction = 0.8;
-  wo.hand_box.friction = 1.0;
-  World w(builtin_robot(), sc, wo);
-  State s = w.system.getDefaultState();
-  ReducedDynamics rd(w);
-  // The joints move from pose a towards pose b: the state 0.4 periods into the quintic
-  // (joint speeds to ~0.2 rad/s, accelerations to ~1e2 rad/s^2); the legs straight and
-  // still (the soles flat on the floor, their bristles within their cones).
-  std::vector<double> qa(w.joint_link.size()), qb(w.joint_link.size());
-  for (std::size_t j = 0; j < qa.size(); ++j) {
-    const bool leg = w.robot.links[static_cast<std::size_t>(w.joint_link[j])].joint.find("LEG") != std::string::npos;
-    qa[j] = leg ? 0.0 : 0.05 * std::sin(1.0 + j);
-    qb[j] = leg ? 0.0 : qa[j] + 0.0005 * std::cos(2.0 * j);
-  }
-  constexpr double kPeriod_s = 0.005, kAt_s = 0.4 * kPeriod_s;
-  w.servo->hold(qa);
-  w.servo->command(0.0, qb, kPeriod_s);
-  // The base: the soles' pads 1 mm into the floor (where the zero pose puts them: found
-  // from a first placement), tilted a little.
-  std::vector<double> y(static_cast<std::size_t>(rd.size()), 0.0);
-  const auto place = [&](const Rotation& R, const Vec3& p, double* yb) {
-    const Quaternion q = R.convertRotationToQuaternion();
-    for (int k = 0; k < 4; ++k) yb[k] = q[k];
-    for (int k = 0; k < 3; ++k) yb[4 + k] = p[k];
-  };
-  const Rotation R_base(BodyRotationSequence, 0.001, XAxis, -0.002, YAxis, 0.03, ZAxis);
-  place(R_base, Vec3(0, 0, 1.0), y.data());
-  place(Rotation(), Vec3(2.0, 0, 0), y.data() + 13);  // out of the way, for now
-  rd.write(kAt_s, y, s);
-  double sole_z = Infinity;
-  for (const FloorPoint& p : w.contact->floor_points())
-    if (p.group != kBoxFloor)
-      sole_z = std::min(sole_z, (w.matter.getMobilizedBody(p.body).getBodyTransform(s) * p.station_B)[2] - p.radius);
-  place(R_base, Vec3(0, 0, 1.0 - sole_z - 0.001), y.data());
-  rd.write(kAt_s, y, s);
-  // The box: beside the right palm, its +y face 3 mm into the palm's pads.
-  const BoxPoint& pad = w.contact->box_points().front();
-  const Vec3 c = w.matter.getMobilizedBody(pad.body).getBodyTransform(s) * pad.station_B;
-  place(Rotation(), Vec3(c[0], c[1] - sc.object.size_m.y() / 2 - pad.radius + 0.003, -0.001), y.data() + 13);
-  // Speeds: the base and the box moving and turning (the base slowly: its soles stick).
-  const double u[2][6] = {{0.005, -0.008, 0.003, 0.002, -0.001, 0.0015}, {-0.1, 0.2, 0.05, 0.01, 0.03, -0.02}};
-  for (int b = 0; b < 2; ++b)
-    for (int k = 0; k < 6; ++k) y[static_cast<std::size_t>(13 * b + 7 + k)] = u[b][k];
-  rd.write(kAt_s, y, s);
-  // Anchors where the contacts are now, then everything 1 mm on: deflected bristles.
-  w.system.realize(s, Stage::Velocity);
-  w.contact->update_anchors(s);
-  y[4] += 0.0001;   // the soles' bristles within their cones (sticking)
-  y[13 + 4] += 0.001;  // the box's beyond theirs (sliding)
-  y[13 + 5] -= 0.0005;
-  rd.write(kAt_s, y, s);
-  w.system.realize(s, Stage::Acceleration);
-  int soles = 0, corners = 0, palm = 0, sliding = 0, sticking = 0;
-  for (const auto& r : {w.contact->read_floor(s), w.contact->read_box(s)})
-    for (const ContactReading& c : r) {
-      if (!c.in_contact) continue;
-      (c.sliding ? sliding : sticking)++;
-    }
-  const auto floor = w.contact->read_floor(s);
-  for (std::size_t i = 0; i < floor.size(); ++i)
-    if (floor[i].in_contact) (w.contact->floor_points()[i].group == kBoxFloor ? corners : soles)++;
-  for (const ContactReading& c : w.contact->read_box(s)) palm += c.in_contact;
-  std::printf("contacts: %d sole pads, %d box corners, %d palm pads; %d sliding, %d sticking\n", soles, corners, palm, sliding,
-              sticking);
-  ASSERT_GE(soles, 4);
-  ASSERT_GE(corners, 2);
-  ASSERT_GE(palm, 2);
-  ASSERT_GE(sliding, 1);
-  ASSERT_GE(sticking, 1);
-  // Simbody's derivative of the same 26 numbers.
-  std::vector<double> expected;
-  for (MobilizedBodyIndex b : {w.base, w.box}) {
-    const MobilizedBody& mb = w.matter.getMobilizedBody(b);
-    const Vector qd = mb.getQDotAsVector(s), ud = mb.getUDotAsVector(s);
-    for (int k = 0; k < 7; ++k) expected.push_back(qd[k]);
-    for (int k = 0; k < 6; ++k) expected.push_back(ud[k]);
-  }
-  std::vector<double> ydot(y.size());
-  rd.derivative(kAt_s, y.data(), ydot.data());
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    worst = std::max(worst, std::abs(ydot[i] - expected[i]) / (1 + std::abs(expected[i])));
-    largest = std::max(largest, std::abs(expected[i]));
-    EXPECT_NEAR(ydot[i], expected[i], kReducedRelative * (1 + std::abs(expected[i]))) << "y[" << i << "]";
-  }
-  std::printf("reduced equations against Simbody: largest |ydot| %.3g, worst relative difference %.3g\n", largest, worst);
-  // Not vacuous: the robot's base accelerates (its contacts' and its joints' reaction).
-  double base_accel = 0.0;
-  for (int k = 7; k < 13; ++k) base_accel = std::max(base_accel, std::abs(expected[static_cast<std::size_t>(k)]));
-  EXPECT_GT(base_accel, 0.1);
 }
 
 // Standing with the box for 4 s, the two plants must agree where the servos' compliance

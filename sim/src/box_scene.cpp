@@ -8,16 +8,13 @@
 #include "pivotal/models/constants.h"
 #include "pivotal/models/error.h"
 #include "pivotal/sim/simulation.h"
+#include "simtk_eigen.h"
 #include "stepper.h"
 
 namespace pivotal::sim {
 
 using namespace SimTK;
 
-namespace {
-Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
-}  // namespace
 
 Rotation rotation(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);

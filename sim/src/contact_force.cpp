@@ -2,14 +2,12 @@
 
 #include <cmath>
 
+#include "simtk_eigen.h"
+
 namespace pivotal::sim {
 
 using namespace SimTK;
 
-namespace {
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-}  // namespace
 
 namespace {
 ContactReading reading(const PointContact& c) {

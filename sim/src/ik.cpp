@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 
+#include "simtk_eigen.h"
+
 namespace pivotal::sim {
 
 using namespace SimTK;
@@ -23,13 +25,7 @@ void WholeBodyIk::set(const Transform& X_GBase, const std::vector<double>& q) {
 }
 
 namespace {
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d eig(const Rotation& R) {
-  Eigen::Matrix3d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = R[i][j];
-  return out;
-}
+Eigen::Matrix3d eig(const Rotation& R) { return pivotal::sim::eig(R.asMat33()); }
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;

@@ -8,20 +8,14 @@
 #include "pivotal/models/constants.h"
 #include "free_body.h"
 #include "point_contact.h"
+#include "simtk_eigen.h"
 
 namespace pivotal::sim {
 
 using namespace SimTK;
 
 namespace {
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d central_inertia(const MassProperties& mp) {
-  const Mat33 I = mp.calcCentralInertia().toMat33();
-  Eigen::Matrix3d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = I[i][j];
-  return out;
-}
+Eigen::Matrix3d central_inertia(const MassProperties& mp) { return eig(mp.calcCentralInertia().toMat33()); }
 
 }  // namespace
 

@@ -3,19 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "simtk_eigen.h"
+
 namespace pivotal::sim {
 
 using namespace SimTK;
-
-namespace {
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Eigen::Matrix3d eig(const Mat33& m) {
-  Eigen::Matrix3d out;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = m[i][j];
-  return out;
-}
-}  // namespace
 
 RobotTree::RobotTree(const World& w) {
   if (w.servo == nullptr || !w.base.isValid()) throw std::invalid_argument("RobotTree: the World has no robot");

@@ -8,6 +8,7 @@
 
 #include "free_body.h"
 #include "point_contact.h"
+#include "simtk_eigen.h"
 
 namespace pivotal::sim {
 
@@ -17,7 +18,6 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-Eigen::Vector3d eig(const Vec3& v) { return {v[0], v[1], v[2]}; }
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
@@ -68,9 +68,7 @@ ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
     const MassProperties& mp = box.getDefaultMassProperties();
     box_mass_kg_ = mp.getMass();
     box_com_O_ = eig(mp.getMassCenter());
-    const Mat33 I = mp.calcCentralInertia().toMat33();
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) box_I_com_O_(i, j) = I[i][j];
+    box_I_com_O_ = eig(mp.calcCentralInertia().toMat33());
     box_size_m_ = eig(w.contact->box_size());
     counted_u += 6;
   }

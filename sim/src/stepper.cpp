@@ -21,7 +21,7 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     scratch_ = state;
     const int n = state.getNY();
     // The right-hand side: the World's equations in Eigen (servo_dynamics.h, equal to
-    // Simbody's realisation to rounding: tests/sim_servo_dynamics_test.cpp) when the
+    // Simbody's realisation to rounding: tests/sim_equations_test.cpp) when the
     // stepper has the World, else Simbody's realisation on a scratch copy of the state.
     if (world != nullptr && &world->system == &system) servo_ = std::make_unique<ServoDynamics>(*world);
     const auto rhs = [this, n](double t, const double* y, double* ydot) {

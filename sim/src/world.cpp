@@ -1,6 +1,7 @@
 #include "world.h"
 
 #include "pivotal/models/constants.h"
+#include "simtk_eigen.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +12,6 @@ namespace pivotal::sim {
 using namespace SimTK;
 
 namespace {
-Vec3 simtk(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 // The high-gain plant's joint: q(t), its rate and its second derivative are the servo's
 // reference (a Pin's q is its angle, qdot = u), so the joint follows it exactly and the
 // torque it takes is a motion multiplier (SimbodyMatterSubsystem::findMotionForces). The
