@@ -198,6 +198,51 @@ TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHel
   EXPECT_GT(largest_joint, 1.0);
 }
 
+// dopri5 on the reduced equations against Simbody's RK-Merson on its own realisation, a
+// second algorithm on a second evaluation of the same model, over the whole paper task
+// (contacts made and broken, stick-slip, the palms letting go): dopri5 at the task's
+// accuracy 1e-4 against RK-Merson at 1e-5, sample by sample. Measured 2026-12-20: the
+// object within 2.8e-6 m, the robot's CoM 3.4e-6 m, a wrist force 0.048 N (`pivotal
+// validate`: p_s 6e-5 m, a grip 0.015 N). Bounds: ten times what the torque-servo run
+// moves between accuracies 1e-4 and 1e-5 (9.2e-6 m in the object, 3.7e-5 m in the CoM,
+// 0.055 N in a grip: tests/data/paper_regression.yaml's argument). RK-Merson at 1e-4 is
+// no reference: while the palms let go its balancing point errs by 26 mm.
+constexpr double kTaskPose_m = 1e-4, kTaskCom_m = 4e-4, kTaskForce_N = 0.6;
+
+TEST(HighGainPlant, Dopri5AgreesWithRkMersonOnThePaperTask) {
+  Scenario hg = paper_scenario();
+  hg.simulation.plant = PlantKind::HighGain;
+  hg.simulation.integrator = IntegratorKind::DormandPrince;
+  Scenario ref = hg;
+  ref.simulation.integrator = IntegratorKind::RungeKuttaMerson;
+  SimulationOptions o;
+  o.task = SimulationTask::Pivot;
+  const SimulationResult a = simulate(hg, o);
+  o.accuracy = 1e-5;
+  const SimulationResult b = simulate(ref, o);
+  ASSERT_FALSE(a.failed) << a.failure;
+  ASSERT_FALSE(b.failed) << b.failure;
+  EXPECT_EQ(a.integrator, "dopri5");
+  EXPECT_EQ(b.integrator, "rk-merson");
+  ASSERT_EQ(a.trace.rows(), b.trace.rows());
+  const auto largest = [&](std::initializer_list<const char*> cols) {
+    double worst = 0.0;
+    for (const char* c : cols) {
+      const auto& x = a.trace.column(c);
+      const auto& y = b.trace.column(c);
+      for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - y[i]));
+    }
+    return worst;
+  };
+  const double pose = largest({"obj_x", "obj_y", "obj_z"}), com = largest({"com_x", "com_y", "com_z"}),
+               force = largest({"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz"});
+  std::printf("paper task, dopri5 at 1e-4 against rk-merson at 1e-5: object %.3g m, CoM %.3g m, wrist force %.3g N\n", pose,
+              com, force);
+  EXPECT_LT(pose, kTaskPose_m);
+  EXPECT_LT(com, kTaskCom_m);
+  EXPECT_LT(force, kTaskForce_N);
+}
+
 // Standing with the box for 4 s, the two plants must agree where the servos' compliance
 // does not matter. The torque-servo joints sag under the robot's weight by ~1 mrad (the
 // robot profile's argument), which moves the CoM ~1 mm at the 1 m lever; the CoP follows
