@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "reduced_dynamics.h"
 #include "servo_dynamics.h"
@@ -24,20 +25,34 @@ using namespace SimTK;
 
 // Rounding: accelerations up to ~1e4 (light distal links under servo torques of tens of
 // N m), sums of ~100 terms and a 36 x 36 factorisation against Simbody's recursion:
-// 1e-9 relative to 1 + |ydot| (measured 2026-12-20: reduced 6.3e-14, the largest |ydot|
-// 155; torque-servo 4.4e-12, the largest 4.9e4).
+// 1e-9 relative to 1 + |ydot| (measured 2026-12-20: reduced at most 9.3e-14, the largest
+// |ydot| 156; torque-servo at most 8.1e-13, the largest 4.9e4).
 constexpr double kRelative = 1e-9;
-constexpr double kPeriod_s = 0.005, kAt_s = 0.4 * kPeriod_s;
+constexpr double kPeriod_s = 0.005;
+constexpr const char* kClampedJoint = "RARM_JOINT3";
+constexpr double kClampedError_rad = -0.05;
+
+// Where the reference is at the state: 0.4 periods into its quintic, or 1.3 periods on
+// (past the period: moving on at the commanded speed).
+struct SceneCase {
+  const char* name;
+  bool prescribed, with_box;
+  double at_s;
+};
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
 
 struct ContactScene {
   Scenario sc = paper_scenario();
+  bool with_box;
   World w;
   State s;
-  explicit ContactScene(bool prescribed) : w(builtin_robot(), sc, options(sc, prescribed)), s(w.system.getDefaultState()) {
+  explicit ContactScene(const SceneCase& c)
+      : with_box(c.with_box), w(builtin_robot(), sc, options(sc, c.prescribed, c.with_box)), s(w.system.getDefaultState()) {
     // The joints move from pose a towards pose b (0.4 periods into the quintic: speeds to
     // ~0.2 rad/s, accelerations to ~1e2 rad/s^2); the legs straight and still, so that the
     // soles lie flat on the floor with their bristles within their cones. On the
-    // torque-servo plant the joints are off the reference by up to 10 mrad.
+    // torque-servo plant the joints are off the reference by up to 10 mrad, the right
+    // elbow by 50 mrad: its servo's 300 N m against its 60 N m limit (the clamp at work).
     std::vector<double> qa(w.joint_link.size()), qb(qa.size()), q(qa.size());
     std::vector<bool> leg(qa.size());
     for (std::size_t j = 0; j < qa.size(); ++j) {
@@ -45,15 +60,16 @@ struct ContactScene {
       qa[j] = leg[j] ? 0.0 : 0.05 * std::sin(1.0 + j);
       qb[j] = leg[j] ? 0.0 : qa[j] + 0.0005 * std::cos(2.0 * j);
       q[j] = qa[j] + (leg[j] ? 1e-4 : 0.01) * std::sin(3.0 * j);
+      if (w.robot.links[static_cast<std::size_t>(w.joint_link[j])].joint == kClampedJoint) q[j] = qa[j] + kClampedError_rad;
     }
     w.servo->hold(qa);
     w.servo->command(0.0, qb, kPeriod_s);
-    s.setTime(kAt_s);
+    s.setTime(c.at_s);
     // The base: tilted a little, the soles' pads 1 mm into the floor (found from a first
     // placement); the box beside the right palm, its +y face 3 mm into the palm's pads.
     const Rotation R_base(BodyRotationSequence, 0.001, XAxis, -0.002, YAxis, 0.03, ZAxis);
     place_robot(Transform(R_base, Vec3(0, 0, 1.0)), q);
-    w.set_box(s, Transform(Vec3(2, 0, 0)));
+    if (with_box) w.set_box(s, Transform(Vec3(2, 0, 0)));
     w.system.realize(s, Stage::Position);
     double sole_z = Infinity;
     for (const FloorPoint& p : w.contact->floor_points())
@@ -61,9 +77,11 @@ struct ContactScene {
         sole_z = std::min(sole_z, (w.matter.getMobilizedBody(p.body).getBodyTransform(s) * p.station_B)[2] - p.radius);
     place_robot(Transform(R_base, Vec3(0, 0, 1.0 - sole_z - 0.001)), q);
     w.system.realize(s, Stage::Position);
-    const BoxPoint& pad = w.contact->box_points().front();
-    const Vec3 c = w.matter.getMobilizedBody(pad.body).getBodyTransform(s) * pad.station_B;
-    w.set_box(s, Transform(Vec3(c[0], c[1] - sc.object.size_m.y() / 2 - pad.radius + 0.003, -0.001)));
+    if (with_box) {
+      const BoxPoint& pad = w.contact->box_points().front();
+      const Vec3 p = w.matter.getMobilizedBody(pad.body).getBodyTransform(s) * pad.station_B;
+      w.set_box(s, Transform(Vec3(p[0], p[1] - sc.object.size_m.y() / 2 - pad.radius + 0.003, -0.001)));
+    }
     // Speeds: the base slowly (its soles stick), the box faster, the free joints at up to
     // 0.05 rad/s (the prescribed ones at their references' speeds).
     Vector& u = s.updU();
@@ -77,17 +95,21 @@ struct ContactScene {
     // Anchors where the contacts are now, then the base 0.1 mm on (its soles' bristles
     // within their cones) and the box 1 mm (beyond theirs).
     w.contact->update_anchors(s);
-    Transform Xb = base.getBodyTransform(s), Xo = w.matter.getMobilizedBody(w.box).getBodyTransform(s);
+    Transform Xb = base.getBodyTransform(s);
     Xb.updP()[0] += 1e-4;
-    Xo.updP() += Vec3(0.001, -0.0005, 0);
+    if (with_box) {
+      Transform Xo = w.matter.getMobilizedBody(w.box).getBodyTransform(s);
+      Xo.updP() += Vec3(0.001, -0.0005, 0);
+      w.set_box(s, Xo);
+    }
     base.setQToFitTransform(s, Xb);
-    w.set_box(s, Xo);
     prescribe();
     w.system.realize(s, Stage::Acceleration);
   }
-  static WorldOptions options(const Scenario& sc, bool prescribed) {
+  static WorldOptions options(const Scenario& sc, bool prescribed, bool with_box) {
     WorldOptions wo;
     wo.prescribed_joints = prescribed;
+    wo.with_box = with_box;
     wo.sole_floor = sc.simulation.sole_floor;
     wo.box_floor = sc.simulation.box_floor;
     wo.hand_box = sc.simulation.hand_box;
@@ -117,10 +139,11 @@ struct ContactScene {
     std::printf("contacts: %d sole pads, %d box corners, %d palm pads; %d sliding, %d sticking\n", soles, corners, palm,
                 sliding, sticking);
     EXPECT_GE(soles, 4);
+    EXPECT_GE(sticking, 1);
+    if (!with_box) return;
     EXPECT_GE(corners, 2);
     EXPECT_GE(palm, 2);
     EXPECT_GE(sliding, 1);
-    EXPECT_GE(sticking, 1);
   }
 };
 
@@ -135,40 +158,63 @@ void expect_equal(const char* what, const std::vector<double>& got, const std::v
   std::printf("%s against Simbody: largest |ydot| %.3g, worst relative difference %.3g\n", what, largest, worst);
 }
 
-TEST(Equations, HighGainReducedEqualSimbodys) {
-  ContactScene c(true);
-  c.expect_every_contact();
-  const ReducedDynamics rd(c.w);
-  std::vector<double> y, expected;
-  rd.read(c.s, y);
-  for (MobilizedBodyIndex b : {c.w.base, c.w.box}) {  // Simbody's derivative of the same 26 numbers
-    const MobilizedBody& mb = c.w.matter.getMobilizedBody(b);
-    const Vector qd = mb.getQDotAsVector(c.s), ud = mb.getUDotAsVector(c.s);
-    for (int k = 0; k < 7; ++k) expected.push_back(qd[k]);
-    for (int k = 0; k < 6; ++k) expected.push_back(ud[k]);
-  }
-  std::vector<double> ydot(y.size());
-  rd.derivative(kAt_s, y.data(), ydot.data());
-  expect_equal("high-gain reduced equations", ydot, expected);
-  // Not vacuous: the robot's base accelerates (its contacts' and its joints' reaction).
-  double base_accel = 0.0;
-  for (int k = 7; k < 13; ++k) base_accel = std::max(base_accel, std::abs(expected[static_cast<std::size_t>(k)]));
-  EXPECT_GT(base_accel, 0.1);
-}
+class Equations : public ::testing::TestWithParam<SceneCase> {};
 
-TEST(Equations, TorqueServoEqualSimbodys) {
-  ContactScene c(false);
+TEST_P(Equations, EqualSimbodysRealisation) {
+  const SceneCase& sc = GetParam();
+  ContactScene c(sc);
   c.expect_every_contact();
+  std::vector<double> y, ydot, expected;
+  if (sc.prescribed) {
+    const ReducedDynamics rd(c.w);
+    rd.read(c.s, y);
+    for (MobilizedBodyIndex b : {c.w.base, c.w.box}) {  // Simbody's derivative of the same numbers
+      if (!b.isValid()) continue;
+      const MobilizedBody& mb = c.w.matter.getMobilizedBody(b);
+      const Vector qd = mb.getQDotAsVector(c.s), ud = mb.getUDotAsVector(c.s);
+      for (int k = 0; k < 7; ++k) expected.push_back(qd[k]);
+      for (int k = 0; k < 6; ++k) expected.push_back(ud[k]);
+    }
+    ydot.resize(y.size());
+    rd.derivative(sc.at_s, y.data(), ydot.data());
+    expect_equal("high-gain reduced equations", ydot, expected);
+    // Not vacuous: the robot's base accelerates (its contacts' and its joints' reaction).
+    double base_accel = 0.0;
+    for (int k = 7; k < 13; ++k) base_accel = std::max(base_accel, std::abs(expected[static_cast<std::size_t>(k)]));
+    EXPECT_GT(base_accel, 0.1);
+    return;
+  }
   const ServoDynamics sd(c.w);
   ASSERT_EQ(sd.size(), c.s.getNY());
-  std::vector<double> y(static_cast<std::size_t>(c.s.getNY())), ydot(y.size()), expected(y.size());
+  y.resize(static_cast<std::size_t>(c.s.getNY()));
+  ydot.resize(y.size());
+  expected.resize(y.size());
   for (int i = 0; i < c.s.getNY(); ++i) {
     y[static_cast<std::size_t>(i)] = c.s.getY()[i];
     expected[static_cast<std::size_t>(i)] = c.s.getYDot()[i];
   }
-  sd.derivative(kAt_s, y.data(), ydot.data());
+  ASSERT_TRUE(sd.derivative(sc.at_s, y.data(), ydot.data()));
   expect_equal("torque-servo equations", ydot, expected);
+  // Not vacuous: the elbow's servo is at its limit (its PD alone far beyond it).
+  for (std::size_t j = 0; j < c.w.servo->joints().size(); ++j)
+    if (c.w.robot.links[static_cast<std::size_t>(c.w.joint_link[j])].joint == kClampedJoint) {
+      const JointServo::Joint& jt = c.w.servo->joints()[j];
+      EXPECT_GT(jt.effort_Nm, 0.0);
+      EXPECT_GT(jt.gains.kp_Nm_per_rad * std::abs(kClampedError_rad), 2 * jt.effort_Nm);
+    }
+  // A state the equations cannot evaluate is refused, not answered.
+  y[0] = std::nan("");
+  EXPECT_FALSE(sd.derivative(sc.at_s, y.data(), ydot.data()));
 }
+
+INSTANTIATE_TEST_SUITE_P(Plants, Equations,
+                         ::testing::Values(SceneCase{"high_gain", true, true, 0.4 * kPeriod_s},
+                                           SceneCase{"high_gain_past_the_period", true, true, 1.3 * kPeriod_s},
+                                           SceneCase{"high_gain_without_box", true, false, 0.4 * kPeriod_s},
+                                           SceneCase{"torque_servo", false, true, 0.4 * kPeriod_s},
+                                           SceneCase{"torque_servo_past_the_period", false, true, 1.3 * kPeriod_s},
+                                           SceneCase{"torque_servo_without_box", false, false, 0.4 * kPeriod_s}),
+                         [](const ::testing::TestParamInfo<SceneCase>& i) { return std::string(i.param.name); });
 
 }  // namespace
 }  // namespace pivotal::sim

@@ -203,11 +203,12 @@ TEST(HighGainPlant, ImpliedTorquesVanishInFreeFallAndCancelGravityWithTheBaseHel
 // (contacts made and broken, stick-slip, the palms letting go): dopri5 at the task's
 // accuracy 1e-4 against RK-Merson at 1e-5, sample by sample. Measured 2026-12-20: the
 // object within 2.8e-6 m, the robot's CoM 3.4e-6 m, a wrist force 0.048 N (`pivotal
-// validate`: p_s 6e-5 m, a grip 0.015 N). Bounds: ten times what the torque-servo run
-// moves between accuracies 1e-4 and 1e-5 (9.2e-6 m in the object, 3.7e-5 m in the CoM,
-// 0.055 N in a grip: tests/data/paper_regression.yaml's argument). RK-Merson at 1e-4 is
-// no reference: while the palms let go its balancing point errs by 26 mm.
-constexpr double kTaskPose_m = 1e-4, kTaskCom_m = 4e-4, kTaskForce_N = 0.6;
+// validate`: p_s 6e-5 m, a grip 0.015 N). That is mostly RK-Merson's own error: against
+// dopri5 at 1e-6, RK-Merson at 1e-5 is off by 2.8e-6 m, 3.4e-6 m, 0.028 N and dopri5 at
+// 1e-4 by 3.6e-7 m, 4.5e-7 m, 0.014 N. Bounds: three times the sum of the two runs' own
+// errors. RK-Merson at 1e-4 is no reference: while the palms let go its balancing point
+// errs by 26 mm.
+constexpr double kTaskPose_m = 1e-5, kTaskCom_m = 1.5e-5, kTaskForce_N = 0.15;
 
 TEST(HighGainPlant, Dopri5AgreesWithRkMersonOnThePaperTask) {
   Scenario hg = paper_scenario();

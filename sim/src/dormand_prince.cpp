@@ -69,11 +69,8 @@ bool DormandPrince::advance(double t_end, std::vector<double>& y) {
       err2 += (e / sc) * (e / sc);
       finite = finite && std::isfinite(ynew_[i]) && std::isfinite(k_[6][i]);
     }
-    if (!finite) {
-      message_ = "a non-finite state or derivative at t = " + std::to_string(t_ + h) + " s";
-      return false;
-    }
-    const double err = std::sqrt(err2 / static_cast<double>(n_));
+    // A non-finite trial (the step went too far) is rejected as a large error.
+    const double err = finite ? std::sqrt(err2 / static_cast<double>(n_)) : 1e10;
     const double fac = err > 0.0 ? kSafety * std::pow(err, -0.2) : kGrowMax;
     if (err <= 1.0) {
       t_ = last ? t_end : t_ + h;
@@ -89,7 +86,8 @@ bool DormandPrince::advance(double t_end, std::vector<double>& y) {
       ++stats_.rejected;
       h_ = h * std::clamp(fac, kShrinkMin, 1.0);
       if (h_ < 1e-14 * std::max(1.0, std::abs(t_))) {
-        message_ = "the step size fell below 1e-14 s at t = " + std::to_string(t_) + " s";
+        message_ = std::string(finite ? "the step size" : "the step size, shrunk after non-finite trials,") +
+                   " fell below 1e-14 s at t = " + std::to_string(t_) + " s";
         return false;
       }
     }

@@ -30,7 +30,8 @@ class DormandPrince {
   /// Advances y (at time()) to t_end, landing on it exactly; the right-hand side is
   /// evaluated afresh at the start (it may have changed since the last advance: a control
   /// tick), the step size carries over. False when it fails (max_steps, a step size
-  /// underflow, a non-finite derivative): y then holds the last accepted state, at time().
+  /// underflow; a non-finite trial step is rejected and the step shrunk): y then holds
+  /// the last accepted state, at time().
   bool advance(double t_end, std::vector<double>& y);
   void reset(double t) { t_ = t; }
   double time() const { return t_; }

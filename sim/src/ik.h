@@ -46,7 +46,7 @@ struct TreeJacobians {
 
 /// The robot's centre of mass (the box left out) into `com`, and the Jacobian of its x and
 /// y with respect to the mobilities `cols` (Simbody u indices; 2 x cols.size(), zero
-/// without with_jacobian), by TreeJacobians; the state realised to Position.
+/// without with_jacobian), by TreeJacobians from the state's q (no realisation needed).
 Eigen::MatrixXd robot_com_xy_jacobian(const World& world, const SimTK::State& state, const std::vector<int>& cols,
                                       SimTK::Vec3& com, bool with_jacobian = true);
 

@@ -21,6 +21,15 @@ Eigen::Matrix3d central_inertia(const MassProperties& mp) { return eig(mp.calcCe
 
 ReducedDynamics::ReducedDynamics(const World& w) : w_(w), tree_(w) {
   if (!w.servo->prescribed()) throw std::invalid_argument("the reduced equations are the high-gain plant's: prescribed joints");
+  const State& s0 = w.system.getDefaultState();
+  for (MobilizedBodyIndex b : {w.base, w.box})
+    if (b.isValid() && (w.matter.getMobilizedBody(b).getNumQ(s0) != 7 || w.matter.getMobilizedBody(b).getNumU(s0) != 6))
+      throw std::invalid_argument("the reduced equations need quaternion free bodies (7 q, 6 u)");
+  for (const FloorPoint& p : w.contact->floor_points())
+    if (tree_.link_of(p.body) < 0 && !(w.box.isValid() && p.body == w.box))
+      throw std::invalid_argument("the reduced equations: a floor contact on neither the robot nor the box");
+  for (const BoxPoint& p : w.contact->box_points())
+    if (tree_.link_of(p.body) < 0) throw std::invalid_argument("the reduced equations: a hand contact not on the robot");
   if (w.box.isValid()) {
     has_box_ = true;
     const MassProperties& mp = w.matter.getMobilizedBody(w.box).getDefaultMassProperties();

@@ -12,7 +12,6 @@ using namespace SimTK;
 RobotTree::RobotTree(const World& w) {
   if (w.servo == nullptr || !w.base.isValid()) throw std::invalid_argument("RobotTree: the World has no robot");
   const SimbodyMatterSubsystem& matter = w.matter;
-  const State& s0 = w.system.getDefaultState();
   link_of_body_.assign(static_cast<std::size_t>(matter.getNumBodies()), -1);
   std::vector<int> joint_of_body(static_cast<std::size_t>(matter.getNumBodies()), -1);
   for (std::size_t j = 0; j < w.servo->joints().size(); ++j) joint_of_body[w.servo->joints()[j].body] = static_cast<int>(j);
@@ -28,10 +27,14 @@ RobotTree::RobotTree(const World& w) {
     l.I_com_B = eig(mp.calcCentralInertia().toMat33());
     if (b == w.base) {
       if (!links_.empty()) throw std::invalid_argument("RobotTree: the robot's base is not its first body");
+      if (!MobilizedBody::Free::isInstanceOf(mb) || !(mb.getDefaultInboardFrame().p() == Vec3(0)) ||
+          !(mb.getDefaultOutboardFrame().p() == Vec3(0)) ||
+          !(mb.getDefaultInboardFrame().R().asMat33() == Mat33(1)) || !(mb.getDefaultOutboardFrame().R().asMat33() == Mat33(1)))
+        throw std::invalid_argument("RobotTree: the base is not a Free body on ground-aligned frames");
     } else {
       l.parent = link_of_body_[mb.getParentMobilizedBody().getMobilizedBodyIndex()];
       l.joint = joint_of_body[b];
-      if (l.parent < 0 || l.joint < 0 || mb.getNumU(s0) != 1)
+      if (l.parent < 0 || l.joint < 0 || !MobilizedBody::Pin::isInstanceOf(mb))
         throw std::invalid_argument("RobotTree: not a tree of servoed pins on the base");
       const Transform& X_PF = mb.getDefaultInboardFrame();
       const Transform X_MB = ~mb.getDefaultOutboardFrame();

@@ -34,7 +34,9 @@ class RobotTree {
   explicit RobotTree(const World& world);
   const std::vector<Link>& links() const { return links_; }
   /// links() index of a mobilized body; -1 if not the robot's.
-  int link_of(SimTK::MobilizedBodyIndex b) const { return b < static_cast<int>(link_of_body_.size()) ? link_of_body_[b] : -1; }
+  int link_of(SimTK::MobilizedBodyIndex b) const {
+    return b.isValid() && b < static_cast<int>(link_of_body_.size()) ? link_of_body_[b] : -1;
+  }
   double mass_kg() const { return mass_kg_; }
   /// The poses of every link for the base at (R0, p0) and joint angles q (servo order).
   void forward(const Eigen::Matrix3d& R0, const Eigen::Vector3d& p0, const double* q, std::vector<Pose>& out) const;

@@ -73,11 +73,11 @@ ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
     counted_u += 6;
   }
   if (counted_u != nu_) throw std::invalid_argument("ServoDynamics: bodies besides the robot and the box");
-  for (const JointServo::Joint& j : w.servo->joints()) {
-    kp_.push_back(j.gains.kp_Nm_per_rad);
-    kd_.push_back(j.gains.kd_Nms_per_rad);
-    effort_.push_back(j.effort_Nm);
-  }
+  for (const FloorPoint& p : w.contact->floor_points())
+    if (tree_.link_of(p.body) < 0 && !(w.box.isValid() && p.body == w.box))
+      throw std::invalid_argument("ServoDynamics: a floor contact on neither the robot nor the box");
+  for (const BoxPoint& p : w.contact->box_points())
+    if (tree_.link_of(p.body) < 0) throw std::invalid_argument("ServoDynamics: a hand contact not on the robot");
   const std::size_t n = tree_.links().size();
   // Each dof's parent dof: the base's six a chain, a joint's the dof it is carried by
   // (servo order is the tree's order: a joint after the joint it hangs on).
@@ -89,6 +89,8 @@ ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
     if (parent >= 6 + l.joint) throw std::invalid_argument("ServoDynamics: the servo order is not the tree's");
     dof_parent_[static_cast<std::size_t>(6 + l.joint)] = parent;
   }
+  M_.setZero(static_cast<Eigen::Index>(6 + n - 1), static_cast<Eigen::Index>(6 + n - 1));
+  rhs_.setZero(static_cast<Eigen::Index>(6 + n - 1));
   pose_.resize(n);
   V_.resize(n);
   A_.resize(n);
@@ -98,7 +100,9 @@ ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
   Ic_.resize(n);
 }
 
-void ServoDynamics::derivative(double t, const double* y, double* ydot) const {
+bool ServoDynamics::derivative(double t, const double* y, double* ydot) const {
+  for (int i = 0; i < nq_ + nu_; ++i)
+    if (!std::isfinite(y[i])) return false;
   const std::vector<RobotTree::Link>& links = tree_.links();
   const std::size_t n = links.size();
   const double* q = y;
@@ -183,8 +187,8 @@ void ServoDynamics::derivative(double t, const double* y, double* ydot) const {
   // The mass matrix over (base w, base origin v, joints in servo order) and the
   // generalized forces less the bias: the servos' torques on the joints, none on the base.
   const int N = 6 + static_cast<int>(n) - 1;
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(N, N);  // joints on different branches: zero
-  Eigen::VectorXd rhs(N);
+  Eigen::MatrixXd& M = M_;  // entries of joints on different branches are never read
+  Eigen::VectorXd& rhs = rhs_;
   Eigen::Matrix<double, 6, 6> S0;  // the base's u as spatial motions about the origin
   S0 << Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Zero(), skew(p0), Eigen::Matrix3d::Identity();
   M.topLeftCorner<6, 6>() = S0.transpose() * Ic_[0] * S0;
@@ -206,17 +210,14 @@ void ServoDynamics::derivative(double t, const double* y, double* ydot) const {
     const double qj = q[q_of_[i]], uj = u[u_of_[i]];
     double q_r, u_r, a_r;
     w_.servo->reference(reference, static_cast<std::size_t>(j), q_r, u_r, a_r);
-    double tau = kp_[static_cast<std::size_t>(j)] * (q_r - qj) + kd_[static_cast<std::size_t>(j)] * (u_r - uj) -
-                 S_[i].dot(G_[i]);
-    const double lim = effort_[static_cast<std::size_t>(j)];
-    if (lim > 0.0) tau = std::clamp(tau, -lim, lim);
+    const double tau = w_.servo->torque(static_cast<std::size_t>(j), q_r, qj, u_r, uj, S_[i].dot(G_[i]));
     rhs(c) = tau - S_[i].dot(F_[i]);
   }
   // M = L^T L on the tree's sparsity (Featherstone, Rigid Body Dynamics Algorithms, 6.5:
   // fill-in only towards a dof's ancestors), then L^T L nu_dot = rhs.
   Eigen::VectorXd& x = rhs;
   for (int k = N - 1; k >= 0; --k) {
-    if (!(M(k, k) > 0.0)) throw std::runtime_error("ServoDynamics: the mass matrix is not positive definite");
+    if (!(M(k, k) > 0.0)) return false;  // not positive definite (or NaN)
     M(k, k) = std::sqrt(M(k, k));
     for (int i = dof_parent_[static_cast<std::size_t>(k)]; i >= 0; i = dof_parent_[static_cast<std::size_t>(i)]) M(k, i) /= M(k, k);
     for (int i = dof_parent_[static_cast<std::size_t>(k)]; i >= 0; i = dof_parent_[static_cast<std::size_t>(i)])
@@ -242,6 +243,7 @@ void ServoDynamics::derivative(double t, const double* y, double* ydot) const {
     box_eq.solve(dw, a);
     free_body_rate(q + box_q_, u + box_u_, dw, a, qdot + box_q_, udot + box_u_);
   }
+  return true;
 }
 
 }  // namespace pivotal::sim

@@ -23,8 +23,10 @@ class ServoDynamics {
   /// what it does not model (prescribed joints, auxiliary states).
   explicit ServoDynamics(const World& world);
   int size() const { return nq_ + nu_; }
-  /// ydot for y, Simbody's layout (World::system's state: q then u).
-  void derivative(double t, const double* y, double* ydot) const;
+  /// ydot for y, Simbody's layout (World::system's state: q then u). False, ydot
+  /// unspecified, where the equations cannot be evaluated: a non-finite y, a mass matrix
+  /// not positive definite.
+  bool derivative(double t, const double* y, double* ydot) const;
 
  private:
   const World& w_;
@@ -35,11 +37,12 @@ class ServoDynamics {
   double box_mass_kg_ = 0.0;
   Eigen::Vector3d box_com_O_ = Eigen::Vector3d::Zero(), box_size_m_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d box_I_com_O_ = Eigen::Matrix3d::Zero();
-  std::vector<double> kp_, kd_, effort_;  // servo order
   std::vector<int> dof_parent_;            // per dof (base w, base v, joints): the dof it hangs on, -1 none
   mutable std::vector<RobotTree::Pose> pose_;
   mutable std::vector<Eigen::Matrix<double, 6, 1>> V_, A_, S_, F_, G_;
   mutable std::vector<Eigen::Matrix<double, 6, 6>> Ic_;
+  mutable Eigen::MatrixXd M_;  // the mass matrix, then its L^T L factor (sized once)
+  mutable Eigen::VectorXd rhs_;
 };
 
 }  // namespace pivotal::sim

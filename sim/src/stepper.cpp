@@ -9,26 +9,27 @@ namespace pivotal::sim {
 
 using namespace SimTK;
 
-// SUNDIALS CVODE (BDF, Newton, dense) on Simbody's right-hand side: y = (q, u, z) of
-// the State, ydot from realize(Acceleration) on a scratch copy. It stops at every tick
-// and restarts where a tick says the right-hand side jumped (quaternions renormalised
-// then). The Simbody integrators (CPodes, RK-Merson) step on their own copy of the state.
+// SUNDIALS CVODE (BDF, Newton, dense) on y = (q, u, z) of the State: ydot from the
+// World's equations in Eigen (servo_dynamics.h) when the stepper has the World, else from
+// realize(Acceleration) on a scratch copy. It stops at every tick and restarts where a
+// tick says the right-hand side jumped (quaternions renormalised then). dopri5 steps the
+// high-gain plant's reduced state (reduced_dynamics.h) and writes it back at each tick;
+// the Simbody integrators (CPodes, RK-Merson, ...) step on their own copy of the state.
 Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptions& o, const World* world)
     : system_(system), state_(state), o_(o) {
   if (o.kind == IntegratorKind::Cvode && o.prescribed_motion)
     throw std::invalid_argument("the cvode path does not integrate prescribed motion (the high-gain plant)");
   if (o.kind == IntegratorKind::Cvode) {
-    scratch_ = state;
     const int n = state.getNY();
     // The right-hand side: the World's equations in Eigen (servo_dynamics.h, equal to
     // Simbody's realisation to rounding: tests/sim_equations_test.cpp) when the
     // stepper has the World, else Simbody's realisation on a scratch copy of the state.
     if (world != nullptr && &world->system == &system) servo_ = std::make_unique<ServoDynamics>(*world);
+    else scratch_ = state;
     const auto rhs = [this, n](double t, const double* y, double* ydot) {
-      if (servo_) {
-        servo_->derivative(t, y, ydot);
-        return 0;
-      }
+      // A state the equations cannot evaluate (non-finite, a Newton iterate far off) is a
+      // recoverable failure: CVODE retries with a smaller step.
+      if (servo_) return servo_->derivative(t, y, ydot) ? 0 : 1;
       Vector& Y = scratch_.updY();
       for (int i = 0; i < n; ++i) Y[i] = y[i];
       scratch_.setTime(t);
@@ -121,6 +122,22 @@ void Stepper::restart_cvode() {
 }
 
 void Stepper::advance_to(double t_next, bool jump) {
+  if (cv_ || dp_) {
+    // Our own paths: whatever fails in them (Simbody's realisation of the state they
+    // write back, say) is the integration's failure, with the state reached.
+    try {
+      advance_own(t_next, jump);
+    } catch (const SimulationError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw SimulationError(state_.getTime(), std::string("the integration failed: ") + e.what());
+    }
+    return;
+  }
+  advance_simbody(t_next, jump);
+}
+
+void Stepper::advance_own(double t_next, bool jump) {
   const int n = state_.getNY();
   if (cv_) {
     if (!started_) {
@@ -152,11 +169,20 @@ void Stepper::advance_to(double t_next, bool jump) {
     reduced_->read(state_, y_);
     dp_->reset(state_.getTime());
     const bool ok = dp_->advance(t_next, y_);
+    if (!ok) {
+      const SimulationError failure(dp_->time(), "dopri5 failed: " + dp_->message());
+      try {
+        reduced_->write(dp_->time(), y_, state_);  // the last state reached, for the trace
+      } catch (const std::exception&) {
+      }
+      throw failure;
+    }
     reduced_->write(dp_->time(), y_, state_);
-    if (!ok) throw SimulationError(dp_->time(), "dopri5 failed: " + dp_->message());
     system_.realize(state_, Stage::Velocity);
-    return;
   }
+}
+
+void Stepper::advance_simbody(double t_next, bool jump) {
   try {
     // What the forces depend on may have changed (controller targets, friction anchors):
     // the cached forces are recomputed; a discontinuity (and the first step) restarts.

@@ -73,6 +73,8 @@ class Stepper {
 
  private:
   void restart_cvode();
+  void advance_own(double t_next, bool jump);      // CVODE, dopri5
+  void advance_simbody(double t_next, bool jump);  // Simbody's integrators
   const SimTK::MultibodySystem& system_;
   SimTK::State& state_;  // the CVODE path's state (the Simbody integrators keep their own)
   StepperOptions o_;

@@ -139,11 +139,7 @@ void JointServo::calcForce(const State& s, Vector_<SpatialVec>&, Vector_<Vec3>&,
     const double q = mb.getOneQ(s, 0), u = mb.getOneU(s, 0);
     double q_r, u_r, a_r;
     reference(j, t, q_r, u_r, a_r);
-    double tau = joints_[j].gains.kp_Nm_per_rad * (q_r - q) + joints_[j].gains.kd_Nms_per_rad * (u_r - u) -
-                 gravity[mb.getFirstUIndex(s)];
-    const double lim = joints_[j].effort_Nm;
-    if (lim > 0.0) tau = std::clamp(tau, -lim, lim);
-    mb.applyOneMobilityForce(s, 0, tau, mobility_forces);
+    mb.applyOneMobilityForce(s, 0, torque(j, q_r, q, u_r, u, gravity[mb.getFirstUIndex(s)]), mobility_forces);
   }
 }
 

@@ -49,6 +49,14 @@ class JointServo : public SimTK::Force::Custom::Implementation {
     ++commands_;
   }
   const std::vector<Joint>& joints() const { return joints_; }
+  /// Joint j's torque: PD towards the reference (q_r, u_r) from (q, u), less the weight's
+  /// generalized force on it (`gravity`, so that it cancels), clamped at the effort limit.
+  /// The one law calcForce applies and the torque-servo equations (servo_dynamics.h) use.
+  double torque(std::size_t j, double q_r, double q, double u_r, double u, double gravity) const {
+    double tau = joints_[j].gains.kp_Nm_per_rad * (q_r - q) + joints_[j].gains.kd_Nms_per_rad * (u_r - u) - gravity;
+    const double lim = joints_[j].effort_Nm;
+    return lim > 0.0 ? std::clamp(tau, -lim, lim) : tau;
+  }
   /// Joint j's reference at time t: angle, speed, acceleration (what the servo tracks; on
   /// the high-gain plant, the joint's prescribed motion).
   void reference(std::size_t j, double t, double& q, double& u, double& a) const { reference(basis(t), j, q, u, a); }
