@@ -502,6 +502,41 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   EXPECT_FALSE(P["stepping"]["why"].get<std::string>().empty());
 }
 
+// Issue 14, failure 1: a URDF chain of 9,000 links crashed the recursive link walk
+// (a stack overflow). Refused now before anything walks it, exit 2, one line naming the
+// file and the limit; nothing written.
+std::string urdf_chain(int links) {
+  std::string u = "<robot name=\"chain\">\n";
+  const std::string inertial =
+      "<inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-4\"/></inertial>";
+  for (int i = 0; i < links; ++i) {
+    u += "<link name=\"l" + std::to_string(i) + "\">" + inertial + "</link>\n";
+    if (i > 0)
+      u += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" + std::to_string(i - 1) +
+           "\"/><child link=\"l" + std::to_string(i) +
+           "\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>\n";
+  }
+  return u + "</robot>\n";
+}
+
+TEST(CliSimulate, AnOversizedRobotDescriptionIsRefusedNotACrash) {
+  testing::ScratchDir d;
+  d.write("chain.urdf", urdf_chain(9000));
+  const auto sc = d.write("s.yaml", "version: 1\nrobot: {model: chain.urdf}\n");
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("chain.urdf"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("has 9000 links (expected at most 1000"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+  // Just within the limit, a deep chain is walked to the end (and refused for what it
+  // lacks, the frames a humanoid needs), not overflowed.
+  d.write("chain.urdf", urdf_chain(1000));
+  const auto r2 = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r2.exit_code, 2) << r2.err;
+  EXPECT_NE(r2.err.find("has no link 'r_sole'"), std::string::npos) << r2.err;
+}
+
 TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   testing::ScratchDir d;
   const auto sc = d.write("s.yaml", "version: 1\nsimulation:\n  integrator: euler\n");

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <functional>
 #include <tuple>
 #include <map>
 
@@ -55,10 +54,19 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source) 
   if (!m) throw InputError(source, 0, 0, "is not a valid URDF (expected a <robot> with one tree of links and joints)");
   const urdf::LinkConstSharedPtr root = m->getRoot();
   if (!root) throw InputError(source, 0, 0, "has no root link (expected one tree)");
+  if (m->links_.size() > kMaxRobotLinks)
+    throw InputError(source, 0, 0, "has " + std::to_string(m->links_.size()) + " links (expected at most " +
+                                       std::to_string(kMaxRobotLinks) + ": a humanoid has 30-60)");
   RobotModel r;
   r.name = m->getName();
   r.source = source;
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> add = [&](const urdf::LinkConstSharedPtr& l, int parent) {
+  // Depth first, parents before children, without recursion (a description's depth is
+  // the robot's business, not the stack's): each link's children go on the stack in
+  // reverse of the order they are taken in.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> pending = {{root, -1}};
+  while (!pending.empty()) {
+    const auto [l, parent] = pending.back();
+    pending.pop_back();
     RobotLink link;
     link.name = l->name;
     link.parent = parent;
@@ -149,9 +157,8 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source) 
       return std::tuple(j.type == urdf::Joint::FIXED, -p.z, -p.y, -p.x);
     };
     std::stable_sort(children.begin(), children.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
-    for (const auto& c : children) add(c, self);
-  };
-  add(root, -1);
+    for (auto c = children.rbegin(); c != children.rend(); ++c) pending.emplace_back(*c, self);
+  }
   for (const auto& l : r.links) r.mass_kg += l.mass_kg;
   if (!(r.mass_kg > 0.0)) throw InputError(source, 0, 0, "has no mass (expected <inertial> elements)");
   const auto need = [&](const char* name) {

@@ -18,14 +18,25 @@ target_include_directories(pivotal_cvode PUBLIC
 # BUILD_INTERFACE: the static archives are swallowed whole by this library; the installed
 # export must not ask its users for SUNDIALS. cvode_static comes first: its archive already
 # holds the serial vector, dense matrix and dense solver, the others only repeat them.
+# The archives by file, not by target: Debian's SUNDIALS::sunlinsoldense_static and
+# sunmatrixdense_static carry SUNDIALS::sunmatrixdense_shared in their link interface, so
+# that linking the targets puts libsundials_sunmatrixdense.so on the command line, and it
+# becomes a NEEDED entry wherever the linker's --as-needed is off (GCC drops it under
+# -fsanitize: issue 14).
 target_link_libraries(pivotal_cvode PRIVATE
-  $<BUILD_INTERFACE:SUNDIALS::cvode_static>
-  $<BUILD_INTERFACE:SUNDIALS::nvecserial_static>
-  $<BUILD_INTERFACE:SUNDIALS::sunmatrixdense_static>
-  $<BUILD_INTERFACE:SUNDIALS::sunlinsoldense_static>)
+  $<BUILD_INTERFACE:$<TARGET_FILE:SUNDIALS::cvode_static>>
+  $<BUILD_INTERFACE:$<TARGET_FILE:SUNDIALS::nvecserial_static>>
+  $<BUILD_INTERFACE:$<TARGET_FILE:SUNDIALS::sunmatrixdense_static>>
+  $<BUILD_INTERFACE:$<TARGET_FILE:SUNDIALS::sunlinsoldense_static>>
+  m)
+target_include_directories(pivotal_cvode SYSTEM PRIVATE
+  $<BUILD_INTERFACE:$<TARGET_PROPERTY:SUNDIALS::cvode_static,INTERFACE_INCLUDE_DIRECTORIES>>)
 # --no-undefined: a SUNDIALS symbol left undefined here would be bound at run time to
-# Simbody's copy, the very clash this library exists to avoid.
+# Simbody's copy, the very clash this library exists to avoid. --no-as-needed: every
+# library on the command line becomes NEEDED whatever the toolchain's default, so that
+# cvode_exports_no_sundials (tests/cvode) checks the worst case.
 target_link_options(pivotal_cvode PRIVATE
+  LINKER:--no-as-needed
   LINKER:--exclude-libs,ALL
   LINKER:-Bsymbolic
   LINKER:--no-undefined)

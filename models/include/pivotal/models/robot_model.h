@@ -41,6 +41,11 @@ struct RobotLink {
   std::vector<RobotVisual> visuals;
 };
 
+// The most links a robot description may have: a humanoid has 30-60 (the built-in HRP-2
+// class model 39), and every link costs the simulation, the IK and the report's replay
+// work per step. A description beyond it is refused (exit 2) before anything walks it.
+inline constexpr std::size_t kMaxRobotLinks = 1000;
+
 struct RobotModel {
   std::string name;
   std::string source;
