@@ -537,6 +537,25 @@ TEST(CliSimulate, AnOversizedRobotDescriptionIsRefusedNotACrash) {
   EXPECT_NE(r2.err.find("has no link 'r_sole'"), std::string::npos) << r2.err;
 }
 
+// Issue 14, failures 2-3: numbers that size the work (a settle of 1e9 s ran for years, a
+// period of 1e-300 s overflowed the planner into a 0 s run with exit 0, 1000 cycles ran
+// out of memory): exit 2 at load, one line naming the file, line and key; nothing written.
+TEST(CliSimulate, WorkSizingNumbersAreBoundedAtLoad) {
+  testing::ScratchDir d;
+  for (const auto& [yaml, says] : std::vector<std::pair<std::string, std::string>>{
+           {"version: 1\nsimulation: {settle_s: 1.0e+9}\n", ":2:24: 'simulation.settle_s': expected at most 60 s"},
+           {"version: 1\ncontrol: {period_s: 1.0e-300}\n", ":2:21: 'control.period_s': expected a control period"},
+           {"version: 1\ncontrol: {period_s: 1.0e+300}\n", ":2:21: 'control.period_s': expected a control period"},
+           {"version: 1\npivot: {cycles: 1000}\n", ":2: 'pivot.cycles': the sequence lasts 10000 s"}}) {
+    const auto sc = d.write("s.yaml", yaml);
+    const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", (d.path() / "o").string()});
+    EXPECT_EQ(r.exit_code, 2) << yaml << r.err;
+    ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+    EXPECT_NE(r.err.find(sc.string() + says), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(d.path() / "o")) << yaml;
+  }
+}
+
 TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   testing::ScratchDir d;
   const auto sc = d.write("s.yaml", "version: 1\nsimulation:\n  integrator: euler\n");

@@ -196,7 +196,19 @@ INSTANTIATE_TEST_SUITE_P(
                 2 + 1, "grasp height 0.62 m is above the object's height 0.5 m"},
         BadCase{"robot model missing", "version: 1\nrobot: {model: nowhere.urdf}\n", 2,
                 "expected the built-in model 'hrp2-like' or the path of an existing .urdf file"},
-        BadCase{"accuracy not below 1", "version: 1\nsimulation: {accuracy: 2}\n", 2, "below 1"}),
+        BadCase{"accuracy not below 1", "version: 1\nsimulation: {accuracy: 2}\n", 2, "below 1"},
+        // Issue 14: numbers that size the work, bounded at load (they ran for years, or
+        // overflowed the planner into a 7-sample plan with exit 0).
+        BadCase{"period too short", "version: 1\ncontrol: {period_s: 1.0e-9}\n", 2,
+                "expected a control period from 0.0001 to 0.1 s, found 1e-09"},
+        BadCase{"period absurdly short", "version: 1\ncontrol: {period_s: 1.0e-300}\n", 2,
+                "expected a control period from 0.0001 to 0.1 s"},
+        BadCase{"period absurdly long", "version: 1\ncontrol: {period_s: 1.0e+300}\n", 2,
+                "expected a control period from 0.0001 to 0.1 s"},
+        BadCase{"settle for years", "version: 1\nsimulation: {settle_s: 1.0e+9}\n", 2,
+                "expected at most 60 s of settling, found 1e+09"},
+        BadCase{"sequence too long", "version: 1\npivot: {cycles: 1000}\n", 2,
+                "the sequence lasts 10000 s (the cycles times the steps' durations; expected at most 600 s)"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return testing::test_name(i.param.label); });
 
 TEST(Scenario, MissingFileIsInputError) {

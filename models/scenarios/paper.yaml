@@ -26,16 +26,16 @@ pivot:
     - {type: incline,      vertex: near-left,  axis: [3,  1, 0], angle_deg:  -5, duration_s: 1}
     - {type: rotate,       vertex: near-left,                    angle_deg:  15, duration_s: 3}
     - {type: incline_back, vertex: near-left,                    angle_deg:   5, duration_s: 1}
-  cycles: 1
+  cycles: 1                   # the cycles times the steps' durations: at most 600 s
   step_threshold_m: 0.05      # D = 50 mm
   stepping: false             # true: the robot steps by D where the plan says (Fig. 11; cycles > 1 need it). The
                               # paper's Figs. 7-10 are the manipulation alone, its Fig. 11 a separate stepping run
 control:
-  period_s: 0.005             # force sensors sampled every 5 ms
+  period_s: 0.005             # force sensors sampled every 5 ms (0.0001 to 0.1 s)
   force_filter_samples: 20    # "an average value of the last 20 samplings"
   balance: true
 simulation:
-  settle_s: 1.0
+  settle_s: 1.0               # at most 60 s
   accuracy: 1.0e-4
   integrator: cvode           # cvode (SUNDIALS BDF) | cpodes (Simbody BDF) | rk-merson, rk3, semi-explicit-euler2 (explicit) | dopri5 (high-gain only)
   plant: torque-servo         # torque-servo (joints driven by their servos' torques) | high-gain (joints follow their

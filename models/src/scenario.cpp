@@ -29,6 +29,12 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMaxCycles = 1000;
 constexpr double kMaxStepDuration_s = 3600.0;
 constexpr double kMaxAngle_deg = 360.0;
+// Bounds on what sizes a run's work (issue 14): a humanoid's control loop runs at 10 Hz
+// to 10 kHz (HRP-2's at 200 Hz); settling takes seconds, not minutes; a sequence of 600 s
+// (60 times the paper's 10 s) is 120,000 control ticks at 5 ms, a trace of ~100 MB.
+constexpr double kMinPeriod_s = 1e-4, kMaxPeriod_s = 0.1;
+constexpr double kMaxSettle_s = 60.0;
+constexpr double kMaxSequence_s = 600.0;
 // An axis shorter than this is "of zero length": its direction is noise.
 constexpr double kMinAxisNorm = 1e-9;
 
@@ -59,7 +65,13 @@ class Reader : public detail::YamlReader {
     if (top.count("pivot")) pivot(top["pivot"], sc.pivot);
     if (top.count("control")) {
       auto c = keys(top["control"], "control", {"period_s", "force_filter_samples", "balance"});
-      if (c.count("period_s")) sc.control.period_s = positive(c["period_s"], "control.period_s", "period in seconds");
+      if (c.count("period_s")) {
+        const double T = positive(c["period_s"], "control.period_s", "period in seconds");
+        if (T < kMinPeriod_s || T > kMaxPeriod_s)
+          fail(c["period_s"], "control.period_s",
+               "expected a control period from " + fmt(kMinPeriod_s) + " to " + fmt(kMaxPeriod_s) + " s, found " + fmt(T));
+        sc.control.period_s = T;
+      }
       if (c.count("force_filter_samples"))
         sc.control.force_filter_samples =
             static_cast<int>(integer(c["force_filter_samples"], "control.force_filter_samples", 1, 100000));
@@ -77,7 +89,12 @@ class Reader : public detail::YamlReader {
     if (top.count("simulation")) {
       auto s = keys(top["simulation"], "simulation", {"settle_s", "accuracy", "integrator", "plant", "max_steps_per_period", "contact", "sensor_noise"});
       if (s.count("settle_s"))
+      {
         sc.simulation.settle_s = non_negative(s["settle_s"], "simulation.settle_s", "time in seconds");
+        if (sc.simulation.settle_s > kMaxSettle_s)
+          fail(s["settle_s"], "simulation.settle_s",
+               "expected at most " + fmt(kMaxSettle_s) + " s of settling, found " + fmt(sc.simulation.settle_s));
+      }
       if (s.count("accuracy")) {
         const double a = positive(s["accuracy"], "simulation.accuracy", "relative accuracy");
         if (a >= 1.0) fail(s["accuracy"], "simulation.accuracy", "expected a relative accuracy below 1, found " + fmt(a));
@@ -321,6 +338,13 @@ class Reader : public detail::YamlReader {
         if (int l = line(k)) throw InputError(file_, l, 0, "'" + std::string(k) + "': " + problem);
       throw InputError(file_, line_of(root), 0, problem);
     };
+    double sequence_s = 0.0;
+    for (const PivotStep& st : sc.pivot.steps) sequence_s += st.duration_s;
+    sequence_s *= sc.pivot.cycles;
+    if (sequence_s > kMaxSequence_s)
+      at({"pivot.cycles", "pivot.steps"}, "the sequence lasts " + fmt(sequence_s) +
+                                              " s (the cycles times the steps' durations; expected at most " +
+                                              fmt(kMaxSequence_s) + " s)");
     const auto& o = sc.object;
     const Eigen::Vector3d half(o.size_m[0] / 2, o.size_m[1] / 2, o.size_m[2]);
     const auto& c = o.p_OOcm_O;
