@@ -5,12 +5,40 @@
 #include <cmath>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <string_view>
 
 #include "commands.h"
 #include "pivotal/models/error.h"
 #include "pivotal/reports/report.h"
 
 namespace pivotal::app {
+
+namespace {
+// A message on one line, whatever it quotes: a control character (a newline in a YAML
+// key, say) is written as its C escape (issue 14: a key "a\nb" printed across two lines).
+std::string one_line(std::string_view m) {
+  std::string out;
+  out.reserve(m.size());
+  for (const char c : m) {
+    switch (c) {
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+          static const char* hex = "0123456789abcdef";
+          out += "\\x";
+          out += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+          out += hex[static_cast<unsigned char>(c) & 0xf];
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+}  // namespace
 
 int cli_main(int argc, char** argv) {
   CLI::App app{"Pivotal: verification and analysis of whole-body pivoting manipulation by humanoid robots.\n"
@@ -81,6 +109,22 @@ int cli_main(int argc, char** argv) {
                       "column groups that must be present: pose, hands, forces, floor, com, feet, zmp")
       ->delimiter(',');
 
+  // A first word that is no option and no command: say so (CLI11 would answer "A
+  // subcommand is required").
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      known = known || commands[i]->get_name() == argv[1];
+      names += (i == 0 ? "" : i + 1 == commands.size() ? " or " : ", ") + commands[i]->get_name();
+    }
+    if (!known) {
+      std::cerr << "pivotal: error: unknown command '" << one_line(argv[1]) << "' (expected " << names
+                << "; see 'pivotal --help')\n";
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -93,7 +137,7 @@ int cli_main(int argc, char** argv) {
     std::cout << "pivotal " << reports::version() << "\n";
     return kOk;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "pivotal: error: " << e.what() << " (see 'pivotal --help')\n";
+    std::cerr << "pivotal: error: " << one_line(e.what()) << " (see 'pivotal --help')\n";
     return kBadInput;
   }
 
@@ -106,10 +150,10 @@ int cli_main(int argc, char** argv) {
     if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, out_dir);
     if (*validate) return validate_command(trace, reference, scenario_opt, out_dir);
   } catch (const InputError& e) {
-    std::cerr << "pivotal: error: " << e.what() << "\n";
+    std::cerr << "pivotal: error: " << one_line(e.what()) << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "pivotal: error: " << e.what() << "\n";
+    std::cerr << "pivotal: error: " << one_line(e.what()) << "\n";
     return kBadInput;
   }
   return kBadInput;

@@ -556,6 +556,25 @@ TEST(CliSimulate, WorkSizingNumbersAreBoundedAtLoad) {
   }
 }
 
+// Issue 14, failure 8 (part): every error stays on one line, whatever it quotes (a YAML
+// key "a\nb" printed across two), and an unknown command is named as one.
+TEST(Cli, ErrorsStayOnOneLineAndAnUnknownCommandIsNamed) {
+  testing::ScratchDir d;
+  const auto sc = d.write("s.yaml", "version: 1\n\"a\\nb\": 1\n");
+  const auto r = testing::run_pivotal({"plan", sc.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(sc.string() + ":2:1: 'a\\nb': unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d.path() / "o"));
+  const auto u = testing::run_pivotal({"frobnicate"});
+  EXPECT_EQ(u.exit_code, 2) << u.err;
+  ASSERT_EQ(u.err_lines().size(), 1u) << u.err;
+  EXPECT_NE(u.err.find("pivotal: error: unknown command 'frobnicate' (expected run, plan, simulate, margins, identify, "
+                       "validate or inspect"),
+            std::string::npos)
+      << u.err;
+}
+
 TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   testing::ScratchDir d;
   const auto sc = d.write("s.yaml", "version: 1\nsimulation:\n  integrator: euler\n");
