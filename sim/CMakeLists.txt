@@ -24,6 +24,7 @@ pivotal_library(sim SOURCES
   src/reduced_dynamics.cpp
   src/robot_tree.cpp
   src/servo_dynamics.cpp
+  src/tree_contacts.cpp
   src/dormand_prince.cpp)
 set_target_properties(pivotal_sim PROPERTIES CXX_STANDARD 17)
 target_compile_options(pivotal_sim PRIVATE -UNDEBUG)

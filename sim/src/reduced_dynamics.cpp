@@ -5,45 +5,24 @@
 
 #include <stdexcept>
 
-#include "pivotal/models/constants.h"
 #include "free_body.h"
-#include "point_contact.h"
-#include "simtk_eigen.h"
 
 namespace pivotal::sim {
 
 using namespace SimTK;
 
-namespace {
-Eigen::Matrix3d central_inertia(const MassProperties& mp) { return eig(mp.calcCentralInertia().toMat33()); }
-
-}  // namespace
-
-ReducedDynamics::ReducedDynamics(const World& w) : w_(w), tree_(w) {
+ReducedDynamics::ReducedDynamics(const World& w) : w_(w), tree_(w), box_(w, tree_, "the reduced equations") {
   if (!w.servo->prescribed()) throw std::invalid_argument("the reduced equations are the high-gain plant's: prescribed joints");
   const State& s0 = w.system.getDefaultState();
   for (MobilizedBodyIndex b : {w.base, w.box})
     if (b.isValid() && (w.matter.getMobilizedBody(b).getNumQ(s0) != 7 || w.matter.getMobilizedBody(b).getNumU(s0) != 6))
       throw std::invalid_argument("the reduced equations need quaternion free bodies (7 q, 6 u)");
-  for (const FloorPoint& p : w.contact->floor_points())
-    if (tree_.link_of(p.body) < 0 && !(w.box.isValid() && p.body == w.box))
-      throw std::invalid_argument("the reduced equations: a floor contact on neither the robot nor the box");
-  for (const BoxPoint& p : w.contact->box_points())
-    if (tree_.link_of(p.body) < 0) throw std::invalid_argument("the reduced equations: a hand contact not on the robot");
-  if (w.box.isValid()) {
-    has_box_ = true;
-    const MassProperties& mp = w.matter.getMobilizedBody(w.box).getDefaultMassProperties();
-    box_mass_kg_ = mp.getMass();
-    box_com_O_ = eig(mp.getMassCenter());
-    box_I_com_O_ = central_inertia(mp);
-    box_size_m_ = eig(w.contact->box_size());
-  }
   pose_.resize(tree_.links().size());
   m_.resize(tree_.links().size());
 }
 
 std::vector<int> ReducedDynamics::quaternions() const {
-  if (has_box_) return {0, kFreeBodyStates};
+  if (box_.present) return {0, kFreeBodyStates};
   return {0};
 }
 
@@ -106,13 +85,7 @@ void ReducedDynamics::derivative(double t, const double* y, double* ydot) const 
   BoxMotion box;
   SpatialBalance box_eq;
   const double* yb = y + kFreeBodyStates;
-  if (has_box_) {
-    free_body(yb, yb + 7, box.R_GO, box.p_GO, box.w_G, box.v_G);
-    box.size_m = box_size_m_;
-    const Eigen::Vector3d r = box.R_GO * box_com_O_;
-    const Eigen::Matrix3d I = box.R_GO * box_I_com_O_ * box.R_GO.transpose();
-    box_eq.body(box_mass_kg_, r, I, box.w_G, box.w_G.cross(box.w_G.cross(r)), Eigen::Vector3d::Zero());
-  }
+  if (box_.present) box_.start(yb, yb + 7, box, box_eq);
   // The robot's balance about its base's origin.
   SpatialBalance robot;
   for (std::size_t i = 0; i < links.size(); ++i) {
@@ -123,41 +96,17 @@ void ReducedDynamics::derivative(double t, const double* y, double* ydot) const 
     const Eigen::Matrix3d I = BP.R * l.I_com_B * BP.R.transpose();
     robot.body(l.mass_kg, r, I, B.w, B.a + B.dw.cross(s) + B.w.cross(B.w.cross(s)), B.dw);
   }
-  // Contacts, as ContactForce applies them.
-  const std::vector<ContactMaterial>& materials = w_.contact->materials();
-  for (const FloorPoint& fp : w_.contact->floor_points()) {
-    const int li = tree_.link_of(fp.body);
-    const Eigen::Vector3d station = eig(fp.station_B);
-    const ContactMaterial& mat = materials[static_cast<std::size_t>(fp.material)];
-    const Eigen::Vector3d anchor = eig(fp.anchor_G);
-    if (li < 0) {  // the box's corner
-      const Eigen::Vector3d s = box.R_GO * station;
-      const PointContact pc = floor_point_contact(box.p_GO + s, box.v_G + box.w_G.cross(s), fp.radius, fp.anchored, anchor, mat);
-      if (pc.in_contact) box_eq.force(pc.point_G - box.p_GO, pc.force_G);
-    } else {
-      const Motion& B = m_[static_cast<std::size_t>(li)];
-      const RobotTree::Pose& BP = pose_[static_cast<std::size_t>(li)];
-      const Eigen::Vector3d s = BP.R * station;
-      const PointContact pc = floor_point_contact(BP.p + s, B.v + B.w.cross(s), fp.radius, fp.anchored, anchor, mat);
-      if (pc.in_contact) robot.force(pc.point_G - base.p, pc.force_G);
-    }
-  }
-  if (has_box_)
-    for (const BoxPoint& bp : w_.contact->box_points()) {
-      const std::size_t li = static_cast<std::size_t>(tree_.link_of(bp.body));
-      const Motion& B = m_[li];
-      const RobotTree::Pose& BP = pose_[li];
-      const Eigen::Vector3d s = BP.R * eig(bp.station_B);
-      const PointContact pc = box_point_contact(BP.p + s, B.v + B.w.cross(s), bp.radius, box, bp.anchored, eig(bp.anchor_O),
-                                                materials[static_cast<std::size_t>(bp.material)]);
-      if (!pc.in_contact) continue;
-      robot.force(pc.point_G - base.p, pc.force_G);
-      box_eq.force(pc.point_G - box.p_GO, -pc.force_G);
-    }
+  tree_contacts(
+      w_, tree_, pose_, box_, box, box_eq,
+      [&](int li, const Eigen::Vector3d& s) {
+        const Motion& B = m_[static_cast<std::size_t>(li)];
+        return Eigen::Vector3d(B.v + B.w.cross(s));
+      },
+      [&](int, const Eigen::Vector3d& p, const Eigen::Vector3d& f) { robot.force(p - base.p, f); });
   Eigen::Vector3d dw, a;
   robot.solve(dw, a);
   free_body_rate(y, y + 7, dw, a, ydot, ydot + 7);
-  if (has_box_) {
+  if (box_.present) {
     box_eq.solve(dw, a);
     free_body_rate(yb, yb + 7, dw, a, ydot + kFreeBodyStates, ydot + kFreeBodyStates + 7);
   }

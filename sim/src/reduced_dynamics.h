@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot_tree.h"
+#include "tree_contacts.h"
 #include "world.h"
 
 namespace pivotal::sim {
@@ -24,7 +25,7 @@ class ReducedDynamics {
   /// ground frame): 13 numbers.
   static constexpr int kFreeBodyStates = 13;
   explicit ReducedDynamics(const World& world);
-  int size() const { return kFreeBodyStates * (has_box_ ? 2 : 1); }
+  int size() const { return kFreeBodyStates * (box_.present ? 2 : 1); }
   /// Offsets of the quaternions in y.
   std::vector<int> quaternions() const;
   void read(const SimTK::State& s, std::vector<double>& y) const;
@@ -38,10 +39,7 @@ class ReducedDynamics {
   };
   const World& w_;
   RobotTree tree_;
-  bool has_box_ = false;
-  double box_mass_kg_ = 0.0;
-  Eigen::Vector3d box_com_O_ = Eigen::Vector3d::Zero(), box_size_m_ = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d box_I_com_O_ = Eigen::Matrix3d::Zero();
+  TreeBox box_;
   mutable std::vector<RobotTree::Pose> pose_;
   mutable std::vector<Motion> m_;
 };

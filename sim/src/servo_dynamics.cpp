@@ -47,7 +47,7 @@ Mat6 inertia_about_origin(double m, const Eigen::Vector3d& c, const Eigen::Matri
 Vec6 wrench(const Eigen::Vector3d& p, const Eigen::Vector3d& f) { return six(p.cross(f), f); }
 }  // namespace
 
-ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
+ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w), box_(w, tree_, "ServoDynamics") {
   if (w.servo->prescribed()) throw std::invalid_argument("ServoDynamics: the joints are prescribed (the high-gain plant)");
   State s = w.system.getDefaultState();
   w.system.realize(s, Stage::Model);
@@ -65,19 +65,9 @@ ServoDynamics::ServoDynamics(const World& w) : w_(w), tree_(w) {
     const MobilizedBody& box = w.matter.getMobilizedBody(w.box);
     box_q_ = box.getFirstQIndex(s);
     box_u_ = box.getFirstUIndex(s);
-    const MassProperties& mp = box.getDefaultMassProperties();
-    box_mass_kg_ = mp.getMass();
-    box_com_O_ = eig(mp.getMassCenter());
-    box_I_com_O_ = eig(mp.calcCentralInertia().toMat33());
-    box_size_m_ = eig(w.contact->box_size());
     counted_u += 6;
   }
   if (counted_u != nu_) throw std::invalid_argument("ServoDynamics: bodies besides the robot and the box");
-  for (const FloorPoint& p : w.contact->floor_points())
-    if (tree_.link_of(p.body) < 0 && !(w.box.isValid() && p.body == w.box))
-      throw std::invalid_argument("ServoDynamics: a floor contact on neither the robot nor the box");
-  for (const BoxPoint& p : w.contact->box_points())
-    if (tree_.link_of(p.body) < 0) throw std::invalid_argument("ServoDynamics: a hand contact not on the robot");
   const std::size_t n = tree_.links().size();
   // Each dof's parent dof: the base's six a chain, a joint's the dof it is carried by
   // (servo order is the tree's order: a joint after the joint it hangs on).
@@ -139,44 +129,14 @@ bool ServoDynamics::derivative(double t, const double* y, double* ydot) const {
   // The box, and the contacts (as ContactForce applies them).
   BoxMotion box;
   SpatialBalance box_eq;
-  if (box_q_ >= 0) {
-    free_body(q + box_q_, u + box_u_, box.R_GO, box.p_GO, box.w_G, box.v_G);
-    box.size_m = box_size_m_;
-    const Eigen::Vector3d r = box.R_GO * box_com_O_;
-    box_eq.body(box_mass_kg_, r, box.R_GO * box_I_com_O_ * box.R_GO.transpose(), box.w_G, box.w_G.cross(box.w_G.cross(r)),
-                Eigen::Vector3d::Zero());
-  }
-  const std::vector<ContactMaterial>& materials = w_.contact->materials();
-  const auto point_motion = [&](std::size_t li, const Vec3& station, Eigen::Vector3d& c, Eigen::Vector3d& v) {
-    c = pose_[li].p + pose_[li].R * eig(station);
-    v = V_[li].tail<3>() + V_[li].head<3>().cross(c);  // the point's velocity from the spatial velocity about the origin
-  };
-  for (const FloorPoint& fp : w_.contact->floor_points()) {
-    const ContactMaterial& mat = materials[static_cast<std::size_t>(fp.material)];
-    const int li = tree_.link_of(fp.body);
-    if (li < 0) {  // the box's corner
-      const Eigen::Vector3d s = box.R_GO * eig(fp.station_B);
-      const PointContact pc = floor_point_contact(box.p_GO + s, box.v_G + box.w_G.cross(s), fp.radius, fp.anchored,
-                                                  eig(fp.anchor_G), mat);
-      if (pc.in_contact) box_eq.force(pc.point_G - box.p_GO, pc.force_G);
-      continue;
-    }
-    Eigen::Vector3d c, v;
-    point_motion(static_cast<std::size_t>(li), fp.station_B, c, v);
-    const PointContact pc = floor_point_contact(c, v, fp.radius, fp.anchored, eig(fp.anchor_G), mat);
-    if (pc.in_contact) F_[static_cast<std::size_t>(li)] -= wrench(pc.point_G, pc.force_G);
-  }
-  if (box_q_ >= 0)
-    for (const BoxPoint& bp : w_.contact->box_points()) {
-      const std::size_t li = static_cast<std::size_t>(tree_.link_of(bp.body));
-      Eigen::Vector3d c, v;
-      point_motion(li, bp.station_B, c, v);
-      const PointContact pc = box_point_contact(c, v, bp.radius, box, bp.anchored, eig(bp.anchor_O),
-                                                materials[static_cast<std::size_t>(bp.material)]);
-      if (!pc.in_contact) continue;
-      F_[li] -= wrench(pc.point_G, pc.force_G);
-      box_eq.force(pc.point_G - box.p_GO, -pc.force_G);
-    }
+  if (box_.present) box_.start(q + box_q_, u + box_u_, box, box_eq);
+  tree_contacts(
+      w_, tree_, pose_, box_, box, box_eq,
+      [&](int li, const Eigen::Vector3d& s) {  // from the spatial velocity about the origin
+        const Vec6& V = V_[static_cast<std::size_t>(li)];
+        return Eigen::Vector3d(V.tail<3>() + V.head<3>().cross(pose_[static_cast<std::size_t>(li)].p + s));
+      },
+      [&](int li, const Eigen::Vector3d& p, const Eigen::Vector3d& f) { F_[static_cast<std::size_t>(li)] -= wrench(p, f); });
   // Inward: the subtrees' composite inertias, bias wrenches and weights.
   for (std::size_t i = n; i-- > 1;) {
     const std::size_t P = static_cast<std::size_t>(links[i].parent);
@@ -238,7 +198,7 @@ bool ServoDynamics::derivative(double t, const double* y, double* ydot) const {
     qdot[q_of_[i]] = u[u_of_[i]];
     udot[u_of_[i]] = nu_dot(6 + links[i].joint);
   }
-  if (box_q_ >= 0) {
+  if (box_.present) {
     Eigen::Vector3d dw, a;
     box_eq.solve(dw, a);
     free_body_rate(q + box_q_, u + box_u_, dw, a, qdot + box_q_, udot + box_u_);

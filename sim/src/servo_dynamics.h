@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot_tree.h"
+#include "tree_contacts.h"
 #include "world.h"
 
 namespace pivotal::sim {
@@ -33,10 +34,8 @@ class ServoDynamics {
   RobotTree tree_;
   int nq_ = 0, nu_ = 0;
   std::vector<int> q_of_, u_of_;  // per tree link: its first q and u in y's q and u parts
-  int box_q_ = -1, box_u_ = -1;
-  double box_mass_kg_ = 0.0;
-  Eigen::Vector3d box_com_O_ = Eigen::Vector3d::Zero(), box_size_m_ = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d box_I_com_O_ = Eigen::Matrix3d::Zero();
+  TreeBox box_;
+  int box_q_ = -1, box_u_ = -1;  // its first q and u in y
   std::vector<int> dof_parent_;            // per dof (base w, base v, joints): the dof it hangs on, -1 none
   mutable std::vector<RobotTree::Pose> pose_;
   mutable std::vector<Eigen::Matrix<double, 6, 1>> V_, A_, S_, F_, G_;

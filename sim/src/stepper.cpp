@@ -9,6 +9,12 @@ namespace pivotal::sim {
 
 using namespace SimTK;
 
+namespace {
+// The positions' absolute tolerance (m, rad) of our own integration paths, CVODE's and
+// dopri5's: 1e-2 of the relative accuracy (1e-6 at the default 1e-4).
+double position_tolerance(double accuracy) { return accuracy * 1e-2; }
+}  // namespace
+
 // SUNDIALS CVODE (BDF, Newton, dense) on y = (q, u, z) of the State: ydot from the
 // World's equations in Eigen (servo_dynamics.h) when the stepper has the World, else from
 // realize(Acceleration) on a scratch copy. It stops at every tick and restarts where a
@@ -44,7 +50,7 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     // 1e-4), and on the velocities that divided by the time over which a velocity error
     // moves a position (u: m/s, rad/s): kVelocityErrorTimeScale_s unless the options give
     // one per u (a stiffly servoed light joint's velocity error dies out in far less).
-    const double atol_q = o.accuracy * 1e-2;
+    const double atol_q = position_tolerance(o.accuracy);
     co.absolute_tolerances.assign(static_cast<std::size_t>(n), atol_q);
     const int nq = state.getNQ(), nu = state.getNU();
     if (!o.u_time_scales_s.empty() && static_cast<int>(o.u_time_scales_s.size()) != nu)
@@ -83,7 +89,7 @@ Stepper::Stepper(const MultibodySystem& system, State& state, const StepperOptio
     // The tolerances of the CVODE path (above): relative `accuracy`, absolute accuracy x
     // 1e-2 on the positions and that over kVelocityErrorTimeScale_s on the velocities.
     dpo.relative_tolerance = o.accuracy;
-    const double atol_q = o.accuracy * 1e-2;
+    const double atol_q = position_tolerance(o.accuracy);
     for (int b = 0; b < reduced_->size(); b += ReducedDynamics::kFreeBodyStates)
       for (int i = 0; i < ReducedDynamics::kFreeBodyStates; ++i)
         dpo.absolute_tolerances.push_back(i < 7 ? atol_q : atol_q / kVelocityErrorTimeScale_s);
@@ -145,7 +151,7 @@ void Stepper::advance_own(double t_next, bool jump) {
     } else if (jump) {
       // Quaternion norms drift under a plain ODE solver: renormalised at each restart.
       system_.realize(state_, Stage::Position);
-      system_.projectQ(state_, o_.accuracy * 1e-2);
+      system_.projectQ(state_, position_tolerance(o_.accuracy));
       restart_cvode();
     }
     started_ = true;
