@@ -24,10 +24,11 @@ namespace {
 using namespace SimTK;
 
 // Rounding: accelerations up to ~1e4 (light distal links under servo torques of tens of
-// N m), sums of ~100 terms and a 36 x 36 factorisation against Simbody's recursion:
-// 1e-9 relative to 1 + |ydot| (measured 2026-12-20: reduced at most 9.3e-14, the largest
-// |ydot| 156; torque-servo at most 8.1e-13, the largest 4.9e4).
-constexpr double kRelative = 1e-9;
+// N m), sums of ~100 terms and a 36 x 36 factorisation against Simbody's recursion, each
+// ~1e2 eps relative, amplified by the mass matrix's spread (light fingers on a 58 kg
+// robot): 1e-11 relative to 1 + |ydot| (measured 2026-12-20: reduced at most 9.3e-14, the
+// largest |ydot| 156; torque-servo at most 8.1e-13, the largest 4.9e4: 12x below).
+constexpr double kRelative = 1e-11;
 constexpr double kPeriod_s = 0.005;
 constexpr const char* kClampedJoint = "RARM_JOINT3";
 constexpr double kClampedError_rad = -0.05;
