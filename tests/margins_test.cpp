@@ -443,7 +443,8 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
       {"support: a sole in contact at every sample", true},
       {"grip friction: right hand", true},
       {"grip friction: left hand", true},
-      {"floor friction at the object's contact", true}};
+      {"floor friction at the object's contact", true},
+      {"object equilibrium: the logged forces hold the object", true}};
   EXPECT_EQ(verdicts(s), expected);
   const auto& floor = s["friction"]["floor"];
   EXPECT_EQ(floor["intervals"].size(), 0u) << floor.dump();
@@ -509,6 +510,87 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   EXPECT_EQ(noisy_verdicts, clean_verdicts);
   constexpr double kNoiseShift_N = 3.0 * kWristNoise_N * 1.7320508075688772;
   EXPECT_NEAR(ns["friction"]["floor"]["min_margin_N"].get<double>(), floor["min_margin_N"].get<double>(), kNoiseShift_N);
+}
+
+// Issue 14, failure 6: a log whose forces cannot hold the object fails the equilibrium
+// check, whether the floor's reaction is logged (eq. 2) or not (eq. 3 about the contact,
+// as on a robot with no force plate), and the forces that do hold it pass it.
+TEST(MarginsEquilibrium, ForcesThatCannotHoldTheObjectFailIt) {
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Trace ref = models::read_trace_file(testing::source_path("tests/data/paper_reference_trace.csv"));
+  const double share = MarginsOptions{}.max_median_equilibrium_share;
+  const auto zeroed = [](models::Trace t, bool floor_too) {
+    for (std::size_t c = 0; c < t.names.size(); ++c) {
+      const std::string& n = t.names[c];
+      if (n.rfind("rh_f", 0) == 0 || n.rfind("lh_f", 0) == 0 || (floor_too && n.rfind("fo_f", 0) == 0))
+        std::fill(t.columns[c].begin(), t.columns[c].end(), 0.0);
+    }
+    return t;
+  };
+  const auto without_floor = [](const models::Trace& t) {
+    models::Trace out;
+    out.source = t.source;
+    for (std::size_t c = 0; c < t.names.size(); ++c)
+      if (t.names[c].rfind("fo_", 0) != 0) {
+        out.names.push_back(t.names[c]);
+        out.columns.push_back(t.columns[c]);
+      }
+    return out;
+  };
+  const std::string name = "object equilibrium: the logged forces hold the object";
+
+  // The simulated trace balances: the residuals are the object's M a in the transients.
+  // Measured: eq. 2 0.38 %, eq. 3 12.3 % at the median (the limit is 50 %).
+  const MarginsSummary held = compute_margins(ref, sc);
+  EXPECT_TRUE(check(held, name).passed) << check(held, name).detail;
+  EXPECT_LT(held.median_force_residual_share, 0.02);
+  EXPECT_LT(held.median_moment_residual_share, 0.2);
+  const MarginsSummary held_no_floor = compute_margins(without_floor(ref), sc);
+  EXPECT_TRUE(check(held_no_floor, name).passed) << check(held_no_floor, name).detail;
+  EXPECT_TRUE(std::isnan(held_no_floor.median_force_residual_share));
+
+  // Every force zero, the floor's too: eq. 2 misses by the whole weight at every sample.
+  const MarginsSummary none = compute_margins(zeroed(ref, true), sc);
+  const Check& c = check(none, name);
+  EXPECT_FALSE(c.passed);
+  EXPECT_NEAR(none.median_force_residual_share, 1.0, 1e-12);  // |M g| / (M g)
+  EXPECT_GT(c.value, share);
+  // Through the command line: exit 1 and the check named on stderr, the set written.
+  {
+    testing::ScratchDir d;
+    const auto log = d.path() / "zero.csv";
+    models::write_trace_file(log, zeroed(ref, true));
+    const auto r = testing::run_pivotal({"margins", log.string(), "--out", (d.path() / "o").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("check failed: object equilibrium: the logged forces hold the object: 1 "), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(summary_at(d.path() / "o")["passed"].get<bool>());
+  }
+  // The other checks still pass: only this one sees that nothing holds the box.
+  for (const Check& k : none.checks) {
+    if (k.name != name) {
+      EXPECT_TRUE(k.passed) << k.name;
+    }
+  }
+
+  // The hands' forces zero and no floor force logged (a robot's log): the weight's moment
+  // about the pivot vertex is unbalanced wherever the box stands on it, by the whole of it
+  // (a share of 1 wherever its lever is above the least, 1 cm).
+  const MarginsSummary hands_none = compute_margins(without_floor(zeroed(ref, false)), sc);
+  EXPECT_FALSE(check(hands_none, name).passed) << check(hands_none, name).detail;
+  EXPECT_NEAR(hands_none.median_moment_residual_share, 1.0, 1e-12);
+
+  // Neither residual defined (no pose, no floor force): no check, and the summary says why.
+  models::Trace bare;
+  for (std::size_t c2 = 0; c2 < ref.names.size(); ++c2) {
+    const std::string& n = ref.names[c2];
+    if (n.rfind("fo_", 0) == 0 || n.rfind("obj_", 0) == 0) continue;
+    bare.names.push_back(n);
+    bare.columns.push_back(ref.columns[c2]);
+  }
+  const MarginsSummary b = compute_margins(bare, sc);
+  for (const Check& k : b.checks) EXPECT_NE(k.name, name);
+  EXPECT_NE(b.equilibrium_not_judged.find("no object pose"), std::string::npos) << b.equilibrium_not_judged;
 }
 
 }  // namespace

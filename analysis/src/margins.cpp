@@ -57,6 +57,46 @@ std::string num(double v) {
   return s.str();
 }
 
+double median(std::vector<double>& v) {
+  if (v.empty()) return kNaN;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
+}
+
+// The object's equilibrium (eqs. 2-3): can the logged forces hold it? The larger of the
+// two median residual shares against MarginsOptions::max_median_equilibrium_share. When
+// neither residual is defined (no floor force and no pose logged) there is no check: the
+// floor's reaction implied by eq. (2) balances any hand forces, and the summary says why
+// (MarginsSummary::equilibrium_not_judged).
+std::optional<Check> equilibrium_check(MarginsSummary& out, std::vector<double>& force_share, std::vector<double>& moment_share,
+                        const MarginsOptions& opt) {
+  out.force_residual_samples = force_share.size();
+  out.moment_residual_samples = moment_share.size();
+  out.median_force_residual_share = median(force_share);
+  out.median_moment_residual_share = median(moment_share);
+  const double f = out.median_force_residual_share, m = out.median_moment_residual_share;
+  const double value = std::isnan(f) ? m : std::isnan(m) ? f : std::max(f, m);
+  if (std::isnan(value)) {
+    out.equilibrium_not_judged = out.has_pose ? "no floor force fo_* logged and the object never on a vertex or an edge"
+                                              : "no floor force fo_* and no object pose logged: the floor's reaction "
+                                                "implied by eq. (2) balances any hand forces";
+    return std::nullopt;
+  }
+  std::string detail = "the median residual as a share of what it balances: eq. (2) |f_r + f_l + f_o + M g| / (M g) ";
+  detail += std::isnan(f) ? std::string("not judged (no floor force fo_* logged)")
+                          : num(f) + " over " + std::to_string(force_share.size()) + " samples";
+  detail += "; eq. (3) about the floor contact / the weight's moment about it ";
+  detail += std::isnan(m) ? std::string(out.has_pose ? "not judged (the object never on a vertex or an edge)"
+                                                     : "not judged (no object pose logged)")
+                          : num(m) + " over " + std::to_string(moment_share.size()) + " samples";
+  Check c = make_check("object equilibrium: the logged forces hold the object", value, Check::Relation::AtMost,
+                       opt.max_median_equilibrium_share, "", detail);
+  c.signal = std::isnan(f) ? "moment_residual_Nm" : "force_residual_N";
+  return c;
+}
+
 // A friction check: the time spent at (or outside) the cone, limit 0 s.
 Check friction_check(const models::Trace& tr, const std::string& name, const FrictionVerdict& v,
                      const FrictionOptions& o, const std::string& what) {
@@ -111,6 +151,10 @@ std::string MarginsOptions::validate() const {
   if (const std::string e = statics.validate(); !e.empty()) return e;
   if (!(com_acceleration_half_window_s > 0.0 && std::isfinite(com_acceleration_half_window_s)))
     return "the CoM acceleration window must be positive";
+  if (!(max_median_equilibrium_share > 0.0 && max_median_equilibrium_share < 1.0))
+    return "the equilibrium check's limit must be a share between 0 and 1";
+  if (!(min_equilibrium_lever_m > 0.0 && std::isfinite(min_equilibrium_lever_m)))
+    return "the equilibrium check's least lever must be positive";
   return friction.validate();
 }
 
@@ -248,6 +292,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   std::vector<Eigen::Vector2d> wide_points;
   double ss_cop = 0.0, ss_dyn = 0.0;
   std::size_t n_cop = 0, n_dyn = 0;
+  std::vector<double> force_share, moment_share;  // the equilibrium residuals as shares (MarginsOptions)
   const PointAcceleration a_com =
       point_acceleration(t, tr.column("com_x"), tr.column("com_y"), tr.column("com_z"), opt.com_acceleration_half_window_s);
   // The robot's angular momentum about its CoM, when the log has it (a simulator does; a
@@ -355,6 +400,9 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
       s.force_residual_N[i] = st.force_residual_N;
       s.printed_eq3_residual_Nm[i] = st.printed_eq3_residual_Nm;
       s.tipping_margin_m[i] = st.tipping_margin_m;
+      if (!std::isnan(st.force_residual_N)) force_share.push_back(st.force_residual_N / (M * g));
+      if (!std::isnan(st.moment_residual_Nm))
+        moment_share.push_back(st.moment_residual_Nm / std::max(st.weight_moment_Nm, M * g * opt.min_equilibrium_lever_m));
       for (int h = 0; h < 2; ++h) {
         s.grip_margin_N[h][i] = st.grip_friction_margin_N[static_cast<std::size_t>(h)];
         s.grip_normal_N[h][i] = st.grip_normal_N[static_cast<std::size_t>(h)];
@@ -384,7 +432,10 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
       s.f_floor_N[i] = f;
       s.floor_force_N[i] = f.norm();
       s.floor_margin_N[i] = friction_margin(f, Eigen::Vector3d::UnitZ(), sc.floor.friction);
-      if (f_floor) s.force_residual_N[i] = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
+      if (f_floor) {
+        s.force_residual_N[i] = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
+        force_share.push_back(s.force_residual_N[i] / (M * g));
+      }
       std::array<double, 2> normal{};
       const auto m = grip_friction_margins_without_pose(hands, sc.grasp.friction, &normal);
       for (int h = 0; h < 2; ++h) {
@@ -426,6 +477,7 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
                                     static_cast<double>(out.samples_without_support), Check::Relation::AtMost, 0.0,
                                     "samples", d));
   }
+  if (auto c = equilibrium_check(out, force_share, moment_share, opt)) out.checks.push_back(*c);
   const FrictionOptions& fr = opt.friction;
   out.friction_options = fr;
   out.grip_right_cone = friction_verdict(t, s.grip_margin_N[0], s.grip_normal_N[0], s.grip_force_N[0], sc.grasp.friction,

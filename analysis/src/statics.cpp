@@ -63,11 +63,13 @@ ObjectStatics object_statics(const models::Scenario& sc, const Eigen::Matrix3d& 
     case ContactMode::Vertex:
       s.p_WC = vertex_W(s.contact.vertex);
       s.moment_residual_Nm = moment_about(s.p_WC).norm();
+      s.weight_moment_Nm = (p_Wg - s.p_WC).cross(Mg).norm();
       break;
     case ContactMode::Edge: {
       const Eigen::Vector3d a = vertex_W(s.contact.edge[0]), b = vertex_W(s.contact.edge[1]);
       s.p_WC = (a + b) / 2;
       s.moment_residual_Nm = std::abs(moment_about(a).dot((b - a).normalized()));
+      s.weight_moment_Nm = std::abs((p_Wg - a).cross(Mg).dot((b - a).normalized()));
       break;
     }
     case ContactMode::Face: {

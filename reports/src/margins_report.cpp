@@ -77,6 +77,9 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
       {"max_moment_residual_Nm", num(m.max_moment_residual_Nm)},
       {"moment_point", "the object's floor contact: the vertex (on an edge, the edge line; none on a face)"},
       {"printed_eq3_max_residual_Nm", num(m.max_printed_eq3_residual_Nm)},
+      {"median_force_residual_share", num(m.median_force_residual_share)},
+      {"median_moment_residual_share", num(m.median_moment_residual_share)},
+      {"not_judged", m.equilibrium_not_judged.empty() ? nlohmann::json() : nlohmann::json(m.equilibrium_not_judged)},
       {"note",
        "Eq. (3) as printed omits the floor reaction's moment, so it holds only about the contact vertex; "
        "about the world origin it leaves a residual (the largest is in the table above)."}};

@@ -188,7 +188,9 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
                   {"max_dynamic_minus_cop_m", json_number(m.max_pdyn_minus_cop_m)},
                   {"rms_dynamic_minus_cop_m", json_number(m.rms_pdyn_minus_cop_m)}};
   s["equilibrium"] = {{"max_force_residual_N", json_number(m.max_force_residual_N)},
-                      {"max_moment_residual_Nm", json_number(m.max_moment_residual_Nm)}};
+                      {"max_moment_residual_Nm", json_number(m.max_moment_residual_Nm)},
+                      {"median_force_residual_share", json_number(m.median_force_residual_share)},
+                      {"median_moment_residual_share", json_number(m.median_moment_residual_share)}};
   s["performance"] = {{"sim_s", r.sim_s},
                       {"wall_s", r.wall_s},
                       {"realtime_factor", json_number(r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0)},

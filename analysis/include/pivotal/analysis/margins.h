@@ -61,6 +61,21 @@ struct MarginsOptions {
   // its angular momentum and the hand forces come from the same fit, so that every term of
   // the balance has one bandwidth.
   double com_acceleration_half_window_s = 0.05;
+  // The object's equilibrium (eqs. 2-3) is judged by the median over the samples of the
+  // residual as a share of what it balances: |eq. 2| / (M g) where the floor's reaction is
+  // logged; where the pose is and the object stands on a vertex or an edge, |eq. 3 about
+  // the contact| / the weight's moment about it (the moment the hands must balance; its
+  // lever taken as at least min_equilibrium_lever_m, so that a CoM right above the contact
+  // does not divide by zero). Both shares are 1 when nothing but the weight acts. The
+  // median, because a dynamic log is out of static balance by M a during short transients
+  // (the paper trace: eq. 2's median 0.4 % of M g, its 95th percentile 9 %, its maximum 45 %
+  // at the grasp's impact; eq. 3's median 12 %, the palms' torques and the compliant
+  // floor's spread contact being outside the point model). 50 %: forces that hold the
+  // object miss by their sensors' bias and noise and by what the point model leaves out
+  // (a 3 N bias on each wrist of a 3 kg box is 20 % of eq. 2), forces that cannot hold it
+  // leave more than half of the weight or of its moment unbalanced at most samples.
+  double max_median_equilibrium_share = 0.5;
+  double min_equilibrium_lever_m = 0.01;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -139,6 +154,13 @@ struct MarginsSummary {
   double max_force_residual_N = std::numeric_limits<double>::quiet_NaN();
   double max_moment_residual_Nm = std::numeric_limits<double>::quiet_NaN();
   double max_printed_eq3_residual_Nm = std::numeric_limits<double>::quiet_NaN();
+  // The equilibrium check's figures (MarginsOptions::max_median_equilibrium_share): the
+  // median residual share of eq. 2 and of eq. 3 over the samples where each is defined
+  // (NaN where none is: no floor force logged, no pose or never on a vertex or edge).
+  double median_force_residual_share = std::numeric_limits<double>::quiet_NaN();
+  double median_moment_residual_share = std::numeric_limits<double>::quiet_NaN();
+  std::size_t force_residual_samples = 0, moment_residual_samples = 0;
+  std::string equilibrium_not_judged;  // why there is no equilibrium check; empty when there is one
   double max_printed_ps_difference_m = 0.0;  // |p_s(printed) - p_s(derived)|
   double t_max_printed_ps_difference_s = 0.0;
   double max_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();

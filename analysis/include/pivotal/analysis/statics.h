@@ -37,6 +37,7 @@ struct ObjectStatics {
   Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();       // moment point: the vertex, the edge midpoint, the face centre
   double force_residual_N = std::numeric_limits<double>::quiet_NaN();   // |eq. 2|; only with a logged f_o
   double moment_residual_Nm = std::numeric_limits<double>::quiet_NaN(); // about the vertex / edge line; NaN on a face
+  double weight_moment_Nm = std::numeric_limits<double>::quiet_NaN();   // the weight's alone, about the same; NaN on a face
   double printed_eq3_residual_Nm = std::numeric_limits<double>::quiet_NaN();  // eq. (3) as printed, about the world origin
   // Floor: margin to the friction cone, mu f_n - |f_t| (N; negative: the contact slides).
   double floor_normal_N = 0.0;
