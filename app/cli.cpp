@@ -5,11 +5,15 @@
 #include <cmath>
 #include <exception>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "commands.h"
 #include "pivotal/models/error.h"
+#include "pivotal/models/interrupt.h"
+#include "pivotal/models/output_set.h"
 #include "pivotal/reports/report.h"
 
 namespace pivotal::app {
@@ -37,6 +41,40 @@ std::string one_line(std::string_view m) {
     }
   }
   return out;
+}
+
+// The files each command may write (SPEC.md); summary.json is every command's.
+std::vector<std::string> output_names(const std::string& command) {
+  if (command == "run") return {"plan.csv", "trace.csv", "margins.csv", "residuals.csv", "validate.csv", "report.html"};
+  if (command == "plan") return {"plan.csv", "report.html"};
+  if (command == "simulate") return {"trace.csv", "report.html"};
+  if (command == "margins") return {"margins.csv", "report.html"};
+  if (command == "identify") return {"residuals.csv", "report.html"};
+  if (command == "validate") return {"validate.csv", "report.html"};
+  return {};
+}
+
+// A command that ended without its results (bad input, an interrupt before anything was
+// computed): its set is summary.json alone, saying what was wrong (SPEC.md). Nothing more
+// is said if that cannot be written either (the message already names the problem).
+void commit_failure(OutputSet* out, const std::string& command, const nlohmann::json& inputs, const std::string& error,
+                    int code) {
+  if (!out || out->committed()) return;
+  try {
+    out->discard_files();
+    const nlohmann::json s = {{"command", command},
+                              {"version", std::string(reports::version())},
+                              {"scenario", nullptr},
+                              {"inputs", inputs},
+                              {"checks", nlohmann::json::array()},
+                              {"passed", false},
+                              {"wall_s", nullptr},
+                              {"exit_code", code},
+                              {"error", error},
+                              {"interrupted", interrupted()}};
+    out->commit(reports::json_text(s));
+  } catch (const std::exception&) {
+  }
 }
 }  // namespace
 
@@ -137,24 +175,59 @@ int cli_main(int argc, char** argv) {
     std::cout << "pivotal " << reports::version() << "\n";
     return kOk;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "pivotal: error: " << one_line(e.what()) << " (see 'pivotal --help')\n";
+    // A bad flag of a command whose --out is given: that directory gets its failure set
+    // too (SPEC.md: every exit code writes summary.json where DIR can be written).
+    const std::string message = one_line(e.what()) + " (see 'pivotal --help')";
+    const std::vector<std::string> names = argc > 1 ? output_names(argv[1]) : std::vector<std::string>{};
+    for (int i = 2; i < argc && !names.empty(); ++i) {
+      const std::string_view a = argv[i];
+      std::string dir;
+      if (a == "--out" && i + 1 < argc) dir = argv[i + 1];
+      else if (a.rfind("--out=", 0) == 0) dir = std::string(a.substr(6));
+      if (dir.empty()) continue;
+      OutputSet out(dir, names);
+      commit_failure(&out, argv[1], nlohmann::json::object(), message, kBadInput);
+      break;
+    }
+    std::cerr << "pivotal: error: " << message << "\n";
     return kBadInput;
   }
 
+  const std::string command = app.get_subcommands().empty() ? std::string() : app.get_subcommands().front()->get_name();
+  std::optional<OutputSet> out;
+  if (command != "inspect") out.emplace(out_dir, output_names(command));
+  nlohmann::json inputs = nlohmann::json::object();
+  for (const auto& [k, v] : {std::pair<const char*, const std::string*>{"scenario", command == "run" || command == "plan" || command == "simulate" ? &scenario : &scenario_opt},
+                             {"trace", &trace}, {"reference", &reference}})
+    if (!v->empty()) inputs[k] = *v;
+  install_interrupt_handlers();
+  const auto fail = [&](const std::string& message, int code) {
+    commit_failure(out ? &*out : nullptr, command, inputs, one_line(message), code);
+    std::cerr << "pivotal: error: " << one_line(message) << "\n";
+    return code;
+  };
   try {
-    if (*run) return run_command(scenario, out_dir);
-    if (*plan) return plan_command(scenario, out_dir);
+    if (*run) return run_command(scenario, *out);
+    if (*plan) return plan_command(scenario, *out);
     if (*inspect) return inspect_command(trace, require);
-    if (*simulate) return simulate_command(scenario, out_dir);
-    if (*margins) return margins_command(trace, scenario_opt, out_dir);
-    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, out_dir);
-    if (*validate) return validate_command(trace, reference, scenario_opt, out_dir);
+    if (*simulate) return simulate_command(scenario, *out);
+    if (*margins) return margins_command(trace, scenario_opt, *out);
+    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, *out);
+    if (*validate) return validate_command(trace, reference, scenario_opt, *out);
+  } catch (const OutputError& e) {
+    // Nothing more can be written: the previous set stays as it was.
+    std::cerr << "pivotal: error: cannot write " << one_line((out ? out->shown(e.path()) : e.path()).string()) << ": "
+              << one_line(e.why()) << "\n";
+    return kOutputError;
+  } catch (const Interrupted& e) {
+    return fail(e.what(), interrupt_exit_code());
   } catch (const InputError& e) {
-    std::cerr << "pivotal: error: " << one_line(e.what()) << "\n";
-    return kBadInput;
+    // A read cut short by the signal (a FIFO's blocked read returns) is the interrupt.
+    if (interrupted()) return fail(std::string("interrupted by ") + interrupt_signal_name(), interrupt_exit_code());
+    return fail(e.what(), kBadInput);
   } catch (const std::exception& e) {
-    std::cerr << "pivotal: error: " << one_line(e.what()) << "\n";
-    return kBadInput;
+    if (interrupted()) return fail(std::string("interrupted by ") + interrupt_signal_name(), interrupt_exit_code());
+    return fail(e.what(), kBadInput);
   }
   return kBadInput;
 }

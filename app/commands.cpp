@@ -13,6 +13,7 @@
 #include <map>
 
 #include "pivotal/models/error.h"
+#include "pivotal/models/interrupt.h"
 #include "pivotal/models/io.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
@@ -44,6 +45,18 @@ std::size_t count_passed(const std::vector<Check>& checks) {
   return static_cast<std::size_t>(std::count_if(checks.begin(), checks.end(), [](const Check& c) { return c.passed; }));
 }
 
+// Commits the command's set with its summary.json, which says the exit code and whether a
+// signal cut the work short (SPEC.md).
+void commit(OutputSet& out, nlohmann::json& summary, int code) {
+  summary["exit_code"] = code;
+  summary["interrupted"] = interrupted();
+  out.commit(reports::json_text(summary));
+}
+
+// The exit code of work that ran to its end: a signal that came in meanwhile still ends
+// the command with 130/143 (what was computed is written, marked interrupted).
+int exit_code(bool passed) { return interrupted() ? interrupt_exit_code() : passed ? kOk : kCheckFailed; }
+
 void report_failed_checks(const std::string& command, const std::vector<Check>& checks) {
   for (const auto& c : checks)
     if (!c.passed)
@@ -53,27 +66,27 @@ void report_failed_checks(const std::string& command, const std::vector<Check>& 
 }
 
 // Plans and writes summary.json, plan.csv and report.html into `out`.
-int plan_into(const std::string& command, const std::string& scenario_arg, const std::filesystem::path& out) {
+int plan_into(const std::string& command, const std::string& scenario_arg, OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
-  ensure_output_dir(out);
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);
   nlohmann::json summary = reports::plan_summary(sc, plan, plan_checks, command, 0.0);
-  models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
+  models::write_trace_file(out.file("plan.csv"), models::plan_trace(plan));
   summary["wall_s"] = seconds_since(t0);
   const auto page = reports::plan_page(sc, plan, summary);
-  reports::write_json_file(out / "summary.json", summary);
-  write_file_atomic(out / "report.html", reports::render_html(page));
+  write_file_atomic(out.file("report.html"), reports::render_html(page));
   const bool ok = all_passed(plan_checks);
+  const int code = exit_code(ok);
+  commit(out, summary, code);
   const std::size_t passed = count_passed(plan_checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal %s: %s: CoM displacement (%.4f, %.4f) m, final yaw %.2f deg, %zu/%zu checks passed",
                 command.c_str(), sc.name.c_str(), plan.displacement_m.x(), plan.displacement_m.y(),
                 summary["object"]["final_yaw_deg"].get<double>(), passed, plan_checks.size());
-  std::cerr << line << "; wrote " << (out / "summary.json").string() << ", plan.csv, report.html\n";
+  std::cerr << line << "; wrote " << (out.dir() / "summary.json").string() << ", plan.csv, report.html\n";
   report_failed_checks(command, plan_checks);
-  return ok ? kOk : kCheckFailed;
+  return code;
 }
 
 // Simulates the pivot task with progress on stderr (`who` prefixes the lines), writes
@@ -85,10 +98,10 @@ struct SimulatedRun {
   analysis::SimulateFigures figures;
 };
 
-SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan,
-                           const std::filesystem::path& out) {
+SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan, OutputSet& out) {
   sim::SimulationOptions opt;
   opt.task = sim::SimulationTask::Pivot;
+  opt.stop = [] { return interrupted(); };
   opt.progress = [&who](double sim_s, double wall_s) {
     char line[160];
     std::snprintf(line, sizeof line, "t = %.2f s simulated in %.1f s (%.2fx real time)\n", sim_s, wall_s,
@@ -102,8 +115,11 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
   run.result = sim::simulate(sc, opt);
   for (const std::string& w : run.result.warnings) std::cerr << "pivotal: warning: " << w << "\n";
   // Messages about the trace (a check's first sample, identify's) name the file written.
-  run.result.trace.source = (out / "trace.csv").string();
-  models::write_trace_file(out / "trace.csv", run.result.trace);
+  run.result.trace.source = (out.dir() / "trace.csv").string();
+  if (run.result.stopped)
+    std::cerr << who << ": interrupted by " << interrupt_signal_name() << " at t = " << run.result.sim_s
+              << " s simulated; writing what was computed\n";
+  models::write_trace_file(out.file("trace.csv"), run.result.trace);
   if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
   analysis::SimulationOutcome outcome;
   outcome.fell = run.result.fell;
@@ -146,9 +162,7 @@ std::string describe_validation(const analysis::ValidateSummary& v) {
 
 }  // namespace
 
-int plan_command(const std::string& scenario, const std::string& out_dir) {
-  return plan_into("plan", scenario, out_dir);
-}
+int plan_command(const std::string& scenario, OutputSet& out) { return plan_into("plan", scenario, out); }
 
 namespace {
 
@@ -162,14 +176,12 @@ void append_prefixed(std::vector<Check>& to, const std::string& stage, const std
 
 }  // namespace
 
-int run_command(const std::string& scenario_arg, const std::string& out_dir) {
+int run_command(const std::string& scenario_arg, OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
   models::check_simulation_inputs(sc);
   // The reference is read before anything runs: a bad one is bad input (exit 2).
   const models::Reference ref = models::load_reference(sc.validation_reference);
-  const std::filesystem::path out(out_dir);
-  ensure_output_dir(out);
   const nlohmann::json inputs = {{"scenario", sc.source}, {"reference", ref.source}};
   std::vector<Check> checks;
   std::vector<reports::Stage> stages;
@@ -188,23 +200,27 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     page.view = "run";
     page.data["summary"] = s;
     page.data["pages"] = parts;
-    write_file_atomic(out / "report.html", reports::render_html(page));
-    reports::write_json_file(out / "summary.json", s);
+    write_file_atomic(out.file("report.html"), reports::render_html(page));
+    const int code = interrupted()          ? interrupt_exit_code()
+                     : v.numerical_failure ? kNumericalFailure
+                     : s["passed"].get<bool>() ? kOk
+                                               : kCheckFailed;
+    commit(out, s, code);
     const std::size_t passed = count_passed(checks);
     std::cerr << "pivotal run: " << sc.name << ": " << s["headline"].get<std::string>() << "\n";
     std::cerr << "pivotal run: " << sc.name << ": " << (s["passed"].get<bool>() ? "passed" : "FAILED") << ", " << passed
-              << "/" << checks.size() << " checks passed; wrote " << (out / "summary.json").string()
+              << "/" << checks.size() << " checks passed; wrote " << (out.dir() / "summary.json").string()
               << ", report.html and the stages' files\n";
     for (const reports::Stage* f : v.failed)
       std::cerr << "pivotal run: stage " << f->name << (f->ran ? " failed: " : " did not run: ") << f->why << "\n";
     report_failed_checks("run", checks);
-    return v.numerical_failure ? kNumericalFailure : s["passed"].get<bool>() ? kOk : kCheckFailed;
+    return code;
   };
 
   // 1. Plan.
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);
-  models::write_trace_file(out / "plan.csv", models::plan_trace(plan));
+  models::write_trace_file(out.file("plan.csv"), models::plan_trace(plan));
   nlohmann::json plan_s = reports::plan_summary(sc, plan, plan_checks, "plan", 0.0);
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
@@ -223,7 +239,7 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const analysis::SimulateFigures& f = sim.figures;
-  write_file_atomic(out / "margins.csv", reports::margins_csv(m));
+  write_file_atomic(out.file("margins.csv"), reports::margins_csv(m));
   nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
   parts["simulate"] = reports::simulate_page(sc, plan, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
@@ -248,14 +264,22 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
     stages.push_back(reports::stage_not_run("validate", "the simulation failed numerically: no complete trace to validate"));
     return finish();
   }
+  if (r.stopped) {
+    const std::string why = "interrupted by " + interrupt_signal_name() + " at t = " + std::to_string(r.sim_s) + " s";
+    stages.back().passed = false;
+    stages.back().why = why;
+    stages.push_back(reports::stage_not_run("identify", why + ": no complete log to identify from"));
+    stages.push_back(reports::stage_not_run("validate", why + ": no complete trace to validate"));
+    return finish();
+  }
 
   // 3. Identify the object from the simulated log, against what was simulated.
   try {
     // Default options, as a user would run it: the dynamics are in the model.
     const estimation::IdentifyOptions id_opt;
     const estimation::IdentifySummary id = estimation::identify_object(r.trace, sc, id_opt);
-    nlohmann::json id_s = reports::identify_summary(sc, id, id_opt, {{"log", (out / "trace.csv").string()}}, 0.0);
-    write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(id));
+    nlohmann::json id_s = reports::identify_summary(sc, id, id_opt, {{"log", (out.dir() / "trace.csv").string()}}, 0.0);
+    write_file_atomic(out.file("residuals.csv"), reports::identify_residuals_csv(id));
     parts["identify"] = reports::identify_page(sc, id, id_s).data;
     summary["identify"] = id_s;
     std::vector<Check> id_checks = id.checks;
@@ -278,8 +302,8 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   // scenario names another).
   {
     const analysis::ValidateSummary v = validate_trace(r.trace, sc, ref);
-    nlohmann::json v_s = reports::validate_summary(sc, ref, v, {{"trace", (out / "trace.csv").string()}, {"reference", ref.source}}, 0.0);
-    write_file_atomic(out / "validate.csv", reports::validate_csv(v));
+    nlohmann::json v_s = reports::validate_summary(sc, ref, v, {{"trace", (out.dir() / "trace.csv").string()}, {"reference", ref.source}}, 0.0);
+    write_file_atomic(out.file("validate.csv"), reports::validate_csv(v));
     parts["validate"] = reports::validate_page(sc, v, v_s).data;
     summary["validate"] = v_s;
     append_prefixed(checks, "validate", v.checks);
@@ -289,27 +313,31 @@ int run_command(const std::string& scenario_arg, const std::string& out_dir) {
   return finish();
 }
 
-int simulate_command(const std::string& scenario_arg, const std::string& out_dir) {
+int simulate_command(const std::string& scenario_arg, OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg);
   models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);
   if (!all_passed(plan_checks)) {
+    // Nothing simulated: the summary holds the plan's checks, which say why.
+    nlohmann::json summary = reports::summary_base("simulate", sc.name, {{"scenario", sc.source}}, plan_checks, seconds_since(t0));
+    summary["simulated"] = false;
+    commit(out, summary, exit_code(false));
     report_failed_checks("simulate", plan_checks);
-    std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated\n";
-    return kCheckFailed;
+    std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated; wrote "
+              << (out.dir() / "summary.json").string() << "\n";
+    return exit_code(false);
   }
-  const std::filesystem::path out(out_dir);
-  ensure_output_dir(out);
   const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const analysis::SimulateFigures& f = sim.figures;
   nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::simulate_page(sc, plan, r, m, f, summary)));
-  reports::write_json_file(out / "summary.json", summary);
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::simulate_page(sc, plan, r, m, f, summary)));
+  const int code = interrupted() ? interrupt_exit_code() : r.failed ? kNumericalFailure : exit_code(all_passed(f.checks));
+  commit(out, summary, code);
   const std::size_t passed = count_passed(f.checks);
   char line[320];
   std::snprintf(line, sizeof line,
@@ -317,37 +345,36 @@ int simulate_command(const std::string& scenario_arg, const std::string& out_dir
                 "robot %s; %zu/%zu checks passed",
                 sc.name.c_str(), r.sim_s, r.wall_s > 0 ? r.sim_s / r.wall_s : 0.0, f.displacement_m.x(), f.displacement_m.y(),
                 f.planned_displacement_m.x(), f.planned_displacement_m.y(), r.fell ? "FELL" : "stayed up", passed, f.checks.size());
-  std::cerr << line << "; wrote " << (out / "summary.json").string() << ", trace.csv, report.html\n";
-  if (r.failed) {
+  std::cerr << line << "; wrote " << (out.dir() / "summary.json").string() << ", trace.csv, report.html\n";
+  if (r.failed)
     std::cerr << "pivotal simulate: numerical failure at t = " << r.failure_t_s << " s: " << r.failure
               << " (the trace holds everything up to then)\n";
-    return kNumericalFailure;
-  }
-  report_failed_checks("simulate", f.checks);
-  return all_passed(f.checks) ? kOk : kCheckFailed;
+  else
+    report_failed_checks("simulate", f.checks);
+  return code;
 }
 
-int margins_command(const std::string& trace_path, const std::string& scenario_arg, const std::string& out_dir) {
+int margins_command(const std::string& trace_path, const std::string& scenario_arg, OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions opt;
   opt.required = analysis::margins_required_columns();
   const models::Trace tr = models::read_trace_file(trace_path, opt);
+  throw_if_interrupted("while reading the trace");
   const analysis::MarginsSummary m = analysis::compute_margins(tr, sc);
-  const std::filesystem::path out(out_dir);
-  ensure_output_dir(out);
   nlohmann::json summary = reports::margins_summary(sc, m, {{"trace", trace_path}, {"scenario", sc.source}}, 0.0);
-  write_file_atomic(out / "margins.csv", reports::margins_csv(m));
+  write_file_atomic(out.file("margins.csv"), reports::margins_csv(m));
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::margins_page(sc, m, summary, &tr)));
-  reports::write_json_file(out / "summary.json", summary);
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::margins_page(sc, m, summary, &tr)));
+  const int code = exit_code(all_passed(m.checks));
+  commit(out, summary, code);
   const std::size_t passed = count_passed(m.checks);
   char line[256];
   std::snprintf(line, sizeof line, "pivotal margins: %zu samples, minimum margin %.4f m at t = %.3f s, %zu outside, %zu/%zu checks passed",
                 m.samples, m.margin.value, m.margin.t_s, m.samples_outside, passed, m.checks.size());
-  std::cerr << line << "; wrote " << (out / "summary.json").string() << ", margins.csv, report.html\n";
+  std::cerr << line << "; wrote " << (out.dir() / "summary.json").string() << ", margins.csv, report.html\n";
   report_failed_checks("margins", m.checks);
-  return all_passed(m.checks) ? kOk : kCheckFailed;
+  return code;
 }
 
 namespace {
@@ -372,7 +399,7 @@ estimation::MassPrior parse_mass_prior(const std::string& text) {
 }  // namespace
 
 int identify_command(const std::string& log_path, const std::string& scenario_arg, const std::string& mass_prior,
-                     bool hand_bias, double max_angular_acceleration_radps2, bool dynamics, const std::string& out_dir) {
+                     bool hand_bias, double max_angular_acceleration_radps2, bool dynamics, OutputSet& out) {
   const auto t0 = Clock::now();
   estimation::IdentifyOptions opt;
   opt.max_angular_acceleration_radps2 = max_angular_acceleration_radps2;
@@ -385,26 +412,25 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   models::TraceReadOptions ropt;
   ropt.required = estimation::identify_required_columns();
   const models::Trace log = models::read_trace_file(log_path, ropt);
+  throw_if_interrupted("while reading the log");
   estimation::IdentifySummary r;
-  const std::filesystem::path out(out_dir);
   try {
     r = estimation::identify_object(log, sc, opt);
   } catch (const estimation::NumericalError& e) {
-    ensure_output_dir(out);
     nlohmann::json s = reports::summary_base("identify", sc.name, {{"log", log_path}, {"scenario", sc.source}}, {},
                                              seconds_since(t0));
     s["passed"] = false;
     s["numerical_failure"] = e.what();
-    reports::write_json_file(out / "summary.json", s);
+    commit(out, s, kNumericalFailure);
     std::cerr << "pivotal identify: numerical failure: " << e.what() << "\n";
     return kNumericalFailure;
   }
-  ensure_output_dir(out);
   nlohmann::json summary = reports::identify_summary(sc, r, opt, {{"log", log_path}, {"scenario", sc.source}}, 0.0);
-  write_file_atomic(out / "residuals.csv", reports::identify_residuals_csv(r));
+  write_file_atomic(out.file("residuals.csv"), reports::identify_residuals_csv(r));
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::identify_page(sc, r, summary)));
-  reports::write_json_file(out / "summary.json", summary);
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::identify_page(sc, r, summary)));
+  const int code = exit_code(all_passed(r.checks));
+  commit(out, summary, code);
   std::ostringstream line;
   line << "pivotal identify: " << r.samples_used << " of " << r.samples_total << " samples used, mass ";
   if (r.robust.mass.value) line << *r.robust.mass.value << " +- " << r.robust.mass.std << " kg";
@@ -413,33 +439,33 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   for (std::size_t k = 0; k < 3; ++k)
     line << (k ? ", " : "(") << (r.robust.com.value[k] ? std::to_string(*r.robust.com.value[k]) : std::string("null"));
   line << ") m";
-  std::cerr << line.str() << "; wrote " << (out / "summary.json").string() << ", residuals.csv, report.html\n";
+  std::cerr << line.str() << "; wrote " << (out.dir() / "summary.json").string() << ", residuals.csv, report.html\n";
   report_failed_checks("identify", r.checks);
-  return all_passed(r.checks) ? kOk : kCheckFailed;
+  return code;
 }
 
 int validate_command(const std::string& trace_path, const std::string& reference_arg, const std::string& scenario_arg,
-                     const std::string& out_dir) {
+                     OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   const models::Reference ref = models::load_reference(reference_arg);
   const models::Trace trace = models::read_trace_file(trace_path);
+  throw_if_interrupted("while reading the trace");
   const analysis::ValidateSummary v = validate_trace(trace, sc, ref);
-  const std::filesystem::path out(out_dir);
-  ensure_output_dir(out);
   nlohmann::json summary = reports::validate_summary(
       sc, ref, v, {{"trace", trace_path}, {"reference", reference_arg}, {"scenario", sc.source}}, 0.0);
-  write_file_atomic(out / "validate.csv", reports::validate_csv(v));
+  write_file_atomic(out.file("validate.csv"), reports::validate_csv(v));
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out / "report.html", reports::render_html(reports::validate_page(sc, v, summary)));
-  reports::write_json_file(out / "summary.json", summary);
-  std::cerr << "pivotal validate: " << describe_validation(v) << "; wrote " << (out / "summary.json").string()
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::validate_page(sc, v, summary)));
+  const int code = exit_code(all_passed(v.checks));
+  commit(out, summary, code);
+  std::cerr << "pivotal validate: " << describe_validation(v) << "; wrote " << (out.dir() / "summary.json").string()
             << ", validate.csv, report.html\n";
   if (!v.only_in_trace.empty() || !v.only_in_reference.empty())
     std::cerr << "pivotal validate: " << v.only_in_trace.size() << " signal(s) only in the trace, " << v.only_in_reference.size()
               << " only in the reference (listed in summary.json comparison)\n";
   report_failed_checks("validate", v.checks);
-  return all_passed(v.checks) ? kOk : kCheckFailed;
+  return code;
 }
 
 int inspect_command(const std::string& trace_path, const std::vector<std::string>& require) {

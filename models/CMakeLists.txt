@@ -4,6 +4,8 @@ pivotal_library(models SOURCES
   src/error.cpp
   src/memory.cpp
   src/io.cpp
+  src/output_set.cpp
+  src/interrupt.cpp
   src/scenario.cpp
   src/trace.cpp
   src/planner.cpp

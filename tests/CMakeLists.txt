@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 add_library(pivotal_test_support STATIC support.cpp synthetic.cpp degrade.cpp)
-target_link_libraries(pivotal_test_support PUBLIC pivotal::models)
+target_link_libraries(pivotal_test_support PUBLIC pivotal::models PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(pivotal_test_support PRIVATE
   PIVOTAL_EXE="$<TARGET_FILE:pivotal>"
   PIVOTAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -67,6 +67,7 @@ target_include_directories(sim_equations_test SYSTEM PRIVATE ${Simbody_INCLUDE_D
 set_target_properties(sim_equations_test PROPERTIES CXX_STANDARD 17)
 target_compile_options(sim_equations_test PRIVATE -UNDEBUG -Wno-array-bounds)
 pivotal_test(cli_test CLI pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(output_set_test CLI pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test CLI pivotal::models)
 pivotal_test(validate_test UNIT pivotal::analysis)
 

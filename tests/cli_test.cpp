@@ -228,8 +228,12 @@ TEST_P(BadInputs, ExitTwoWithOneLineNamingFileAndLine) {
   const std::string prefix = "pivotal: error: " + path.string() + ":" + std::to_string(c.line) + ":";
   EXPECT_EQ(lines[0].rfind(prefix, 0), 0u) << lines[0] << "\nexpected to start with " << prefix;
   EXPECT_NE(lines[0].find("expected"), std::string::npos) << lines[0];
-  // Nothing is written for bad input.
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+  // Bad input: the set is summary.json alone, saying what was wrong (SPEC.md); inspect
+  // writes nothing.
+  if (std::find(c.args.begin(), c.args.end(), "OUT") != c.args.end())
+    EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
+  else
+    EXPECT_FALSE(std::filesystem::exists(d.path() / "o"));
 }
 
 const std::string kPose = "t,obj_x,obj_y,obj_z,obj_qw,obj_qx,obj_qy,obj_qz\n0,0,0,0,1,0,0,0\n";
@@ -528,7 +532,7 @@ TEST(CliSimulate, AnOversizedRobotDescriptionIsRefusedNotACrash) {
   ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
   EXPECT_NE(r.err.find("chain.urdf"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("has 9000 links (expected at most 1000"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
   // Just within the limit, a deep chain is walked to the end (and refused for what it
   // lacks, the frames a humanoid needs), not overflowed.
   d.write("chain.urdf", urdf_chain(1000));
@@ -539,7 +543,7 @@ TEST(CliSimulate, AnOversizedRobotDescriptionIsRefusedNotACrash) {
 
 // Issue 14, failures 2-3: numbers that size the work (a settle of 1e9 s ran for years, a
 // period of 1e-300 s overflowed the planner into a 0 s run with exit 0, 1000 cycles ran
-// out of memory): exit 2 at load, one line naming the file, line and key; nothing written.
+// out of memory): exit 2 at load, one line naming the file, line and key; summary.json alone.
 TEST(CliSimulate, WorkSizingNumbersAreBoundedAtLoad) {
   testing::ScratchDir d;
   for (const auto& [yaml, says] : std::vector<std::pair<std::string, std::string>>{
@@ -552,7 +556,7 @@ TEST(CliSimulate, WorkSizingNumbersAreBoundedAtLoad) {
     EXPECT_EQ(r.exit_code, 2) << yaml << r.err;
     ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
     EXPECT_NE(r.err.find(sc.string() + says), std::string::npos) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(d.path() / "o")) << yaml;
+    EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "") << yaml;
   }
 }
 
@@ -565,7 +569,9 @@ TEST(Cli, ErrorsStayOnOneLineAndAnUnknownCommandIsNamed) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
   EXPECT_NE(r.err.find(sc.string() + ":2:1: 'a\\nb': unknown key"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "o"));
+  // summary.json's "error" is stderr's line, the newline escaped alike.
+  const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
+  EXPECT_NE(s["error"].get<std::string>().find("'a\\nb': unknown key"), std::string::npos) << s.dump();
   const auto u = testing::run_pivotal({"frobnicate"});
   EXPECT_EQ(u.exit_code, 2) << u.err;
   ASSERT_EQ(u.err_lines().size(), 1u) << u.err;
@@ -582,7 +588,7 @@ TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("s.yaml:3"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("expected cvode, cpodes, rk-merson, semi-explicit-euler2, rk3 or dopri5"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
 }
 
 }  // namespace
@@ -631,7 +637,7 @@ TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
   const auto rb = testing::run_pivotal({"simulate", bad.string(), "--out", (d.path() / "b").string()});
   EXPECT_EQ(rb.exit_code, 2);
   EXPECT_NE(rb.err.find("bad.yaml:4"), std::string::npos) << rb.err;
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "b" / "summary.json"));
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "b", 2, rb.err), "");
 }
 
 // A numerical failure (SPEC: exit 3) leaves what was computed up to then: here the

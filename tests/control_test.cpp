@@ -222,6 +222,29 @@ TEST(PivotTask, RunsThroughSequenceAndHold) {
   EXPECT_EQ(plant.log.back().phase, static_cast<double>(Phase::Hold));
 }
 
+// An interrupt (ClosedLoopOptions::stop, SIGINT in the program) ends the loop at the tick
+// it is asked at: that tick recorded, no further one, not a failure.
+TEST(PivotTask, AStopRequestEndsTheLoopAtThatTick) {
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Plan plan = models::plan_pivot(sc);
+  PivotTaskOptions o;
+  PalmDepthKinematics kin(plan);
+  PivotTask task(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, o);
+  SpringFacePlant plant(1e4, plan);
+  ClosedLoopOptions lo;
+  lo.period_s = o.period_s;
+  lo.end_s = task.end_s();
+  constexpr long kStopAfter = 7;
+  long asked = 0;
+  lo.stop = [&] { return ++asked == kStopAfter; };
+  const ClosedLoopResult r = run_closed_loop(plant, task, lo);
+  EXPECT_FALSE(r.failed);
+  EXPECT_TRUE(r.stopped);
+  EXPECT_EQ(r.ticks, kStopAfter);
+  EXPECT_EQ(plant.log.size(), static_cast<std::size_t>(kStopAfter + 1));  // t = 0 and each tick
+  EXPECT_NEAR(plant.log.back().t_s, kStopAfter * o.period_s, 1e-12);
+}
+
 TEST(PivotTask, RefusesInvalidOptions) {
   const models::Plan plan = models::plan_pivot(models::paper_scenario());
   PalmDepthKinematics kin(plan);

@@ -475,7 +475,7 @@ TEST_P(IdentifyBadInput, ExitTwoOneLine) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
   EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(

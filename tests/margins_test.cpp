@@ -379,7 +379,7 @@ TEST_P(MarginsBadInput, ExitCodeAndOneLine) {
   if (c.exit_code == 2) {
     ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
     EXPECT_EQ(r.err.rfind("pivotal: error: " + log.string() + ":" + std::to_string(c.line) + ":", 0), 0u) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(d.path() / "o" / "summary.json"));
+    EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
   } else {
     EXPECT_TRUE(std::filesystem::exists(d.path() / "o" / "summary.json"));
   }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <nlohmann/json.hpp>
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +67,30 @@ std::vector<std::string> RunResult::err_lines() const {
     if (!l.empty()) lines.push_back(l);
   return lines;
 }
+
+std::string failed_set_problem(const std::filesystem::path& dir, int exit_code, const std::string& err) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    names.push_back(it->path().filename().string());
+  if (ec) return dir.string() + ": " + ec.message();
+  if (names != std::vector<std::string>{"summary.json"}) {
+    std::string all;
+    for (const auto& n : names) all += " " + n;
+    return dir.string() + " holds" + (all.empty() ? " nothing" : all) + " (expected summary.json alone)";
+  }
+  const auto s = nlohmann::json::parse(read_file(dir / "summary.json"), nullptr, false);
+  if (s.is_discarded()) return "summary.json is not JSON";
+  if (s.value("passed", true) != false) return "summary.json: passed is not false";
+  if (s.value("exit_code", -1) != exit_code) return "summary.json: exit_code " + s["exit_code"].dump();
+  const std::string prefix = "pivotal: error: ";
+  std::string line = err.substr(0, err.find('\n'));
+  if (line.rfind(prefix, 0) == 0) line = line.substr(prefix.size());
+  if (s.value("error", std::string()) != line) return "summary.json: error " + s["error"].dump() + ", stderr " + line;
+  return {};
+}
+
+std::string pivotal_executable() { return PIVOTAL_EXE; }
 
 RunResult run_pivotal(const std::vector<std::string>& args) {
   ScratchDir io;

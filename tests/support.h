@@ -30,10 +30,17 @@ struct RunResult {
   std::vector<std::string> err_lines() const;
 };
 
+/// The built `pivotal`.
+std::string pivotal_executable();
 /// Runs the built `pivotal` with these arguments (each passed as one word).
 RunResult run_pivotal(const std::vector<std::string>& args);
 
 std::string read_file(const std::filesystem::path& p);
+
+/// What is wrong with the output directory of a command that failed with `exit_code`
+/// and printed `err` (SPEC.md: summary.json alone, "passed": false, "exit_code", and
+/// "error", the message of stderr's one line); empty when nothing is.
+std::string failed_set_problem(const std::filesystem::path& dir, int exit_code, const std::string& err);
 
 /// A GoogleTest parameter name from a label: letters and digits kept, the rest '_'.
 std::string test_name(const std::string& label);

@@ -24,6 +24,10 @@ ClosedLoopResult run_closed_loop(Plant& plant, Controller& controller, const Clo
       plant.advance_to(t_next);
       plant.record(controller.signals());
       if (o.after_record) o.after_record(plant.time_s());
+      if (o.stop && k < periods && o.stop()) {
+        r.stopped = true;
+        break;
+      }
     }
   } catch (const PlantFailure& e) {
     r.failed = true;

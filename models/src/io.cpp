@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "pivotal/models/error.h"
+#include "pivotal/models/output_set.h"
 
 namespace pivotal {
 
@@ -33,20 +34,23 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   const auto tmp = path.parent_path() / tmp_name;
   {
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    if (!f) throw OutputError(path, std::strerror(errno));
     const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
     const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
     const bool closed = std::fclose(f) == 0;
     if (!ok || !flushed || !closed) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+      const std::string why = std::strerror(errno);
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw OutputError(path, why);
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+    std::error_code rm;
+    std::filesystem::remove(tmp, rm);
+    throw OutputError(path, ec.message());
   }
 }
 

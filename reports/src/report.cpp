@@ -151,8 +151,10 @@ std::string render_html(const Page& page) {
   return html;
 }
 
-void write_json_file(const std::filesystem::path& path, const nlohmann::json& j) {
-  write_file_atomic(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
+
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& j) { write_file_atomic(path, json_text(j)); }
 
 }  // namespace pivotal::reports

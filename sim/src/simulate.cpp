@@ -449,7 +449,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
       last_progress = wall;
     }
   };
+  lo.stop = opt.stop;
   const control::ClosedLoopResult loop = control::run_closed_loop(plant, controller, lo);
+  res.stopped = loop.stopped;
   if (loop.failed) {
     res.failed = true;
     res.failure = loop.failure;

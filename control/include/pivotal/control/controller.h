@@ -51,6 +51,7 @@ struct ClosedLoopOptions {
   double period_s = 0.005;
   double end_s = 1.0;
   std::function<void(double t_s)> after_record;  // called after each recorded sample
+  std::function<bool()> stop;  // asked after each recorded sample: true ends the loop there (an interrupt)
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -59,6 +60,7 @@ struct ClosedLoopResult {
   bool failed = false;  // the plant gave up; what was recorded up to then stands
   std::string failure;
   double failure_t_s = 0.0;
+  bool stopped = false;  // options.stop asked to end before options.end_s
   long ticks = 0;
 };
 

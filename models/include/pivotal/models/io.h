@@ -12,8 +12,8 @@ namespace pivotal {
 /// Reads a whole file; a missing or unreadable file is an InputError naming it.
 std::string read_text_file(const std::filesystem::path& path);
 
-/// Writes `content` to `path` atomically. Throws std::runtime_error on I/O failure
-/// (the temporary is removed; the target is untouched).
+/// Writes `content` to `path` atomically. Throws OutputError (output_set.h) naming `path`
+/// on I/O failure (the temporary is removed; the target is untouched).
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
 /// Creates `dir` (and parents) if missing; an InputError if it cannot be a directory.

@@ -51,5 +51,7 @@ std::vector<std::size_t> plot_rows(std::size_t n, std::size_t max_samples, const
 
 /// JSON text with a trailing newline, written atomically.
 void write_json_file(const std::filesystem::path& path, const nlohmann::json& j);
+/// The text write_json_file writes.
+std::string json_text(const nlohmann::json& j);
 
 }  // namespace pivotal::reports

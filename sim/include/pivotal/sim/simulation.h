@@ -74,6 +74,7 @@ struct SimulationOptions {
   double accuracy = 0.0;       // 0: the scenario's simulation.accuracy
   double duration_s = 0.0;     // Stand tasks: how long; Pivot: 0 means the whole sequence
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second
+  std::function<bool()> stop;  // asked at each control tick: true ends the simulation there (SIGINT)
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -84,6 +85,7 @@ struct SimulationResult {
   std::string fell_reason;
   double fell_t_s = 0.0;
   bool failed = false;         // the integrator gave up: the trace holds what was computed
+  bool stopped = false;        // SimulationOptions::stop ended it early: the trace holds what was computed
   std::string failure;
   double failure_t_s = 0.0;
   double sim_s = 0.0, wall_s = 0.0;
