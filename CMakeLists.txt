@@ -11,6 +11,14 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(PIVOTAL_BUILD_TESTS "Build the test suite" ON)
 option(PIVOTAL_BUILD_BENCH "Build the benchmarks" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target (the "sanitize" preset,
+# CMakePresets.json; CI runs the whole suite with it): any report fails the test it
+# comes from (-fno-sanitize-recover).
+option(PIVOTAL_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(PIVOTAL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -22,6 +30,20 @@ find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+
+# The fuzzing configuration (scripts/fuzz.sh, clang only): pivotal::models and the
+# libFuzzer harnesses of fuzz/, every object with ASan, UBSan and libFuzzer's coverage.
+option(PIVOTAL_FUZZ "Build only pivotal::models and the libFuzzer harnesses (clang)" OFF)
+if(PIVOTAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PIVOTAL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(models)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(models)
 add_subdirectory(analysis)

@@ -16,7 +16,7 @@ pivotal_library(models SOURCES
   src/reference.cpp)
 target_link_libraries(pivotal_models PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
 find_package(urdfdom CONFIG REQUIRED)  # no version file: a version request fails (DEPENDENCIES.md)
-target_link_libraries(pivotal_models PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(pivotal_models PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
 pivotal_embed(pivotal_models pivotal_hrp2_urdf ${CMAKE_CURRENT_SOURCE_DIR}/robots/hrp2_like.urdf)
 pivotal_embed(pivotal_models pivotal_hrp2_profile ${CMAKE_CURRENT_SOURCE_DIR}/robots/hrp2_like.profile.yaml)
 install(FILES robots/hrp2_like.urdf robots/hrp2_like.profile.yaml robots/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/pivotal/robots)

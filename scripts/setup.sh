@@ -6,9 +6,10 @@ set -euo pipefail
 packages=(
   cmake g++ make
   libeigen3-dev libsimbody-dev libsundials-dev libceres-dev libcgal-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liburdfdom-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev liburdfdom-dev libconsole-bridge-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium  # tests/browser opens the reports in it, headless (its fonts come with it)
+  clang-14 libclang-rt-14-dev  # fuzz/: libFuzzer and its sanitizer runtimes (scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <Eigen/Geometry>
 
+#include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 #include "support.h"
 
@@ -579,6 +580,45 @@ TEST(Cli, ErrorsStayOnOneLineAndAnUnknownCommandIsNamed) {
                        "validate or inspect"),
             std::string::npos)
       << u.err;
+}
+
+// Issue 14, failure 4: impossible scenes. The object inside the robot (x_m 0: it simulated
+// with every check passed) is refused at the line that places it, naming the link it
+// overlaps; a URDF that urdfdom reads only in part (a NaN mass: urdfdom printed "Error:"
+// and dropped the WAIST's 15.3 kg inertial) is refused with urdfdom's reason on our one
+// line, and nothing of urdfdom's reaches stderr.
+TEST(CliSimulate, ImpossibleScenesAreRefused) {
+  testing::ScratchDir d;
+  const auto inside = d.write("inside.yaml", "version: 1\nobject:\n  pose: {x_m: 0.0}\n");
+  const auto r = testing::run_pivotal({"simulate", inside.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  ASSERT_EQ(r.err_lines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find(inside.string() + ":3: 'object.pose': the object at (0, 0) m overlaps the robot's link 'WAIST'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "");
+  // In front of the robot, clear of it: accepted (the plan runs; not simulated here).
+  EXPECT_NO_THROW(models::check_simulation_inputs(models::parse_scenario("version: 1\nobject:\n  pose: {x_m: 0.45}\n", "ok.yaml")));
+
+  std::string urdf = testing::read_file(testing::source_path("models/robots/hrp2_like.urdf"));
+  const auto waist = urdf.find("<link name=\"WAIST\"");
+  const auto mass = urdf.find("<mass value=\"", waist);
+  ASSERT_NE(mass, std::string::npos);
+  urdf.replace(mass, urdf.find('"', mass + 13) - mass, "<mass value=\"nan");
+  const int line = 1 + static_cast<int>(std::count(urdf.begin(), urdf.begin() + static_cast<std::ptrdiff_t>(mass), '\n'));
+  const auto path = d.write("nanmass.urdf", urdf);
+  const auto sc = d.write("nan.yaml", "version: 1\nrobot: {model: nanmass.urdf}\n");
+  for (const std::string command : {"simulate", "margins"}) {
+    std::vector<std::string> args = {command};
+    if (command == "margins") args.insert(args.end(), {testing::source_path("tests/data/paper_reference_trace.csv"), "--scenario"});
+    args.insert(args.end(), {sc.string(), "--out", (d.path() / command).string()});
+    const auto u = testing::run_pivotal(args);
+    EXPECT_EQ(u.exit_code, 2) << u.err;
+    ASSERT_EQ(u.err_lines().size(), 1u) << u.err;
+    EXPECT_EQ(u.err_lines()[0], "pivotal: error: " + path.string() + ":" + std::to_string(line) +
+                                    ": urdfdom: Inertial: mass [nan] is not a float (it would drop that part and go on; "
+                                    "expected a description it reads whole)");
+  }
 }
 
 TEST(CliSimulate, UnknownIntegratorIsBadInputNamingTheLine) {

@@ -395,6 +395,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a unit quaternion"},
         CliCase{"incomplete_pose", without_column(trace_text(), "obj_qz"), 2, 1, "object pose columns are incomplete"},
         CliCase{"contact_flag", with_row_changed(trace_text(), 9, "lf_contact", "2"), 2, 9, "expected 0 or 1"},
+        // Issue 14, failure 3: feet at 1e308 m gave an infinite margin that passed.
+        CliCase{"feet_far_away", with_row_changed(trace_text(), 12, "lf_x", "1e308"), 2, 12,
+                "column 'lf_x': expected a position within 10000 m of the origin"},
         CliCase{"no_support", with_row_changed(with_row_changed(trace_text(), 500, "lf_contact", "0"), 500, "rf_contact", "0"),
                 1, 0, "check failed: support: a sole in contact at every sample: 1 samples (limit <= 0 samples; samples at which neither sole is in contact; first at t = 2.49 s"}),
     [](const ::testing::TestParamInfo<CliCase>& i) { return std::string(i.param.label); });

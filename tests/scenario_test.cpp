@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 
 #include "pivotal/models/error.h"
+#include "pivotal/models/planner.h"
+#include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
 #include "support.h"
 
@@ -153,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a positive depth, width and height"},
         BadCase{"negative size", "version: 1\nobject:\n  size_m: [0.2, -0.35, 1.2]\n", 3, "expected a positive"},
         BadCase{"non-positive object mass", "version: 1\nobject:\n  mass_kg: 0\n", 3,
-                "expected a positive mass in kilograms, found 0"},
+                "'object.mass_kg': expected 0.01 to 1000 kg (an object a humanoid pivots), found 0"},
         BadCase{"negative robot mass", "version: 1\nrobot:\n  mass_kg: -58\n", 3, "expected a positive mass"},
         BadCase{"not finite", "version: 1\nobject:\n  mass_kg: .nan\n", 3, "expected a finite number"},
         BadCase{"infinite", "version: 1\nfloor: {friction: .inf}\n", 2, "expected a finite number"},
@@ -208,8 +212,91 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"settle for years", "version: 1\nsimulation: {settle_s: 1.0e+9}\n", 2,
                 "expected at most 60 s of settling, found 1e+09"},
         BadCase{"sequence too long", "version: 1\npivot: {cycles: 1000}\n", 2,
-                "the sequence lasts 10000 s (the cycles times the steps' durations; expected at most 600 s)"}),
+                "the sequence lasts 10000 s (the cycles times the steps' durations; expected at most 600 s)"},
+        // Issue 14, failure 3: absurd but finite numbers, refused with the range they
+        // must be in and why (they were accepted and gave nonsense).
+        BadCase{"size absurdly small", "version: 1\nobject: {size_m: [1.0e-300, 0.35, 1.2]}\n", 2,
+                "expected each side 0.01 to 5 m (an object a humanoid pivots), found [1e-300, 0.35, 1.2]"},
+        BadCase{"size absurdly large", "version: 1\nobject: {size_m: [0.2, 1.0e+300, 1.2]}\n", 2,
+                "expected each side 0.01 to 5 m"},
+        BadCase{"mass denormal", "version: 1\nobject: {mass_kg: 1.0e-320}\n", 2,
+                "'object.mass_kg': expected 0.01 to 1000 kg (an object a humanoid pivots), found 9.99989e-321"},
+        BadCase{"object far away", "version: 1\nobject: {pose: {x_m: 1.0e+308}}\n", 2,
+                "'object.pose.x_m': expected -100 to 100 m (the scene's extent), found 1e+308"},
+        BadCase{"floor friction absurd", "version: 1\nfloor: {friction: 1.0e+9}\n", 2,
+                "'floor.friction': expected 0 to 3  (a friction coefficient), found 1e+09"},
+        BadCase{"grip force absurd", "version: 1\ngrasp: {impedance: {force_N: 1.0e+7}}\n", 2,
+                "'grasp.impedance.force_N': expected at most 2000 N (a humanoid's grip), found 1e+07"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return testing::test_name(i.param.label); });
+
+// An axis's length is free: one whose squared norm overflows ([3e200, -1e200, 0]
+// normalised to zero) is the direction it names.
+TEST(Scenario, AnAxisOfHugeComponentsIsItsDirection) {
+  const Scenario s = parse_scenario(
+      "version: 1\npivot:\n  steps:\n    - {type: incline, vertex: near-right, axis: [3.0e+200, -1.0e+200, 0], "
+      "angle_deg: 5, duration_s: 1}\n",
+      "a.yaml");
+  const Plan plan = plan_pivot(s);
+  ASSERT_FALSE(plan.steps.empty());
+  const Eigen::Vector3d expected = Eigen::Vector3d(3, -1, 0).normalized();
+  EXPECT_NEAR((plan.steps.front().axis_W - expected).norm(), 0.0, kExact);
+}
+
+// Issue 14: a check whose value is not finite is no verdict, whichever its relation.
+TEST(Check, AnInfiniteOrUndefinedValueFails) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto rel : {Check::Relation::AtLeast, Check::Relation::AtMost})
+    for (const double v : {inf, -inf, nan}) EXPECT_FALSE(make_check("c", v, rel, 0.0, "m").passed) << v;
+  EXPECT_TRUE(make_check("c", 1.0, Check::Relation::AtLeast, 0.0, "m").passed);
+}
+
+// The separating-axis test against a second algorithm: points sampled in one box, tested
+// for lying in the other. Where a sample lies in both, the boxes overlap; where the test
+// says they are apart, no sample may lie in both.
+TEST(OrientedBoxes, OverlapAgreesWithSampledPoints) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto random_box = [&] {
+    OrientedBox b;
+    b.centre_W = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.6;
+    b.R_WB = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    b.half_m = Eigen::Vector3d(0.05 + 0.3 * std::abs(u(rng)), 0.05 + 0.3 * std::abs(u(rng)), 0.05 + 0.3 * std::abs(u(rng)));
+    return b;
+  };
+  const auto inside = [](const OrientedBox& b, const Eigen::Vector3d& p) {
+    return ((b.R_WB.transpose() * (p - b.centre_W)).cwiseAbs() - b.half_m).maxCoeff() < 0.0;
+  };
+  int overlapping = 0, apart = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const OrientedBox a = random_box(), b = random_box();
+    bool shared = false;
+    for (int k = 0; k < 4000 && !shared; ++k) {
+      const Eigen::Vector3d p = a.centre_W + a.R_WB * Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(a.half_m);
+      shared = inside(b, p);
+    }
+    const bool sat = boxes_overlap(a, b);
+    EXPECT_EQ(sat, boxes_overlap(b, a)) << trial;  // symmetric
+    if (shared) {
+      EXPECT_TRUE(sat) << trial;
+    }
+    (sat ? overlapping : apart)++;
+  }
+  // Both outcomes are exercised.
+  EXPECT_GT(overlapping, 50);
+  EXPECT_GT(apart, 50);
+  // Edge against edge: two unit cubes, one turned 45 degrees about z, the other about y,
+  // their centres d apart along x. Only an edge pair separates them (c1's z edge x c2's y
+  // edge = x, on which each reaches sqrt(2)/2): apart for d > sqrt(2), while every face
+  // axis still overlaps (on c1's diagonal face normal: 0.5 + 0.854 > 0.707 d for d < 1.9).
+  OrientedBox c1, c2;
+  c1.half_m = c2.half_m = Eigen::Vector3d::Constant(0.5);
+  c1.R_WB = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  c2.R_WB = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  c2.centre_W = Eigen::Vector3d(1.45, 0, 0);
+  EXPECT_FALSE(boxes_overlap(c1, c2));
+  c2.centre_W = Eigen::Vector3d(1.38, 0, 0);
+  EXPECT_TRUE(boxes_overlap(c1, c2));
+}
 
 TEST(Scenario, MissingFileIsInputError) {
   try {

@@ -231,6 +231,7 @@ std::vector<std::string> margins_required_columns() {
 
 MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& sc, const MarginsOptions& opt) {
   if (const std::string why = opt.validate(); !why.empty()) throw InputError("margins options", 0, 0, why);
+  models::check_positions(tr, models::position_columns());
   MarginsSummary out;
   out.has_pose = models::has_column_group(tr, models::kObjectPoseColumns, "object pose");
   out.has_floor_force = models::has_column_group(tr, models::kFloorForceColumns, "floor force");

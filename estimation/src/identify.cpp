@@ -66,7 +66,12 @@ void init_logging() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("pivotal");
-    FLAGS_minloglevel = 2;  // errors only: Ceres' progress is ours to report
+    // Nothing of glog's on stderr (issue 14: Ceres' "E... covariance_impl.cc:772]" lines
+    // before ours): what Ceres reports, a failed covariance among it, reaches the user
+    // through the summary (a null with its reason), never through glog. FATAL stays: it is
+    // a broken invariant inside Ceres, and aborts.
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    FLAGS_stderrthreshold = google::GLOG_FATAL;
   });
 }
 
@@ -1383,6 +1388,7 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
 IdentifySummary identify_object(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt) {
   init_logging();
   if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
+  models::check_positions(log, models::position_columns());
   Eigen::Matrix4d corr = Eigen::Matrix4d::Identity();
   IdentifySummary out = identify_core(log, sc, opt, corr);
   // Errors in variables: the logged orientation enters the regressors (the attitude in

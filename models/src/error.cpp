@@ -1,5 +1,7 @@
 #include "pivotal/models/error.h"
 
+#include <cmath>
+
 #include "pivotal/models/check.h"
 
 namespace pivotal {
@@ -29,7 +31,8 @@ Check make_check(std::string name, double value, Check::Relation relation, doubl
   c.value = value;
   c.relation = relation;
   c.limit = limit;
-  c.passed = relation == Check::Relation::AtMost ? value <= limit : value >= limit;
+  // An infinite value is no verdict (a margin of inf from feet at 1e308 m passed): it fails.
+  c.passed = std::isfinite(value) && (relation == Check::Relation::AtMost ? value <= limit : value >= limit);
   c.unit = std::move(unit);
   c.detail = std::move(detail);
   return c;

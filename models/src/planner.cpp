@@ -12,6 +12,11 @@ namespace pivotal::models {
 
 namespace {
 
+// A unit vector along v, whatever its length: scaled by its largest component first, so
+// that huge components ([3e200, -1e200, 0]) do not overflow the norm to a zero axis.
+Eigen::Vector3d direction(const Eigen::Vector3d& v) { return (v / v.cwiseAbs().maxCoeff()).normalized(); }
+
+
 // The eight corners of the box in O (bottom four first, in Vertex order).
 std::array<Eigen::Vector3d, 8> corners_O(const BoxObject& box) {
   std::array<Eigen::Vector3d, 8> c;
@@ -86,11 +91,11 @@ Plan plan_pivot(const Scenario& sc, const PlanOptions& options) {
       ps.pivot_height_m = ps.p_WV.z();
       switch (st.type) {
         case StepType::Incline:
-          ps.axis_W = st.axis_W.normalized();
+          ps.axis_W = direction(st.axis_W);
           last_incline_axis = ps.axis_W;
           turned_since_incline.setIdentity();
           break;
-        case StepType::Rotate: ps.axis_W = st.axis_W.normalized(); break;
+        case StepType::Rotate: ps.axis_W = direction(st.axis_W); break;
         case StepType::InclineBack: ps.axis_W = (turned_since_incline * last_incline_axis).normalized(); break;
       }
       ps.t_start_s = t;

@@ -1,10 +1,12 @@
 #include "pivotal/models/robot_model.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <filesystem>
 #include <algorithm>
 #include <tuple>
 #include <map>
@@ -42,6 +44,72 @@ std::vector<Eigen::Isometry3d> RobotModel::zero_pose_X_RL() const {
   return X;
 }
 
+bool boxes_overlap(const OrientedBox& a, const OrientedBox& b) {
+  // b's axes and centre in a's frame; a tiny term keeps parallel edges' cross products
+  // (near zero) from deciding.
+  const Eigen::Matrix3d R = a.R_WB.transpose() * b.R_WB;
+  const Eigen::Vector3d t = a.R_WB.transpose() * (b.centre_W - a.centre_W);
+  const Eigen::Matrix3d absR = R.cwiseAbs().array() + 1e-12;
+  const Eigen::Vector3d& ea = a.half_m;
+  const Eigen::Vector3d& eb = b.half_m;
+  for (int i = 0; i < 3; ++i)  // a's faces
+    if (std::abs(t[i]) >= ea[i] + eb.dot(absR.row(i))) return false;
+  for (int j = 0; j < 3; ++j)  // b's faces
+    if (std::abs(t.dot(R.col(j))) >= ea.dot(absR.col(j)) + eb[j]) return false;
+  for (int i = 0; i < 3; ++i)  // edge pairs: a_i x b_j
+    for (int j = 0; j < 3; ++j) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = ea[i1] * absR(i2, j) + ea[i2] * absR(i1, j);
+      const double rb = eb[j1] * absR(i, j2) + eb[j2] * absR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) >= ra + rb) return false;
+    }
+  return true;
+}
+
+std::vector<RobotShape> robot_boxes_W(const RobotModel& robot, const std::map<std::string, double>& q_rad) {
+  std::vector<Eigen::Isometry3d> X(robot.links.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 1; i < robot.links.size(); ++i) {
+    const RobotLink& l = robot.links[i];
+    Eigen::Isometry3d X_PL = l.X_PJ;
+    if (l.type == RobotLink::Joint::Revolute) {
+      const auto it = q_rad.find(l.joint);
+      if (it != q_rad.end()) X_PL.rotate(Eigen::AngleAxisd(it->second, l.axis_J));
+    }
+    X[i] = X[static_cast<std::size_t>(l.parent)] * X_PL;
+  }
+  // The soles' midpoint to the origin, on the floor.
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  if (robot.l_sole >= 0 && robot.r_sole >= 0)
+    mid = 0.5 * (X[static_cast<std::size_t>(robot.l_sole)].translation() + X[static_cast<std::size_t>(robot.r_sole)].translation());
+  // How many hands each link leads to (is an ancestor of, or is); a link leading to none
+  // takes the count of its nearest ancestor that leads to one (a finger: its hand's).
+  std::vector<int> hands(robot.links.size(), 0);
+  for (const int h : {robot.r_hand, robot.l_hand})
+    for (int k = h; k >= 0; k = robot.links[static_cast<std::size_t>(k)].parent) ++hands[static_cast<std::size_t>(k)];
+  std::vector<int> arm_of(robot.links.size(), 0);
+  for (std::size_t i = 0; i < robot.links.size(); ++i) {
+    int k = static_cast<int>(i);
+    while (k >= 0 && hands[static_cast<std::size_t>(k)] == 0) k = robot.links[static_cast<std::size_t>(k)].parent;
+    arm_of[i] = k >= 0 && hands[static_cast<std::size_t>(k)] == 1;
+  }
+  std::vector<RobotShape> out;
+  for (std::size_t i = 0; i < robot.links.size(); ++i)
+    for (const RobotVisual& v : robot.links[i].visuals) {
+      OrientedBox b;
+      switch (v.shape) {
+        case RobotVisual::Shape::Box: b.half_m = v.size_m / 2; break;
+        case RobotVisual::Shape::Cylinder: b.half_m = {v.radius_m, v.radius_m, v.length_m / 2}; break;
+        case RobotVisual::Shape::Sphere: b.half_m = Eigen::Vector3d::Constant(v.radius_m); break;
+        case RobotVisual::Shape::Mesh: continue;
+      }
+      const Eigen::Isometry3d X_WV = X[i] * v.X_LV;
+      b.centre_W = X_WV.translation() - mid;
+      b.R_WB = X_WV.linear();
+      out.push_back({robot.links[i].name, b, arm_of[i] != 0});
+    }
+  return out;
+}
+
 std::vector<int> RobotModel::actuated() const {
   std::vector<int> a;
   for (std::size_t i = 0; i < links.size(); ++i)
@@ -49,8 +117,49 @@ std::vector<int> RobotModel::actuated() const {
   return a;
 }
 
+namespace {
+
+// urdfdom's diagnostics (console_bridge), kept instead of printed: an error it logs means
+// it refused part of the description and went on without it (a <mass value="nan"/> drops
+// the link's whole inertial), which Pivotal refuses rather than simulate another robot.
+class UrdfdomLog : public console_bridge::OutputHandler {
+ public:
+  UrdfdomLog() { console_bridge::useOutputHandler(this); }
+  ~UrdfdomLog() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfdomLog(const UrdfdomLog&) = delete;
+  UrdfdomLog& operator=(const UrdfdomLog&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+  }
+  std::string first_error;
+};
+
+}  // namespace
+
 RobotModel parse_robot_urdf(const std::string& text, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(text);
+  if (text.size() > kMaxRobotDescriptionBytes)
+    throw InputError(source, 0, 0, "is " + std::to_string(text.size()) + " bytes (expected at most " +
+                                       std::to_string(kMaxRobotDescriptionBytes) + ": a humanoid's URDF is 20-200 kB)");
+  urdf::ModelInterfaceSharedPtr m;
+  std::string urdfdom_error;
+  {
+    UrdfdomLog log;
+    m = urdf::parseURDF(text);
+    urdfdom_error = log.first_error;
+  }
+  if (!urdfdom_error.empty()) {
+    while (!urdfdom_error.empty() && (urdfdom_error.back() == '\n' || urdfdom_error.back() == ' ')) urdfdom_error.pop_back();
+    // urdfdom names no line; it quotes the value it refused in brackets ("mass [nan] is
+    // not a float"): the line is that of the one attribute holding it, when only one does.
+    int line = 0;
+    if (const auto a = urdfdom_error.find('['), b = urdfdom_error.find(']', a); a != std::string::npos && b != std::string::npos && b > a + 1) {
+      const std::string quoted = "\"" + urdfdom_error.substr(a + 1, b - a - 1) + "\"";
+      const auto at = text.find(quoted);
+      if (at != std::string::npos && text.find(quoted, at + 1) == std::string::npos)
+        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    }
+    throw InputError(source, line, 0, "urdfdom: " + urdfdom_error + (m ? " (it would drop that part and go on; expected a description it reads whole)" : ""));
+  }
   if (!m) throw InputError(source, 0, 0, "is not a valid URDF (expected a <robot> with one tree of links and joints)");
   const urdf::LinkConstSharedPtr root = m->getRoot();
   if (!root) throw InputError(source, 0, 0, "has no root link (expected one tree)");
@@ -184,10 +293,20 @@ RobotModel parse_robot_urdf(const std::string& text, const std::string& source) 
   if (!box || !(box->dim.x > 0.0 && box->dim.y > 0.0))
     throw InputError(source, 0, 0, "link 'r_sole' has no <collision><box> giving the sole's length and width");
   r.sole_size_m = {box->dim.x, box->dim.y};
+  if (!(r.mass_kg > 0.0 && r.mass_kg <= kMaxRobotMass_kg))
+    throw InputError(source, 0, 0, "weighs " + std::to_string(r.mass_kg) + " kg (expected more than 0 and at most " +
+                                       std::to_string(static_cast<int>(kMaxRobotMass_kg)) + " kg: the heaviest humanoids weigh 200-300)");
   return r;
 }
 
-RobotModel load_robot_urdf(const std::string& path) { return parse_robot_urdf(read_text_file(path), path); }
+RobotModel load_robot_urdf(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxRobotDescriptionBytes)  // refused before it is read
+    throw InputError(path, 0, 0, "is " + std::to_string(bytes) + " bytes (expected at most " +
+                                     std::to_string(kMaxRobotDescriptionBytes) + ": a humanoid's URDF is 20-200 kB)");
+  return parse_robot_urdf(read_text_file(path), path);
+}
 
 const RobotModel& builtin_robot() {
   static const RobotModel model = [] {

@@ -37,6 +37,17 @@ constexpr double kMaxSettle_s = 60.0;
 constexpr double kMaxSequence_s = 600.0;
 // An axis shorter than this is "of zero length": its direction is noise.
 constexpr double kMinAxisNorm = 1e-9;
+// Physical ranges of the scene (issue 14: sizes of 1e-300 and 1e300 m, a box of 1e-320 kg,
+// feet at 1e308 m were accepted). What a humanoid of 1-2 m can pivot: boxes, cabinets and
+// drums of 1 cm to 5 m a side and 10 g to 1000 kg (the paper's 3 kg; HRP-2 weighs 58 kg);
+// a scene within 100 m of the world origin; friction coefficients up to 3 (rubber on
+// concrete is about 1; 3 is beyond any dry pair); a grip force up to 2000 N (HRP-2's arm
+// gives about 100 N).
+constexpr double kMinSide_m = 0.01, kMaxSide_m = 5.0;
+constexpr double kMinObjectMass_kg = 0.01, kMaxObjectMass_kg = 1000.0;
+constexpr double kMaxScene_m = 100.0;
+constexpr double kMaxFriction = 3.0;
+constexpr double kMaxGripForce_N = 2000.0;
 
 using detail::describe;
 using detail::fmt;
@@ -59,7 +70,8 @@ class Reader : public detail::YamlReader {
     if (top.count("object")) object(top["object"], sc.object);
     if (top.count("floor")) {
       auto f = keys(top["floor"], "floor", {"friction"});
-      if (f.count("friction")) sc.floor.friction = non_negative(f["friction"], "floor.friction", "friction coefficient");
+      if (f.count("friction"))
+        sc.floor.friction = within(f["friction"], "floor.friction", 0.0, kMaxFriction, "", "a friction coefficient");
     }
     if (top.count("grasp")) grasp(top["grasp"], sc.grasp);
     if (top.count("pivot")) pivot(top["pivot"], sc.pivot);
@@ -235,14 +247,20 @@ class Reader : public detail::YamlReader {
       if (!(s.minCoeff() > 0.0))
         fail(k["size_m"], "object.size_m", "expected a positive depth, width and height in metres, found [" +
                                                fmt(s[0]) + ", " + fmt(s[1]) + ", " + fmt(s[2]) + "]");
+      if (!(s.minCoeff() >= kMinSide_m && s.maxCoeff() <= kMaxSide_m))
+        fail(k["size_m"], "object.size_m", "expected each side " + fmt(kMinSide_m) + " to " + fmt(kMaxSide_m) +
+                                               " m (an object a humanoid pivots), found [" + fmt(s[0]) + ", " + fmt(s[1]) +
+                                               ", " + fmt(s[2]) + "]");
       o.size_m = s;
     }
-    if (k.count("mass_kg")) o.mass_kg = positive(k["mass_kg"], "object.mass_kg", "mass in kilograms");
+    if (k.count("mass_kg"))
+      o.mass_kg = within(k["mass_kg"], "object.mass_kg", kMinObjectMass_kg, kMaxObjectMass_kg, "kg",
+                         "an object a humanoid pivots");
     if (k.count("com_m")) o.p_OOcm_O = vector<3>(k["com_m"], "object.com_m");
     if (k.count("pose")) {
       auto p = keys(k["pose"], "object.pose", {"x_m", "y_m", "yaw_deg"});
-      if (p.count("x_m")) o.pose.x_m = number(p["x_m"], "object.pose.x_m");
-      if (p.count("y_m")) o.pose.y_m = number(p["y_m"], "object.pose.y_m");
+      if (p.count("x_m")) o.pose.x_m = within(p["x_m"], "object.pose.x_m", -kMaxScene_m, kMaxScene_m, "m", "the scene's extent");
+      if (p.count("y_m")) o.pose.y_m = within(p["y_m"], "object.pose.y_m", -kMaxScene_m, kMaxScene_m, "m", "the scene's extent");
       if (p.count("yaw_deg")) o.pose.yaw_rad = number(p["yaw_deg"], "object.pose.yaw_deg") * kDegToRad;
     }
   }
@@ -250,7 +268,7 @@ class Reader : public detail::YamlReader {
   void grasp(const YAML::Node& n, GraspDescription& g) {
     auto k = keys(n, "grasp", {"height_m", "impedance", "friction"});
     if (k.count("height_m")) g.height_m = positive(k["height_m"], "grasp.height_m", "height in metres");
-    if (k.count("friction")) g.friction = non_negative(k["friction"], "grasp.friction", "friction coefficient");
+    if (k.count("friction")) g.friction = within(k["friction"], "grasp.friction", 0.0, kMaxFriction, "", "a friction coefficient");
     if (k.count("impedance")) {
       auto i = keys(k["impedance"], "grasp.impedance", {"hand", "mass_kg", "damping_Ns_per_m", "force_N", "both_hands"});
       if (i.count("both_hands")) g.impedance.both_hands = boolean(i["both_hands"], "grasp.impedance.both_hands");
@@ -265,7 +283,12 @@ class Reader : public detail::YamlReader {
       if (i.count("damping_Ns_per_m"))
         g.impedance.damping_Ns_per_m =
             non_negative(i["damping_Ns_per_m"], "grasp.impedance.damping_Ns_per_m", "damping in N s/m");
-      if (i.count("force_N")) g.impedance.force_N = positive(i["force_N"], "grasp.impedance.force_N", "force in newtons");
+      if (i.count("force_N")) {
+        g.impedance.force_N = positive(i["force_N"], "grasp.impedance.force_N", "force in newtons");
+        if (g.impedance.force_N > kMaxGripForce_N)
+          fail(i["force_N"], "grasp.impedance.force_N", "expected at most " + fmt(kMaxGripForce_N) +
+                                                            " N (a humanoid's grip), found " + fmt(g.impedance.force_N));
+      }
     }
   }
 
@@ -309,7 +332,10 @@ class Reader : public detail::YamlReader {
           fail(f["axis"], key + ".axis",
                "incline_back takes its axis from the last incline, turned by the rotations since (remove 'axis')");
         st.axis_W = vector<3>(f["axis"], key + ".axis");
-        if (st.axis_W.norm() < kMinAxisNorm) fail(f["axis"], key + ".axis", "axis of zero length (expected a direction)");
+        // Its length is free: the planner scales it by its largest component before it
+        // squares it ([3e200, -1e200, 0] overflowed the norm to a zero axis).
+        if (!(st.axis_W.cwiseAbs().maxCoeff() >= kMinAxisNorm))
+          fail(f["axis"], key + ".axis", "axis of zero length (expected a direction)");
       } else if (st.type == StepType::Incline) {
         fail(s, key + ".axis", "missing (an incline needs its axis, world frame)");
       } else {
@@ -474,15 +500,38 @@ void check_simulation_inputs(const Scenario& sc) {
                      "'pivot.step_threshold_m': the simulated robot steps by D, found " + value_text(sc.pivot.step_threshold_m) +
                          " m (expected at most 0.3 m, or pivot.stepping: false)");
   }
-  if (sc.key_lines.count("robot.mass_kg")) {
-    const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
-    if (sc.robot.mass_kg != model.mass_kg) refuse("robot.mass_kg", value_text(sc.robot.mass_kg) + " kg");
-  }
-  if (sc.key_lines.count("robot.sole_m")) {
-    const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
-    if (sc.robot.sole_m != model.sole_size_m)
-      refuse("robot.sole_m", "[" + value_text(sc.robot.sole_m.x()) + ", " + value_text(sc.robot.sole_m.y()) + "] m");
-  }
+  const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
+  if (sc.key_lines.count("robot.mass_kg") && sc.robot.mass_kg != model.mass_kg)
+    refuse("robot.mass_kg", value_text(sc.robot.mass_kg) + " kg");
+  if (sc.key_lines.count("robot.sole_m") && sc.robot.sole_m != model.sole_size_m)
+    refuse("robot.sole_m", "[" + value_text(sc.robot.sole_m.x()) + ", " + value_text(sc.robot.sole_m.y()) + "] m");
+
+  // The object clear of the robot as the simulation starts it (issue 14: a box at x_m 0,
+  // inside the robot's body, simulated with every check passed): the robot's body (legs,
+  // torso, head) in its profile's nominal posture, the soles about the origin, against the
+  // box where the scenario puts it. The arms are left out: the simulation places them in
+  // the ready posture, the palms 3 cm outside the faces, before it starts (a wide box's
+  // near face may cross where the nominal posture holds the forearms).
+  std::string warning;
+  const RobotProfile profile = resolve_robot_profile(sc.robot.urdf_path, model, warning);
+  OrientedBox box;
+  const Eigen::Matrix3d R_WO = Eigen::AngleAxisd(sc.object.pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  box.R_WB = R_WO;
+  box.half_m = sc.object.size_m / 2;
+  box.centre_W = Eigen::Vector3d(sc.object.pose.x_m, sc.object.pose.y_m, 0.0) + R_WO * Eigen::Vector3d(0, 0, box.half_m.z());
+  for (const RobotShape& shape : robot_boxes_W(model, profile.nominal_posture_rad))
+    if (!shape.arm && boxes_overlap(shape.box_W, box)) {
+      int line = 0;
+      for (const char* k : {"object.pose.x_m", "object.pose.y_m", "object.pose", "object.size_m", "object"})
+        if (const auto it = sc.key_lines.find(k); it != sc.key_lines.end()) {
+          line = it->second;
+          break;
+        }
+      throw InputError(sc.source, line, 0,
+                       "'object.pose': the object at (" + value_text(sc.object.pose.x_m) + ", " + value_text(sc.object.pose.y_m) +
+                           ") m overlaps the robot's link '" + shape.link +
+                           "' as it stands (expected the object clear of the robot, in front of it: the paper's at x_m 0.45)");
+    }
 }
 
 }  // namespace pivotal::models

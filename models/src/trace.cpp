@@ -274,6 +274,26 @@ void write_trace_file(const std::filesystem::path& path, const Trace& trace) {
   write_file_atomic(path, format_trace(trace));
 }
 
+void check_positions(const Trace& trace, const std::vector<std::string>& columns) {
+  for (const std::string& name : columns) {
+    const int c = trace.find(name);
+    if (c < 0) continue;
+    const auto& v = trace.columns[static_cast<std::size_t>(c)];
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!(std::abs(v[i]) <= kMaxLoggedPosition_m))
+        throw InputError(trace.source, trace.line_of_row(i), c + 1,
+                         "column '" + name + "': expected a position within 10000 m of the origin, found " +
+                             std::to_string(v[i]) + " m");
+  }
+}
+
+const std::vector<std::string>& position_columns() {
+  static const std::vector<std::string> names = {"obj_x", "obj_y", "obj_z", "rh_x",  "rh_y",  "rh_z",  "lh_x",
+                                                 "lh_y",  "lh_z",  "com_x", "com_y", "com_z", "lf_x",  "lf_y",
+                                                 "rf_x",  "rf_y",  "zmp_x", "zmp_y", "vtx_x", "vtx_y", "vtx_z"};
+  return names;
+}
+
 ObjectPoseColumns::ObjectPoseColumns(const Trace& trace) {
   for (std::size_t k = 0; k < c_.size(); ++k) c_[k] = &trace.column(kObjectPoseColumns[k]);
 }

@@ -104,6 +104,15 @@ class YamlReader {
     return v;
   }
 
+  // A number within [lo, hi]: `what` names the quantity and its unit, `why` the reason for
+  // the bounds (said in the message, so that a user knows which are physical limits).
+  double within(const YAML::Node& n, const std::string& key, double lo, double hi, const char* unit, const char* why) {
+    const double v = number(n, key);
+    if (!(v >= lo && v <= hi))
+      fail(n, key, "expected " + fmt(lo) + " to " + fmt(hi) + " " + unit + " (" + why + "), found " + fmt(v));
+    return v;
+  }
+
   double non_negative(const YAML::Node& n, const std::string& key, const char* what) {
     const double v = number(n, key);
     if (v < 0.0) fail(n, key, std::string("expected a non-negative ") + what + ", found " + fmt(v));

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,12 @@ struct RobotLink {
 // class model 39), and every link costs the simulation, the IK and the report's replay
 // work per step. A description beyond it is refused (exit 2) before anything walks it.
 inline constexpr std::size_t kMaxRobotLinks = 1000;
+// The largest robot description read: a humanoid's URDF is 20-200 kB (the built-in one
+// 40 kB; 1000 links of it about 1 MB), meshes being separate files.
+inline constexpr std::size_t kMaxRobotDescriptionBytes = 8u << 20;
+// The heaviest robot accepted: humanoids weigh 30-300 kg (HRP-2 58 kg); beyond this a
+// description is in the wrong unit or not a humanoid's.
+inline constexpr double kMaxRobotMass_kg = 1000.0;
 
 struct RobotModel {
   std::string name;
@@ -63,6 +70,28 @@ struct RobotModel {
   /// Revolute joints, in link order.
   std::vector<int> actuated() const;
 };
+
+/// An oriented box: centre, axes (columns of R) and half-extents, world frame.
+struct OrientedBox {
+  Eigen::Vector3d centre_W = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d half_m = Eigen::Vector3d::Zero();
+};
+/// Whether two oriented boxes share a volume (separating-axis test over the 15 axes of
+/// two boxes: Gottschalk et al. 1996, Ericson, Real-Time Collision Detection §4.4.1);
+/// boxes that only touch do not.
+bool boxes_overlap(const OrientedBox& a, const OrientedBox& b);
+
+/// The robot's shapes as boxes in the world, standing in posture `q_rad` (joint name to
+/// angle; a joint not named at 0) with the soles' midpoint at the world origin on the floor:
+/// each visual box as it is, a cylinder or a sphere as the box around it (meshes are not
+/// known here and left out). Each with the name of its link.
+struct RobotShape {
+  std::string link;
+  OrientedBox box_W;
+  bool arm = false;  // on one arm only: the link leads to one hand and not the other (or hangs off such a link)
+};
+std::vector<RobotShape> robot_boxes_W(const RobotModel& robot, const std::map<std::string, double>& q_rad);
 
 /// Parses URDF text; throws InputError naming `source` and what is missing or wrong.
 RobotModel parse_robot_urdf(const std::string& urdf_text, const std::string& source);

@@ -63,6 +63,16 @@ struct TraceReadOptions {
 /// InputError (line 1, naming the first missing column) when only some are.
 bool has_column_group(const Trace& trace, const std::vector<std::string>& group, const std::string& what);
 
+// The farthest a logged position may be from the world origin: a lab, a warehouse or a
+// motion-capture frame is within a few hundred metres; beyond 10 km a value is a wrong
+// unit or a sentinel (feet at 1e308 m gave an infinite margin that passed).
+inline constexpr double kMaxLoggedPosition_m = 1e4;
+/// Throws InputError naming the line and column of the first value of these columns (those
+/// present) beyond kMaxLoggedPosition_m in magnitude.
+void check_positions(const Trace& trace, const std::vector<std::string>& columns);
+/// Every position column of the SPEC's groups (hands, object, CoM, feet, ZMP).
+const std::vector<std::string>& position_columns();
+
 /// The object pose columns (kObjectPoseColumns) of a trace, resolved once. The trace must
 /// have them and outlive this.
 class ObjectPoseColumns {
