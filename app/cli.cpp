@@ -14,6 +14,7 @@
 #include "pivotal/models/error.h"
 #include "pivotal/models/interrupt.h"
 #include "pivotal/models/output_set.h"
+#include "pivotal/models/scenario.h"
 #include "pivotal/reports/report.h"
 
 namespace pivotal::app {
@@ -87,21 +88,31 @@ int cli_main(int argc, char** argv) {
   app.fallthrough(false);
 
   std::string scenario = "paper", out_dir, trace, reference, scenario_opt, mass_prior;
+  models::ScenarioLimits limits;
+  const auto max_sim = [&](CLI::App* cmd) {
+    cmd->add_option("--max-sim-s", limits.max_sequence_s,
+                    "allow a sequence (cycles times the steps' durations) of up to this many seconds (default 600, "
+                    "at most 86400)")
+        ->check(CLI::Range(1.0, models::ScenarioLimits::kLargestMaxSequence_s));
+  };
   std::vector<std::string> require;
 
   auto* run = app.add_subcommand("run", "The main job: plan, simulate, analyse, identify the object from the simulated "
                                         "log, validate against the reference (the paper's figures), report.");
   run->add_option("SCENARIO", scenario, "built-in scenario name (paper) or a scenario YAML file")->capture_default_str();
   run->add_option("--out", out_dir, "output directory (created if missing)")->default_val("pivotal-out");
+  max_sim(run);
 
   auto* plan = app.add_subcommand("plan", "Kinematics only: object pose and hand contact-point trajectories.");
   plan->add_option("SCENARIO", scenario, "built-in scenario name (paper) or a scenario YAML file")->required();
   plan->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  max_sim(plan);
 
   auto* simulate = app.add_subcommand("simulate", "Dynamics of the robot-box-floor system with the controllers in the "
                                                   "loop (impedance grip, eq. 1): trace.csv, summary.json, report.html.");
   simulate->add_option("SCENARIO", scenario, "built-in scenario name or YAML file")->required();
   simulate->add_option("--out", out_dir, "output directory")->required();
+  max_sim(simulate);
 
   auto* margins = app.add_subcommand("margins", "Stability and friction margins of a trace or hardware log.");
   margins->add_option("TRACE", trace, "trace or log CSV")->required();
@@ -207,10 +218,10 @@ int cli_main(int argc, char** argv) {
     return code;
   };
   try {
-    if (*run) return run_command(scenario, *out);
-    if (*plan) return plan_command(scenario, *out);
+    if (*run) return run_command(scenario, limits, *out);
+    if (*plan) return plan_command(scenario, limits, *out);
     if (*inspect) return inspect_command(trace, require);
-    if (*simulate) return simulate_command(scenario, *out);
+    if (*simulate) return simulate_command(scenario, limits, *out);
     if (*margins) return margins_command(trace, scenario_opt, *out);
     if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, *out);
     if (*validate) return validate_command(trace, reference, scenario_opt, *out);

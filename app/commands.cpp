@@ -66,9 +66,10 @@ void report_failed_checks(const std::string& command, const std::vector<Check>& 
 }
 
 // Plans and writes summary.json, plan.csv and report.html into `out`.
-int plan_into(const std::string& command, const std::string& scenario_arg, OutputSet& out) {
+int plan_into(const std::string& command, const std::string& scenario_arg, const models::ScenarioLimits& limits,
+              OutputSet& out) {
   const auto t0 = Clock::now();
-  const models::Scenario sc = models::load_scenario(scenario_arg);
+  const models::Scenario sc = models::load_scenario(scenario_arg, limits);
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);
   nlohmann::json summary = reports::plan_summary(sc, plan, plan_checks, command, 0.0);
@@ -162,7 +163,9 @@ std::string describe_validation(const analysis::ValidateSummary& v) {
 
 }  // namespace
 
-int plan_command(const std::string& scenario, OutputSet& out) { return plan_into("plan", scenario, out); }
+int plan_command(const std::string& scenario, const models::ScenarioLimits& limits, OutputSet& out) {
+  return plan_into("plan", scenario, limits, out);
+}
 
 namespace {
 
@@ -176,9 +179,9 @@ void append_prefixed(std::vector<Check>& to, const std::string& stage, const std
 
 }  // namespace
 
-int run_command(const std::string& scenario_arg, OutputSet& out) {
+int run_command(const std::string& scenario_arg, const models::ScenarioLimits& limits, OutputSet& out) {
   const auto t0 = Clock::now();
-  const models::Scenario sc = models::load_scenario(scenario_arg);
+  const models::Scenario sc = models::load_scenario(scenario_arg, limits);
   models::check_simulation_inputs(sc);
   // The reference is read before anything runs: a bad one is bad input (exit 2).
   const models::Reference ref = models::load_reference(sc.validation_reference);
@@ -313,9 +316,9 @@ int run_command(const std::string& scenario_arg, OutputSet& out) {
   return finish();
 }
 
-int simulate_command(const std::string& scenario_arg, OutputSet& out) {
+int simulate_command(const std::string& scenario_arg, const models::ScenarioLimits& limits, OutputSet& out) {
   const auto t0 = Clock::now();
-  const models::Scenario sc = models::load_scenario(scenario_arg);
+  const models::Scenario sc = models::load_scenario(scenario_arg, limits);
   models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pivotal/models/output_set.h"
+#include "pivotal/models/scenario.h"
 
 namespace pivotal::app {
 
@@ -14,9 +15,9 @@ enum Exit : int { kOk = 0, kCheckFailed = 1, kBadInput = 2, kNumericalFailure = 
 
 // Each command that writes files writes them into `out` and commits it (output_set.h).
 
-int plan_command(const std::string& scenario, OutputSet& out);
-int simulate_command(const std::string& scenario, OutputSet& out);
-int run_command(const std::string& scenario, OutputSet& out);
+int plan_command(const std::string& scenario, const models::ScenarioLimits& limits, OutputSet& out);
+int simulate_command(const std::string& scenario, const models::ScenarioLimits& limits, OutputSet& out);
+int run_command(const std::string& scenario, const models::ScenarioLimits& limits, OutputSet& out);
 int margins_command(const std::string& trace, const std::string& scenario, OutputSet& out);
 int identify_command(const std::string& log, const std::string& scenario, const std::string& mass_prior, bool hand_bias,
                      double max_angular_acceleration_radps2, bool dynamics, OutputSet& out);

@@ -56,6 +56,26 @@ void BM_ParseTrace(benchmark::State& state) {
 }
 BENCHMARK(BM_ParseTrace)->Unit(benchmark::kMillisecond);
 
+// A header of N columns and two rows (issue 14: 100,000 columns took 10 s, a quadratic
+// duplicate check): the time per column stays flat from 1,000 to 100,000.
+void BM_WideHeader(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::string text = "t";
+  for (int c = 1; c < n; ++c) text += ",c" + std::to_string(c);
+  text += '\n';
+  for (int r = 0; r < 2; ++r) {
+    text += std::to_string(r);
+    for (int c = 1; c < n; ++c) text += ",0";
+    text += '\n';
+  }
+  for (auto _ : state) {
+    auto tr = pivotal::models::parse_trace(text, "wide.csv");
+    benchmark::DoNotOptimize(tr.columns.data());
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_WideHeader)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 void BM_Baseline_ScanLines(benchmark::State& state) {
   const std::string& text = log_text();
   for (auto _ : state) {

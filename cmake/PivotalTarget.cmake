@@ -8,6 +8,13 @@ function(pivotal_warnings target)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
+  # Under -fsanitize=address GCC 12's flow analysis reports -Wmaybe-uninitialized where
+  # nothing is uninitialised (Eigen's assignment evaluators in identify.cpp, libstdc++'s
+  # <regex> in the tests): off in the sanitizer build only, where ASan itself and the
+  # Release and fuzzing builds (which keep the warning an error) cover it.
+  if(PIVOTAL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 function(pivotal_library folder)

@@ -21,7 +21,7 @@ mkdir -p "$corpus"/{scenario,trace,urdf} build-fuzz/artifacts
 cp models/scenarios/*.yaml tests/data/family/*.yaml "$corpus/scenario/"
 for f in tests/data/*.yaml; do cp "$f" "$corpus/scenario/"; done
 for f in tests/data/*.csv; do head -n 12 "$f" > "$corpus/trace/$(basename "$f")"; done
-cp models/robots/*.urdf "$corpus/urdf/"
+cp models/robots/*.urdf fuzz/seeds/urdf/*.urdf "$corpus/urdf/"
 # A dictionary of the scenario's keys, so that mutations reach past the unknown-key check.
 grep -ohE '^[[:space:]]*[a-z_]+:' models/scenarios/paper.yaml | tr -d ' ' | sort -u | sed 's/.*/"&"/' > build-fuzz/scenario.dict
 
@@ -29,10 +29,14 @@ status=0
 for target in scenario trace urdf; do
   dict=()
   [ "$target" = scenario ] && dict=(-dict=build-fuzz/scenario.dict)
+  # The longest input tried: a scenario or a trace's head is a few kB; a robot description
+  # up to the built-in one (40 kB).
+  max_len=16384
+  [ "$target" = urdf ] && max_len=65536
   log="build-fuzz/fuzz_$target.log"
-  if ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  if ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1 \
      "build-fuzz/fuzz/fuzz_$target" "$corpus/$target" "${dict[@]}" -max_total_time="$seconds" -timeout=10 \
-       -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target-" \
+       -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$target-" \
        >"$log" 2>&1; then
     verdict="nothing found"
   else

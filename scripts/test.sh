@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The test suite on a fresh Debian bookworm machine: set up, build, run ctest (Release,
-# the whole suite); then the unit tests once more in a Debug build (build-debug/), where
-# assert() is on: the libraries and unit tests that need neither the simulator nor the
-# program (ctest label "unit"), so that the second build stays a fraction of the first
-# (no Simbody, Ceres or CGAL-heavy program to compile, no simulation at -O0).
+# the whole suite); then the whole suite again in the sanitizer build (build-sanitize/,
+# CMakePresets.json "sanitize": AddressSanitizer and UndefinedBehaviorSanitizer on every
+# target, assert() on, -O1), where any report fails the test it comes from; then a short
+# run of each libFuzzer harness (scripts/fuzz.sh 60: the scenario loader, the trace reader
+# and the URDF loader, a minute each; `scripts/fuzz.sh` alone runs ten minutes each).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-cmake -S . -B build-debug -DCMAKE_BUILD_TYPE=Debug -DPIVOTAL_BUILD_BENCH=OFF >/dev/null
-cmake --build build-debug -j "$(nproc)" --target pivotal_unit_tests
-ctest --test-dir build-debug --output-on-failure -j "$(nproc)" -L unit
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize -j "$(nproc)"
+ctest --preset sanitize -j "$(nproc)"
+scripts/fuzz.sh 60

@@ -1,6 +1,7 @@
 // `pivotal` run as a user runs it: files written, summary.json keys of SPEC.md, exit
 // codes, and the one-line `pivotal: error: FILE:LINE[:COL]: ...` for every bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <algorithm>
@@ -559,6 +560,43 @@ TEST(CliSimulate, WorkSizingNumbersAreBoundedAtLoad) {
     EXPECT_NE(r.err.find(sc.string() + says), std::string::npos) << r.err;
     EXPECT_EQ(testing::failed_set_problem(d.path() / "o", 2, r.err), "") << yaml;
   }
+}
+
+// Issue 14, failure 2: a longer sequence is for a user who says so (--max-sim-s), and
+// then the memory the run would need is checked against the machine's before it starts:
+// a day of pivoting at 5 ms needs about 70 GB (measured 3 kB per control tick, taken as 4).
+TEST(CliSimulate, ALongerSequenceNeedsMaxSimSAndTheMemoryForIt) {
+  testing::ScratchDir d;
+  const auto sc = d.write("c70.yaml", "version: 1\npivot: {cycles: 70}\n");  // 700 s
+  const auto r = testing::run_pivotal({"plan", sc.string(), "--out", (d.path() / "a").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(sc.string() + ":2: 'pivot.cycles': the sequence lasts 700 s (the cycles times the steps' "
+                                     "durations; expected at most 600 s, or --max-sim-s to allow more)"),
+            std::string::npos)
+      << r.err;
+  const auto ok = testing::run_pivotal({"plan", sc.string(), "--max-sim-s", "700", "--out", (d.path() / "b").string()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  const auto over = testing::run_pivotal({"simulate", sc.string(), "--max-sim-s", "1e9", "--out", (d.path() / "c").string()});
+  EXPECT_EQ(over.exit_code, 2) << over.err;
+  EXPECT_NE(over.err.find("--max-sim-s: Value 1e9 not in range"), std::string::npos) << over.err;
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "c", 2, over.err), "");
+
+  // A day: 1000 cycles of 86.4 s.
+  const double have_bytes = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  constexpr double kDayNeeds_bytes = 86400.0 / 0.005 * 4096.0;
+  if (kDayNeeds_bytes <= 0.5 * have_bytes) GTEST_SKIP() << "this machine has the memory for a day's run";
+  const auto day = d.write("day.yaml",
+                           "version: 1\npivot:\n  cycles: 1000\n  steps:\n"
+                           "    - {type: incline, vertex: near-right, axis: [3, -1, 0], angle_deg: 5, duration_s: 28.8}\n"
+                           "    - {type: rotate, vertex: near-right, angle_deg: -15, duration_s: 28.8}\n"
+                           "    - {type: incline_back, vertex: near-right, angle_deg: -5, duration_s: 28.8}\n");
+  const auto rd = testing::run_pivotal({"simulate", day.string(), "--max-sim-s", "86400", "--out", (d.path() / "e").string()});
+  EXPECT_EQ(rd.exit_code, 2) << rd.err;
+  ASSERT_EQ(rd.err_lines().size(), 1u) << rd.err;
+  EXPECT_NE(rd.err.find(day.string() + ":3: 'pivot.cycles': the run would need about 70.8478 GB for 1.72812e+07 control ticks"),
+            std::string::npos)
+      << rd.err;
+  EXPECT_EQ(testing::failed_set_problem(d.path() / "e", 2, rd.err), "");
 }
 
 // Issue 14, failure 8 (part): every error stays on one line, whatever it quotes (a YAML

@@ -106,6 +106,9 @@ TEST(Scenario, YawIsDegreesInTheFileRadiansInside) {
   EXPECT_NEAR(s.object.pose.yaw_rad, std::numbers::pi / 2, kExact);
 }
 
+// A name nested in 3000 lists: yaml-cpp stops at 500 and said "bad file".
+const std::string kDeepYaml = "version: 1\nname: " + std::string(3000, '[') + std::string(3000, ']') + "\n";
+
 struct BadCase {
   const char* label;
   const char* yaml;
@@ -212,7 +215,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"settle for years", "version: 1\nsimulation: {settle_s: 1.0e+9}\n", 2,
                 "expected at most 60 s of settling, found 1e+09"},
         BadCase{"sequence too long", "version: 1\npivot: {cycles: 1000}\n", 2,
-                "the sequence lasts 10000 s (the cycles times the steps' durations; expected at most 600 s)"},
+                "the sequence lasts 10000 s (the cycles times the steps' durations; expected at most 600 s, or --max-sim-s to allow more)"},
         // Issue 14, failure 3: absurd but finite numbers, refused with the range they
         // must be in and why (they were accepted and gave nonsense).
         BadCase{"size absurdly small", "version: 1\nobject: {size_m: [1.0e-300, 0.35, 1.2]}\n", 2,
@@ -225,6 +228,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "'object.pose.x_m': expected -100 to 100 m (the scene's extent), found 1e+308"},
         BadCase{"floor friction absurd", "version: 1\nfloor: {friction: 1.0e+9}\n", 2,
                 "'floor.friction': expected 0 to 3  (a friction coefficient), found 1e+09"},
+        BadCase{"nested too deep", kDeepYaml.c_str(), 2, "nested 500 levels deep, past yaml-cpp's limit (expected a few levels of mappings and lists)"},
         BadCase{"grip force absurd", "version: 1\ngrasp: {impedance: {force_N: 1.0e+7}}\n", 2,
                 "'grasp.impedance.force_N': expected at most 2000 N (a humanoid's grip), found 1e+07"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return testing::test_name(i.param.label); });

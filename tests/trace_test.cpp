@@ -45,6 +45,27 @@ TEST(Trace, OrderIsFreeExtraColumnsKeptSpacesAndCrlfAccepted) {
   EXPECT_EQ(tr.column("obj_x")[1], 1.0);
 }
 
+// A header of 100,000 columns is read (its duplicate check was quadratic: 10 s), and a
+// duplicate at its very end is still named with its column.
+TEST(Trace, AWideHeaderIsReadAndItsLastDuplicateNamed) {
+  constexpr int kColumns = 100000;
+  std::string header = "t";
+  for (int c = 1; c < kColumns; ++c) header += ",c" + std::to_string(c);
+  std::string row = "0";
+  for (int c = 1; c < kColumns; ++c) row += ",1";
+  const Trace tr = parse_trace(header + "\n" + row + "\n", "wide.csv");
+  EXPECT_EQ(tr.names.size(), static_cast<std::size_t>(kColumns));
+  EXPECT_EQ(tr.names.back(), "c99999");
+  try {
+    parse_trace(header + ",c5\n" + row + ",1\n", "wide.csv");
+    FAIL() << "a duplicate accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_EQ(e.column(), static_cast<int>(header.size()) + 2);
+    EXPECT_NE(std::string(e.what()).find("column 'c5' appears twice in the header"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Trace, TrailingBlankLinesAreFine) {
   const Trace tr = parse_trace("t,a\n0,1\n1,2\n\n\n", "x.csv");
   EXPECT_EQ(tr.rows(), 2u);

@@ -8,6 +8,7 @@
 
 #include "pivotal/models/error.h"
 #include "pivotal/models/io.h"
+#include "yaml_reader.h"
 
 extern "C" const char pivotal_hrp2_profile[];
 extern "C" const char pivotal_hrp2_profile_end[];
@@ -77,12 +78,7 @@ class ProfileReader {
   }
 
   RobotProfile read(std::string_view text) const {
-    YAML::Node root;
-    try {
-      root = YAML::Load(std::string(text));
-    } catch (const YAML::Exception& e) {
-      throw InputError(source_, e.mark.line + 1, e.mark.column + 1, "not valid YAML: " + e.msg);
-    }
+    const YAML::Node root = detail::load_yaml(text, source_);
     only_keys(root, "", {"version", "nominal_posture_rad", "servo_gains"});
     if (!root["version"] || !root["version"].IsScalar() || root["version"].Scalar() != "1")
       fail(root["version"] ? root["version"] : root, "'version': expected 1");

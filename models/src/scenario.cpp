@@ -1,4 +1,6 @@
 #include "pivotal/models/scenario.h"
+
+#include <unistd.h>
 #include "pivotal/models/robot_profile.h"
 
 #include <yaml-cpp/yaml.h>
@@ -34,7 +36,6 @@ constexpr double kMaxAngle_deg = 360.0;
 // (60 times the paper's 10 s) is 120,000 control ticks at 5 ms, a trace of ~100 MB.
 constexpr double kMinPeriod_s = 1e-4, kMaxPeriod_s = 0.1;
 constexpr double kMaxSettle_s = 60.0;
-constexpr double kMaxSequence_s = 600.0;
 // An axis shorter than this is "of zero length": its direction is noise.
 constexpr double kMinAxisNorm = 1e-9;
 // Physical ranges of the scene (issue 14: sizes of 1e-300 and 1e300 m, a box of 1e-320 kg,
@@ -56,7 +57,8 @@ using detail::fmt;
 // problem. Sections and keys it does not see keep the values already in the Scenario.
 class Reader : public detail::YamlReader {
  public:
-  Reader(std::string file, std::string base_dir) : YamlReader(std::move(file)), base_dir_(std::move(base_dir)) {}
+  Reader(std::string file, std::string base_dir, ScenarioLimits limits)
+      : YamlReader(std::move(file)), base_dir_(std::move(base_dir)), limits_(limits) {}
 
   void read(const YAML::Node& root, Scenario& sc) {
     if (!root.IsMap()) fail(root, "", "expected a scenario mapping with 'version: 1', found " + describe(root));
@@ -367,10 +369,10 @@ class Reader : public detail::YamlReader {
     double sequence_s = 0.0;
     for (const PivotStep& st : sc.pivot.steps) sequence_s += st.duration_s;
     sequence_s *= sc.pivot.cycles;
-    if (sequence_s > kMaxSequence_s)
+    if (sequence_s > limits_.max_sequence_s)
       at({"pivot.cycles", "pivot.steps"}, "the sequence lasts " + fmt(sequence_s) +
                                               " s (the cycles times the steps' durations; expected at most " +
-                                              fmt(kMaxSequence_s) + " s)");
+                                              fmt(limits_.max_sequence_s) + " s, or --max-sim-s to allow more)");
     const auto& o = sc.object;
     const Eigen::Vector3d half(o.size_m[0] / 2, o.size_m[1] / 2, o.size_m[2]);
     const auto& c = o.p_OOcm_O;
@@ -385,13 +387,14 @@ class Reader : public detail::YamlReader {
   }
 
   std::string base_dir_;
+  ScenarioLimits limits_;
 };
 
 Scenario parse_over(const Scenario& base, std::string_view yaml_text, const std::string& source,
-                    const std::string& base_dir) {
+                    const std::string& base_dir, const ScenarioLimits& limits) {
   Scenario sc = base;
   const YAML::Node root = detail::load_yaml(yaml_text, source);
-  Reader r(source, base_dir);
+  Reader r(source, base_dir, limits);
   r.read(root, sc);
   sc.source = source;
   sc.key_lines = r.lines();
@@ -429,25 +432,26 @@ std::string_view paper_scenario_yaml() {
 const Scenario& paper_scenario() {
   static const Scenario paper = [] {
     // The robot's figures come from its model (models/robots/hrp2_like.urdf).
-    Scenario s = parse_over(Scenario{}, paper_scenario_yaml(), "paper", ".");
+    Scenario s = parse_over(Scenario{}, paper_scenario_yaml(), "paper", ".", {});
     s.name = "paper";
     return s;
   }();
   return paper;
 }
 
-Scenario parse_scenario(std::string_view yaml_text, const std::string& source, const std::string& base_dir) {
-  return parse_over(paper_scenario(), yaml_text, source, base_dir);
+Scenario parse_scenario(std::string_view yaml_text, const std::string& source, const std::string& base_dir,
+                        const ScenarioLimits& limits) {
+  return parse_over(paper_scenario(), yaml_text, source, base_dir, limits);
 }
 
-Scenario load_scenario(const std::string& name_or_path) {
+Scenario load_scenario(const std::string& name_or_path, const ScenarioLimits& limits) {
   if (name_or_path == "paper") return paper_scenario();
   const std::filesystem::path p(name_or_path);
   std::error_code ec;
   if (!std::filesystem::exists(p, ec))
     throw InputError(name_or_path, 0, 0, "no such file (expected a scenario YAML file or the built-in name 'paper')");
   const std::string text = read_text_file(p);
-  return parse_scenario(text, name_or_path, p.parent_path().empty() ? "." : p.parent_path().string());
+  return parse_scenario(text, name_or_path, p.parent_path().empty() ? "." : p.parent_path().string(), limits);
 }
 
 Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v) {
@@ -499,6 +503,27 @@ void check_simulation_inputs(const Scenario& sc) {
     throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
                      "'pivot.step_threshold_m': the simulated robot steps by D, found " + value_text(sc.pivot.step_threshold_m) +
                          " m (expected at most 0.3 m, or pivot.stepping: false)");
+  }
+  // The memory the run will need, against the machine's (a sequence raised by --max-sim-s
+  // may need more than there is: 1000 cycles of 3600 s steps ended in bad_alloc after 3 GB).
+  // Measured: 3.0 kB per control tick (the paper run 38.6 MB for 2,900 ticks, three
+  // stepping cycles 74.5 MB for 15,040), taken as 4 kB; stepping's pauses made 75 s of a
+  // 30 s sequence. Half the physical memory is the budget.
+  {
+    constexpr double kBytesPerTick = 4096.0, kBaseBytes = 64e6, kStandUp_s = 5.0, kSteppingStretch = 2.5;
+    double sequence_s = 0.0;
+    for (const PivotStep& st : sc.pivot.steps) sequence_s += st.duration_s;
+    sequence_s *= sc.pivot.cycles * (sc.pivot.stepping ? kSteppingStretch : 1.0);
+    const double ticks = (kStandUp_s + sc.simulation.settle_s + sequence_s) / sc.control.period_s;
+    const double need = kBaseBytes + ticks * kBytesPerTick;
+    const double have = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+    if (have > 0 && need > 0.5 * have) {
+      const auto it = sc.key_lines.find("pivot.cycles");
+      throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
+                       "'pivot.cycles': the run would need about " + value_text(need / 1e9) + " GB for " +
+                           value_text(ticks) + " control ticks (expected at most half this machine's " +
+                           value_text(have / 1e9) + " GB: fewer cycles, shorter steps or a longer control.period_s)");
+    }
   }
   const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
   if (sc.key_lines.count("robot.mass_kg") && sc.robot.mass_kg != model.mass_kg)

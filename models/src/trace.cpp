@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <set>
 #include <fstream>
 #include <unordered_map>
 
@@ -104,14 +105,18 @@ class Parser {
     if (text.size() >= 3 && std::memcmp(text.data(), "\xEF\xBB\xBF", 3) == 0) text.remove_prefix(3);  // BOM
     if (trim(text).empty()) fail(line_no_, 0, "empty header line (expected column names, e.g. t,obj_x,...)");
     std::size_t start = 0;
+    // Names seen, for the duplicate check in O(n log n): a 100,000-column header took 10 s
+    // with a linear search per name (issue 14).
+    std::set<std::string_view> seen;
     while (true) {
       const std::size_t comma = text.find(',', start);
       const std::string_view raw = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
       const std::string_view name = trim(raw);
       const int col = static_cast<int>(start) + 1;
       if (name.empty()) fail(line_no_, col, "empty column name in the header");
-      if (trace_.has(name)) fail(line_no_, col, "column '" + std::string(name) + "' appears twice in the header");
-      trace_.add_column(std::string(name));
+      if (!seen.insert(name).second) fail(line_no_, col, "column '" + std::string(name) + "' appears twice in the header");
+      trace_.names.emplace_back(name);  // unique: checked above
+      trace_.columns.emplace_back();
       if (comma == std::string_view::npos) break;
       start = comma + 1;
     }

@@ -3,6 +3,7 @@
 // pivotal::models.
 #pragma once
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -38,6 +39,11 @@ inline std::string fmt(double v) {
 inline YAML::Node load_yaml(std::string_view text, const std::string& source) {
   try {
     return YAML::Load(std::string(text));
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp says "bad file" for it (issue 14).
+    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
+                     "nested " + std::to_string(e.depth()) +
+                         " levels deep, past yaml-cpp's limit (expected a few levels of mappings and lists)");
   } catch (const YAML::Exception& e) {
     throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0,
                      "not valid YAML: " + e.msg);

@@ -159,12 +159,23 @@ void check_simulation_inputs(const Scenario& scenario);
 const Scenario& paper_scenario();
 std::string_view paper_scenario_yaml();
 
+/// The bounds a scenario is read with that a user may raise (`--max-sim-s`): the sequence
+/// (cycles times the steps' durations) is at most 600 s by default, 120,000 control ticks
+/// at 5 ms and a trace of about 100 MB; a user who means a longer one says so, up to a day.
+struct ScenarioLimits {
+  static constexpr double kDefaultMaxSequence_s = 600.0;
+  static constexpr double kLargestMaxSequence_s = 86400.0;
+  double max_sequence_s = kDefaultMaxSequence_s;
+  bool raised() const { return max_sequence_s != kDefaultMaxSequence_s; }
+};
+
 /// "paper" or a path to a YAML file. Throws InputError (file, line, key, expectation).
-Scenario load_scenario(const std::string& name_or_path);
+Scenario load_scenario(const std::string& name_or_path, const ScenarioLimits& limits = {});
 
 /// Parses YAML text over the paper defaults. `source` names the text in messages;
 /// `base_dir` resolves relative paths in it (a robot URDF).
-Scenario parse_scenario(std::string_view yaml_text, const std::string& source, const std::string& base_dir = ".");
+Scenario parse_scenario(std::string_view yaml_text, const std::string& source, const std::string& base_dir = ".",
+                        const ScenarioLimits& limits = {});
 
 /// Object-frame position of a bottom-face vertex.
 Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v);
