@@ -27,6 +27,11 @@ function(pivotal_library folder)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   pivotal_warnings(${target})
+  # A sanitized library needs the sanitizers' runtimes in whatever links it (a project that
+  # finds the installed package, tests/consumer): they travel with the target.
+  if(PIVOTAL_SANITIZE)
+    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS ${target} EXPORT pivotal-${folder}-targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -369,7 +369,8 @@ TEST(Cli, ValidateATraceAgainstItselfACopyAndThePaperFigures) {
   const auto bad = d.path() / "bad";
   const auto rb = run_pivotal({"validate", moved_csv.string(), "--reference", trace, "--out", bad.string()});
   EXPECT_EQ(rb.exit_code, 1) << rb.err;
-  for (const auto& c : summary_of(bad)["checks"])
+  const nlohmann::json bad_summary = summary_of(bad);  // not a temporary's member: the loop would read it freed
+  for (const auto& c : bad_summary["checks"])
     EXPECT_EQ(c["passed"].get<bool>(), c["name"].get<std::string>().rfind("obj_z:", 0) != 0) << c.dump();
 
   const auto fig = d.path() / "fig";

@@ -98,15 +98,17 @@ TEST(RunVerdict, AStageThatDidNotRunOrFailedFailsTheRun) {
                                      make_check("c", 3.0, Check::Relation::AtMost, 2.0, "m")};
   const Stage plan = stage_that_ran("plan", {"plan.csv"}, held);
   EXPECT_TRUE(plan.ran && plan.passed);
-  EXPECT_TRUE(run_verdict({plan}).passed);
-  EXPECT_FALSE(run_verdict({}).passed);  // nothing ran: nothing passed
+  const std::vector<Stage> one = {plan}, none;
+  EXPECT_TRUE(run_verdict(one).passed);
+  EXPECT_FALSE(run_verdict(none).passed);  // nothing ran: nothing passed
 
   const Stage sim = stage_that_ran("simulate", {"trace.csv"}, failed);
   EXPECT_FALSE(sim.passed);
   EXPECT_EQ(sim.why, "check failed: b; c");
 
   const Stage not_run = stage_not_run("identify", "too few samples");
-  RunVerdict v = run_verdict({plan, not_run});
+  const std::vector<Stage> with_one_not_run = {plan, not_run};
+  RunVerdict v = run_verdict(with_one_not_run);
   EXPECT_FALSE(v.passed);
   EXPECT_FALSE(v.numerical_failure);
   ASSERT_EQ(v.failed.size(), 1u);
@@ -117,7 +119,8 @@ TEST(RunVerdict, AStageThatDidNotRunOrFailedFailsTheRun) {
   Stage numerical = stage_not_run("identify", "numerical failure: Ceres did not converge");
   numerical.ran = true;
   numerical.numerical_failure = true;
-  v = run_verdict({plan, sim, numerical});
+  const std::vector<Stage> with_numerical = {plan, sim, numerical};
+  v = run_verdict(with_numerical);
   EXPECT_FALSE(v.passed);
   EXPECT_TRUE(v.numerical_failure);
   ASSERT_EQ(v.failed.size(), 2u);

@@ -34,6 +34,9 @@ struct RunVerdict {
 };
 
 RunVerdict run_verdict(const std::vector<Stage>& stages);
+/// `failed` points into `stages`: a temporary list would leave it dangling (the sanitizer
+/// build found a test reading one).
+RunVerdict run_verdict(std::vector<Stage>&& stages) = delete;
 
 /// {"name": {"ran", "passed", "files", "why"}} ("why" only where it did not run or failed;
 /// "numerical_failure": true where it gave up numerically).
