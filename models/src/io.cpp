@@ -54,15 +54,4 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
 }
 
-void ensure_output_dir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec)) {
-    if (!std::filesystem::is_directory(dir, ec))
-      throw InputError(dir.string(), 0, 0, "exists and is not a directory (expected an output directory)");
-    return;
-  }
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string(), 0, 0, "cannot create the output directory: " + ec.message());
-}
-
 }  // namespace pivotal

@@ -16,7 +16,4 @@ std::string read_text_file(const std::filesystem::path& path);
 /// on I/O failure (the temporary is removed; the target is untouched).
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
-/// Creates `dir` (and parents) if missing; an InputError if it cannot be a directory.
-void ensure_output_dir(const std::filesystem::path& dir);
-
 }  // namespace pivotal
