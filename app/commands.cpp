@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "pivotal/models/error.h"
 #include "pivotal/models/interrupt.h"
@@ -362,13 +363,35 @@ int margins_command(const std::string& trace_path, const std::string& scenario_a
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions opt;
   opt.required = analysis::margins_required_columns();
-  const models::Trace tr = models::read_trace_file(trace_path, opt);
-  throw_if_interrupted("while reading the trace");
-  const analysis::MarginsSummary m = analysis::compute_margins(tr, sc);
+  opt.stop = [] { return interrupted(); };
+  // The log streamed (issue 14): block by block into the margins, margins.csv written as
+  // the samples come, the report from a bounded thinning; memory is flat in the log's length.
+  std::optional<analysis::MarginsStream> stream;
+  std::optional<reports::MarginsThinning> thinning;
+  StreamedFile csv(out.file("margins.csv"));
+  const models::TraceScan scan = models::scan_trace_file(trace_path, opt, [&](const models::Trace& block) {
+    if (!stream) {
+      thinning.emplace(block.names);
+      stream.emplace(sc, analysis::MarginsOptions{}, block.names, block.source,
+                     [&](const analysis::MarginsSample& x, const double* raw) {
+                       reports::append_margins_csv_row(csv.buffer(), x, stream->has_pose(), stream->has_zmp());
+                       thinning->add(x, raw);
+                     });
+      csv.buffer() = reports::margins_csv_header(stream->has_zmp());
+    }
+    stream->add(block);
+    csv.flush_if_full();
+  });
+  if (!stream) throw Interrupted("while reading the trace, before its first rows");  // no rows: read stopped
+  analysis::MarginsSummary m = stream->finish();
+  csv.close();
+  models::Trace thinned;
+  thinning->finish(m.series, thinned);
+  thinned.source = trace_path;
   nlohmann::json summary = reports::margins_summary(sc, m, {{"trace", trace_path}, {"scenario", sc.source}}, 0.0);
-  write_file_atomic(out.file("margins.csv"), reports::margins_csv(m));
+  if (scan.stopped) summary["rows_read"] = scan.rows;
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out.file("report.html"), reports::render_html(reports::margins_page(sc, m, summary, &tr)));
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::margins_page(sc, m, summary, &thinned)));
   const int code = exit_code(all_passed(m.checks));
   commit(out, summary, code);
   const std::size_t passed = count_passed(m.checks);
@@ -376,6 +399,9 @@ int margins_command(const std::string& trace_path, const std::string& scenario_a
   std::snprintf(line, sizeof line, "pivotal margins: %zu samples, minimum margin %.4f m at t = %.3f s, %zu outside, %zu/%zu checks passed",
                 m.samples, m.margin.value, m.margin.t_s, m.samples_outside, passed, m.checks.size());
   std::cerr << line << "; wrote " << (out.dir() / "summary.json").string() << ", margins.csv, report.html\n";
+  if (scan.stopped)
+    std::cerr << "pivotal margins: interrupted by " << interrupt_signal_name() << " after " << scan.rows
+              << " rows: the figures are those of the rows read\n";
   report_failed_checks("margins", m.checks);
   return code;
 }
@@ -485,12 +511,19 @@ int inspect_command(const std::string& trace_path, const std::vector<std::string
                                               "' (expected pose, hands, forces, floor, com, feet or zmp)");
     opt.required.insert(opt.required.end(), it->second->begin(), it->second->end());
   }
-  const models::Trace tr = models::read_trace_file(trace_path, opt);
-  const auto& t = tr.column("t");
-  const double span = t.back() - t.front();
-  std::cout << trace_path << ": " << tr.rows() << " rows, " << tr.names.size() << " columns, t from " << t.front()
-            << " to " << t.back() << " s";
-  if (tr.rows() > 1) std::cout << " (mean rate " << (static_cast<double>(tr.rows()) - 1) / span << " Hz)";
+  // Streamed: every value checked, memory flat in the log's length.
+  opt.stop = [] { return interrupted(); };
+  double t_first = 0.0, t_last = 0.0;
+  const models::TraceScan scan = models::scan_trace_file(trace_path, opt, [&](const models::Trace& block) {
+    const auto& t = block.column("t");
+    if (block.first_row == 0) t_first = t.front();
+    t_last = t.back();
+  });
+  throw_if_interrupted("while reading the trace");
+  const double span = t_last - t_first;
+  std::cout << trace_path << ": " << scan.rows << " rows, " << scan.names.size() << " columns, t from " << t_first
+            << " to " << t_last << " s";
+  if (scan.rows > 1) std::cout << " (mean rate " << (static_cast<double>(scan.rows) - 1) / span << " Hz)";
   std::cout << "\n";
   return kOk;
 }

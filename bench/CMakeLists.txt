@@ -15,6 +15,14 @@ if(TARGET pivotal_test_support)
   target_include_directories(bench_identify PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 pivotal_bench(bench_simulate pivotal::sim)
+# Whole-command peak memory against the log's length (not a Google benchmark: each command
+# is a child process, measured by wait4).
+if(TARGET pivotal_test_support)
+  add_executable(bench_memory bench_memory.cpp)
+  target_link_libraries(bench_memory PRIVATE pivotal_test_support)
+  target_include_directories(bench_memory PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  pivotal_warnings(bench_memory)
+endif()
 
 # MuJoCo side by side (issue 13): built when Debian's libmujoco-dev is installed
 # (scripts/bench.sh installs it); bench/README.md argues the matched scene. Not through

@@ -6,6 +6,7 @@
 #include "pivotal/analysis/margins.h"
 #include "pivotal/analysis/support.h"
 #include "pivotal/models/constants.h"
+#include "pivotal/models/error.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/sim/simulation.h"
@@ -286,6 +287,31 @@ TEST_F(PivotTask, ARenamedHumanoidWithItsOwnProfileRunsTheSameTask) {
 }
 
 // Without a profile the renamed robot runs with the documented default and says so.
+// The run's budget (issue 14, failure 2) is checked on the task's own timeline before the
+// first tick: the stepping pauses the controller adds (which the scenario's check at load
+// can only estimate) are counted, and the message names the key and the figures.
+TEST(SimRobot, ARunOverItsTickBudgetIsRefusedBeforeItStarts) {
+  const Scenario sc = parse_scenario("version: 1\nname: stepping\npivot: {cycles: 3, stepping: true}\n", "stepping.yaml");
+  SimulationOptions o;
+  o.task = SimulationTask::Pivot;
+  o.max_ticks = 1000;
+  try {
+    (void)simulate(sc, o);
+    FAIL() << "ran over its budget";
+  } catch (const pivotal::InputError& e) {
+    EXPECT_EQ(e.file(), "stepping.yaml");
+    EXPECT_EQ(e.line(), 3);
+    const std::string what = e.problem();
+    std::smatch m;
+    std::regex_search(what, m, std::regex("'pivot.cycles': the task's timeline lasts ([0-9.]+) s, ([0-9]+) control ticks"));
+    ASSERT_EQ(m.size(), 3u) << e.what();
+    const double timeline_s = std::stod(m[1]);
+    // Longer than the planned sequence and the settling: the steps' pauses are in it.
+    EXPECT_GT(timeline_s, sequence_duration_s(sc) + sc.simulation.settle_s) << e.what();
+    EXPECT_EQ(std::stod(m[2]), std::ceil(timeline_s / sc.control.period_s - 1e-9)) << e.what();
+  }
+}
+
 TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
   std::map<std::string, std::string> names;
   testing::ScratchDir d;

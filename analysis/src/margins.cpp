@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <sstream>
 
@@ -18,6 +19,9 @@ namespace pivotal::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// ShareMedian's bins: 0.1 % wide from 1e-9 (a residual at rounding) to 1e3 (a thousand
+// times what it balances), 27,600 bins.
+constexpr double kHistLo = 1e-9, kHistHi = 1e3, kHistRatio = 1.001;
 
 void track(Extremum& e, double v, double t, std::size_t i) {
   if (std::isnan(v)) return;
@@ -32,16 +36,17 @@ void track(Extremum& e, double v, double t, std::size_t i) {
   }
 }
 
-std::string at(const models::Trace& tr, double t, std::size_t i) {
+// A sample's time and, for a trace read from a file, its line (the header is line 1; the
+// rows are contiguous); one built in memory (a simulation before its trace is written)
+// has no file to name.
+std::string at(const std::string& source, double t, std::size_t i) {
   std::ostringstream s;
   s << "t = " << t << " s";
-  // A trace read from a file names its line; one built in memory (a simulation before its
-  // trace is written) has no file to name.
-  if (!tr.source.empty()) s << " (" << tr.source << " line " << tr.line_of_row(i) << ")";
+  if (!source.empty()) s << " (" << source << " line " << i + 2 << ")";
   return s.str();
 }
 
-Check extremum_check(const models::Trace& tr, const std::string& name, const Extremum& e, const char* unit,
+Check extremum_check(const std::string& tr, const std::string& name, const Extremum& e, const char* unit,
                      const std::string& what) {
   std::string detail = what + "; minimum " + (e.valid() ? "at " + at(tr, e.t_s, e.index) : "undefined");
   if (e.first_negative_t_s) detail += "; first below zero at " + at(tr, *e.first_negative_t_s, e.first_negative_index);
@@ -57,25 +62,17 @@ std::string num(double v) {
   return s.str();
 }
 
-double median(std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
-
 // The object's equilibrium (eqs. 2-3): can the logged forces hold it? The larger of the
 // two median residual shares against MarginsOptions::max_median_equilibrium_share. When
 // neither residual is defined (no floor force and no pose logged) there is no check: the
 // floor's reaction implied by eq. (2) balances any hand forces, and the summary says why
 // (MarginsSummary::equilibrium_not_judged).
-std::optional<Check> equilibrium_check(MarginsSummary& out, std::vector<double>& force_share, std::vector<double>& moment_share,
-                        const MarginsOptions& opt) {
-  out.force_residual_samples = force_share.size();
-  out.moment_residual_samples = moment_share.size();
-  out.median_force_residual_share = median(force_share);
-  out.median_moment_residual_share = median(moment_share);
+std::optional<Check> equilibrium_check(MarginsSummary& out, const ShareMedian& force_share, const ShareMedian& moment_share,
+                                       const MarginsOptions& opt) {
+  out.force_residual_samples = force_share.count();
+  out.moment_residual_samples = moment_share.count();
+  out.median_force_residual_share = force_share.median();
+  out.median_moment_residual_share = moment_share.median();
   const double f = out.median_force_residual_share, m = out.median_moment_residual_share;
   const double value = std::isnan(f) ? m : std::isnan(m) ? f : std::max(f, m);
   if (std::isnan(value)) {
@@ -86,11 +83,11 @@ std::optional<Check> equilibrium_check(MarginsSummary& out, std::vector<double>&
   }
   std::string detail = "the median residual as a share of what it balances: eq. (2) |f_r + f_l + f_o + M g| / (M g) ";
   detail += std::isnan(f) ? std::string("not judged (no floor force fo_* logged)")
-                          : num(f) + " over " + std::to_string(force_share.size()) + " samples";
+                          : num(f) + " over " + std::to_string(force_share.count()) + " samples";
   detail += "; eq. (3) about the floor contact / the weight's moment about it ";
   detail += std::isnan(m) ? std::string(out.has_pose ? "not judged (the object never on a vertex or an edge)"
                                                      : "not judged (no object pose logged)")
-                          : num(m) + " over " + std::to_string(moment_share.size()) + " samples";
+                          : num(m) + " over " + std::to_string(moment_share.count()) + " samples";
   Check c = make_check("object equilibrium: the logged forces hold the object", value, Check::Relation::AtMost,
                        opt.max_median_equilibrium_share, "", detail);
   c.signal = std::isnan(f) ? "moment_residual_Nm" : "force_residual_N";
@@ -98,7 +95,7 @@ std::optional<Check> equilibrium_check(MarginsSummary& out, std::vector<double>&
 }
 
 // A friction check: the time spent at (or outside) the cone, limit 0 s.
-Check friction_check(const models::Trace& tr, const std::string& name, const FrictionVerdict& v,
+Check friction_check(const std::string& tr, const std::string& name, const FrictionVerdict& v,
                      const FrictionOptions& o, const std::string& what) {
   const std::string rule = "judged where f_n >= " + num(v.min_normal_N) + " N (" + std::to_string(v.judged_samples) +
                            " samples), and outside the cone wherever |f| >= " + num(o.min_measured_force_N) +
@@ -164,51 +161,150 @@ std::optional<ConeInterval> FrictionVerdict::longest() const {
                            [](const ConeInterval& a, const ConeInterval& b) { return a.duration_s() < b.duration_s(); });
 }
 
+FrictionVerdictBuilder::FrictionVerdictBuilder(double mu, double min_normal_N, const FrictionOptions& o) : o_(o) {
+  if (const std::string why = o.validate(); !why.empty()) throw InputError("friction options", 0, 0, why);
+  v_.mu = mu;
+  v_.min_normal_N = min_normal_N;
+}
+
+void FrictionVerdictBuilder::close() {
+  if (run_ && run_->duration_s() >= o_.min_duration_s) {
+    v_.intervals.push_back(*run_);
+    v_.at_cone_samples += run_->last - run_->first + 1;
+    v_.outside_samples += run_outside_;
+    v_.at_cone_s += run_->duration_s();
+  }
+  run_.reset();
+  run_outside_ = 0;
+}
+
+void FrictionVerdictBuilder::add(std::size_t i, double t, double m, double fn, double force) {
+  bool at_cone = false, outside = false;
+  if (!std::isnan(m)) {
+    ++v_.margin_samples;
+    const double tol = std::max(o_.at_cone_tolerance_N, o_.at_cone_share * v_.mu * std::max(fn, 0.0));
+    const bool judged = fn >= v_.min_normal_N;
+    if (judged) {
+      ++v_.judged_samples;
+      track(v_.judged_margin, m, t, i);
+    }
+    outside = force >= o_.min_measured_force_N && m < -tol;
+    at_cone = (judged && m <= tol) || outside;
+  }
+  if (!at_cone) return close();
+  if (!run_) run_ = ConeInterval{i, i, t, t};
+  run_->last = i;
+  run_->t_last_s = t;
+  if (outside) ++run_outside_;
+}
+
+FrictionVerdict FrictionVerdictBuilder::finish() {
+  close();
+  return std::move(v_);
+}
+
 FrictionVerdict friction_verdict(const std::vector<double>& t, const std::vector<double>& margin,
                                  const std::vector<double>& normal, const std::vector<double>& force, double mu,
                                  double min_normal_N, const FrictionOptions& o) {
-  if (const std::string why = o.validate(); !why.empty()) throw InputError("friction options", 0, 0, why);
   PIVOTAL_DEMAND(margin.size() == t.size() && normal.size() == t.size() && force.size() == t.size());
-  FrictionVerdict v;
-  v.mu = mu;
-  v.min_normal_N = min_normal_N;
-  std::optional<ConeInterval> run;
-  std::size_t run_outside = 0;
-  const auto close = [&] {
-    if (run && run->duration_s() >= o.min_duration_s) {
-      v.intervals.push_back(*run);
-      v.at_cone_samples += run->last - run->first + 1;
-      v.outside_samples += run_outside;
-      v.at_cone_s += run->duration_s();
+  FrictionVerdictBuilder b(mu, min_normal_N, o);
+  for (std::size_t i = 0; i < t.size(); ++i) b.add(i, t[i], margin[i], normal[i], force[i]);
+  return b.finish();
+}
+
+ShareMedian::ShareMedian() {
+  const std::size_t bins = 2 + static_cast<std::size_t>(std::ceil(std::log(kHistHi / kHistLo) / std::log1p(kHistRatio - 1.0)));
+  count_.assign(bins, 0);
+  lo_.assign(bins, std::numeric_limits<double>::infinity());
+  hi_.assign(bins, -std::numeric_limits<double>::infinity());
+}
+
+void ShareMedian::add(double v) {
+  std::size_t b = 0;
+  if (v >= kHistHi) b = count_.size() - 1;
+  else if (v >= kHistLo)
+    b = std::min(count_.size() - 2, 1 + static_cast<std::size_t>(std::log(v / kHistLo) / std::log1p(kHistRatio - 1.0)));
+  ++count_[b];
+  lo_[b] = std::min(lo_[b], v);
+  hi_[b] = std::max(hi_[b], v);
+  ++n_;
+}
+
+double ShareMedian::order_statistic(std::size_t k) const {
+  std::size_t below = 0;
+  for (std::size_t b = 0; b < count_.size(); ++b) {
+    if (k < below + count_[b]) {
+      const std::size_t c = count_[b], r = k - below;
+      if (c == 1 || lo_[b] == hi_[b]) return lo_[b];
+      return lo_[b] + (hi_[b] - lo_[b]) * static_cast<double>(r) / static_cast<double>(c - 1);
     }
-    run.reset();
-    run_outside = 0;
-  };
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double m = margin[i], fn = normal[i];
-    bool at_cone = false, outside = false;
-    if (!std::isnan(m)) {
-      ++v.margin_samples;
-      const double tol = std::max(o.at_cone_tolerance_N, o.at_cone_share * mu * std::max(fn, 0.0));
-      const bool judged = fn >= min_normal_N;
-      if (judged) {
-        ++v.judged_samples;
-        track(v.judged_margin, m, t[i], i);
-      }
-      outside = force[i] >= o.min_measured_force_N && m < -tol;
-      at_cone = (judged && m <= tol) || outside;
-    }
-    if (!at_cone) {
-      close();
-      continue;
-    }
-    if (!run) run = ConeInterval{i, i, t[i], t[i]};
-    run->last = i;
-    run->t_last_s = t[i];
-    if (outside) ++run_outside;
+    below += count_[b];
   }
-  close();
-  return v;
+  return kNaN;
+}
+
+double ShareMedian::median() const {
+  if (n_ == 0) return kNaN;
+  if (n_ % 2) return order_statistic(n_ / 2);
+  return 0.5 * (order_statistic(n_ / 2 - 1) + order_statistic(n_ / 2));
+}
+
+void MarginsSeries::push(const MarginsSample& x) {
+  row.push_back(x.row);
+  t_s.push_back(x.t_s);
+  p_s.push_back(x.p_s);
+  p_s_printed.push_back(x.p_s_printed);
+  p_dyn.push_back(x.p_dyn);
+  com_xy.push_back(x.com_xy);
+  margin_m.push_back(x.margin_m);
+  nearest_edge.push_back(x.nearest_edge);
+  support.push_back(x.support);
+  widened_margin_m.push_back(x.widened_margin_m);
+  cop.push_back(x.cop);
+  for (int h = 0; h < 2; ++h) {
+    grip_margin_N[h].push_back(x.grip_margin_N[h]);
+    grip_normal_N[h].push_back(x.grip_normal_N[h]);
+    grip_force_N[h].push_back(x.grip_force_N[h]);
+  }
+  floor_margin_N.push_back(x.floor_margin_N);
+  floor_normal_N.push_back(x.floor_normal_N);
+  floor_force_N.push_back(x.floor_force_N);
+  f_floor_N.push_back(x.f_floor_N);
+  contact.push_back(x.contact);
+  moment_residual_Nm.push_back(x.moment_residual_Nm);
+  force_residual_N.push_back(x.force_residual_N);
+  printed_eq3_residual_Nm.push_back(x.printed_eq3_residual_Nm);
+  tipping_margin_m.push_back(x.tipping_margin_m);
+}
+
+MarginsSample MarginsSeries::at(std::size_t i) const {
+  MarginsSample x;
+  x.row = row[i];
+  x.t_s = t_s[i];
+  x.p_s = p_s[i];
+  x.p_s_printed = p_s_printed[i];
+  x.p_dyn = p_dyn[i];
+  x.com_xy = com_xy[i];
+  x.margin_m = margin_m[i];
+  x.nearest_edge = nearest_edge[i];
+  x.support = support[i];
+  x.widened_margin_m = widened_margin_m[i];
+  x.cop = cop[i];
+  for (int h = 0; h < 2; ++h) {
+    x.grip_margin_N[h] = grip_margin_N[h][i];
+    x.grip_normal_N[h] = grip_normal_N[h][i];
+    x.grip_force_N[h] = grip_force_N[h][i];
+  }
+  x.floor_margin_N = floor_margin_N[i];
+  x.floor_normal_N = floor_normal_N[i];
+  x.floor_force_N = floor_force_N[i];
+  x.f_floor_N = f_floor_N[i];
+  x.contact = contact[i];
+  x.moment_residual_Nm = moment_residual_Nm[i];
+  x.force_residual_N = force_residual_N[i];
+  x.printed_eq3_residual_Nm = printed_eq3_residual_Nm[i];
+  x.tipping_margin_m = tipping_margin_m[i];
+  return x;
 }
 
 std::string_view to_string(Support s) {
@@ -229,63 +325,35 @@ std::vector<std::string> margins_required_columns() {
   return r;
 }
 
-MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& sc, const MarginsOptions& opt) {
-  if (const std::string why = opt.validate(); !why.empty()) throw InputError("margins options", 0, 0, why);
-  models::check_positions(tr, models::position_columns());
+struct MarginsStream::Impl {
+  const models::Scenario& sc;
+  MarginsOptions opt;
+  std::vector<std::string> names;
+  std::string source;
+  Sink sink;
   MarginsSummary out;
-  out.has_pose = models::has_column_group(tr, models::kObjectPoseColumns, "object pose");
-  out.has_floor_force = models::has_column_group(tr, models::kFloorForceColumns, "floor force");
-  out.has_zmp = models::has_column_group(tr, models::kZmpColumns, "centre of pressure");
-  out.has_angular_momentum = models::has_column_group(tr, models::kAngularMomentumColumns, "angular momentum");
-  const std::size_t n = tr.rows();
-  out.samples = n;
-  // Every column once, outside the per-sample loop.
-  const auto col = [&](const char* name) -> const double* { return tr.column(name).data(); };
-  const auto& t = tr.column("t");
-  const double *lfx = col("lf_x"), *lfy = col("lf_y"), *lfyaw = col("lf_yaw"), *rfx = col("rf_x"), *rfy = col("rf_y"),
-               *rfyaw = col("rf_yaw");
-  const double *rhx = col("rh_x"), *rhy = col("rh_y"), *rhz = col("rh_z"), *lhx = col("lh_x"), *lhy = col("lh_y"),
-               *lhz = col("lh_z");
-  const double *rhfx = col("rh_fx"), *rhfy = col("rh_fy"), *rhfz = col("rh_fz"), *lhfx = col("lh_fx"),
-               *lhfy = col("lh_fy"), *lhfz = col("lh_fz");
-  const double *comx = col("com_x"), *comy = col("com_y"), *comz = col("com_z");
-  const double* zmp[2] = {out.has_zmp ? col("zmp_x") : nullptr, out.has_zmp ? col("zmp_y") : nullptr};
-  const double* fo[3] = {nullptr, nullptr, nullptr};
-  if (out.has_floor_force) {
-    fo[0] = col("fo_fx");
-    fo[1] = col("fo_fy");
-    fo[2] = col("fo_fz");
-  }
-  std::optional<models::ObjectPoseColumns> pose;
-  if (out.has_pose) pose.emplace(tr);
-  const auto& lfc = tr.column("lf_contact");
-  const auto& rfc = tr.column("rf_contact");
-  for (std::size_t i = 0; i < n; ++i)
-    for (const auto* c : {&lfc, &rfc})
-      if ((*c)[i] != 0.0 && (*c)[i] != 1.0)
-        throw InputError(tr.source, tr.line_of_row(i), 0,
-                         std::string("column '") + (c == &lfc ? "lf_contact" : "rf_contact") +
-                             "': expected 0 or 1, found " + std::to_string((*c)[i]));
 
-  MarginsSeries& s = out.series;
-  s.t_s = t;
-  for (auto* v : {&s.margin_m, &s.widened_margin_m, &s.floor_margin_N, &s.floor_normal_N, &s.moment_residual_Nm,
-                  &s.force_residual_N, &s.printed_eq3_residual_Nm, &s.tipping_margin_m, &s.grip_margin_N[0],
-                  &s.grip_margin_N[1], &s.grip_normal_N[0], &s.grip_normal_N[1], &s.grip_force_N[0],
-                  &s.grip_force_N[1], &s.floor_force_N})
-    v->assign(n, kNaN);
-  s.p_s.assign(n, Eigen::Vector2d::Constant(kNaN));
-  s.p_s_printed = s.p_s;
-  s.p_dyn = s.p_s;
-  s.com_xy = s.p_s;
-  s.cop = s.p_s;
-  s.f_floor_N.assign(n, Eigen::Vector3d::Constant(kNaN));
-  s.nearest_edge.assign(n, -1);
-  s.support.assign(n, Support::None);
-  s.contact.assign(n, ContactMode::Airborne);
+  // Column indices into a raw row.
+  struct Cols {
+    int t, lfx, lfy, lfyaw, lfc, rfx, rfy, rfyaw, rfc;
+    std::array<int, 3> rh, lh, rhf, lhf, com, fo{-1, -1, -1}, L{-1, -1, -1};
+    std::array<int, 2> zmp{-1, -1};
+    std::array<int, 7> pose{-1, -1, -1, -1, -1, -1, -1};
+  } c{};
+  // The rows of the window of the next sample to compute: rows whose time is within
+  // reach of it, behind and ahead, and the rows not yet computed.
+  struct Row {
+    std::size_t index = 0;
+    std::vector<double> v;
+  };
+  std::deque<Row> window;
+  std::vector<std::vector<double>> spare;  // popped rows' storage, reused
+  std::size_t next = 0;                    // window position of the next sample to compute
+  std::size_t rows_in = 0;
+  double reach = 0.0;
+  int min_per_side = 2;  // point_acceleration's default
 
-  const double M_R = sc.robot.mass_kg, M = sc.object.mass_kg, g = opt.statics.gravity_mps2;
-  const Eigen::Vector2d sole = sc.robot.sole_m;
+  // Summary state.
   std::array<SolePlacement, 2> feet;  // left, right
   std::array<double, 8> cached_feet{};
   bool have_cache = false;
@@ -293,51 +361,134 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   std::vector<Eigen::Vector2d> wide_points;
   double ss_cop = 0.0, ss_dyn = 0.0;
   std::size_t n_cop = 0, n_dyn = 0;
-  std::vector<double> force_share, moment_share;  // the equilibrium residuals as shares (MarginsOptions)
-  const PointAcceleration a_com =
-      point_acceleration(t, tr.column("com_x"), tr.column("com_y"), tr.column("com_z"), opt.com_acceleration_half_window_s);
-  // The robot's angular momentum about its CoM, when the log has it (a simulator does; a
-  // robot's log rarely): its rate enters the dynamic balancing point.
-  std::optional<PointAcceleration> L;
-  if (out.has_angular_momentum)
-    L = point_acceleration(t, tr.column("com_Lx"), tr.column("com_Ly"), tr.column("com_Lz"), opt.com_acceleration_half_window_s);
-  // Every term of the dynamic balance at the same bandwidth: the CoM's acceleration and the
-  // momentum's rate are known only as well as the +-w quadratic resolves them, so the hand
-  // forces enter fitted by the same quadratic. Faster force ripple (a box chattering on
-  // its corners, measured 3-9 N sample to sample at 200 Hz) is taken up by the arms'
-  // inertia, which the window cannot see; unsmoothed it would move p_dyn by millimetres the
-  // CoP never shows (rh_fz 5 N x 0.5 m / 570 N = 4 mm).
-  const PointAcceleration f_right = point_acceleration(t, tr.column("rh_fx"), tr.column("rh_fy"), tr.column("rh_fz"),
-                                                      opt.com_acceleration_half_window_s);
-  const PointAcceleration f_left = point_acceleration(t, tr.column("lh_fx"), tr.column("lh_fy"), tr.column("lh_fz"),
-                                                     opt.com_acceleration_half_window_s);
+  ShareMedian force_share, moment_share;  // the equilibrium residuals as shares (MarginsOptions)
+  std::optional<FrictionVerdictBuilder> cone_right, cone_left, cone_floor;
+  double t_first = kNaN, t_last = kNaN;
 
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::array<double, 8> fk = {lfx[i], lfy[i], lfyaw[i], lfc[i], rfx[i], rfy[i], rfyaw[i], rfc[i]};
+  Impl(const models::Scenario& scenario, const MarginsOptions& o, std::vector<std::string> header, std::string src,
+       Sink s)
+      : sc(scenario), opt(o), names(std::move(header)), source(std::move(src)), sink(std::move(s)) {
+    if (const std::string why = opt.validate(); !why.empty()) throw InputError("margins options", 0, 0, why);
+    models::Trace head;  // the header alone, for the column-group checks
+    head.source = source;
+    head.names = names;
+    out.has_pose = models::has_column_group(head, models::kObjectPoseColumns, "object pose");
+    out.has_floor_force = models::has_column_group(head, models::kFloorForceColumns, "floor force");
+    out.has_zmp = models::has_column_group(head, models::kZmpColumns, "centre of pressure");
+    out.has_angular_momentum = models::has_column_group(head, models::kAngularMomentumColumns, "angular momentum");
+    const auto col = [&](const std::string& name) {
+      const int i = head.find(name);
+      PIVOTAL_DEMAND_MSG(i >= 0, "column not read: list it in TraceReadOptions::required");
+      return i;
+    };
+    const auto three = [&](const char* a, const char* b, const char* d) { return std::array<int, 3>{col(a), col(b), col(d)}; };
+    c.t = col("t");
+    c.lfx = col("lf_x"), c.lfy = col("lf_y"), c.lfyaw = col("lf_yaw"), c.lfc = col("lf_contact");
+    c.rfx = col("rf_x"), c.rfy = col("rf_y"), c.rfyaw = col("rf_yaw"), c.rfc = col("rf_contact");
+    c.rh = three("rh_x", "rh_y", "rh_z");
+    c.lh = three("lh_x", "lh_y", "lh_z");
+    c.rhf = three("rh_fx", "rh_fy", "rh_fz");
+    c.lhf = three("lh_fx", "lh_fy", "lh_fz");
+    c.com = three("com_x", "com_y", "com_z");
+    if (out.has_zmp) c.zmp = {col("zmp_x"), col("zmp_y")};
+    if (out.has_floor_force) c.fo = three("fo_fx", "fo_fy", "fo_fz");
+    if (out.has_angular_momentum) c.L = three("com_Lx", "com_Ly", "com_Lz");
+    if (out.has_pose)
+      for (std::size_t k = 0; k < 7; ++k) c.pose[k] = col(models::kObjectPoseColumns[k]);
+    // The same rounding allowance as point_acceleration's window.
+    reach = opt.com_acceleration_half_window_s * (1.0 + 1e-9);
+    const FrictionOptions& fr = opt.friction;
+    cone_right.emplace(sc.grasp.friction, fr.min_grip_normal_N, fr);
+    cone_left.emplace(sc.grasp.friction, fr.min_grip_normal_N, fr);
+    cone_floor.emplace(sc.floor.friction, fr.min_floor_normal_N, fr);
+  }
+
+  double time(std::size_t pos) const { return window[pos].v[static_cast<std::size_t>(c.t)]; }
+
+  void add(const models::Trace& block) {
+    PIVOTAL_DEMAND_MSG(block.names == names && block.first_row == rows_in, "margins: blocks of one trace, in order");
+    models::check_positions(block, models::position_columns());
+    const auto& lfc = block.columns[static_cast<std::size_t>(c.lfc)];
+    const auto& rfc = block.columns[static_cast<std::size_t>(c.rfc)];
+    const std::size_t n = block.rows();
+    for (std::size_t i = 0; i < n; ++i)
+      for (const auto* f : {&lfc, &rfc})
+        if ((*f)[i] != 0.0 && (*f)[i] != 1.0)
+          throw InputError(block.source, block.line_of_row(i), 0,
+                           std::string("column '") + (f == &lfc ? "lf_contact" : "rf_contact") +
+                               "': expected 0 or 1, found " + std::to_string((*f)[i]));
+    for (std::size_t i = 0; i < n; ++i) {
+      Row r;
+      r.index = rows_in++;
+      if (!spare.empty()) {
+        r.v = std::move(spare.back());
+        spare.pop_back();
+      }
+      r.v.resize(names.size());
+      for (std::size_t k = 0; k < names.size(); ++k) r.v[k] = block.columns[k][i];
+      window.push_back(std::move(r));
+      // Every sample whose window is complete: a row beyond its reach has come in.
+      while (next < window.size() && time(window.size() - 1) - time(next) > reach) compute(next++);
+      drop_behind();
+    }
+  }
+
+  // Rows no longer in reach behind the next sample to compute.
+  void drop_behind() {
+    while (next > 0 && (next >= window.size() || time(next) - time(0) > reach)) {
+      spare.push_back(std::move(window.front().v));
+      window.pop_front();
+      --next;
+    }
+  }
+
+  MarginsSummary finish() {
+    while (next < window.size()) compute(next++);
+    window.clear();
+    return checks();
+  }
+
+  Eigen::Vector3d vec(const std::vector<double>& v, const std::array<int, 3>& k) const {
+    return {v[static_cast<std::size_t>(k[0])], v[static_cast<std::size_t>(k[1])], v[static_cast<std::size_t>(k[2])]};
+  }
+
+  // The sample at window position p.
+  void compute(std::size_t p) {
+    const std::vector<double>& v = window[p].v;
+    const std::size_t i = window[p].index;
+    const auto at_ = [&](int k) { return v[static_cast<std::size_t>(k)]; };
+    MarginsSample x;
+    x.row = i;
+    x.t_s = at_(c.t);
+    const double t = x.t_s;
+    if (out.samples == 0) t_first = t;
+    t_last = t;
+    ++out.samples;
+    const double M_R = sc.robot.mass_kg, M = sc.object.mass_kg, g = opt.statics.gravity_mps2;
+    const std::array<double, 8> fk = {at_(c.lfx), at_(c.lfy), at_(c.lfyaw), at_(c.lfc),
+                                      at_(c.rfx), at_(c.rfy), at_(c.rfyaw), at_(c.rfc)};
     if (!have_cache || fk != cached_feet) {  // the feet rarely move: reuse the hull while they stay
       feet[0] = {{fk[0], fk[1]}, fk[2], fk[3] == 1.0};
       feet[1] = {{fk[4], fk[5]}, fk[6], fk[7] == 1.0};
-      poly = support_polygon(feet, sole);
+      poly = support_polygon(feet, sc.robot.sole_m);
       cached_feet = fk;
       have_cache = true;
     }
-    s.support[i] = feet[0].in_contact ? (feet[1].in_contact ? Support::Double : Support::Left)
-                                      : (feet[1].in_contact ? Support::Right : Support::None);
-    const std::array<HandForce, 2> hands = {
-        HandForce{{rhx[i], rhy[i], rhz[i]}, {rhfx[i], rhfy[i], rhfz[i]}},
-        HandForce{{lhx[i], lhy[i], lhz[i]}, {lhfx[i], lhfy[i], lhfz[i]}}};
-    const Eigen::Vector3d com(comx[i], comy[i], comz[i]);
-    s.com_xy[i] = com.head<2>();
+    x.support = feet[0].in_contact ? (feet[1].in_contact ? Support::Double : Support::Left)
+                                   : (feet[1].in_contact ? Support::Right : Support::None);
+    const std::array<HandForce, 2> hands = {HandForce{vec(v, c.rh), vec(v, c.rhf)}, HandForce{vec(v, c.lh), vec(v, c.lhf)}};
+    const Eigen::Vector3d com = vec(v, c.com);
+    x.com_xy = com.head<2>();
     const BalancePoint bp = static_balancing_point(com, M_R, hands, g);
     const BalancePoint printed = static_balancing_point_as_printed(com, M_R, hands, g);
-    s.p_s_printed[i] = printed.p_W;
-    if (out.has_zmp) s.cop[i] = {zmp[0][i], zmp[1][i]};
+    x.p_s_printed = printed.p_W;
+    if (out.has_zmp) x.cop = {at_(c.zmp[0]), at_(c.zmp[1])};
 
     bool outside = false;
-    if (s.support[i] == Support::None) {
+    if (x.support == Support::None) {
       ++out.samples_without_support;
       if (!out.first_without_support_t_s) {
-        out.first_without_support_t_s = t[i];
+        out.first_without_support_t_s = t;
         out.first_without_support_index = i;
       }
       outside = true;
@@ -346,118 +497,156 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
       ++out.samples_lifting_feet;
       outside = true;
     } else {
-      s.p_s[i] = bp.p_W;
+      x.p_s = bp.p_W;
       if (printed.valid) {
         const double d = (printed.p_W - bp.p_W).norm();
         if (d > out.max_printed_ps_difference_m) {
           out.max_printed_ps_difference_m = d;
-          out.t_max_printed_ps_difference_s = t[i];
+          out.t_max_printed_ps_difference_s = t;
         }
       }
       if (out.has_zmp) {
-        const double d = (bp.p_W - s.cop[i]).norm();
+        const double d = (bp.p_W - x.cop).norm();
         out.max_ps_minus_cop_m = std::isnan(out.max_ps_minus_cop_m) ? d : std::max(out.max_ps_minus_cop_m, d);
         ss_cop += d * d;
         ++n_cop;
       }
-      if (a_com.valid[i] && (!L || L->valid[i]) && f_right.valid[i] && f_left.valid[i]) {
-        const std::array<HandForce, 2> hands_w = {HandForce{{rhx[i], rhy[i], rhz[i]}, f_right.p[i]},
-                                                  HandForce{{lhx[i], lhy[i], lhz[i]}, f_left.p[i]}};
-        const BalancePoint dyn = dynamic_balancing_point(com, a_com.a[i], L ? L->v[i] : Eigen::Vector3d::Zero(), M_R, hands_w, g);
-        if (dyn.valid) {
-          s.p_dyn[i] = dyn.p_W;
-          if (out.has_zmp) {
-            const double d = (dyn.p_W - s.cop[i]).norm();
-            out.max_pdyn_minus_cop_m = std::isnan(out.max_pdyn_minus_cop_m) ? d : std::max(out.max_pdyn_minus_cop_m, d);
-            ss_dyn += d * d;
-            ++n_dyn;
-          }
-        }
-      }
+      dynamic_point(p, x, com, M_R, g);
       if (!poly.empty()) {
         const Margin m = signed_margin(poly, bp.p_W);
-        s.margin_m[i] = m.signed_distance_m;
-        s.nearest_edge[i] = m.nearest_edge;
+        x.margin_m = m.signed_distance_m;
+        x.nearest_edge = m.nearest_edge;
         if (m.signed_distance_m < 0.0) outside = true;
-        const double before = out.margin.value;
-        track(out.margin, m.signed_distance_m, t[i], i);
-        if (out.margin.value != before || out.worst_polygon.empty()) out.worst_polygon = poly;
       }
     }
     if (outside) ++out.samples_outside;
 
     std::optional<Eigen::Vector3d> f_floor;
-    if (out.has_floor_force) f_floor = Eigen::Vector3d(fo[0][i], fo[1][i], fo[2][i]);
+    if (out.has_floor_force) f_floor = vec(v, c.fo);
+    bool widened_here = false;
+    Polygon wide;
     if (out.has_pose) {
-      const Eigen::Matrix3d R = pose->R_WO(i);
-      const Eigen::Vector3d p = pose->p_WO(i);
-      const ObjectStatics st = object_statics(sc, R, p, hands, f_floor, opt.statics);
-      s.contact[i] = st.contact.mode;
-      s.floor_margin_N[i] = st.floor_friction_margin_N;
-      s.floor_normal_N[i] = st.floor_normal_N;
-      s.f_floor_N[i] = st.f_floor_W;
-      s.floor_force_N[i] = st.f_floor_W.norm();
-      s.moment_residual_Nm[i] = st.moment_residual_Nm;
-      s.force_residual_N[i] = st.force_residual_N;
-      s.printed_eq3_residual_Nm[i] = st.printed_eq3_residual_Nm;
-      s.tipping_margin_m[i] = st.tipping_margin_m;
-      if (!std::isnan(st.force_residual_N)) force_share.push_back(st.force_residual_N / (M * g));
+      const Eigen::Matrix3d R = Eigen::Quaterniond(at_(c.pose[3]), at_(c.pose[4]), at_(c.pose[5]), at_(c.pose[6]))
+                                    .normalized()
+                                    .toRotationMatrix();
+      const Eigen::Vector3d pO(at_(c.pose[0]), at_(c.pose[1]), at_(c.pose[2]));
+      const ObjectStatics st = object_statics(sc, R, pO, hands, f_floor, opt.statics);
+      x.contact = st.contact.mode;
+      x.floor_margin_N = st.floor_friction_margin_N;
+      x.floor_normal_N = st.floor_normal_N;
+      x.f_floor_N = st.f_floor_W;
+      x.floor_force_N = st.f_floor_W.norm();
+      x.moment_residual_Nm = st.moment_residual_Nm;
+      x.force_residual_N = st.force_residual_N;
+      x.printed_eq3_residual_Nm = st.printed_eq3_residual_Nm;
+      x.tipping_margin_m = st.tipping_margin_m;
+      if (!std::isnan(st.force_residual_N)) force_share.add(st.force_residual_N / (M * g));
       if (!std::isnan(st.moment_residual_Nm))
-        moment_share.push_back(st.moment_residual_Nm / std::max(st.weight_moment_Nm, M * g * opt.min_equilibrium_lever_m));
-      for (int h = 0; h < 2; ++h) {
-        s.grip_margin_N[h][i] = st.grip_friction_margin_N[static_cast<std::size_t>(h)];
-        s.grip_normal_N[h][i] = st.grip_normal_N[static_cast<std::size_t>(h)];
+        moment_share.add(st.moment_residual_Nm / std::max(st.weight_moment_Nm, M * g * opt.min_equilibrium_lever_m));
+      for (std::size_t h = 0; h < 2; ++h) {
+        x.grip_margin_N[h] = st.grip_friction_margin_N[h];
+        x.grip_normal_N[h] = st.grip_normal_N[h];
       }
       // Widened support: soles and the object's floor contact, judged for the combined
       // CoM of robot and object (valid while the grip holds rigidly: both hands press).
-      if (s.support[i] != Support::None && st.grip_normal_N[0] > 0.0 && st.grip_normal_N[1] > 0.0 &&
+      if (x.support != Support::None && st.grip_normal_N[0] > 0.0 && st.grip_normal_N[1] > 0.0 &&
           st.contact.mode != ContactMode::Airborne) {
         // The hull of the soles' hull and the object's touching vertices.
         wide_points.assign(poly.vertices.begin(), poly.vertices.end());
-        for (int v = 0; v < 4; ++v)
-          if (st.contact.touching[static_cast<std::size_t>(v)])
-            wide_points.push_back((p + R * models::vertex_position_O(sc.object, static_cast<models::Vertex>(v))).head<2>());
-        const Polygon wide = convex_hull(wide_points);
-        const Eigen::Vector2d p_g = (p + R * sc.object.p_OOcm_O).head<2>();
+        for (int k = 0; k < 4; ++k)
+          if (st.contact.touching[static_cast<std::size_t>(k)])
+            wide_points.push_back((pO + R * models::vertex_position_O(sc.object, static_cast<models::Vertex>(k))).head<2>());
+        wide = convex_hull(wide_points);
+        const Eigen::Vector2d p_g = (pO + R * sc.object.p_OOcm_O).head<2>();
         const Eigen::Vector2d combined = (M_R * com.head<2>() + M * p_g) / (M_R + M);
-        const double wm = signed_margin(wide, combined).signed_distance_m;
-        s.widened_margin_m[i] = wm;
-        track(out.widened_margin, wm, t[i], i);
-        if (out.margin.index == i) out.worst_widened_polygon = wide;
+        x.widened_margin_m = signed_margin(wide, combined).signed_distance_m;
+        track(out.widened_margin, x.widened_margin_m, t, i);
+        widened_here = true;
       }
     } else {
       // No pose: the floor reaction implied by eq. (2), the grip normal along the hands' line.
       const Eigen::Vector3d f = f_floor ? *f_floor
                                         : Eigen::Vector3d(-(hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)));
-      s.floor_normal_N[i] = f.z();
-      s.f_floor_N[i] = f;
-      s.floor_force_N[i] = f.norm();
-      s.floor_margin_N[i] = friction_margin(f, Eigen::Vector3d::UnitZ(), sc.floor.friction);
+      x.floor_normal_N = f.z();
+      x.f_floor_N = f;
+      x.floor_force_N = f.norm();
+      x.floor_margin_N = friction_margin(f, Eigen::Vector3d::UnitZ(), sc.floor.friction);
       if (f_floor) {
-        s.force_residual_N[i] = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
-        force_share.push_back(s.force_residual_N[i] / (M * g));
+        x.force_residual_N = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
+        force_share.add(x.force_residual_N / (M * g));
       }
       std::array<double, 2> normal{};
       const auto m = grip_friction_margins_without_pose(hands, sc.grasp.friction, &normal);
-      for (int h = 0; h < 2; ++h) {
-        s.grip_margin_N[h][i] = m[static_cast<std::size_t>(h)];
-        s.grip_normal_N[h][i] = normal[static_cast<std::size_t>(h)];
+      for (std::size_t h = 0; h < 2; ++h) {
+        x.grip_margin_N[h] = m[h];
+        x.grip_normal_N[h] = normal[h];
       }
     }
-    for (int h = 0; h < 2; ++h) s.grip_force_N[h][i] = hands[static_cast<std::size_t>(h)].f_W.norm();
-    track(out.grip_right, s.grip_margin_N[0][i], t[i], i);
-    track(out.grip_left, s.grip_margin_N[1][i], t[i], i);
-    track(out.floor_friction, s.floor_margin_N[i], t[i], i);
-    const auto maxin = [](double& acc, double v) {
-      if (!std::isnan(v)) acc = std::isnan(acc) ? v : std::max(acc, v);
+    // The least margin, its polygon and its sample (the widened hull at that instant).
+    if (!std::isnan(x.margin_m)) {
+      const double before = out.margin.value;
+      track(out.margin, x.margin_m, t, i);
+      if (out.margin.value != before || out.worst_polygon.empty()) out.worst_polygon = poly;
+      if (out.margin.index == i) {
+        out.worst = x;
+        out.worst_widened_polygon = widened_here ? wide : Polygon{};
+      }
+    }
+    for (std::size_t h = 0; h < 2; ++h) x.grip_force_N[h] = hands[h].f_W.norm();
+    track(out.grip_right, x.grip_margin_N[0], t, i);
+    track(out.grip_left, x.grip_margin_N[1], t, i);
+    track(out.floor_friction, x.floor_margin_N, t, i);
+    const auto maxin = [](double& acc, double val) {
+      if (!std::isnan(val)) acc = std::isnan(acc) ? val : std::max(acc, val);
     };
-    maxin(out.max_force_residual_N, s.force_residual_N[i]);
-    maxin(out.max_moment_residual_Nm, s.moment_residual_Nm[i]);
-    maxin(out.max_printed_eq3_residual_Nm, s.printed_eq3_residual_Nm[i]);
+    maxin(out.max_force_residual_N, x.force_residual_N);
+    maxin(out.max_moment_residual_Nm, x.moment_residual_Nm);
+    maxin(out.max_printed_eq3_residual_Nm, x.printed_eq3_residual_Nm);
+    cone_right->add(i, t, x.grip_margin_N[0], x.grip_normal_N[0], x.grip_force_N[0]);
+    cone_left->add(i, t, x.grip_margin_N[1], x.grip_normal_N[1], x.grip_force_N[1]);
+    cone_floor->add(i, t, x.floor_margin_N, x.floor_normal_N, x.floor_force_N);
+    if (sink) sink(x, v.data());
   }
-  if (n_cop) out.rms_ps_minus_cop_m = std::sqrt(ss_cop / static_cast<double>(n_cop));
-  if (n_dyn) out.rms_pdyn_minus_cop_m = std::sqrt(ss_dyn / static_cast<double>(n_dyn));
 
+  // The dynamic balancing point at window position p: the CoM's acceleration, the rate of
+  // its angular momentum and the hand forces from one local quadratic over +-w, as
+  // point_acceleration fits them (every term of the balance at one bandwidth: faster force
+  // ripple, a box chattering on its corners, 3-9 N sample to sample at 200 Hz, is taken up
+  // by the arms' inertia, which the window cannot see; unsmoothed it would move p_dyn by
+  // millimetres the CoP never shows, rh_fz 5 N x 0.5 m / 570 N = 4 mm).
+  void dynamic_point(std::size_t p, MarginsSample& x, const Eigen::Vector3d& com, double M_R, double g) {
+    std::size_t lo = p, hi = p + 1;
+    const double tp = time(p);
+    while (lo > 0 && tp - time(lo - 1) <= reach) --lo;
+    while (hi < window.size() && time(hi) - tp <= reach) ++hi;
+    if (p - lo < static_cast<std::size_t>(min_per_side) || hi - p - 1 < static_cast<std::size_t>(min_per_side)) return;
+    const double w = opt.com_acceleration_half_window_s;
+    const auto tt = [&](std::size_t j) { return time(j); };
+    const auto fit = [&](const std::array<int, 3>& k) {
+      return quadratic_fit_at(tt, [&](std::size_t j) { return vec(window[j].v, k); }, lo, hi, p, w);
+    };
+    const QuadraticFit a = fit(c.com), fr = fit(c.rhf), fl = fit(c.lhf);
+    std::optional<QuadraticFit> L;
+    if (out.has_angular_momentum) L = fit(c.L);
+    if (!(a.valid && (!L || L->valid) && fr.valid && fl.valid)) return;
+    const std::vector<double>& v = window[p].v;
+    const std::array<HandForce, 2> hands_w = {HandForce{vec(v, c.rh), fr.p}, HandForce{vec(v, c.lh), fl.p}};
+    const BalancePoint dyn = dynamic_balancing_point(com, a.a, L ? L->v : Eigen::Vector3d::Zero(), M_R, hands_w, g);
+    if (!dyn.valid) return;
+    x.p_dyn = dyn.p_W;
+    if (out.has_zmp) {
+      const double d = (dyn.p_W - x.cop).norm();
+      out.max_pdyn_minus_cop_m = std::isnan(out.max_pdyn_minus_cop_m) ? d : std::max(out.max_pdyn_minus_cop_m, d);
+      ss_dyn += d * d;
+      ++n_dyn;
+    }
+  }
+
+  MarginsSummary checks() {
+    const std::string& tr = source;
+    const MarginsOptions& opt = this->opt;
+    if (n_cop) out.rms_ps_minus_cop_m = std::sqrt(ss_cop / static_cast<double>(n_cop));
+    if (n_dyn) out.rms_pdyn_minus_cop_m = std::sqrt(ss_dyn / static_cast<double>(n_dyn));
   // ---- checks ----
   {
     Check c = extremum_check(tr, "balance: static balancing point inside the support polygon", out.margin, "m",
@@ -481,12 +670,9 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   if (auto c = equilibrium_check(out, force_share, moment_share, opt)) out.checks.push_back(*c);
   const FrictionOptions& fr = opt.friction;
   out.friction_options = fr;
-  out.grip_right_cone = friction_verdict(t, s.grip_margin_N[0], s.grip_normal_N[0], s.grip_force_N[0], sc.grasp.friction,
-                                         fr.min_grip_normal_N, fr);
-  out.grip_left_cone = friction_verdict(t, s.grip_margin_N[1], s.grip_normal_N[1], s.grip_force_N[1], sc.grasp.friction,
-                                        fr.min_grip_normal_N, fr);
-  out.floor_cone = friction_verdict(t, s.floor_margin_N, s.floor_normal_N, s.floor_force_N, sc.floor.friction,
-                                    fr.min_floor_normal_N, fr);
+  out.grip_right_cone = cone_right->finish();
+  out.grip_left_cone = cone_left->finish();
+  out.floor_cone = cone_floor->finish();
   const std::string grip_what = "the hand's force on its face, mu = " + num(sc.grasp.friction) +
                                 (out.has_pose ? "" : ", normal along the hands' line: no pose logged");
   out.checks.push_back(friction_check(tr, "grip friction: right hand", out.grip_right_cone, fr, grip_what));
@@ -494,6 +680,25 @@ MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& 
   out.checks.push_back(friction_check(tr, "floor friction at the object's contact", out.floor_cone, fr,
                                       "the floor's reaction on the object, mu = " + num(sc.floor.friction) +
                                           (out.has_floor_force ? ", logged" : ", implied by eq. (2)")));
+  return std::move(out);
+  }
+};
+
+MarginsStream::MarginsStream(const models::Scenario& scenario, const MarginsOptions& options, std::vector<std::string> names,
+                             std::string source, Sink sink)
+    : impl_(std::make_unique<Impl>(scenario, options, std::move(names), std::move(source), std::move(sink))) {}
+MarginsStream::~MarginsStream() = default;
+void MarginsStream::add(const models::Trace& block) { impl_->add(block); }
+MarginsSummary MarginsStream::finish() { return impl_->finish(); }
+bool MarginsStream::has_pose() const { return impl_->out.has_pose; }
+bool MarginsStream::has_zmp() const { return impl_->out.has_zmp; }
+
+MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& sc, const MarginsOptions& opt) {
+  MarginsSeries series;
+  MarginsStream stream(sc, opt, tr.names, tr.source, [&](const MarginsSample& x, const double*) { series.push(x); });
+  if (tr.rows() > 0) stream.add(tr);
+  MarginsSummary out = stream.finish();
+  out.series = std::move(series);
   return out;
 }
 

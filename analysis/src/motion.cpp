@@ -391,20 +391,12 @@ PointAcceleration point_acceleration(const std::vector<double>& t, const std::ve
     if (hi < i + 1) hi = i + 1;
     while (hi < n && t[hi] - t[i] <= reach) ++hi;
     if (i - lo < static_cast<std::size_t>(min_per_side) || hi - i - 1 < static_cast<std::size_t>(min_per_side)) continue;
-    // Normal equations of x(u) = c0 + c1 u + c2 u^2, u = (t - t_i) / w (scaled).
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  // columns x, y, z
-    for (std::size_t j = lo; j < hi; ++j) {
-      const double u = (t[j] - t[i]) / w;
-      const Eigen::Vector3d phi(1.0, u, u * u);
-      A += phi * phi.transpose();
-      B += phi * Eigen::RowVector3d(x[j], y[j], z[j]);
-    }
-    const Eigen::Matrix3d C = A.ldlt().solve(B);
-    out.a[i] = 2.0 * C.row(2).transpose() / (w * w);
-    out.v[i] = C.row(1).transpose() / w;
-    out.p[i] = C.row(0).transpose();
-    out.valid[i] = out.a[i].allFinite() && out.v[i].allFinite() && out.p[i].allFinite();
+    const QuadraticFit f = quadratic_fit_at([&](std::size_t j) { return t[j]; },
+                                            [&](std::size_t j) { return Eigen::Vector3d(x[j], y[j], z[j]); }, lo, hi, i, w);
+    out.a[i] = f.a;
+    out.v[i] = f.v;
+    out.p[i] = f.p;
+    out.valid[i] = f.valid;
   }
   return out;
 }

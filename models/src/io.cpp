@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/output_set.h"
 
@@ -51,6 +52,46 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     std::error_code rm;
     std::filesystem::remove(tmp, rm);
     throw OutputError(path, ec.message());
+  }
+}
+
+namespace {
+constexpr std::size_t kStreamedFilePiece = 1 << 20;
+}
+
+StreamedFile::StreamedFile(std::filesystem::path path) : path_(std::move(path)) {
+  f_ = std::fopen(path_.c_str(), "wb");
+  if (!f_) throw OutputError(path_, std::strerror(errno));
+  buf_.reserve(2 * kStreamedFilePiece);
+}
+
+StreamedFile::~StreamedFile() {
+  if (!f_) return;
+  std::fclose(f_);
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
+}
+
+void StreamedFile::write_out() {
+  PIVOTAL_DEMAND(f_ != nullptr);
+  if (std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) throw OutputError(path_, std::strerror(errno));
+  buf_.clear();
+}
+
+void StreamedFile::flush_if_full() {
+  if (buf_.size() >= kStreamedFilePiece) write_out();
+}
+
+void StreamedFile::close() {
+  write_out();
+  const bool flushed = std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 0;
+  const std::string why = std::strerror(errno);
+  const bool closed = std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!flushed || !closed) {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    throw OutputError(path_, why);
   }
 }
 

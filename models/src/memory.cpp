@@ -2,6 +2,9 @@
 
 #include <cstdint>
 #include <sys/mman.h>
+#include <unistd.h>
+
+#include <limits>
 
 namespace pivotal::models {
 
@@ -16,6 +19,17 @@ void advise_huge_pages(const void* p, std::size_t bytes) {
   (void)p;
   (void)bytes;
 #endif
+}
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
+double simulation_tick_budget() {
+  const double have = physical_memory_bytes();
+  if (have <= 0.0) return std::numeric_limits<double>::infinity();
+  return (0.5 * have - kSimulationBaseBytes) / kSimulationBytesPerTick;
 }
 
 }  // namespace pivotal::models

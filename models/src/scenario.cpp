@@ -1,6 +1,7 @@
 #include "pivotal/models/scenario.h"
 
-#include <unistd.h>
+#include "pivotal/models/memory.h"
+
 #include "pivotal/models/robot_profile.h"
 
 #include <yaml-cpp/yaml.h>
@@ -366,9 +367,7 @@ class Reader : public detail::YamlReader {
         if (int l = line(k)) throw InputError(file_, l, 0, "'" + std::string(k) + "': " + problem);
       throw InputError(file_, line_of(root), 0, problem);
     };
-    double sequence_s = 0.0;
-    for (const PivotStep& st : sc.pivot.steps) sequence_s += st.duration_s;
-    sequence_s *= sc.pivot.cycles;
+    const double sequence_s = sequence_duration_s(sc);
     if (sequence_s > limits_.max_sequence_s)
       at({"pivot.cycles", "pivot.steps"}, "the sequence lasts " + fmt(sequence_s) +
                                               " s (the cycles times the steps' durations; expected at most " +
@@ -489,6 +488,12 @@ std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario&) { return {}
 // analysed; the simulated robot is its URDF. Ignoring them would let margins judge the
 // simulated trace with a mass or soles the simulation did not have: a plausible-looking
 // wrong verdict.
+double sequence_duration_s(const Scenario& sc) {
+  double s = 0.0;
+  for (const PivotStep& st : sc.pivot.steps) s += st.duration_s;
+  return s * sc.pivot.cycles;
+}
+
 void check_simulation_inputs(const Scenario& sc) {
   const auto refuse = [&](const char* key, const std::string& found) {
     const auto it = sc.key_lines.find(key);
@@ -505,24 +510,20 @@ void check_simulation_inputs(const Scenario& sc) {
                          " m (expected at most 0.3 m, or pivot.stepping: false)");
   }
   // The memory the run will need, against the machine's (a sequence raised by --max-sim-s
-  // may need more than there is: 1000 cycles of 3600 s steps ended in bad_alloc after 3 GB).
-  // Measured: 3.0 kB per control tick (the paper run 38.6 MB for 2,900 ticks, three
-  // stepping cycles 74.5 MB for 15,040), taken as 4 kB; stepping's pauses made 75 s of a
-  // 30 s sequence. Half the physical memory is the budget.
+  // may need more than there is: 1000 cycles of 3600 s steps ended in bad_alloc after 3 GB),
+  // by memory.h's figures. Stepping's pauses made 75 s of a 30 s sequence: an estimate
+  // here; the simulator checks the task's own timeline once it is built (sim::simulate).
   {
-    constexpr double kBytesPerTick = 4096.0, kBaseBytes = 64e6, kStandUp_s = 5.0, kSteppingStretch = 2.5;
-    double sequence_s = 0.0;
-    for (const PivotStep& st : sc.pivot.steps) sequence_s += st.duration_s;
-    sequence_s *= sc.pivot.cycles * (sc.pivot.stepping ? kSteppingStretch : 1.0);
+    constexpr double kStandUp_s = 5.0, kSteppingStretch = 2.5;
+    const double sequence_s = sequence_duration_s(sc) * (sc.pivot.stepping ? kSteppingStretch : 1.0);
     const double ticks = (kStandUp_s + sc.simulation.settle_s + sequence_s) / sc.control.period_s;
-    const double need = kBaseBytes + ticks * kBytesPerTick;
-    const double have = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-    if (have > 0 && need > 0.5 * have) {
+    if (ticks > simulation_tick_budget()) {
       const auto it = sc.key_lines.find("pivot.cycles");
       throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
-                       "'pivot.cycles': the run would need about " + value_text(need / 1e9) + " GB for " +
-                           value_text(ticks) + " control ticks (expected at most half this machine's " +
-                           value_text(have / 1e9) + " GB: fewer cycles, shorter steps or a longer control.period_s)");
+                       "'pivot.cycles': the run would need about " + value_text(simulation_bytes(ticks) / 1e9) +
+                           " GB for " + value_text(ticks) + " control ticks (expected at most half this machine's " +
+                           value_text(physical_memory_bytes() / 1e9) +
+                           " GB: fewer cycles, shorter steps or a longer control.period_s)");
     }
   }
   const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <set>
 #include <fstream>
+#include <functional>
 #include <unordered_map>
 
 #include "pivotal/models/error.h"
@@ -77,6 +78,14 @@ std::string shown(std::string_view s) {
 class Parser {
  public:
   Parser(std::string source, const TraceReadOptions& opt) : opt_(opt) { trace_.source = std::move(source); }
+  /// Streamed: every block_rows rows go to on_block and are dropped.
+  Parser(std::string source, const TraceReadOptions& opt, const std::function<void(const Trace&)>& on_block,
+         std::size_t block_rows)
+      : Parser(std::move(source), opt) {
+    PIVOTAL_DEMAND(block_rows > 0);
+    on_block_ = &on_block;
+    block_rows_ = block_rows;
+  }
 
   void line(std::string_view text) {
     ++line_no_;
@@ -90,11 +99,15 @@ class Parser {
     row(text);
   }
 
-  Trace finish() {
-    if (!header_done_) fail(0, 0, "is empty (expected a header row naming the columns)");
-    if (trace_.rows() == 0) fail(line_no_, 0, "has a header but no data rows");
+  /// `stopped`: the reading was cut short (an interrupt), so no rows is no error.
+  Trace finish(bool stopped = false) {
+    if (!header_done_ && !stopped) fail(0, 0, "is empty (expected a header row naming the columns)");
+    if (rows_ + trace_.rows() == 0 && !stopped) fail(line_no_, 0, "has a header but no data rows");
+    if (on_block_) emit();
     return std::move(trace_);
   }
+  std::size_t rows() const { return rows_ + trace_.rows(); }
+  const std::vector<std::string>& names() const { return trace_.names; }
 
  private:
   [[noreturn]] void fail(int line, int col, const std::string& what) const {
@@ -185,6 +198,15 @@ class Parser {
                  " (expected a unit quaternion, within " + std::to_string(opt_.quaternion_norm_tolerance) + ")");
     }
     for (std::size_t i = 0; i < n; ++i) trace_.columns[i].push_back(values_[i]);
+    if (on_block_ && trace_.rows() >= block_rows_) emit();
+  }
+
+  void emit() {
+    if (trace_.rows() == 0) return;
+    (*on_block_)(trace_);
+    rows_ += trace_.rows();
+    trace_.first_row = rows_;
+    for (auto& c : trace_.columns) c.clear();
   }
 
   const TraceReadOptions& opt_;
@@ -199,6 +221,9 @@ class Parser {
   std::vector<int> starts_;
   bool have_prev_ = false;
   double prev_t_ = 0.0;
+  const std::function<void(const Trace&)>* on_block_ = nullptr;
+  std::size_t block_rows_ = 0;
+  std::size_t rows_ = 0;  // rows delivered in blocks
 };
 
 // Feeds the complete lines of `buf` to the parser; returns the bytes consumed.
@@ -222,7 +247,11 @@ Trace parse_trace(std::string_view text, const std::string& source, const TraceR
   return parser.finish();
 }
 
-Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions& options) {
+namespace {
+
+// Feeds a file to the parser in 4 MiB blocks (a long log never sits in memory as text);
+// returns true when options.stop cut the reading short.
+bool feed_file(const std::filesystem::path& path, const TraceReadOptions& options, Parser& parser) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path.string(), 0, 0,
@@ -230,12 +259,16 @@ Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions&
                                                        : "no such file (expected a CSV trace)");
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path.string(), 0, 0, std::string("cannot be opened: ") + std::strerror(errno));
-  constexpr std::size_t kBlock = 1 << 22;  // 4 MiB blocks: a long log never sits in memory as text
+  constexpr std::size_t kBlock = 1 << 22;
   std::string buf;
   std::size_t have = 0;
-  Parser parser(path.string(), options);
+  bool stopped = false;
   try {
     while (true) {
+      if (options.stop && options.stop()) {
+        stopped = true;
+        break;
+      }
       if (buf.size() < have + kBlock) buf.resize(have + kBlock);
       const std::size_t got = std::fread(buf.data() + have, 1, kBlock, f);
       have += got;
@@ -245,13 +278,32 @@ Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions&
       if (got == 0) break;
     }
     if (std::ferror(f)) throw InputError(path.string(), 0, 0, "read failed");
-    if (have > 0) parser.line(std::string_view(buf.data(), have));
+    if (have > 0 && !stopped) parser.line(std::string_view(buf.data(), have));
   } catch (...) {
     std::fclose(f);
     throw;
   }
   std::fclose(f);
-  return parser.finish();
+  return stopped;
+}
+
+}  // namespace
+
+Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions& options) {
+  Parser parser(path.string(), options);
+  const bool stopped = feed_file(path, options, parser);
+  return parser.finish(stopped);
+}
+
+TraceScan scan_trace_file(const std::filesystem::path& path, const TraceReadOptions& options,
+                          const std::function<void(const Trace&)>& on_block, std::size_t block_rows) {
+  Parser parser(path.string(), options, on_block, block_rows);
+  TraceScan scan;
+  scan.stopped = feed_file(path, options, parser);
+  scan.names = parser.names();
+  scan.rows = parser.rows();
+  parser.finish(scan.stopped);
+  return scan;
 }
 
 std::string format_trace(const Trace& trace) {

@@ -1,5 +1,7 @@
 #include "pivotal/reports/identify_report.h"
 
+#include <algorithm>
+
 #include <charconv>
 #include <cmath>
 
@@ -149,6 +151,14 @@ Page identify_page(const models::Scenario& sc, const estimation::IdentifySummary
   std::vector<std::size_t> outliers;
   for (std::size_t i = 0; i < n; ++i)
     if (r.outlier[i]) outliers.push_back(i);
+  // At most as many outliers as plotted samples, the largest residuals: a long log's
+  // outliers (1 % of 7.2 M rows) would otherwise make the page tens of megabytes (issue 14).
+  if (outliers.size() > kMaxPlotSamples) {
+    std::nth_element(outliers.begin(), outliers.begin() + static_cast<std::ptrdiff_t>(kMaxPlotSamples), outliers.end(),
+                     [&](std::size_t a, std::size_t b) { return r.residual[a] > r.residual[b]; });
+    outliers.resize(kMaxPlotSamples);
+    std::sort(outliers.begin(), outliers.end());
+  }
   nlohmann::json t = nlohmann::json::array(), res = t, out = t, cf = t;
   for (const std::size_t i : plot_rows(n, kMaxPlotSamples, outliers)) {  // thinned, every outlier kept
     t.push_back(r.t_s[i]);

@@ -101,54 +101,95 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
   return s;
 }
 
-std::string margins_csv(const analysis::MarginsSummary& m) {
-  const auto& s = m.series;
+std::string margins_csv_header(bool has_zmp) {
   std::string out =
       "t,ps_x,ps_y,margin_m,support,nearest_edge,com_x,com_y,ps_printed_x,ps_printed_y,widened_margin_m,"
       "grip_margin_right_N,grip_margin_left_N,grip_normal_right_N,grip_normal_left_N,floor_margin_N,floor_normal_N,"
       "object_contact,moment_residual_Nm,force_residual_N,printed_eq3_residual_Nm,tipping_margin_m,"
       "floor_fx,floor_fy,floor_fz";
-  if (m.has_zmp) out += ",cop_x,cop_y,ps_minus_cop_m";
+  if (has_zmp) out += ",cop_x,cop_y,ps_minus_cop_m";
   out += '\n';
-  out.reserve(s.t_s.size() * 256);
-  for (std::size_t i = 0; i < s.t_s.size(); ++i) {
-    const auto c = [&](double v) {
-      out += ',';
-      put(out, v);
-    };
-    put(out, s.t_s[i]);
-    c(s.p_s[i].x());
-    c(s.p_s[i].y());
-    c(s.margin_m[i]);
-    out += ',';
-    out += analysis::to_string(s.support[i]);
-    out += ',' + std::to_string(s.nearest_edge[i]);
-    c(s.com_xy[i].x());
-    c(s.com_xy[i].y());
-    c(s.p_s_printed[i].x());
-    c(s.p_s_printed[i].y());
-    c(s.widened_margin_m[i]);
-    c(s.grip_margin_N[0][i]);
-    c(s.grip_margin_N[1][i]);
-    c(s.grip_normal_N[0][i]);
-    c(s.grip_normal_N[1][i]);
-    c(s.floor_margin_N[i]);
-    c(s.floor_normal_N[i]);
-    out += ',';
-    out += m.has_pose ? analysis::to_string(s.contact[i]) : std::string_view("unknown");
-    c(s.moment_residual_Nm[i]);
-    c(s.force_residual_N[i]);
-    c(s.printed_eq3_residual_Nm[i]);
-    c(s.tipping_margin_m[i]);
-    for (int k = 0; k < 3; ++k) c(s.f_floor_N[i][k]);
-    if (m.has_zmp) {
-      c(s.cop[i].x());
-      c(s.cop[i].y());
-      c((s.p_s[i] - s.cop[i]).norm());
-    }
-    out += '\n';
-  }
   return out;
+}
+
+void append_margins_csv_row(std::string& out, const analysis::MarginsSample& s, bool has_pose, bool has_zmp) {
+  const auto c = [&](double v) {
+    out += ',';
+    put(out, v);
+  };
+  put(out, s.t_s);
+  c(s.p_s.x());
+  c(s.p_s.y());
+  c(s.margin_m);
+  out += ',';
+  out += analysis::to_string(s.support);
+  out += ',';
+  out += std::to_string(s.nearest_edge);
+  c(s.com_xy.x());
+  c(s.com_xy.y());
+  c(s.p_s_printed.x());
+  c(s.p_s_printed.y());
+  c(s.widened_margin_m);
+  c(s.grip_margin_N[0]);
+  c(s.grip_margin_N[1]);
+  c(s.grip_normal_N[0]);
+  c(s.grip_normal_N[1]);
+  c(s.floor_margin_N);
+  c(s.floor_normal_N);
+  out += ',';
+  out += has_pose ? analysis::to_string(s.contact) : std::string_view("unknown");
+  c(s.moment_residual_Nm);
+  c(s.force_residual_N);
+  c(s.printed_eq3_residual_Nm);
+  c(s.tipping_margin_m);
+  for (int k = 0; k < 3; ++k) c(s.f_floor_N[k]);
+  if (has_zmp) {
+    c(s.cop.x());
+    c(s.cop.y());
+    c((s.p_s - s.cop).norm());
+  }
+  out += '\n';
+}
+
+std::string margins_csv(const analysis::MarginsSummary& m) {
+  std::string out = margins_csv_header(m.has_zmp);
+  out.reserve(m.series.size() * 256);
+  for (std::size_t i = 0; i < m.series.size(); ++i) append_margins_csv_row(out, m.series.at(i), m.has_pose, m.has_zmp);
+  return out;
+}
+
+MarginsThinning::MarginsThinning(std::vector<std::string> names, std::size_t max_samples)
+    : names_(std::move(names)), max_(std::max<std::size_t>(max_samples, 1)) {}
+
+void MarginsThinning::add(const analysis::MarginsSample& x, const double* raw) {
+  // The least margin as analysis::MarginsStream tracks it: the first sample of the least value.
+  if (!std::isnan(x.margin_m) && (!worst_ || x.margin_m < worst_->sample.margin_m))
+    worst_ = Kept{x, std::vector<double>(raw, raw + names_.size())};
+  if (x.row % stride_ != 0) return;
+  kept_.push_back({x, std::vector<double>(raw, raw + names_.size())});
+  if (kept_.size() <= 2 * max_) return;
+  stride_ *= 2;
+  std::erase_if(kept_, [&](const Kept& k) { return k.sample.row % stride_ != 0; });
+}
+
+void MarginsThinning::finish(analysis::MarginsSeries& series, models::Trace& trace) const {
+  series = {};
+  trace = {};
+  trace.names = names_;
+  trace.columns.assign(names_.size(), {});
+  const auto put_row = [&](const Kept& k) {
+    series.push(k.sample);
+    for (std::size_t c = 0; c < names_.size(); ++c) trace.columns[c].push_back(k.raw[c]);
+  };
+  bool worst_done = !worst_;
+  for (const Kept& k : kept_) {
+    if (!worst_done && worst_->sample.row <= k.sample.row) {
+      if (worst_->sample.row < k.sample.row) put_row(*worst_);
+      worst_done = true;
+    }
+    put_row(k);
+  }
+  if (!worst_done) put_row(*worst_);
 }
 
 Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary,
@@ -165,8 +206,12 @@ Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m,
   const auto& s = m.series;
   const std::size_t n = s.t_s.size();
   // The worst instant stays in the plot even when thinning would skip it.
-  const std::vector<std::size_t> rows =
-      plot_rows(n, kMaxPlotSamples, m.margin.valid() ? std::vector<std::size_t>{m.margin.index} : std::vector<std::size_t>{});
+  std::vector<std::size_t> keep;
+  if (m.worst) {
+    const auto it = std::lower_bound(s.row.begin(), s.row.end(), m.worst->row);
+    if (it != s.row.end() && *it == m.worst->row) keep.push_back(static_cast<std::size_t>(it - s.row.begin()));
+  }
+  const std::vector<std::size_t> rows = plot_rows(n, kMaxPlotSamples, keep);
   nlohmann::json ts = nlohmann::json::object();
   const auto series = [&](const char* name, auto get) {
     nlohmann::json a = nlohmann::json::array();
@@ -195,12 +240,11 @@ Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m,
   d["has_pose"] = m.has_pose;
   d["has_zmp"] = m.has_zmp;
   nlohmann::json worst = {{"polygon", polygon(m.worst_polygon)}, {"widened", polygon(m.worst_widened_polygon)}};
-  if (m.margin.valid()) {
-    const std::size_t i = m.margin.index;
-    worst["t_s"] = s.t_s[i];
-    worst["ps"] = {s.p_s[i].x(), s.p_s[i].y()};
-    worst["com"] = {s.com_xy[i].x(), s.com_xy[i].y()};
-    worst["nearest_edge"] = s.nearest_edge[i];
+  if (m.worst) {
+    worst["t_s"] = m.worst->t_s;
+    worst["ps"] = {m.worst->p_s.x(), m.worst->p_s.y()};
+    worst["com"] = {m.worst->com_xy.x(), m.worst->com_xy.y()};
+    worst["nearest_edge"] = m.worst->nearest_edge;
   }
   d["worst"] = worst;
   return page;

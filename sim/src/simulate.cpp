@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "pivotal/control/controller.h"
 #include "pivotal/control/pivot_task.h"
@@ -15,6 +16,8 @@
 #include "pivotal/models/constants.h"
 #include "pivotal/models/error.h"
 #include "pivotal/sim/simulation.h"
+
+#include "pivotal/models/memory.h"
 #include "ik.h"
 #include "pivotal/models/planner.h"
 #include "stepper.h"
@@ -308,6 +311,7 @@ class SimbodyPlant : public control::Plant {
 std::string SimulationOptions::validate() const {
   if (!(accuracy >= 0.0) || !std::isfinite(accuracy)) return "the accuracy must be 0 (the scenario's) or positive";
   if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) return "the duration must be 0 (the whole task) or positive";
+  if (!(max_ticks >= 0.0)) return "the tick budget must be 0 (the machine's) or positive";
   return {};
 }
 
@@ -426,6 +430,21 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   w.system.realize(s, Stage::Position);
   if (kind == IntegratorKind::Cvode) so.u_time_scales_s = w.velocity_error_time_scales(s, kVelocityErrorTimeScale_s);
   so.end_s = opt.duration_s > 0 ? opt.duration_s : pivot ? task->end_s() : 10.0;
+  {
+    // The run's budget on the task's own timeline (its stepping pauses included; the
+    // scenario's check at load estimates them).
+    const double ticks = std::ceil(so.end_s / so.period_s);
+    const double budget = opt.max_ticks > 0 ? opt.max_ticks : models::simulation_tick_budget();
+    if (ticks > budget) {
+      const auto it = sc.key_lines.find("pivot.cycles");
+      std::ostringstream m;
+      m << "'pivot.cycles': the task's timeline lasts " << so.end_s << " s, " << ticks << " control ticks, about "
+        << models::simulation_bytes(ticks) / 1e9 << " GB (expected at most " << budget
+        << (opt.max_ticks > 0 ? " ticks, the run's budget" : " ticks, half this machine's memory")
+        << ": fewer cycles, shorter steps or a longer control.period_s)";
+      throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0, m.str());
+    }
+  }
   res.grasp_start_s = pivot ? task->sequence_start_s() : 0.0;
   if (pivot) {
     res.timeline = task->timeline();

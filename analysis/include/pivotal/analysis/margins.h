@@ -4,6 +4,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -83,6 +88,26 @@ struct MarginsOptions {
 enum class Support { None, Left, Right, Double };
 std::string_view to_string(Support s);
 
+/// The margins at one sample (one row of MarginsSeries). NaN where a quantity does not
+/// exist there.
+struct MarginsSample {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::size_t row = 0;  // the sample's row in the trace
+  double t_s = kNaN;
+  Eigen::Vector2d p_s = Eigen::Vector2d::Constant(kNaN), p_s_printed = Eigen::Vector2d::Constant(kNaN),
+                  p_dyn = Eigen::Vector2d::Constant(kNaN), com_xy = Eigen::Vector2d::Constant(kNaN),
+                  cop = Eigen::Vector2d::Constant(kNaN);
+  double margin_m = kNaN;
+  int nearest_edge = -1;
+  Support support = Support::None;
+  double widened_margin_m = kNaN;
+  std::array<double, 2> grip_margin_N{kNaN, kNaN}, grip_normal_N{kNaN, kNaN}, grip_force_N{kNaN, kNaN};
+  double floor_margin_N = kNaN, floor_normal_N = kNaN, floor_force_N = kNaN;
+  Eigen::Vector3d f_floor_N = Eigen::Vector3d::Constant(kNaN);
+  ContactMode contact = ContactMode::Airborne;
+  double moment_residual_Nm = kNaN, force_residual_N = kNaN, printed_eq3_residual_Nm = kNaN, tipping_margin_m = kNaN;
+};
+
 /// One entry per sample. NaN where a quantity does not exist at that sample.
 struct MarginsSeries {
   std::vector<double> t_s;
@@ -100,6 +125,11 @@ struct MarginsSeries {
   std::vector<Eigen::Vector3d> f_floor_N;    // floor reaction on the object: logged, or implied by eq. (2)
   std::vector<ContactMode> contact;          // Airborne for every sample when the pose is not logged
   std::vector<double> moment_residual_Nm, force_residual_N, printed_eq3_residual_Nm, tipping_margin_m;
+  std::vector<std::size_t> row;              // each entry's row in the trace (a thinned series skips rows)
+
+  std::size_t size() const { return t_s.size(); }
+  void push(const MarginsSample& s);
+  MarginsSample at(std::size_t i) const;
 };
 
 struct Extremum {
@@ -138,6 +168,21 @@ FrictionVerdict friction_verdict(const std::vector<double>& t_s, const std::vect
                                  const std::vector<double>& normal_N, const std::vector<double>& force_N, double mu,
                                  double min_normal_N, const FrictionOptions& options);
 
+/// The same verdict built sample by sample (row i, in order): friction_verdict is this.
+class FrictionVerdictBuilder {
+ public:
+  FrictionVerdictBuilder(double mu, double min_normal_N, const FrictionOptions& options);
+  void add(std::size_t i, double t_s, double margin_N, double normal_N, double force_N);
+  FrictionVerdict finish();
+
+ private:
+  void close();
+  FrictionOptions o_;
+  FrictionVerdict v_;
+  std::optional<ConeInterval> run_;
+  std::size_t run_outside_ = 0;
+};
+
 struct MarginsSummary {
   MarginsSeries series;
   bool has_pose = false, has_floor_force = false, has_zmp = false;
@@ -167,6 +212,7 @@ struct MarginsSummary {
   double rms_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
   double max_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();  // the dynamic one, where the CoM's acceleration is known
   double rms_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
+  std::optional<MarginsSample> worst;  // the sample of the least margin (margin.index)
   Polygon worst_polygon;           // the support polygon at the minimum margin
   Polygon worst_widened_polygon;   // soles + object contact at that instant
   std::vector<Check> checks;
@@ -176,8 +222,56 @@ struct MarginsSummary {
 std::vector<std::string> margins_required_columns();
 
 /// Throws InputError for values a reader cannot judge alone (contact flags other than
-/// 0 or 1, an incomplete optional column group), naming the line.
+/// 0 or 1, an incomplete optional column group), naming the line. The summary's series
+/// holds every sample.
 MarginsSummary compute_margins(const models::Trace& trace, const models::Scenario& scenario,
                                const MarginsOptions& options = {});
+
+/// The margins of a trace fed in blocks (models::scan_trace_file), with memory flat in the
+/// trace's length: a sample is computed once the rows of its +-com_acceleration_half_window_s
+/// window are in, handed to the sink with its row's raw values (in the header's order),
+/// and dropped. finish() gives the summary, its series empty (the sink keeps what it
+/// needs). The equilibrium check's medians come from a histogram (0.1 % bins, exact where
+/// a bin's values are equal). compute_margins is this stream with a sink keeping every
+/// sample.
+class MarginsStream {
+ public:
+  using Sink = std::function<void(const MarginsSample& sample, const double* raw_row)>;
+  /// `names`: the trace's header; `source`: its file (messages name its lines), or empty.
+  MarginsStream(const models::Scenario& scenario, const MarginsOptions& options, std::vector<std::string> names,
+                std::string source, Sink sink = {});
+  ~MarginsStream();
+  MarginsStream(const MarginsStream&) = delete;
+  MarginsStream& operator=(const MarginsStream&) = delete;
+  /// The next rows, in order (a block's Trace::first_row must follow the previous block's).
+  void add(const models::Trace& block);
+  /// Computes the samples still waiting for their window and the checks.
+  MarginsSummary finish();
+  /// Which optional column groups the header has (fixed at construction).
+  bool has_pose() const;
+  bool has_zmp() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A median from a histogram with bins 0.1 % wide over [1e-9, 1e3) (below: one bin,
+/// above: one bin), each bin keeping its least and greatest value: within 0.1 % of the
+/// exact median, exact where the middle values' bin holds equal values. For non-negative
+/// shares (the equilibrium check) in bounded memory.
+class ShareMedian {
+ public:
+  ShareMedian();
+  void add(double v);  // v >= 0
+  std::size_t count() const { return n_; }
+  double median() const;  // NaN when empty
+
+ private:
+  double order_statistic(std::size_t k) const;
+  std::vector<std::uint64_t> count_;
+  std::vector<double> lo_, hi_;
+  std::size_t n_ = 0;
+};
 
 }  // namespace pivotal::analysis

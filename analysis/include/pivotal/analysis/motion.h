@@ -11,6 +11,7 @@
 // phi' vanishes).
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -71,6 +72,34 @@ struct PointAcceleration {
   std::vector<Eigen::Vector3d> p;  // the fit's value: what was logged, at the window's bandwidth
   std::vector<bool> valid;
 };
+/// point_acceleration's fit at one sample: the quadratic over the window rows [lo, hi)
+/// about row i's time, t(j) and x(j) (a 3-vector) giving row j's values. Also used on a
+/// stream's buffered rows (MarginsStream).
+struct QuadraticFit {
+  Eigen::Vector3d a, v, p;
+  bool valid = false;
+};
+template <class Time, class Value>
+QuadraticFit quadratic_fit_at(const Time& t, const Value& x, std::size_t lo, std::size_t hi, std::size_t i, double w) {
+  // Normal equations of x(u) = c0 + c1 u + c2 u^2, u = (t - t_i) / w (scaled).
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d B = Eigen::Matrix3d::Zero();  // columns x, y, z
+  const double ti = t(i);
+  for (std::size_t j = lo; j < hi; ++j) {
+    const double u = (t(j) - ti) / w;
+    const Eigen::Vector3d phi(1.0, u, u * u);
+    A += phi * phi.transpose();
+    B += phi * x(j).transpose();
+  }
+  const Eigen::Matrix3d C = A.ldlt().solve(B);
+  QuadraticFit f;
+  f.a = 2.0 * C.row(2).transpose() / (w * w);
+  f.v = C.row(1).transpose() / w;
+  f.p = C.row(0).transpose();
+  f.valid = f.a.allFinite() && f.v.allFinite() && f.p.allFinite();
+  return f;
+}
+
 PointAcceleration point_acceleration(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,
                                      const std::vector<double>& z, double half_window_s, int min_samples_per_side = 2);
 

@@ -154,6 +154,9 @@ std::vector<IgnoredInput> simulation_ignored_inputs(const Scenario& scenario);
 /// Throws InputError (file, line, key) for a key a simulation refuses: the robot's mass or
 /// sole overrides.
 void check_simulation_inputs(const Scenario& scenario);
+/// The pivot sequence's planned length: the cycles times the steps' durations (s), before
+/// the stepping pauses the controller adds.
+double sequence_duration_s(const Scenario& scenario);
 
 /// The built-in paper scenario (models/scenarios/paper.yaml, compiled in).
 const Scenario& paper_scenario();

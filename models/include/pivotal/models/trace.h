@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <iterator>
 #include <string>
 #include <string_view>
@@ -35,6 +36,9 @@ struct Trace {
   std::string source;              // file name, for messages
   std::vector<std::string> names;  // header, in file order
   std::vector<std::vector<double>> columns;
+  // The index in the file of this trace's first row: 0 for a whole trace, the block's
+  // first row for a block of a streamed one (scan_trace_file).
+  std::size_t first_row = 0;
 
   std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
   /// Index of a column, or -1.
@@ -43,7 +47,7 @@ struct Trace {
   /// The column; asserting that it exists (ask for it as required when reading).
   const std::vector<double>& column(std::string_view name) const;
   /// The file line a row was read from (header is line 1; rows are contiguous).
-  int line_of_row(std::size_t row) const { return static_cast<int>(row) + 2; }
+  int line_of_row(std::size_t row) const { return static_cast<int>(first_row + row) + 2; }
 
   /// Building a trace: add columns, then append rows of that many values.
   int add_column(std::string name);
@@ -57,6 +61,9 @@ struct Trace {
 struct TraceReadOptions {
   std::vector<std::string> required;  // columns the consumer needs; "t" always is
   double quaternion_norm_tolerance = kQuaternionNormTolerance;
+  // Asked between blocks of the file (every 4 MiB): true stops the reading there, keeping
+  // the rows read so far (an interrupt: the command writes what was computed).
+  std::function<bool()> stop = nullptr;
 };
 
 /// True when every column of an optional group is present, false when none is; an
@@ -87,6 +94,20 @@ class ObjectPoseColumns {
 
 /// Reads a trace file, streaming it in blocks. Throws InputError with line and column.
 Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions& options = {});
+/// What scan_trace_file read.
+struct TraceScan {
+  std::vector<std::string> names;  // the header
+  std::size_t rows = 0;            // data rows read
+  bool stopped = false;            // TraceReadOptions::stop cut the reading short
+};
+// Rows per block of a streamed trace: 4096 rows of an 87-column trace are 2.8 MB.
+inline constexpr std::size_t kTraceBlockRows = 4096;
+/// Reads a trace file block by block, with memory flat in the file's length: `on_block`
+/// gets each block of at most block_rows rows in file order (Trace::first_row its first
+/// row's index), every value checked as read_trace_file checks it. Throws InputError with
+/// line and column (after the blocks before the error were delivered).
+TraceScan scan_trace_file(const std::filesystem::path& path, const TraceReadOptions& options,
+                          const std::function<void(const Trace&)>& on_block, std::size_t block_rows = kTraceBlockRows);
 /// Parses trace text held in memory (tests, benchmarks).
 Trace parse_trace(std::string_view text, const std::string& source, const TraceReadOptions& options = {});
 
