@@ -440,11 +440,11 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions ropt;
   ropt.required = estimation::identify_required_columns();
-  const models::Trace log = models::read_trace_file(log_path, ropt);
-  throw_if_interrupted("while reading the log");
+  ropt.stop = [] { return interrupted(); };
   estimation::IdentifySummary r;
   try {
-    r = estimation::identify_object(log, sc, opt);
+    // Streamed (issue 14): the log read twice in blocks, memory flat in its length.
+    r = estimation::identify_log_file(log_path, sc, opt, ropt);
   } catch (const estimation::NumericalError& e) {
     nlohmann::json s = reports::summary_base("identify", sc.name, {{"log", log_path}, {"scenario", sc.source}}, {},
                                              seconds_since(t0));

@@ -3,7 +3,7 @@
 // 72 k, 720 k and 7.2 M rows (a 200 Hz log of 6 min, 1 h and 10 h), each command a child
 // process whose peak resident set (wait4's ru_maxrss) and wall time are measured.
 //
-//   bench_memory PIVOTAL [--rows 72000,720000,7200000] [--dir DIR] [--commands inspect,margins,identify]
+//   bench_memory PIVOTAL [--rows 72000,720000,7200000] [--dir DIR] [--commands inspect,margins,identify] [--keep 1]
 //
 // The log: 36 pivot cycles of the synthetic generator (tests/synthetic.h; 0.3 N force
 // noise, the centre of pressure logged), 72 001 rows, tiled in time to the longer lengths
@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
   const std::string pivotal = std::filesystem::absolute(argv[1]).string();
   std::vector<std::size_t> rows = {72000, 720000, 7200000};
   std::vector<std::string> commands = {"inspect", "margins", "identify"};
+  bool keep = false;
   std::filesystem::path dir = std::filesystem::temp_directory_path() / ("pivotal-bench-memory-" + std::to_string(::getpid()));
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
@@ -114,6 +115,8 @@ int main(int argc, char** argv) {
       dir = argv[i + 1];
     } else if (a == "--commands") {
       commands = split(argv[i + 1]);
+    } else if (a == "--keep") {
+      keep = std::string(argv[i + 1]) == "1";
     } else {
       std::fprintf(stderr, "bench_memory: unknown option %s\n", a.c_str());
       return 2;
@@ -140,7 +143,7 @@ int main(int argc, char** argv) {
       std::printf("%-9s %10zu %9.0f %10.1f %8.2f %5d\n", c.c_str(), n, file_MB, m.peak_MB, m.wall_s, m.exit_code);
       std::fflush(stdout);
     }
-    std::filesystem::remove(log);
+    if (!keep) std::filesystem::remove(log);
   }
   std::printf("peak memory, largest log over smallest:");
   for (const auto& c : commands) {
@@ -148,6 +151,6 @@ int main(int argc, char** argv) {
     std::printf(" %s %.2fx", c.c_str(), p.back() / p.front());
   }
   std::printf("\n");
-  std::filesystem::remove_all(dir);
+  if (!keep) std::filesystem::remove_all(dir);
   return 0;
 }

@@ -14,13 +14,17 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
 
 #include "pivotal/models/output_set.h"
+#include "pivotal/models/planner.h"
+#include "pivotal/models/trace.h"
 #include "support.h"
+#include "synthetic.h"
 
 extern char** environ;
 
@@ -267,6 +271,52 @@ TEST(OutputSet, SimulateKilledInItsCommitOrInterruptedKeepsOneSet) {
 // A write that fails (here a file-size limit, as a full disk: EFBIG instead of ENOSPC) is
 // exit 4 naming the output file, not the temporary; the previous set stands and nothing
 // of ours is left behind.
+// SIGINT while `margins` streams a long log: the rows read so far are analysed and
+// written, marked interrupted (exit 130), and the summary says how many rows were read.
+TEST(OutputSet, MarginsInterruptedWhileReadingALongLogWritesWhatItRead) {
+  testing::ScratchDir d;
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Trace tile = testing::synthetic_trace(sc, models::plan_pivot(sc), {.force_noise_N = 0.3});
+  constexpr int kCopies = 150;  // 300,150 rows: seconds of reading
+  models::Trace log = tile;
+  const int tc = tile.find("t");
+  for (int k = 1; k < kCopies; ++k)
+    for (std::size_t c = 0; c < tile.names.size(); ++c)
+      for (double v : tile.columns[c])
+        log.columns[c].push_back(static_cast<int>(c) == tc ? v + k * (tile.column("t").back() + 1.0) : v);
+  const auto path = d.path() / "long.csv";
+  models::write_trace_file(path, log);
+  const auto out = d.path() / "o";
+  const Child c = spawn({"margins", path.string(), "--out", out.string()}, d.path());
+  // Once margins.csv is being written in the staging directory, the reading is under way.
+  const auto started = std::chrono::steady_clock::now();
+  bool writing = false;
+  while (!writing && std::chrono::steady_clock::now() - started < std::chrono::seconds(30)) {
+    std::error_code ec;
+    for (fs::directory_iterator it(d.path(), ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().filename().string().rfind(".o.pivotal-", 0) == 0 && fs::file_size(it->path() / "margins.csv", ec) > 0 && !ec)
+        writing = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(writing);
+  ::kill(c.pid, SIGINT);
+  EXPECT_EQ(wait_exit(c), 128 + SIGINT);
+  const std::string err = testing::read_file(c.err);
+  EXPECT_NE(err.find("pivotal margins: interrupted by SIGINT after "), std::string::npos) << err;
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  EXPECT_TRUE(s["interrupted"].get<bool>());
+  EXPECT_EQ(s["exit_code"], 128 + SIGINT);
+  const std::size_t rows_read = s["rows_read"].get<std::size_t>();
+  EXPECT_GT(rows_read, 0u);
+  EXPECT_LT(rows_read, log.rows());
+  EXPECT_EQ(s["samples"].get<std::size_t>(), rows_read);
+  std::ifstream csv(out / "margins.csv");
+  std::size_t lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  EXPECT_EQ(lines, rows_read + 1);
+  for (const auto& [n, _] : files_of(d.path())) EXPECT_NE(n.rfind(".o.pivotal-", 0), 0u) << n;  // no staging left
+}
+
 TEST(OutputSet, AWriteThatFailsIsExitFourNamingTheOutputAndKeepsTheOldSet) {
   testing::ScratchDir d;
   const std::string ref = testing::source_path("tests/data/paper_reference_trace.csv");

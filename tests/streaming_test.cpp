@@ -14,6 +14,7 @@
 #include "pivotal/analysis/margins.h"
 #include "pivotal/analysis/motion.h"
 #include "pivotal/analysis/balance.h"
+#include "pivotal/estimation/identify.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/reports/margins_report.h"
@@ -295,6 +296,93 @@ TEST(MarginsCli, ALongLogIsStreamedAndItsReportBounded) {
   }
   EXPECT_LT(static_cast<double>(report_bytes[100]), kReportSizeRatio * static_cast<double>(report_bytes[20]))
       << report_bytes[20] << " and " << report_bytes[100] << " bytes";
+}
+
+// The identification from a file, in segments with their windows' context, against the
+// whole log in memory: the same samples, the same fit, bit for bit (the orientation noise,
+// a median per segment averaged, excepted).
+TEST(IdentifyStream, SegmentsOfAnySizeGiveTheWholeLogsIdentification) {
+  const models::Scenario& sc = models::paper_scenario();
+  testing::SyntheticOptions so;
+  so.true_mass_kg = 3.4;
+  so.force_noise_N = 0.3;
+  so.spike_fraction = 0.02;
+  so.seed = 5;
+  testing::ScratchDir d;
+  const auto path = d.path() / "log.csv";
+  models::write_trace_file(path, tiled(testing::synthetic_trace(sc, models::plan_pivot(sc), so), 4));
+  estimation::IdentifyOptions opt;
+  opt.dynamics = false;  // the generator's logs are quasi-static
+  opt.contact_offset_sigma_m = 1e-6;
+  models::TraceReadOptions read;
+  read.required = estimation::identify_required_columns();
+  const estimation::IdentifySummary whole = estimation::identify_object(models::read_trace_file(path, read), sc, opt);
+  ASSERT_TRUE(whole.robust.mass.value);
+  for (const std::size_t segment_rows : {std::size_t{500}, std::size_t{3001}, std::size_t{100'000}}) {
+    const estimation::IdentifySummary r = estimation::identify_log_file(path, sc, opt, read, segment_rows);
+    EXPECT_EQ(r.samples_total, whole.samples_total);
+    EXPECT_EQ(r.samples_used, whole.samples_used) << segment_rows;
+    EXPECT_EQ(r.excluded_spikes, whole.excluded_spikes);
+    EXPECT_EQ(r.excluded_motion, whole.excluded_motion);
+    EXPECT_EQ(r.excluded_transition, whole.excluded_transition);
+    EXPECT_EQ(r.used, whole.used);
+    ASSERT_TRUE(r.robust.mass.value) << r.robust.mass.reason;
+    EXPECT_EQ(*r.robust.mass.value, *whole.robust.mass.value) << segment_rows;
+    EXPECT_EQ(r.robust.mass.std, whole.robust.mass.std);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(r.robust.com.value[k], whole.robust.com.value[k]) << segment_rows << " " << k;
+      EXPECT_EQ(r.robust.com.std[k], whole.robust.com.std[k]);
+    }
+    ASSERT_EQ(r.residual.size(), whole.residual.size());
+    for (std::size_t i = 0; i < r.residual.size(); ++i) ASSERT_TRUE(same(r.residual[i], whole.residual[i])) << i;
+    // A median per segment, averaged: near the whole log's median.
+    constexpr double kNoiseShare = 0.2;
+    EXPECT_NEAR(r.orientation_noise_rad, whole.orientation_noise_rad, kNoiseShare * whole.orientation_noise_rad + 1e-9);
+  }
+}
+
+// A log longer than the 100,000 rows the fit holds is fitted on one row in k, its motion
+// from every row; the estimate's sigma still covers its error.
+TEST(IdentifyStream, ALongLogIsFittedOnAStrideAndItsSigmaCoversTheError) {
+  constexpr double kTrueMass_kg = 3.4;
+  constexpr double kCoverage = 3.0;  // sigmas
+  const models::Scenario& sc = models::paper_scenario();
+  testing::SyntheticOptions so;
+  so.true_mass_kg = kTrueMass_kg;
+  so.force_noise_N = 0.3;
+  so.seed = 6;
+  // Each copy of the sequence with its own noise (copies of one realisation would repeat
+  // its error, which no sigma of the copies can show).
+  constexpr int kCopies = 51;  // 102,051 rows: a stride of 2
+  models::Trace log;
+  for (int k = 0; k < kCopies; ++k) {
+    so.seed = 6 + static_cast<std::uint64_t>(k);
+    const models::Trace copy = tiled(testing::synthetic_trace(sc, models::plan_pivot(sc), so), 1);
+    if (k == 0) log = copy;
+    const double shift = k * (copy.column("t").back() + 10.0);
+    for (std::size_t c = 0; c < copy.names.size() && k > 0; ++c)
+      for (double v : copy.columns[c]) log.columns[c].push_back(static_cast<int>(c) == copy.find("t") ? v + shift : v);
+  }
+  testing::ScratchDir d;
+  const auto path = d.path() / "long.csv";
+  models::write_trace_file(path, log);
+  estimation::IdentifyOptions opt;
+  opt.dynamics = false;
+  opt.contact_offset_sigma_m = 1e-6;
+  models::TraceReadOptions read;
+  read.required = estimation::identify_required_columns();
+  const estimation::IdentifySummary r = estimation::identify_log_file(path, sc, opt, read);
+  const std::size_t rows = log.rows();
+  EXPECT_EQ(rows, 2001u * kCopies);
+  EXPECT_EQ(r.samples_total, rows);
+  EXPECT_EQ(r.fit_stride, 2u);
+  EXPECT_EQ(r.t_s.size(), (rows + 1) / 2);
+  // Outliers are counted over the fitted rows (over the log's rows they were read past the end).
+  EXPECT_LE(r.outliers, r.samples_used);
+  EXPECT_EQ(r.used.size(), r.t_s.size());
+  ASSERT_TRUE(r.robust.mass.value) << r.robust.mass.reason;
+  EXPECT_LT(std::abs(*r.robust.mass.value - kTrueMass_kg), kCoverage * r.robust.mass.std)
+      << *r.robust.mass.value << " +- " << r.robust.mass.std;
 }
 
 }  // namespace

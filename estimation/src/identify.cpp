@@ -11,11 +11,16 @@
 #include <cstdint>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
+#include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
+#include "pivotal/models/interrupt.h"
 #include "pivotal/models/memory.h"
 #include "sliding_median.h"
 
@@ -394,7 +399,346 @@ std::vector<std::string> identify_required_columns() {
 
 namespace {
 
-IdentifySummary identify_core(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt,
+namespace {
+
+// Rows of a log fitted at most (IdentifyOptions has no say: a bound on memory). A longer
+// log is fitted on one row in ceil(rows / kMaxFitRows), its motion still estimated from
+// every row: a 10-hour 200 Hz log (7.2 M rows) on every 72nd. 100,000 rows hold the fit's
+// memory near that of a 72,000-row log (issue 14: flat within 2x; measured 1.2x). The
+// reported sigma is that of the rows fitted: honest, and up to sqrt(stride) wider than a
+// fit of every row would give where the residuals are white (less where they are
+// correlated over rows, as a log's force filters make them).
+constexpr std::size_t kMaxFitRows = 100'000;
+// Tare candidates kept per hand at most (a stride doubled past it): the median of 131,072
+// of a hand's clear samples is within 0.3 % of their noise of the median of all of them.
+constexpr std::size_t kMaxTareValues = std::size_t{1} << 17;
+
+}  // namespace
+
+namespace {
+
+// What the fit needs of a log, built segment by segment so that a long log is never held
+// whole (issue 14). Two passes over the segments: the first gathers the tare (the median
+// offsets of hands clear of the object), the second the usable samples with the tare
+// applied. A segment is a trace whose core rows [lo, hi) have around them every row their
+// windows reach (the motion fits' +-rate_half_window_s, the contact dwell, the Hampel
+// filter's rows), so that a core row's analysis is the whole log's; its first row has an
+// even index in the log (the split-sample instruments fit the rows of each parity).
+class FrontEnd {
+ public:
+  struct Analysis {
+    analysis::ObjectMotion motion, split[2];
+    analysis::ContactSeries contact;
+    std::vector<bool> spike;
+  };
+
+  FrontEnd(const models::Scenario& sc, const IdentifyOptions& opt, const std::vector<std::string>& names, std::string source)
+      : sc_(sc), opt_(opt), box_(sc.object), g_(0, 0, -opt.gravity_mps2) {
+    models::Trace head;
+    head.source = std::move(source);
+    head.names = names;
+    out.dynamics = opt.dynamics;
+    out.floor_force_logged = models::has_column_group(head, models::kFloorForceColumns, "floor force");
+    out.hand_couples_logged =
+        models::has_column_group(head, {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}, "palm couple");
+    out.contact_point_logged = models::has_column_group(head, {"vtx_x", "vtx_y", "vtx_z"}, "floor contact point");
+    out.instruments = opt.errors_in_variables;
+  }
+
+  /// The rows' context a segment needs on each side of its core: time and rows.
+  double context_s() const {
+    return std::max(opt_.motion.rate_half_window_s, opt_.motion.half_window_s) + opt_.contact.min_dwell_s + 0.1;
+  }
+  std::size_t context_rows() const { return static_cast<std::size_t>(opt_.hampel_half_window) + 2; }
+
+  /// The log's length, known after the first pass: the fitted rows' stride.
+  void set_rows(std::size_t rows) {
+    out.samples_total = rows;
+    stride_ = std::max<std::size_t>(1, (rows + kMaxFitRows - 1) / kMaxFitRows);
+  }
+  std::size_t stride() const { return stride_; }
+
+  Analysis analyse(const models::Trace& seg) const {
+    Analysis a;
+    const std::size_t n = seg.rows();
+    const auto& t = seg.column("t");
+    a.motion = analysis::object_motion(seg, opt_.motion);
+    // Errors in variables: the pose from the even and from the odd rows (independent noise).
+    if (out.instruments)
+      for (int h = 0; h < 2; ++h) a.split[h] = analysis::object_motion_half(seg, h, opt_.motion);
+    a.contact = analysis::classify_contact_series(box_, t, a.motion.R_WO, a.motion.p_WO, opt_.contact);
+    // Wrist-force spikes: a Hampel filter on every hand-force channel (and the plate). The
+    // window [i - hw, i + hw] of plausible values, kept sorted as it slides: its median and
+    // MAD are the same order statistics a selection over a copy gives.
+    const int n_force = out.floor_force_logged ? 9 : 6;
+    a.spike.assign(n, false);
+    const std::size_t hw = static_cast<std::size_t>(opt_.hampel_half_window);
+    const auto plausible = [](double v) { return std::abs(v) <= kMaxPlausibleForce_N; };
+    detail::SlidingMedian win(2 * hw + 1);
+    for (int c = 0; c < n_force; ++c) {
+      const double* x = seg.column(kForceNames[c]).data();
+      win.clear();
+      for (std::size_t j = 0; j < std::min(n, hw + 1); ++j)
+        if (plausible(x[j])) win.insert(x[j]);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (i > 0) {
+          if (i + hw < n && plausible(x[i + hw])) win.insert(x[i + hw]);
+          if (i >= hw + 1 && plausible(x[i - hw - 1])) win.erase(x[i - hw - 1]);
+        }
+        if (!plausible(x[i])) {
+          a.spike[i] = true;
+          continue;
+        }
+        const double med = win.median();
+        const double sd = 1.4826 * win.median_abs_deviation(med);
+        if (std::abs(x[i] - med) > opt_.hampel_k * sd + opt_.hampel_floor_N) a.spike[i] = true;
+      }
+    }
+    return a;
+  }
+
+  // ---- pass 1, the tare: the sensor offset of a hand clear of the object ----
+  void tare_segment(const models::Trace& seg, const Analysis& a, std::size_t lo, std::size_t hi) {
+    if (!opt_.tare) return;
+    const Hands hands(seg);
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (a.spike[i]) continue;
+      const std::size_t row = seg.first_row + i;
+      for (int h = 0; h < 2; ++h) {
+        Tare& tv = tare_[static_cast<std::size_t>(h)];
+        if (row % tv.stride != 0 || outside_m(a, hands.point(h, i), i) < opt_.tare_clearance_m) continue;
+        tv.rows.push_back(row);
+        tv.f.push_back(hands.force(h, i));
+        if (tv.rows.size() <= kMaxTareValues) continue;
+        tv.stride *= 2;
+        std::size_t k = 0;
+        for (std::size_t j = 0; j < tv.rows.size(); ++j)
+          if (tv.rows[j] % tv.stride == 0) tv.rows[k] = tv.rows[j], tv.f[k++] = tv.f[j];
+        tv.rows.resize(k);
+        tv.f.resize(k);
+      }
+    }
+  }
+
+  void finish_tare() {
+    for (int h = 0; h < 2; ++h) {
+      IdentifySummary::Tare& tare = h == 0 ? out.tare_right : out.tare_left;
+      const Tare& tv = tare_[static_cast<std::size_t>(h)];
+      if (!opt_.tare) continue;
+      std::array<std::vector<double>, 3> v;
+      for (const Eigen::Vector3d& f : tv.f)
+        for (int k = 0; k < 3; ++k) v[static_cast<std::size_t>(k)].push_back(f[k]);
+      tare.samples = v[0].size();
+      if (tare.samples < opt_.tare_min_samples) continue;
+      tare.applied = true;
+      double noise = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        tare.offset_N[k] = median(v[static_cast<std::size_t>(k)]);
+        noise += mad_sigma(v[static_cast<std::size_t>(k)]);
+      }
+      tare.noise_N = noise / 3.0;
+    }
+  }
+
+  // ---- pass 2: which samples the equations hold for ----
+  void sample_segment(const models::Trace& seg, const Analysis& an, std::size_t lo, std::size_t hi) {
+    const analysis::ObjectMotion& motion = an.motion;
+    const analysis::ObjectMotion* split = an.split;
+    const auto col = [&](const char* c) { return seg.column(c).data(); };
+    const Hands hands(seg);
+    const auto& t = seg.column("t");
+    const double* fo[3] = {nullptr, nullptr, nullptr};
+    if (out.floor_force_logged)
+      for (int k = 0; k < 3; ++k) fo[k] = col(kForceNames[6 + k]);
+    const double* tq[6] = {};
+    if (out.hand_couples_logged) {
+      const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
+      for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
+    }
+    const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
+                 *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
+                 *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
+    const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
+    noise_sum_ += motion.orientation_noise_rad * static_cast<double>(hi - lo);
+    noise_rows_ += hi - lo;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if ((seg.first_row + i) % stride_ != 0) continue;
+      // The row's place among the fitted rows.
+      const std::size_t k_row = out.t_s.size();
+      out.t_s.push_back(t[i]);
+      out.contact.push_back(static_cast<int>(ContactMode::Airborne));
+      out.used.push_back(false);
+      out.outlier.push_back(false);
+      out.residual.push_back(kNaN);
+      out.residual_closed_form.push_back(kNaN);
+      const analysis::ContactState& cs = an.contact.state[i];
+      out.contact[k_row] = static_cast<int>(cs.mode);
+      if (cs.mode == ContactMode::Penetrating) {
+        ++out.excluded_penetrating;
+        continue;
+      }
+      if (!motion.valid[i] || (out.instruments && !(split[0].valid[i] && split[1].valid[i]))) {
+        ++out.excluded_motion;
+        continue;
+      }
+      if (!an.contact.stable[i]) {
+        ++out.excluded_transition;
+        continue;
+      }
+      if (an.spike[i]) {
+        ++out.excluded_spikes;
+        continue;
+      }
+      if (opt_.max_angular_acceleration_radps2 > 0.0 && motion.alpha_W[i].norm() > opt_.max_angular_acceleration_radps2) {
+        ++out.excluded_dynamic;
+        continue;
+      }
+      Sample s;
+      s.index = k_row;
+      s.t = t[i];
+      s.R = motion.R_WO[i];
+      s.p_WO = motion.p_WO[i];
+      s.w = motion.w_W[i];
+      s.al = motion.alpha_W[i];
+      s.a = motion.a_WO[i];
+      s.plate = out.floor_force_logged;
+      if (s.plate) s.f_o = {fo[0][i], fo[1][i], fo[2][i]};
+      // The moment point and the rows that hold about it.
+      const auto vertex_O = [&](int k) { return models::vertex_position_O(box_, static_cast<Vertex>(k)); };
+      bool moments = true;
+      if (out.contact_point_logged && cs.mode != ContactMode::Airborne) {
+        // About the logged centre of pressure: a point contact transmits no moment; on an
+        // edge or a face the friction's moment about it is vertical only.
+        s.v = {cpx[i], cpy[i], cpz[i]};
+        s.rows = cs.mode == ContactMode::Vertex ? 3 : 2;
+        if (s.rows == 2) s.P = horizontal;
+      } else if (cs.mode == ContactMode::Vertex) {
+        s.v_in_O = true;
+        s.v_O = vertex_O(cs.vertex);
+        s.rows = 3;
+        s.feature = cs.vertex;
+      } else if (cs.mode == ContactMode::Edge) {
+        s.v_in_O = true;
+        s.v_O = vertex_O(cs.edge[0]);
+        s.e_O = (vertex_O(cs.edge[1]) - s.v_O).normalized();
+        s.rows = 1;
+        s.feature = edge_feature(cs.edge);
+      } else if (cs.mode == ContactMode::Airborne) {
+        // No floor force: the balance holds about any point; the lowest vertex.
+        int low = 0;
+        for (int k = 1; k < 4; ++k)
+          if (cs.height_m[static_cast<std::size_t>(k)] < cs.height_m[static_cast<std::size_t>(low)]) low = k;
+        s.v_in_O = true;
+        s.v_O = vertex_O(low);
+        s.rows = 3;
+      } else {
+        moments = false;  // a face without a logged centre of pressure
+      }
+      if (!moments && !s.plate) {
+        (cs.mode == ContactMode::Face ? out.excluded_face : out.excluded_airborne)++;
+        continue;
+      }
+      if (s.feature >= 0 && out.contact_point_logged) s.feature = -1;
+      if (cs.mode == ContactMode::Vertex) {
+        s.vertex = cs.vertex;
+        ++vertex_samples[cs.vertex];
+      }
+      // On the floor the contact does not move (slip is judged elsewhere): the origin's
+      // acceleration follows from the rotation about it, free of the position's noise (its
+      // second derivative is the noisiest regressor of a hardware log).
+      s.rigid = moments && cs.mode != ContactMode::Airborne;
+      s.p_r = hands.point(0, i);
+      s.p_l = hands.point(1, i);
+      set_geometry(s);
+      s.f_r = hands.force(0, i) - out.tare_right.offset_N;
+      s.f_l = hands.force(1, i) - out.tare_left.offset_N;
+      if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
+      if (s.rows > 0) {
+        // Whitening: hand-force noise of covariance s^2 I gives the moment the covariance
+        // s^2 C, C = sum_i [u_i]x [u_i]x^T; projected, P C P^T = L L^T, W = L^-1.
+        const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
+                                  kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
+        const int k = s.rows;
+        // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
+        const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
+        const Mat3Max Lc = Cp.llt().matrixL();
+        s.W.topLeftCorner(k, k) = Lc.inverse();
+      }
+      switch (cs.mode) {
+        case ContactMode::Vertex: ++out.samples_vertex; break;
+        case ContactMode::Edge: ++out.samples_edge; break;
+        case ContactMode::Face: ++out.samples_face; break;
+        default: ++out.samples_airborne; break;
+      }
+      if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
+      out.used[k_row] = true;
+      BiasCols* bc = nullptr;
+      if (opt_.estimate_hand_bias) bc = &bias_cols.emplace_back();
+      samples.push_back(fit_of(s, g_, opt_.dynamics, bc));
+      if (out.instruments) {
+        // The same sample with the pose of each half: its regressors carry independent noise.
+        for (int h = 0; h < 2; ++h) {
+          Sample sh = s;
+          sh.R = split[h].R_WO[i];
+          sh.p_WO = split[h].p_WO[i];
+          sh.w = split[h].w_W[i];
+          sh.al = split[h].alpha_W[i];
+          sh.a = split[h].a_WO[i];
+          set_geometry(sh);
+          BiasCols* hb = opt_.estimate_hand_bias ? &half_bias[h].emplace_back() : nullptr;
+          halves[h].push_back(fit_of(sh, g_, opt_.dynamics, hb));
+        }
+      }
+    }
+  }
+
+  /// The logged orientation's noise: the segments' medians, weighted by their core rows.
+  double orientation_noise_rad() const { return noise_rows_ ? noise_sum_ / static_cast<double>(noise_rows_) : 0.0; }
+
+  IdentifySummary out;
+  std::vector<Fit> samples;
+  std::vector<BiasCols> bias_cols;  // per sample, only when the biases are estimated
+  // Errors in variables: each usable sample's fixed rows again from each half's pose.
+  std::vector<Fit> halves[2];
+  std::vector<BiasCols> half_bias[2];
+  std::map<int, std::size_t> vertex_samples;
+  std::array<std::size_t, kFeatures> feature_samples{};
+  double select_s = 0.0;
+
+ private:
+  static constexpr const char* kForceNames[9] = {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx", "fo_fy", "fo_fz"};
+  // The hands' logged points and forces, resolved once per segment.
+  struct Hands {
+    explicit Hands(const models::Trace& seg) {
+      const char* names[12] = {"rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz"};
+      for (int k = 0; k < 12; ++k) c[k] = seg.column(names[k]).data();
+    }
+    Eigen::Vector3d point(int h, std::size_t i) const { return {c[3 * h][i], c[3 * h + 1][i], c[3 * h + 2][i]}; }
+    Eigen::Vector3d force(int h, std::size_t i) const { return {c[6 + 3 * h][i], c[7 + 3 * h][i], c[8 + 3 * h][i]}; }
+    const double* c[12];
+  };
+  // Distance of a world point outside the object's box (0 inside).
+  double outside_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
+    const Eigen::Vector3d half(0.5 * box_.size_m.x(), 0.5 * box_.size_m.y(), 0.5 * box_.size_m.z());
+    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
+    return (p_O.cwiseAbs() - half).cwiseMax(0.0).norm();
+  }
+  struct Tare {
+    std::size_t stride = 1;
+    std::vector<std::size_t> rows;
+    std::vector<Eigen::Vector3d> f;
+  };
+  const models::Scenario& sc_;
+  const IdentifyOptions& opt_;
+  const models::BoxObject& box_;
+  const Eigen::Vector3d g_;
+  std::size_t stride_ = 1;
+  std::array<Tare, 2> tare_;
+  double noise_sum_ = 0.0;
+  std::size_t noise_rows_ = 0;
+};
+
+IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const IdentifyOptions& opt,
                               Eigen::Matrix4d& corr_x) {
   corr_x.setIdentity();
   init_logging();
@@ -406,254 +750,22 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     mark = now;
     return s;
   };
-  IdentifySummary out;
-  out.dynamics = opt.dynamics;
+  IdentifySummary out = std::move(fe.out);
   const models::BoxObject& box = sc.object;
   const Eigen::Vector3d g(0, 0, -opt.gravity_mps2);
   const double M_ref = box.mass_kg;
   const double L_ref = box.size_m.maxCoeff();
-  out.floor_force_logged = models::has_column_group(log, models::kFloorForceColumns, "floor force");
-  out.hand_couples_logged =
-      models::has_column_group(log, {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}, "palm couple");
-  out.contact_point_logged = models::has_column_group(log, {"vtx_x", "vtx_y", "vtx_z"}, "floor contact point");
-  const std::size_t n = log.rows();
-  out.samples_total = n;
-  out.t_s = log.column("t");
-  out.contact.assign(n, static_cast<int>(ContactMode::Airborne));
-  out.used.assign(n, false);
-  out.outlier.assign(n, false);
-  out.residual.assign(n, kNaN);
-  out.residual_closed_form.assign(n, kNaN);
-  const auto& t = log.column("t");
-  const auto col = [&](const char* c) { return log.column(c).data(); };
-
-  // ---- the object's motion and contact ----
-  const analysis::ObjectMotion motion = analysis::object_motion(log, opt.motion);
-  // Errors in variables: the pose from the even and from the odd rows (independent noise).
-  out.instruments = opt.errors_in_variables;
-  analysis::ObjectMotion split[2];
-  if (out.instruments)
-    for (int h = 0; h < 2; ++h) split[h] = analysis::object_motion_half(log, h, opt.motion);
-  const analysis::ContactSeries contact =
-      analysis::classify_contact_series(box, t, motion.R_WO, motion.p_WO, opt.contact);
-
-  // ---- wrist-force spikes: a Hampel filter on every hand-force channel (and the plate) ----
-  const char* force_names[9] = {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx", "fo_fy", "fo_fz"};
-  const int n_force = out.floor_force_logged ? 9 : 6;
-  std::vector<bool> spike(n, false);
-  {
-    // The window [i - hw, i + hw] of plausible values, kept sorted as it slides: its median
-    // and MAD are the same order statistics a selection over a copy gives.
-    const std::size_t hw = static_cast<std::size_t>(opt.hampel_half_window);
-    const auto plausible = [](double v) { return std::abs(v) <= kMaxPlausibleForce_N; };
-    detail::SlidingMedian win(2 * hw + 1);
-    for (int c = 0; c < n_force; ++c) {
-      const double* x = col(force_names[c]);
-      win.clear();
-      for (std::size_t j = 0; j < std::min(n, hw + 1); ++j)
-        if (plausible(x[j])) win.insert(x[j]);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (i > 0) {
-          if (i + hw < n && plausible(x[i + hw])) win.insert(x[i + hw]);
-          if (i >= hw + 1 && plausible(x[i - hw - 1])) win.erase(x[i - hw - 1]);
-        }
-        if (!plausible(x[i])) {
-          spike[i] = true;
-          continue;
-        }
-        const double med = win.median();
-        const double s = 1.4826 * win.median_abs_deviation(med);
-        if (std::abs(x[i] - med) > opt.hampel_k * s + opt.hampel_floor_N) spike[i] = true;
-      }
-    }
-  }
-
-  // ---- tare: the sensor offset of a hand clear of the object ----
-  const double *rx = col("rh_x"), *ry = col("rh_y"), *rz = col("rh_z"), *lx = col("lh_x"), *ly = col("lh_y"),
-               *lz = col("lh_z");
-  const double *rfx = col("rh_fx"), *rfy = col("rh_fy"), *rfz = col("rh_fz"), *lfx = col("lh_fx"), *lfy = col("lh_fy"),
-               *lfz = col("lh_fz");
-  const auto hand_point = [&](int h, std::size_t i) {
-    return h == 0 ? Eigen::Vector3d(rx[i], ry[i], rz[i]) : Eigen::Vector3d(lx[i], ly[i], lz[i]);
-  };
-  const auto hand_force = [&](int h, std::size_t i) {
-    return h == 0 ? Eigen::Vector3d(rfx[i], rfy[i], rfz[i]) : Eigen::Vector3d(lfx[i], lfy[i], lfz[i]);
-  };
-  // Distance of a world point outside the object's box (0 inside).
-  const Eigen::Vector3d half(0.5 * box.size_m.x(), 0.5 * box.size_m.y(), 0.5 * box.size_m.z());
-  const auto outside_m = [&](const Eigen::Vector3d& p_W, std::size_t i) {
-    const Eigen::Vector3d p_O = motion.R_WO[i].transpose() * (p_W - motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
-    return (p_O.cwiseAbs() - half).cwiseMax(0.0).norm();
-  };
-  for (int h = 0; h < 2; ++h) {
-    IdentifySummary::Tare& tare = h == 0 ? out.tare_right : out.tare_left;
-    if (!opt.tare) continue;
-    std::array<std::vector<double>, 3> v;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (spike[i] || outside_m(hand_point(h, i), i) < opt.tare_clearance_m) continue;
-      const Eigen::Vector3d f = hand_force(h, i);
-      for (int k = 0; k < 3; ++k) v[static_cast<std::size_t>(k)].push_back(f[k]);
-    }
-    tare.samples = v[0].size();
-    if (tare.samples < opt.tare_min_samples) continue;
-    tare.applied = true;
-    double noise = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      tare.offset_N[k] = median(v[static_cast<std::size_t>(k)]);
-      noise += mad_sigma(v[static_cast<std::size_t>(k)]);
-    }
-    tare.noise_N = noise / 3.0;
-  }
-
-  // ---- which samples the equations hold for ----
-  const double* fo[3] = {nullptr, nullptr, nullptr};
-  if (out.floor_force_logged)
-    for (int k = 0; k < 3; ++k) fo[k] = col(force_names[6 + k]);
-  const double* tq[6] = {};
-  if (out.hand_couples_logged) {
-    const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
-    for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
-  }
-  const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
-               *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
-               *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
-  std::vector<Fit> samples;
-  std::vector<BiasCols> bias_cols;  // per sample, only when the biases are estimated
-  samples.reserve(n);
-  models::advise_huge_pages(samples.data(), n * sizeof(Fit));
-  // Errors in variables: each usable sample's fixed rows again from each half's pose.
-  std::vector<Fit> halves[2];
-  std::vector<BiasCols> half_bias[2];
-  if (out.instruments)
-    for (auto& hv : halves) {
-      hv.reserve(n);
-      models::advise_huge_pages(hv.data(), n * sizeof(Fit));
-    }
-  std::map<int, std::size_t> vertex_samples;
-  std::array<std::size_t, kFeatures> feature_samples{};
-  const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
-  for (std::size_t i = 0; i < n; ++i) {
-    const analysis::ContactState& cs = contact.state[i];
-    out.contact[i] = static_cast<int>(cs.mode);
-    if (cs.mode == ContactMode::Penetrating) {
-      ++out.excluded_penetrating;
-      continue;
-    }
-    if (!motion.valid[i] || (out.instruments && !(split[0].valid[i] && split[1].valid[i]))) {
-      ++out.excluded_motion;
-      continue;
-    }
-    if (!contact.stable[i]) {
-      ++out.excluded_transition;
-      continue;
-    }
-    if (spike[i]) {
-      ++out.excluded_spikes;
-      continue;
-    }
-    if (opt.max_angular_acceleration_radps2 > 0.0 && motion.alpha_W[i].norm() > opt.max_angular_acceleration_radps2) {
-      ++out.excluded_dynamic;
-      continue;
-    }
-    Sample s;
-    s.index = i;
-    s.t = t[i];
-    s.R = motion.R_WO[i];
-    s.p_WO = motion.p_WO[i];
-    s.w = motion.w_W[i];
-    s.al = motion.alpha_W[i];
-    s.a = motion.a_WO[i];
-    s.plate = out.floor_force_logged;
-    if (s.plate) s.f_o = {fo[0][i], fo[1][i], fo[2][i]};
-    // The moment point and the rows that hold about it.
-    const auto vertex_O = [&](int k) { return models::vertex_position_O(box, static_cast<Vertex>(k)); };
-    bool moments = true;
-    if (out.contact_point_logged && cs.mode != ContactMode::Airborne) {
-      // About the logged centre of pressure: a point contact transmits no moment; on an
-      // edge or a face the friction's moment about it is vertical only.
-      s.v = {cpx[i], cpy[i], cpz[i]};
-      s.rows = cs.mode == ContactMode::Vertex ? 3 : 2;
-      if (s.rows == 2) s.P = horizontal;
-    } else if (cs.mode == ContactMode::Vertex) {
-      s.v_in_O = true;
-      s.v_O = vertex_O(cs.vertex);
-      s.rows = 3;
-      s.feature = cs.vertex;
-    } else if (cs.mode == ContactMode::Edge) {
-      s.v_in_O = true;
-      s.v_O = vertex_O(cs.edge[0]);
-      s.e_O = (vertex_O(cs.edge[1]) - s.v_O).normalized();
-      s.rows = 1;
-      s.feature = edge_feature(cs.edge);
-    } else if (cs.mode == ContactMode::Airborne) {
-      // No floor force: the balance holds about any point; the lowest vertex.
-      int low = 0;
-      for (int k = 1; k < 4; ++k)
-        if (cs.height_m[static_cast<std::size_t>(k)] < cs.height_m[static_cast<std::size_t>(low)]) low = k;
-      s.v_in_O = true;
-      s.v_O = vertex_O(low);
-      s.rows = 3;
-    } else {
-      moments = false;  // a face without a logged centre of pressure
-    }
-    if (!moments && !s.plate) {
-      (cs.mode == ContactMode::Face ? out.excluded_face : out.excluded_airborne)++;
-      continue;
-    }
-    if (s.feature >= 0 && out.contact_point_logged) s.feature = -1;
-    if (cs.mode == ContactMode::Vertex) {
-      s.vertex = cs.vertex;
-      ++vertex_samples[cs.vertex];
-    }
-    // On the floor the contact does not move (slip is judged elsewhere): the origin's
-    // acceleration follows from the rotation about it, free of the position's noise (its
-    // second derivative is the noisiest regressor of a hardware log).
-    s.rigid = moments && cs.mode != ContactMode::Airborne;
-    s.p_r = hand_point(0, i);
-    s.p_l = hand_point(1, i);
-    set_geometry(s);
-    s.f_r = hand_force(0, i) - out.tare_right.offset_N;
-    s.f_l = hand_force(1, i) - out.tare_left.offset_N;
-    if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
-    if (s.rows > 0) {
-      // Whitening: hand-force noise of covariance s^2 I gives the moment the covariance
-      // s^2 C, C = sum_i [u_i]x [u_i]x^T; projected, P C P^T = L L^T, W = L^-1.
-      const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
-                                kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
-      const int k = s.rows;
-      // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
-      const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
-      const Mat3Max Lc = Cp.llt().matrixL();
-      s.W.topLeftCorner(k, k) = Lc.inverse();
-    }
-    switch (cs.mode) {
-      case ContactMode::Vertex: ++out.samples_vertex; break;
-      case ContactMode::Edge: ++out.samples_edge; break;
-      case ContactMode::Face: ++out.samples_face; break;
-      default: ++out.samples_airborne; break;
-    }
-    if (s.feature >= 0) ++feature_samples[static_cast<std::size_t>(s.feature)];
-    out.used[i] = true;
-    BiasCols* bc = nullptr;
-    if (opt.estimate_hand_bias) bc = &bias_cols.emplace_back();
-    samples.push_back(fit_of(s, g, opt.dynamics, bc));
-    if (out.instruments) {
-      // The same sample with the pose of each half: its regressors carry independent noise.
-      for (int h = 0; h < 2; ++h) {
-        Sample sh = s;
-        sh.R = split[h].R_WO[i];
-        sh.p_WO = split[h].p_WO[i];
-        sh.w = split[h].w_W[i];
-        sh.al = split[h].alpha_W[i];
-        sh.a = split[h].a_WO[i];
-        set_geometry(sh);
-        BiasCols* hb = opt.estimate_hand_bias ? &half_bias[h].emplace_back() : nullptr;
-        halves[h].push_back(fit_of(sh, g, opt.dynamics, hb));
-      }
-    }
-  }
+  const std::size_t n = out.samples_total;  // the log's rows (the fitted rows: out.used)
+  std::vector<Fit>& samples = fe.samples;
+  std::vector<BiasCols>& bias_cols = fe.bias_cols;
+  std::vector<Fit>(&halves)[2] = fe.halves;
+  std::vector<BiasCols>(&half_bias)[2] = fe.half_bias;
+  std::map<int, std::size_t>& vertex_samples = fe.vertex_samples;
+  std::array<std::size_t, kFeatures>& feature_samples = fe.feature_samples;
   out.samples_used = samples.size();
-  out.timing.select_s = lap();
+  out.fit_stride = fe.stride();
+  lap();
+  out.timing.select_s = fe.select_s;
 
   // ---- parameters ----
   Layout L;
@@ -1026,7 +1138,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     const Eigen::Matrix3d J_O = inertia_O(lin);
     for (std::size_t q = 0; q < samples.size(); ++q) {
       const Fit& s = samples[q];
-      const long b = static_cast<long>(std::floor((s.t - t.front()) / opt.block_s));
+      const long b = static_cast<long>(std::floor((s.t - out.t_s.front()) / opt.block_s));
       if (b != block) {
         flush();
         block = b;
@@ -1121,7 +1233,7 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     double ss = 0;
     for (double r : mom) ss += r * r;
     out.residual_rms = mom.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(mom.size()));
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < out.used.size(); ++i)  // the fitted rows
       if (out.used[i] && out.residual[i] > opt.outlier_sigma) {
         out.outlier[i] = true;
         ++out.outliers;
@@ -1296,9 +1408,11 @@ IdentifySummary identify_core(const models::Trace& log, const models::Scenario& 
     const Eigen::Vector4d d = Cx.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
     corr_x = d.asDiagonal() * Cx * d.asDiagonal();
   }
-  out.orientation_noise_rad = motion.orientation_noise_rad;
+  out.orientation_noise_rad = fe.orientation_noise_rad();
   return out;
 }
+
+}  // namespace
 
 // ---- physical consistency: M > 0 and the CoM inside the object's box ----
 void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, const models::BoxObject& box,
@@ -1385,12 +1499,66 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
 
 }  // namespace
 
-IdentifySummary identify_object(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt) {
-  init_logging();
-  if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
-  models::check_positions(log, models::position_columns());
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A log fed in blocks, cut into segments for the front end: each core of kSegmentRows rows
+// goes out with the rows its windows reach on each side (FrontEnd::context_s and
+// context_rows), the buffer starting at an even row of the log. Memory: a segment and its
+// context, whatever the log's length.
+class Segments {
+ public:
+  using Process = std::function<void(const models::Trace& segment, std::size_t lo, std::size_t hi)>;
+  Segments(std::size_t segment_rows, double context_s, std::size_t context_rows, Process process)
+      : segment_rows_(segment_rows), context_s_(context_s), context_rows_(context_rows), process_(std::move(process)) {
+    PIVOTAL_DEMAND(segment_rows > 0);
+  }
+
+  void add(const models::Trace& block) {
+    if (buf_.names.empty()) {
+      buf_.names = block.names;
+      buf_.source = block.source;
+      buf_.columns.assign(block.names.size(), {});
+    }
+    for (std::size_t c = 0; c < block.columns.size(); ++c)
+      buf_.columns[c].insert(buf_.columns[c].end(), block.columns[c].begin(), block.columns[c].end());
+    while (true) {
+      const std::size_t lo = next_ - buf_.first_row, hi = lo + segment_rows_, n = buf_.rows();
+      if (hi > n || n - hi < context_rows_) return;
+      const auto& t = buf_.column("t");
+      if (!(t.back() - t[hi - 1] > context_s_)) return;
+      process_(buf_, lo, hi);
+      next_ += segment_rows_;
+      // Keep what the next core's windows reach back to, from an even row of the log.
+      std::size_t keep = hi;
+      while (keep > 0 && t[hi] - t[keep - 1] <= context_s_) --keep;
+      keep = std::min(keep, hi - std::min(hi, context_rows_));
+      if ((buf_.first_row + keep) % 2) --keep;
+      for (auto& c : buf_.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(keep));
+      buf_.first_row += keep;
+    }
+  }
+
+  void finish() {
+    if (buf_.rows() > next_ - buf_.first_row) process_(buf_, next_ - buf_.first_row, buf_.rows());
+  }
+
+ private:
+  std::size_t segment_rows_;
+  double context_s_;
+  std::size_t context_rows_;
+  Process process_;
+  models::Trace buf_;
+  std::size_t next_ = 0;  // the log's first row not yet processed
+};
+
+// The fit and its checks, from the front end's samples.
+IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const IdentifyOptions& opt) {
   Eigen::Matrix4d corr = Eigen::Matrix4d::Identity();
-  IdentifySummary out = identify_core(log, sc, opt, corr);
+  IdentifySummary out = identify_core(fe, sc, opt, corr);
   // Errors in variables: the logged orientation enters the regressors (the attitude in
   // the gravity moment, the rates in the inertial terms). Plain least squares is biased
   // by its noise far beyond its own sigma (the family's hardware logs at 0.5 deg: mass
@@ -1428,6 +1596,60 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   }
   apply_constraints(out, corr, sc.object, opt);
   return out;
+}
+
+}  // namespace
+
+IdentifySummary identify_object(const models::Trace& log, const models::Scenario& sc, const IdentifyOptions& opt) {
+  init_logging();
+  if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
+  PIVOTAL_DEMAND_MSG(log.first_row == 0, "identify_object: a whole log");
+  models::check_positions(log, models::position_columns());
+  const auto t0 = std::chrono::steady_clock::now();
+  FrontEnd fe(sc, opt, log.names, log.source);
+  fe.set_rows(log.rows());
+  if (log.rows() > 0) {
+    // One segment, the whole log: its analysis serves both passes.
+    const FrontEnd::Analysis a = fe.analyse(log);
+    fe.tare_segment(log, a, 0, log.rows());
+    fe.finish_tare();
+    fe.sample_segment(log, a, 0, log.rows());
+  }
+  fe.select_s = seconds_since(t0);
+  return identify_from(fe, sc, opt);
+}
+
+IdentifySummary identify_log_file(const std::filesystem::path& path, const models::Scenario& sc,
+                                  const IdentifyOptions& opt, const models::TraceReadOptions& read,
+                                  std::size_t segment_rows) {
+  init_logging();
+  if (const std::string e = opt.validate(); !e.empty()) throw std::invalid_argument("identify options: " + e);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<FrontEnd> fe;
+  // Pass 1: the tare (and every value checked, the rows counted).
+  const auto pass = [&](bool tare) {
+    std::optional<Segments> segments;
+    const models::TraceScan scan = models::scan_trace_file(path, read, [&](const models::Trace& block) {
+      if (!fe) fe.emplace(sc, opt, block.names, block.source);
+      if (!segments)
+        segments.emplace(segment_rows, fe->context_s(), fe->context_rows(), [&](const models::Trace& s, std::size_t lo, std::size_t hi) {
+          const FrontEnd::Analysis a = fe->analyse(s);
+          if (tare) fe->tare_segment(s, a, lo, hi);
+          else fe->sample_segment(s, a, lo, hi);
+        });
+      if (tare) models::check_positions(block, models::position_columns());
+      segments->add(block);
+    });
+    if (scan.stopped) throw Interrupted("while reading the log");
+    if (segments) segments->finish();
+    return scan.rows;
+  };
+  const std::size_t rows = pass(true);
+  fe->finish_tare();
+  fe->set_rows(rows);
+  if (pass(false) != rows) throw InputError(path.string(), 0, 0, "changed while it was read (expected the same rows twice)");
+  fe->select_s = seconds_since(t0);
+  return identify_from(*fe, sc, opt);
 }
 
 }  // namespace pivotal::estimation

@@ -295,6 +295,18 @@ Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions&
   return parser.finish(stopped);
 }
 
+TraceScan scan_trace(std::string_view text, const std::string& source, const TraceReadOptions& options,
+                     const std::function<void(const Trace&)>& on_block, std::size_t block_rows) {
+  Parser parser(source, options, on_block, block_rows);
+  const std::size_t used = feed_lines(parser, text);
+  if (used < text.size()) parser.line(text.substr(used));
+  TraceScan scan;
+  scan.names = parser.names();
+  scan.rows = parser.rows();
+  parser.finish();
+  return scan;
+}
+
 TraceScan scan_trace_file(const std::filesystem::path& path, const TraceReadOptions& options,
                           const std::function<void(const Trace&)>& on_block, std::size_t block_rows) {
   Parser parser(path.string(), options, on_block, block_rows);

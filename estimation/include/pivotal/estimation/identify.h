@@ -41,6 +41,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -202,7 +203,9 @@ struct IdentifySummary {
   int iterations = 0;
   bool converged = false;
   std::string solver_message;
-  // Per sample (all samples of the log, in order).
+  // The log's rows fitted: every one up to 100,000 rows, else one in this many.
+  std::size_t fit_stride = 1;
+  // Per fitted row (all rows of the log, in order, when fit_stride is 1).
   std::vector<double> t_s;
   std::vector<int> contact;            // ContactMode as int
   std::vector<bool> used, outlier;
@@ -219,6 +222,17 @@ std::vector<std::string> identify_required_columns();
 /// identifiable and a check says why. NumericalError when the arithmetic fails.
 IdentifySummary identify_object(const models::Trace& log, const models::Scenario& scenario,
                                 const IdentifyOptions& options = {});
+
+/// The same from a log file, read twice in blocks (the tare, then the samples) and cut into
+/// segments of segment_rows rows with their windows' context: memory flat in the log's
+/// length, and the figures those of identify_object on the whole log (the orientation
+/// noise excepted: the segments' medians, averaged).
+/// A log of more than 100,000 rows is fitted on one row in ceil(rows / 100,000)
+/// (IdentifySummary::fit_stride), its motion estimated from every row. Throws InputError
+/// for the file's errors (as read_trace_file), Interrupted when read.stop stops it.
+IdentifySummary identify_log_file(const std::filesystem::path& path, const models::Scenario& scenario,
+                                  const IdentifyOptions& options, const models::TraceReadOptions& read,
+                                  std::size_t segment_rows = 16384);
 
 class NumericalError : public std::runtime_error {
  public:

@@ -108,6 +108,9 @@ inline constexpr std::size_t kTraceBlockRows = 4096;
 /// line and column (after the blocks before the error were delivered).
 TraceScan scan_trace_file(const std::filesystem::path& path, const TraceReadOptions& options,
                           const std::function<void(const Trace&)>& on_block, std::size_t block_rows = kTraceBlockRows);
+/// The same over text held in memory (the fuzzer compares it with parse_trace).
+TraceScan scan_trace(std::string_view text, const std::string& source, const TraceReadOptions& options,
+                     const std::function<void(const Trace&)>& on_block, std::size_t block_rows = kTraceBlockRows);
 /// Parses trace text held in memory (tests, benchmarks).
 Trace parse_trace(std::string_view text, const std::string& source, const TraceReadOptions& options = {});
 
