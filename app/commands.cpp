@@ -461,7 +461,10 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   const int code = exit_code(all_passed(r.checks));
   commit(out, summary, code);
   std::ostringstream line;
-  line << "pivotal identify: " << r.samples_used << " of " << r.samples_total << " samples used, mass ";
+  line << "pivotal identify: " << r.samples_used << " of " << r.samples_total << " samples used";
+  if (r.fit_stride > 1)  // a long log: the counts are of the rows fitted
+    line << " (" << r.samples_used << " of " << r.t_s.size() << " rows fitted: one in " << r.fit_stride << ")";
+  line << ", mass ";
   if (r.robust.mass.value) line << *r.robust.mass.value << " +- " << r.robust.mass.std << " kg";
   else line << "not identifiable";
   line << ", CoM ";

@@ -236,33 +236,42 @@ TEST(ShareMedian, AgreesWithTheExactMedianToItsBinWidth) {
   EXPECT_TRUE(std::isnan(analysis::ShareMedian{}.median()));
 }
 
-TEST(MarginsThinning, KeepsAStrideOfRowsAndTheLeastMarginWhereverItFalls) {
+TEST(MarginsThinning, KeepsAStrideOfRowsTheLeastMarginAndThePhasesStartsWhereverTheyFall) {
   constexpr std::size_t kMax = 1000, kRows = 100'003, kWorst = 77'777;  // the worst row on no stride
-  reports::MarginsThinning thin({"t", "x"}, kMax);
+  constexpr std::size_t kPhase1 = 12'345, kPhase2 = 54'321;             // phases' first rows, on no stride
+  reports::MarginsThinning thin({"t", "x", "phase"}, kMax);
   for (std::size_t i = 0; i < kRows; ++i) {
     analysis::MarginsSample x;
     x.row = i;
     x.t_s = 0.005 * static_cast<double>(i);
     x.margin_m = i == kWorst ? -0.5 : 0.1 + 0.01 * std::sin(0.001 * static_cast<double>(i));
-    const double raw[2] = {x.t_s, static_cast<double>(i) * 2.0};
+    const double raw[3] = {x.t_s, static_cast<double>(i) * 2.0, i < kPhase1 ? 0.0 : i < kPhase2 ? 3.0 : 4.0};
     thin.add(x, raw);
   }
   analysis::MarginsSeries s;
   models::Trace tr;
   thin.finish(s, tr);
-  EXPECT_LE(s.size(), 2 * kMax + 1);
+  EXPECT_LE(s.size(), 2 * kMax + 3);
   EXPECT_GE(s.size(), kMax);
   EXPECT_EQ(tr.rows(), s.size());
   EXPECT_TRUE(std::is_sorted(s.row.begin(), s.row.end()));
+  EXPECT_EQ(std::adjacent_find(s.row.begin(), s.row.end()), s.row.end());  // each row once
   std::size_t off_stride = 0;
   for (std::size_t k = 0; k < s.size(); ++k) {
     EXPECT_EQ(tr.columns[1][k], 2.0 * static_cast<double>(s.row[k]));
     EXPECT_EQ(tr.columns[0][k], s.t_s[k]);
     if (s.row[k] % thin.stride() != 0) ++off_stride;
   }
-  EXPECT_EQ(off_stride, 1u);
-  EXPECT_NE(std::find(s.row.begin(), s.row.end(), kWorst), s.row.end());
+  EXPECT_EQ(off_stride, 3u);
+  for (const std::size_t r : {kWorst, kPhase1, kPhase2}) EXPECT_NE(std::find(s.row.begin(), s.row.end(), r), s.row.end()) << r;
   EXPECT_EQ(*std::min_element(s.margin_m.begin(), s.margin_m.end()), -0.5);
+  // The phases change in the thinned trace exactly where they changed in the log.
+  const auto& ph = tr.columns[2];
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    if (ph[k] != ph[k - 1]) {
+      EXPECT_TRUE(s.row[k] == kPhase1 || s.row[k] == kPhase2) << s.row[k];
+    }
+  }
 }
 
 // `pivotal margins` on logs of 20 and 100 copies of the paper's sequence (40 k and 200 k
@@ -339,6 +348,48 @@ TEST(IdentifyStream, SegmentsOfAnySizeGiveTheWholeLogsIdentification) {
     constexpr double kNoiseShare = 0.2;
     EXPECT_NEAR(r.orientation_noise_rad, whole.orientation_noise_rad, kNoiseShare * whole.orientation_noise_rad + 1e-9);
   }
+}
+
+// A gap in the log longer than the segments' context, just before a segment's first core
+// row, inside a contact run that goes on across it: the segment must still see the run
+// start before the gap, as the whole log does (it kept only the rows after the gap, took
+// the run for one shorter than the contact dwell and left its rows out).
+TEST(IdentifyStream, AContactRunAcrossAGapBeforeASegmentIsTheWholeLogsRun) {
+  constexpr double kGap_s = 0.6;  // more than the 0.55 s of context
+  models::Scenario sc = models::paper_scenario();
+  sc.control.period_s = 0.001;  // 1 kHz: the 7 context rows are 7 ms, less than the 50 ms dwell
+  testing::SyntheticOptions so;
+  so.force_noise_N = 0.3;
+  so.seed = 8;
+  models::Trace log = testing::synthetic_trace(sc, models::plan_pivot(sc), so);
+  estimation::IdentifyOptions opt;
+  opt.dynamics = false;
+  opt.contact_offset_sigma_m = 1e-6;
+  // A vertex run's end E with at least 100 rows of it before; the segment's core starts 30
+  // rows before E (an even row), the gap 8 rows before that.
+  const estimation::IdentifySummary plain = estimation::identify_object(log, sc, opt);
+  std::size_t end = 0;
+  for (std::size_t i = 100; i < plain.contact.size() && !end; ++i) {
+    bool run = plain.contact[i] != plain.contact[i - 1] && plain.contact[i - 1] == static_cast<int>(analysis::ContactMode::Vertex);
+    for (std::size_t j = i - 100; run && j < i; ++j) run = plain.contact[j] == plain.contact[i - 1];
+    if (run) end = i;
+  }
+  ASSERT_GT(end, 0u);
+  std::size_t core = end - 30;
+  if (core % 2) --core;
+  const int tc = log.find("t");
+  for (std::size_t i = core - 8; i < log.rows(); ++i) log.columns[static_cast<std::size_t>(tc)][i] += kGap_s;
+  testing::ScratchDir d;
+  const auto path = d.path() / "gap.csv";
+  models::write_trace_file(path, log);
+  models::TraceReadOptions read;
+  read.required = estimation::identify_required_columns();
+  const estimation::IdentifySummary whole = estimation::identify_object(models::read_trace_file(path, read), sc, opt);
+  ASSERT_TRUE(whole.used[core]) << "the case needs the core's first rows used in the whole log";
+  const estimation::IdentifySummary r = estimation::identify_log_file(path, sc, opt, read, core);
+  EXPECT_EQ(r.excluded_transition, whole.excluded_transition);
+  EXPECT_EQ(r.used, whole.used);
+  EXPECT_EQ(r.samples_used, whole.samples_used);
 }
 
 // A log longer than the 100,000 rows the fit holds is fitted on one row in k, its motion

@@ -1533,8 +1533,11 @@ class Segments {
       process_(buf_, lo, hi);
       next_ += segment_rows_;
       // Keep what the next core's windows reach back to, from an even row of the log.
+      // The first row beyond the context too: a contact run that goes on across a gap
+      // in the log then still starts before the segment's first core row, as in the whole log.
       std::size_t keep = hi;
       while (keep > 0 && t[hi] - t[keep - 1] <= context_s_) --keep;
+      if (keep > 0) --keep;
       keep = std::min(keep, hi - std::min(hi, context_rows_));
       if ((buf_.first_row + keep) % 2) --keep;
       for (auto& c : buf_.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(keep));

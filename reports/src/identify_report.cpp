@@ -71,7 +71,8 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                   {"excluded_accelerating", r.excluded_dynamic}, {"outliers", r.outliers},
                   {"face_contact", r.samples_face}, {"airborne", r.samples_airborne},
                   {"excluded_contact_changing", r.excluded_transition}, {"excluded_log_ends_or_gaps", r.excluded_motion},
-                  {"excluded_spikes", r.excluded_spikes}, {"fit_stride", r.fit_stride}};
+                  {"excluded_spikes", r.excluded_spikes}, {"fit_stride", r.fit_stride},
+                  {"fitted", r.t_s.size()}};
   const auto tare = [](const estimation::IdentifySummary::Tare& t) {
     return nlohmann::json{{"applied", t.applied}, {"samples", t.samples},
                           {"offset_N", {num(t.offset_N.x()), num(t.offset_N.y()), num(t.offset_N.z())}},

@@ -159,14 +159,22 @@ std::string margins_csv(const analysis::MarginsSummary& m) {
 }
 
 MarginsThinning::MarginsThinning(std::vector<std::string> names, std::size_t max_samples)
-    : names_(std::move(names)), max_(std::max<std::size_t>(max_samples, 1)) {}
+    : names_(std::move(names)), max_(std::max<std::size_t>(max_samples, 1)) {
+  for (std::size_t c = 0; c < names_.size(); ++c)
+    if (names_[c] == "phase") phase_ = static_cast<int>(c);
+}
 
 void MarginsThinning::add(const analysis::MarginsSample& x, const double* raw) {
+  const auto copy = [&] { return Kept{x, std::vector<double>(raw, raw + names_.size())}; };
   // The least margin as analysis::MarginsStream tracks it: the first sample of the least value.
-  if (!std::isnan(x.margin_m) && (!worst_ || x.margin_m < worst_->sample.margin_m))
-    worst_ = Kept{x, std::vector<double>(raw, raw + names_.size())};
+  if (!std::isnan(x.margin_m) && (!worst_ || x.margin_m < worst_->sample.margin_m)) worst_ = copy();
+  if (phase_ >= 0) {
+    const double ph = raw[phase_];
+    if ((x.row == 0 || ph != last_phase_) && phase_starts_.size() < max_) phase_starts_.push_back(copy());
+    last_phase_ = ph;
+  }
   if (x.row % stride_ != 0) return;
-  kept_.push_back({x, std::vector<double>(raw, raw + names_.size())});
+  kept_.push_back(copy());
   if (kept_.size() <= 2 * max_) return;
   stride_ *= 2;
   std::erase_if(kept_, [&](const Kept& k) { return k.sample.row % stride_ != 0; });
@@ -177,19 +185,18 @@ void MarginsThinning::finish(analysis::MarginsSeries& series, models::Trace& tra
   trace = {};
   trace.names = names_;
   trace.columns.assign(names_.size(), {});
-  const auto put_row = [&](const Kept& k) {
-    series.push(k.sample);
-    for (std::size_t c = 0; c < names_.size(); ++c) trace.columns[c].push_back(k.raw[c]);
-  };
-  bool worst_done = !worst_;
-  for (const Kept& k : kept_) {
-    if (!worst_done && worst_->sample.row <= k.sample.row) {
-      if (worst_->sample.row < k.sample.row) put_row(*worst_);
-      worst_done = true;
-    }
-    put_row(k);
+  // The stride's rows, the phases' first rows and the worst, in row order, each once.
+  std::vector<const Kept*> rows;
+  for (const Kept& k : kept_) rows.push_back(&k);
+  for (const Kept& k : phase_starts_) rows.push_back(&k);
+  if (worst_) rows.push_back(&*worst_);
+  std::sort(rows.begin(), rows.end(), [](const Kept* a, const Kept* b) { return a->sample.row < b->sample.row; });
+  rows.erase(std::unique(rows.begin(), rows.end(), [](const Kept* a, const Kept* b) { return a->sample.row == b->sample.row; }),
+             rows.end());
+  for (const Kept* k : rows) {
+    series.push(k->sample);
+    for (std::size_t c = 0; c < names_.size(); ++c) trace.columns[c].push_back(k->raw[c]);
   }
-  if (!worst_done) put_row(*worst_);
 }
 
 Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m, const nlohmann::json& summary,

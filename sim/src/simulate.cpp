@@ -436,9 +436,10 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     const double ticks = std::ceil(so.end_s / so.period_s);
     const double budget = opt.max_ticks > 0 ? opt.max_ticks : models::simulation_tick_budget();
     if (ticks > budget) {
-      const auto it = sc.key_lines.find("pivot.cycles");
+      // The pivot task's length is the scenario's (its cycles); a stand task's, the caller's.
+      const auto it = pivot && opt.duration_s <= 0 ? sc.key_lines.find("pivot.cycles") : sc.key_lines.end();
       std::ostringstream m;
-      m << "'pivot.cycles': the task's timeline lasts " << so.end_s << " s, " << ticks << " control ticks, about "
+      m << (it == sc.key_lines.end() ? "the run" : "'pivot.cycles': the task's timeline") << " lasts " << so.end_s << " s, " << ticks << " control ticks, about "
         << models::simulation_bytes(ticks) / 1e9 << " GB (expected at most " << budget
         << (opt.max_ticks > 0 ? " ticks, the run's budget" : " ticks, half this machine's memory")
         << ": fewer cycles, shorter steps or a longer control.period_s)";

@@ -203,7 +203,8 @@ struct IdentifySummary {
   int iterations = 0;
   bool converged = false;
   std::string solver_message;
-  // The log's rows fitted: every one up to 100,000 rows, else one in this many.
+  // The log's rows fitted: every one up to 100,000 rows, else one in this many. The counts
+  // above but samples_total are of the fitted rows (t_s.size() of them).
   std::size_t fit_stride = 1;
   // Per fitted row (all rows of the log, in order, when fit_stride is 1).
   std::vector<double> t_s;

@@ -24,8 +24,9 @@ void append_margins_csv_row(std::string& out, const analysis::MarginsSample& s, 
 
 /// What the report of a streamed trace keeps, in bounded memory: the samples whose row is
 /// a multiple of a stride (doubled whenever more than 2 x max_samples are kept) with their
-/// trace rows, and the sample of the least margin wherever it falls. A ten-hour log's page
-/// is the size of a minute's.
+/// trace rows, the sample of the least margin wherever it falls, and the first row of each
+/// phase of a `phase` column (up to max_samples of them: the report's phase bands start
+/// where the log's phases do). A ten-hour log's page is the size of a minute's.
 class MarginsThinning {
  public:
   MarginsThinning(std::vector<std::string> names, std::size_t max_samples = kMaxPlotSamples);
@@ -44,6 +45,9 @@ class MarginsThinning {
   std::size_t stride_ = 1;
   std::vector<Kept> kept_;
   std::optional<Kept> worst_;
+  int phase_ = -1;  // the phase column, or -1
+  double last_phase_ = 0.0;
+  std::vector<Kept> phase_starts_;
 };
 
 /// `trace`, when given, adds the 3D replay and the phase bands (reports/web/DATA.md).
