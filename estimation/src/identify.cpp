@@ -458,15 +458,19 @@ class FrontEnd {
   }
   std::size_t stride() const { return stride_; }
 
-  Analysis analyse(const models::Trace& seg) const {
+  /// `samples`: what the sample pass needs (the instruments' half-rate motion and the
+  /// contact series) besides what the tare needs (the motion and the spikes).
+  Analysis analyse(const models::Trace& seg, bool samples = true) const {
     Analysis a;
     const std::size_t n = seg.rows();
     const auto& t = seg.column("t");
     a.motion = analysis::object_motion(seg, opt_.motion);
-    // Errors in variables: the pose from the even and from the odd rows (independent noise).
-    if (out.instruments)
-      for (int h = 0; h < 2; ++h) a.split[h] = analysis::object_motion_half(seg, h, opt_.motion);
-    a.contact = analysis::classify_contact_series(box_, t, a.motion.R_WO, a.motion.p_WO, opt_.contact);
+    if (samples) {
+      // Errors in variables: the pose from the even and from the odd rows (independent noise).
+      if (out.instruments)
+        for (int h = 0; h < 2; ++h) a.split[h] = analysis::object_motion_half(seg, h, opt_.motion);
+      a.contact = analysis::classify_contact_series(box_, t, a.motion.R_WO, a.motion.p_WO, opt_.contact);
+    }
     // Wrist-force spikes: a Hampel filter on every hand-force channel (and the plate). The
     // window [i - hw, i + hw] of plausible values, kept sorted as it slides: its median and
     // MAD are the same order statistics a selection over a copy gives.
@@ -1636,7 +1640,7 @@ IdentifySummary identify_log_file(const std::filesystem::path& path, const model
       if (!fe) fe.emplace(sc, opt, block.names, block.source);
       if (!segments)
         segments.emplace(segment_rows, fe->context_s(), fe->context_rows(), [&](const models::Trace& s, std::size_t lo, std::size_t hi) {
-          const FrontEnd::Analysis a = fe->analyse(s);
+          const FrontEnd::Analysis a = fe->analyse(s, !tare);
           if (tare) fe->tare_segment(s, a, lo, hi);
           else fe->sample_segment(s, a, lo, hi);
         });
