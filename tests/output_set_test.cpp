@@ -278,12 +278,7 @@ TEST(OutputSet, MarginsInterruptedWhileReadingALongLogWritesWhatItRead) {
   const models::Scenario& sc = models::paper_scenario();
   const models::Trace tile = testing::synthetic_trace(sc, models::plan_pivot(sc), {.force_noise_N = 0.3});
   constexpr int kCopies = 150;  // 300,150 rows: seconds of reading
-  models::Trace log = tile;
-  const int tc = tile.find("t");
-  for (int k = 1; k < kCopies; ++k)
-    for (std::size_t c = 0; c < tile.names.size(); ++c)
-      for (double v : tile.columns[c])
-        log.columns[c].push_back(static_cast<int>(c) == tc ? v + k * (tile.column("t").back() + 1.0) : v);
+  const models::Trace log = testing::tiled(tile, kCopies, 1.0);
   const auto path = d.path() / "long.csv";
   models::write_trace_file(path, log);
   const auto out = d.path() / "o";

@@ -32,20 +32,6 @@ models::Trace paper_log() {
   return testing::synthetic_trace(sc, models::plan_pivot(sc), {.force_noise_N = 0.3, .floor_force = true, .zmp = true});
 }
 
-// `tile` repeated `copies` times, each copy 10 s after the previous one's end.
-models::Trace tiled(const models::Trace& tile, int copies) {
-  models::Trace out;
-  out.names = tile.names;
-  out.columns.assign(tile.names.size(), {});
-  const int tc = tile.find("t");
-  const auto& t = tile.column("t");
-  const double period = t.back() - t.front() + 10.0;
-  for (int k = 0; k < copies; ++k)
-    for (std::size_t c = 0; c < tile.names.size(); ++c)
-      for (double v : tile.columns[c]) out.columns[c].push_back(static_cast<int>(c) == tc ? v + k * period : v);
-  return out;
-}
-
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool same(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   for (Eigen::Index i = 0; i < a.size(); ++i)
@@ -286,7 +272,7 @@ TEST(MarginsCli, ALongLogIsStreamedAndItsReportBounded) {
   std::map<int, std::uintmax_t> report_bytes;
   for (const int copies : {20, 100}) {
     const auto log = d.path() / ("log" + std::to_string(copies) + ".csv");
-    models::write_trace_file(log, tiled(tile, copies));
+    models::write_trace_file(log, testing::tiled(tile, copies));
     const auto out = d.path() / ("out" + std::to_string(copies));
     const auto r = testing::run_pivotal({"margins", log.string(), "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -319,7 +305,7 @@ TEST(IdentifyStream, SegmentsOfAnySizeGiveTheWholeLogsIdentification) {
   so.seed = 5;
   testing::ScratchDir d;
   const auto path = d.path() / "log.csv";
-  models::write_trace_file(path, tiled(testing::synthetic_trace(sc, models::plan_pivot(sc), so), 4));
+  models::write_trace_file(path, testing::tiled(testing::synthetic_trace(sc, models::plan_pivot(sc), so), 4));
   estimation::IdentifyOptions opt;
   opt.dynamics = false;  // the generator's logs are quasi-static
   opt.contact_offset_sigma_m = 1e-6;
@@ -408,11 +394,7 @@ TEST(IdentifyStream, ALongLogIsFittedOnAStrideAndItsSigmaCoversTheError) {
   models::Trace log;
   for (int k = 0; k < kCopies; ++k) {
     so.seed = 6 + static_cast<std::uint64_t>(k);
-    const models::Trace copy = tiled(testing::synthetic_trace(sc, models::plan_pivot(sc), so), 1);
-    if (k == 0) log = copy;
-    const double shift = k * (copy.column("t").back() + 10.0);
-    for (std::size_t c = 0; c < copy.names.size() && k > 0; ++c)
-      for (double v : copy.columns[c]) log.columns[c].push_back(static_cast<int>(c) == copy.find("t") ? v + shift : v);
+    testing::append_later(log, testing::synthetic_trace(sc, models::plan_pivot(sc), so), 10.0);
   }
   testing::ScratchDir d;
   const auto path = d.path() / "long.csv";

@@ -1,5 +1,7 @@
 #include "synthetic.h"
 
+#include "pivotal/models/check_macros.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <random>
@@ -120,6 +122,24 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
     tr.append_row(row);
   }
   return tr;
+}
+
+void append_later(models::Trace& log, const models::Trace& more, double gap_s) {
+  if (log.names.empty()) {
+    log = more;
+    return;
+  }
+  PIVOTAL_DEMAND_MSG(log.names == more.names, "append_later: traces of the same columns");
+  const int tc = more.find("t");
+  const double shift = log.column("t").back() + gap_s - more.column("t").front();
+  for (std::size_t c = 0; c < more.names.size(); ++c)
+    for (double v : more.columns[c]) log.columns[c].push_back(static_cast<int>(c) == tc ? v + shift : v);
+}
+
+models::Trace tiled(const models::Trace& tile, int copies, double gap_s) {
+  models::Trace out;
+  for (int k = 0; k < copies; ++k) append_later(out, tile, gap_s);
+  return out;
 }
 
 }  // namespace pivotal::testing

@@ -50,4 +50,10 @@ struct SyntheticOptions {
 
 models::Trace synthetic_trace(const models::Scenario& scenario, const models::Plan& plan, const SyntheticOptions& options);
 
+/// Appends the rows of `more` (the same columns) to `log`, its times shifted to begin
+/// gap_s after log's last: a longer log of several runs (an empty `log` takes them as they are).
+void append_later(models::Trace& log, const models::Trace& more, double gap_s);
+/// `copies` copies of `tile`, each gap_s after the previous one's end.
+models::Trace tiled(const models::Trace& tile, int copies, double gap_s = 10.0);
+
 }  // namespace pivotal::testing

@@ -238,12 +238,17 @@ std::size_t feed_lines(Parser& parser, std::string_view buf) {
   }
 }
 
+// Feeds text held in memory, its last line with or without a newline.
+void feed_text(Parser& parser, std::string_view text) {
+  const std::size_t used = feed_lines(parser, text);
+  if (used < text.size()) parser.line(text.substr(used));
+}
+
 }  // namespace
 
 Trace parse_trace(std::string_view text, const std::string& source, const TraceReadOptions& options) {
   Parser parser(source, options);
-  const std::size_t used = feed_lines(parser, text);
-  if (used < text.size()) parser.line(text.substr(used));
+  feed_text(parser, text);
   return parser.finish();
 }
 
@@ -298,8 +303,7 @@ Trace read_trace_file(const std::filesystem::path& path, const TraceReadOptions&
 TraceScan scan_trace(std::string_view text, const std::string& source, const TraceReadOptions& options,
                      const std::function<void(const Trace&)>& on_block, std::size_t block_rows) {
   Parser parser(source, options, on_block, block_rows);
-  const std::size_t used = feed_lines(parser, text);
-  if (used < text.size()) parser.line(text.substr(used));
+  feed_text(parser, text);
   TraceScan scan;
   scan.names = parser.names();
   scan.rows = parser.rows();
