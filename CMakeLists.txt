@@ -46,6 +46,7 @@ if(PIVOTAL_FUZZ)
 endif()
 
 add_subdirectory(models)
+add_subdirectory(mechanics)
 add_subdirectory(analysis)
 add_subdirectory(estimation)
 add_subdirectory(control)
@@ -66,7 +67,7 @@ endif()
 # The exported package, one export set per library (component): find_package(pivotal
 # COMPONENTS analysis) loads pivotal::models and pivotal::analysis and looks only for
 # their dependencies (cmake/pivotalConfig.cmake.in).
-foreach(component models analysis estimation control cvode sim reports app)
+foreach(component models mechanics analysis estimation control cvode sim reports app)
   install(EXPORT pivotal-${component}-targets NAMESPACE pivotal:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pivotal)
 endforeach()
 configure_package_config_file(cmake/pivotalConfig.cmake.in

@@ -123,18 +123,7 @@ SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, c
               << " s simulated; writing what was computed\n";
   models::write_trace_file(out.file("trace.csv"), run.result.trace);
   if (run.result.trace.rows() > 0) run.margins = analysis::compute_margins(run.result.trace, sc);
-  analysis::SimulationOutcome outcome;
-  outcome.fell = run.result.fell;
-  outcome.fell_reason = run.result.fell_reason;
-  outcome.fell_t_s = run.result.fell_t_s;
-  outcome.failed = run.result.failed;
-  outcome.failure = run.result.failure;
-  outcome.sequence_start_s = run.result.grasp_start_s;
-  outcome.pauses = run.result.timeline.pauses;
-  outcome.foot_steps = run.result.foot_steps;
-  outcome.plant = run.result.plant;
-  outcome.implied_torques = run.result.implied_torques;
-  run.figures = analysis::simulate_figures(sc, plan, run.result.trace, outcome, run.margins);
+  run.figures = analysis::simulate_figures(sc, plan, run.result.trace, run.result, run.margins);
   return run;
 }
 

@@ -27,7 +27,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/package-lock.
 
 pivotal_library(reports SOURCES src/report.cpp src/plan_report.cpp src/margins_report.cpp src/identify_report.cpp
                  src/simulate_report.cpp src/run_report.cpp src/validate_report.cpp src/replay.cpp)
-target_link_libraries(pivotal_reports PUBLIC pivotal::models pivotal::analysis pivotal::estimation pivotal::sim nlohmann_json::nlohmann_json)
+target_link_libraries(pivotal_reports PUBLIC pivotal::models pivotal::analysis pivotal::estimation nlohmann_json::nlohmann_json)
 target_compile_definitions(pivotal_reports PRIVATE PIVOTAL_VERSION="${PROJECT_VERSION}")
 pivotal_embed(pivotal_reports pivotal_web_template ${CMAKE_CURRENT_SOURCE_DIR}/web/template.html)
 pivotal_embed(pivotal_reports pivotal_web_app ${CMAKE_CURRENT_SOURCE_DIR}/web/pivotal.js)

@@ -1,55 +1,87 @@
 #!/usr/bin/python3
-"""compare_run.py REF_DIR NEW_DIR: two `pivotal run` output directories written to the same
-path (messages name it). trace.csv, plan.csv, margins.csv, residuals.csv byte-identical after
-dropping the columns added by issue 10 (phase); summary.json equal after dropping timing keys
-(wall_s, realtime_factor, timing_s) and the keys added by issue 10. Exit 0 when identical."""
-import json, sys, os
-ref, new = sys.argv[1], sys.argv[2]
-NEW_COLUMNS = {"phase"}
-TIMING = {"wall_s", "realtime_factor", "timing_s"}
-NEW_KEYS = {"phases", "ignored_inputs", "robot_profile"}
-ok = True
-def csv_lines(path):
-    with open(path) as f:
-        lines = f.read().split("\n")
-    head = lines[0].split(",")
-    keep = [i for i, h in enumerate(head) if h not in NEW_COLUMNS]
-    return [",".join(l.split(",")[i] for i in keep) if l else l for l in lines]
-for name in ["trace.csv", "plan.csv", "margins.csv", "residuals.csv"]:
-    a, b = os.path.join(ref, name), os.path.join(new, name)
-    if not os.path.exists(a):
-        continue
-    if csv_lines(a) != csv_lines(b):
+"""compare_run.py REF_DIR NEW_DIR [--ignore KEY ...]: two output directories of one command
+(`pivotal run`, `simulate`, ...) written to the same --out path (messages name it), e.g. by
+running the old binary, moving its directory aside, then the new one.
+
+Every CSV file of REF_DIR must be byte-identical in NEW_DIR; summary.json equal as JSON once
+the keys that measure the machine rather than the run are dropped (wall_s, wall_s_by_phase,
+realtime_factor, timing_s) and any --ignore KEY (a key name, dropped wherever it occurs).
+Prints each difference and IDENTICAL or DIFFERENT; exit 0 when identical."""
+import json
+import os
+import sys
+
+TIMING = {"wall_s", "wall_s_by_phase", "realtime_factor", "timing_s"}
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__)
+        return 2
+    ref, new = argv[1], argv[2]
+    ignored = set(TIMING)
+    rest = argv[3:]
+    while rest:
+        if rest[0] != "--ignore" or len(rest) < 2:
+            print(__doc__)
+            return 2
+        ignored.add(rest[1])
+        rest = rest[2:]
+    ok = True
+    for name in sorted(os.listdir(ref)):
+        if not name.endswith(".csv"):
+            continue
+        a, b = os.path.join(ref, name), os.path.join(new, name)
+        if not os.path.exists(b):
+            ok = False
+            print(f"MISSING {name} in {new}")
+            continue
+        with open(a, "rb") as fa, open(b, "rb") as fb:
+            la, lb = fa.read().split(b"\n"), fb.read().split(b"\n")
+        if la != lb:
+            ok = False
+            first = next((i for i in range(min(len(la), len(lb))) if la[i] != lb[i]), min(len(la), len(lb)))
+            print(f"DIFF {name}: first differing line {first + 1} ({len(la)} vs {len(lb)} lines)")
+        else:
+            print(f"same {name}")
+
+    def strip(x):
+        if isinstance(x, dict):
+            return {k: strip(v) for k, v in x.items() if k not in ignored}
+        if isinstance(x, list):
+            return [strip(v) for v in x]
+        return x
+
+    def diff(a, b, path=""):
+        if type(a) != type(b):
+            print(f"  {path}: {a!r} vs {b!r}")
+        elif isinstance(a, dict):
+            for k in sorted(set(a) | set(b)):
+                if k not in a or k not in b:
+                    print(f"  {path}/{k}: only in {'new' if k in b else 'ref'}")
+                else:
+                    diff(a[k], b[k], path + "/" + k)
+        elif isinstance(a, list):
+            if len(a) != len(b):
+                print(f"  {path}: length {len(a)} vs {len(b)}")
+            for i, (u, v) in enumerate(zip(a, b)):
+                diff(u, v, f"{path}[{i}]")
+        elif a != b:
+            print(f"  {path}: {a!r} vs {b!r}")
+
+    with open(os.path.join(ref, "summary.json")) as f:
+        sa = strip(json.load(f))
+    with open(os.path.join(new, "summary.json")) as f:
+        sb = strip(json.load(f))
+    if sa != sb:
         ok = False
-        la, lb = csv_lines(a), csv_lines(b)
-        first = next((i for i in range(min(len(la), len(lb))) if la[i] != lb[i]), min(len(la), len(lb)))
-        print(f"DIFF {name}: first differing line {first + 1} ({len(la)} vs {len(lb)} lines)")
+        print("DIFF summary.json:")
+        diff(sa, sb)
     else:
-        print(f"same {name}")
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if k not in TIMING and k not in NEW_KEYS}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-def diff(a, b, path=""):
-    if type(a) != type(b):
-        print(f"  {path}: {a!r} vs {b!r}"); return
-    if isinstance(a, dict):
-        for k in sorted(set(a) | set(b)):
-            if k not in a or k not in b: print(f"  {path}/{k}: only in {'new' if k in b else 'ref'}")
-            else: diff(a[k], b[k], path + "/" + k)
-    elif isinstance(a, list):
-        if len(a) != len(b): print(f"  {path}: length {len(a)} vs {len(b)}")
-        for i, (u, v) in enumerate(zip(a, b)): diff(u, v, f"{path}[{i}]")
-    elif a != b:
-        print(f"  {path}: {a!r} vs {b!r}")
-sa = strip(json.load(open(os.path.join(ref, "summary.json"))))
-sb = strip(json.load(open(os.path.join(new, "summary.json"))))
-if sa != sb:
-    ok = False
-    print("DIFF summary.json:"); diff(sa, sb)
-else:
-    print("same summary.json (timing keys wall_s, realtime_factor, timing_s and the new keys phases/ignored_inputs/robot_profile dropped)")
-print("IDENTICAL" if ok else "DIFFERENT")
-sys.exit(0 if ok else 1)
+        print(f"same summary.json (dropped: {', '.join(sorted(ignored))})")
+    print("IDENTICAL" if ok else "DIFFERENT")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,15 +1,9 @@
 #!/usr/bin/env bash
-# The test suite on a fresh Debian bookworm machine: set up, build, run ctest (Release,
-# the whole suite); then the whole suite again in the sanitizer build (build-sanitize/,
-# CMakePresets.json "sanitize": AddressSanitizer and UndefinedBehaviorSanitizer on every
-# target, assert() on, -O1), where any report fails the test it comes from; then a short
-# run of each libFuzzer harness (scripts/fuzz.sh 60: the scenario loader, the trace reader
-# and the URDF loader, a minute each; `scripts/fuzz.sh` alone runs ten minutes each).
+# The README's test command, on a fresh Debian bookworm machine: set up (the Debian
+# packages), configure and build in Release (build/), then run the whole suite with ctest.
+# Its inner loop, seconds long, is `ctest --test-dir build -L unit`; the second tier (the
+# sanitizer build and suite, the fuzzing) is scripts/check.sh, and CI runs both (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-cmake --preset sanitize >/dev/null
-cmake --build --preset sanitize -j "$(nproc)"
-ctest --preset sanitize -j "$(nproc)"
-scripts/fuzz.sh 60

@@ -90,25 +90,64 @@ endforeach()
 add_test(NAME Family.Aggregate COMMAND family_test --gtest_filter=FamilyAggregate.*)
 set_tests_properties(Family.Aggregate PROPERTIES LABELS "family" FIXTURES_REQUIRED family_scores)
 
-# The exported package: install, then find_package(pivotal) from another project.
+# The exported package: installed once (the Package.Install fixture), then found from
+# projects outside Pivotal: every component together, and each component alone with only
+# its own third-party packages visible to CMake, its NEEDED entries read with readelf -d.
+set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix)
+add_test(NAME Package.Install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install.cmake)
+set_tests_properties(Package.Install PROPERTIES FIXTURES_SETUP pivotal_installed)
 add_test(NAME Package.FindPackageConsumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-# A user who only analyses logs: find_package(pivotal COMPONENTS analysis) with Simbody,
-# SUNDIALS and Ceres hidden from CMake, and no SimTK, CVODE or Ceres in its NEEDED entries.
+set_tests_properties(Package.FindPackageConsumer PROPERTIES FIXTURES_REQUIRED pivotal_installed)
 find_program(PIVOTAL_READELF NAMES readelf REQUIRED)
-add_test(NAME Package.AnalysisOnlyConsumer
-  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/analysis_only
-          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-analysis-work -DREADELF=${PIVOTAL_READELF}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_analysis_only.cmake)
-# Both consumers install the build tree: not at the same time.
-set_tests_properties(Package.FindPackageConsumer Package.AnalysisOnlyConsumer PROPERTIES RESOURCE_LOCK pivotal_install)
-# control_test runs the controllers against a fake plant: no simulator on its link line.
-# (The balance law computes p_s with pivotal::analysis's equations, so the analysis and its
-# CGAL/GMP come along.)
+# pivotal_component_consumer(component NEEDS <third-party packages it may see>
+#   REQUIRED <regexes its NEEDED entries must match> FORBIDDEN <regex none may match>
+#   [LINK_FORBIDDEN <regex its link line may not match>] [ARGS <the consumer's argument>]
+#   [AS_NEEDED]): the third-party packages the component does not need are hidden.
+set(_third_party CGAL Ceres Simbody SUNDIALS nlohmann_json)
+function(pivotal_component_consumer component)
+  cmake_parse_arguments(ARG "AS_NEEDED" "FORBIDDEN;LINK_FORBIDDEN;ARGS" "NEEDS;REQUIRED" ${ARGN})
+  set(hide ${_third_party})
+  if(ARG_NEEDS)
+    list(REMOVE_ITEM hide ${ARG_NEEDS})
+  endif()
+  list(JOIN hide "|" hide)
+  list(JOIN ARG_REQUIRED "|" required)
+  if(ARG_AS_NEEDED)
+    set(no_as_needed OFF)
+  else()
+    set(no_as_needed ON)
+  endif()
+  add_test(NAME Package.Consumer.${component}
+    COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/component
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-${component}-work -DCOMPONENT=${component} -DHIDE=${hide}
+            -DREQUIRED=${required} -DFORBIDDEN=${ARG_FORBIDDEN} -DLINK_FORBIDDEN=${ARG_LINK_FORBIDDEN}
+            -DNO_AS_NEEDED=${no_as_needed} -DREADELF=${PIVOTAL_READELF} -DARGS=${ARG_ARGS}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_component.cmake)
+  set_tests_properties(Package.Consumer.${component} PROPERTIES FIXTURES_REQUIRED pivotal_installed)
+endfunction()
+# Debian's Ceres is a static archive: a binary that links it needs its glog (and SuiteSparse).
+# Linked --no-as-needed (every library on the link line becomes NEEDED), but for reports:
+# its link line carries the estimation's archive and so Ceres for the identify page, whose
+# objects a margins or plan report never pulls in; linked as Debian's toolchain links by
+# default (--as-needed), its binary needs no Ceres, and its link line names no simulator.
+set(_sim_libs "SimTK|pivotal_cvode|sundials|pivotal_sim")
+pivotal_component_consumer(models REQUIRED yaml-cpp urdfdom FORBIDDEN "gmp|mpfr|ceres|glog|${_sim_libs}")
+pivotal_component_consumer(mechanics REQUIRED yaml-cpp FORBIDDEN "gmp|mpfr|ceres|glog|${_sim_libs}")
+pivotal_component_consumer(analysis NEEDS CGAL REQUIRED gmp FORBIDDEN "ceres|glog|${_sim_libs}")
+pivotal_component_consumer(estimation NEEDS CGAL Ceres REQUIRED gmp glog FORBIDDEN "${_sim_libs}"
+                           ARGS ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_reference_trace.csv)
+pivotal_component_consumer(control REQUIRED yaml-cpp FORBIDDEN "gmp|mpfr|ceres|glog|${_sim_libs}")
+pivotal_component_consumer(sim NEEDS Simbody REQUIRED SimTKsimbody pivotal_cvode FORBIDDEN "gmp|mpfr|ceres|glog|sundials")
+pivotal_component_consumer(reports NEEDS CGAL Ceres nlohmann_json AS_NEEDED REQUIRED gmp
+                           FORBIDDEN "ceres|glog|${_sim_libs}" LINK_FORBIDDEN "${_sim_libs}")
+# control_test runs the controllers against a fake plant: no simulator on its link line,
+# and no geometry kernel either (the balance law's p_s comes from pivotal::mechanics).
 add_test(NAME Link.ControlTestHasNoSimulator
   COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/control_test.dir/link.txt
-          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
+          -DREQUIRED=libpivotal_control -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|gmp|pivotal_sim|pivotal_estimation|pivotal_analysis
           -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
 # margins_test links the analysis and nothing of the simulation or the estimation.
 add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation

@@ -346,14 +346,14 @@ TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
   const auto& t = r.trace.column("t");
   const auto& zx = r.trace.column("zmp_x");
   const auto& zy = r.trace.column("zmp_y");
-  const double hold_from = r.grasp_start_s - 0.9 * paper_scenario().simulation.settle_s;
+  const double hold_from = r.timeline.sequence_start_s - 0.9 * paper_scenario().simulation.settle_s;
   double worst_hold = 0, ss_derived = 0, ss_printed = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Eigen::Vector2d cop(zx[i], zy[i]);
     const double d = (m.series.p_s[i] - cop).norm(), p = (m.series.p_s_printed[i] - cop).norm();
-    if (t[i] >= hold_from && t[i] <= r.grasp_start_s) worst_hold = std::max(worst_hold, d);
-    if (t[i] > r.grasp_start_s) ss_derived += d * d, ss_printed += p * p, ++n;
+    if (t[i] >= hold_from && t[i] <= r.timeline.sequence_start_s) worst_hold = std::max(worst_hold, d);
+    if (t[i] > r.timeline.sequence_start_s) ss_derived += d * d, ss_printed += p * p, ++n;
   }
   EXPECT_LT(worst_hold, kQuasiStatic_m);
   ASSERT_GT(n, 0u);

@@ -24,7 +24,7 @@ TEST(SimulateChecks, TheMarginsChecksAreComputeMarginsOwnAndTheFiguresTheLogsTru
   so.zmp = true;
   const models::Trace trace = testing::synthetic_trace(sc, plan, so);
   const MarginsSummary m = compute_margins(trace, sc);
-  SimulationOutcome outcome;  // the log starts with the sequence
+  models::SimulationRecord outcome;  // the log starts with the sequence
   const SimulateFigures f = simulate_figures(sc, plan, trace, outcome, m);
 
   std::vector<Check> from_margins;
@@ -46,7 +46,7 @@ TEST(SimulateChecks, AFallIsAFailedCheckWithItsReason) {
   const models::Scenario& sc = models::paper_scenario();
   const models::Plan plan = models::plan_pivot(sc);
   const models::Trace trace = testing::synthetic_trace(sc, plan, {});
-  SimulationOutcome outcome;
+  models::SimulationRecord outcome;
   outcome.fell = true;
   outcome.fell_t_s = 4.25;
   outcome.fell_reason = "the base tilted 31 deg from vertical";

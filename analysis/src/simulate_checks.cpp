@@ -17,7 +17,7 @@ Eigen::Vector2d on_floor(const models::ObjectPoseColumns& pose, std::size_t i, c
 }  // namespace
 
 SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan& plan, const models::Trace& t,
-                                 const SimulationOutcome& r, const MarginsSummary& m) {
+                                 const models::SimulationRecord& r, const MarginsSummary& m) {
   SimulateFigures f;
   f.planned_displacement_m = plan.displacement_m;
   const std::size_t n = t.rows();
@@ -29,7 +29,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   }
   // The tracked sequence: from the plan's start on.
   const auto& ts = t.column("t");
-  const std::size_t i0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), r.sequence_start_s) - ts.begin());
+  const std::size_t i0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), r.timeline.sequence_start_s) - ts.begin());
   for (std::size_t h = 0; h < 2; ++h) {
     double sum = 0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::size_t k = 0;
@@ -54,7 +54,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
       const auto at = [&](std::size_t i) { return on_floor(*pose, i, v_O); };
-      const models::PlanTimeline tl = r.timeline();
+      const models::PlanTimeline tl = r.timeline;
       const double a = tl.run_time(st.t_start_s, true), b = tl.run_time(st.t_end_s, false);
       const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), a) - ts.begin());
       if (k0 >= n) break;
@@ -103,7 +103,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   bool lifted = false;
   if (has_floor_force) {
     const auto& fz = t.column("fo_fz");
-    const double t_end = r.timeline().run_time(plan.duration_s, true);
+    const double t_end = r.timeline.run_time(plan.duration_s, true);
     for (std::size_t i = i0; i < n && ts[i] <= t_end; ++i) {
       if (fz[i] > kLiftOff_N) continue;
       lifted = true;
@@ -161,7 +161,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
       sf.steps.push_back(st);
     }
     // The hands on their faces over each pause.
-    const models::PlanTimeline tl = r.timeline();
+    const models::PlanTimeline tl = r.timeline;
     for (std::size_t k = 0; k < tl.pauses.size(); ++k) {
       const double a = tl.pause_start_s(k), b = a + tl.pauses[k].duration_s;
       sf.time_stepping_s += tl.pauses[k].duration_s;
@@ -181,7 +181,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
                                       std::to_string(sf.hand_drift_on_face_m[0] * 1000) + " mm, left " +
                                       std::to_string(sf.hand_drift_on_face_m[1] * 1000) + " mm"));
   }
-  f.paper = paper_figures(sc, plan, t, m, r.timeline());
+  f.paper = paper_figures(sc, plan, t, m, r.timeline);
   return f;
 }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "pivotal/analysis/balance.h"
+#include "pivotal/mechanics/balance.h"
 #include "pivotal/models/error.h"
 
 namespace pivotal::control {
@@ -30,9 +30,9 @@ void BalanceLaw::reset() {
 }
 
 Eigen::Vector2d BalanceLaw::balancing_point_of(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands) const {
-  const std::array<analysis::HandForce, 2> h{analysis::HandForce{hands[0].p_W, hands[0].f_W},
-                                             analysis::HandForce{hands[1].p_W, hands[1].f_W}};
-  const analysis::BalancePoint bp = analysis::static_balancing_point(p_WCom, o_.robot_mass_kg, h);
+  const std::array<mechanics::HandForce, 2> h{mechanics::HandForce{hands[0].p_W, hands[0].f_W},
+                                             mechanics::HandForce{hands[1].p_W, hands[1].f_W}};
+  const mechanics::BalancePoint bp = mechanics::static_balancing_point(p_WCom, o_.robot_mass_kg, h);
   return bp.valid ? bp.p_W : Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 

@@ -137,7 +137,7 @@ nlohmann::json stepping_block(const analysis::SteppingFigures& st) {
 
 // What the joints were in this simulation (models::PlantKind), said where a reader of the
 // figures cannot miss it: the high-gain plant is a different model of the robot.
-nlohmann::json plant_block(const sim::SimulationResult& r) {
+nlohmann::json plant_block(const models::SimulationResult& r) {
   nlohmann::json j = {{"model", r.plant}};
   if (r.plant != "high-gain") {
     j["description"] = "each joint driven by its position servo's torque (PD with gravity feed-forward, saturated at the "
@@ -162,7 +162,7 @@ nlohmann::json plant_block(const sim::SimulationResult& r) {
   return j;
 }
 
-nlohmann::json simulate_summary(const models::Scenario& sc, const sim::SimulationResult& r,
+nlohmann::json simulate_summary(const models::Scenario& sc, const models::SimulationResult& r,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s) {
   nlohmann::json s = summary_base("simulate", sc.name, inputs, f.checks, wall_s);
@@ -179,7 +179,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   s["robot"] = {{"fell", r.fell}};
   if (r.fell) s["robot"]["fell_reason"] = r.fell_reason, s["robot"]["fell_t_s"] = r.fell_t_s;
   s["grasp"] = {{"force_N", {{"mean", pair(f.grip_mean_N)}, {"min", pair(f.grip_min_N)}, {"max", pair(f.grip_max_N)}}},
-                {"sequence_start_s", r.grasp_start_s}};
+                {"sequence_start_s", r.timeline.sequence_start_s}};
   s["balance"] = {{"min_margin_m", json_number(m.margin.value)},
                   {"t_min_margin_s", json_number(m.margin.t_s)},
                   {"waist_shift_m", f.waist_shift_m},
@@ -226,7 +226,7 @@ nlohmann::json simulate_summary(const models::Scenario& sc, const sim::Simulatio
   return s;
 }
 
-Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const sim::SimulationResult& r,
+Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const models::SimulationResult& r,
                    const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& summary) {
   // The margins view of the simulated trace (its own summary beside the simulation's).
   Page page = margins_page(sc, m, margins_summary(sc, m, summary["inputs"], 0.0), &r.trace);

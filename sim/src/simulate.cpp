@@ -446,7 +446,6 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
       throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0, m.str());
     }
   }
-  res.grasp_start_s = pivot ? task->sequence_start_s() : 0.0;
   if (pivot) {
     res.timeline = task->timeline();
     res.foot_steps = task->foot_steps();

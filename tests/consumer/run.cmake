@@ -1,12 +1,7 @@
-# ctest -P script: install the build tree into a scratch prefix, then configure,
-# build and run the consumer project against it.
-set(prefix ${WORK}/prefix)
+# ctest -P script: configure, build and run the all-components consumer project against
+# the installed package (PREFIX, installed by the Package.Install test).
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "install failed: ${rc}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix}
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DCMAKE_PREFIX_PATH=${PREFIX}
                 -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "configuring the consumer failed: ${rc}")

@@ -16,26 +16,10 @@
 #include "pivotal/models/planner.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
+#include "pivotal/models/simulation_record.h"
 #include "pivotal/models/trace.h"
 
 namespace pivotal::analysis {
-
-/// What the simulator says about its run besides the trace.
-struct SimulationOutcome {
-  bool fell = false;
-  std::string fell_reason;
-  double fell_t_s = 0.0;
-  bool failed = false;          // the integrator gave up
-  std::string failure;
-  double sequence_start_s = 0.0;  // plan t = 0 in the trace's time
-  std::vector<models::PlanPause> pauses;  // where the plan's clock stopped (the robot stepping)
-  std::vector<models::FootStep> foot_steps;  // the foot steps the controller commanded
-  models::PlanTimeline timeline() const { return {sequence_start_s, pauses}; }
-  // What the joints were (models::PlantKind's name). The high-gain plant's joints follow
-  // their references whatever it takes: the largest torque each took, against its limit.
-  std::string plant = "torque-servo";
-  std::vector<models::ImpliedTorque> implied_torques;
-};
 
 /// The robot's steps as the trace shows them (a foot step's sole from the trace's lf_*/rf_*
 /// columns, the hands on their faces from the palm frames or the hands' points).
@@ -101,8 +85,10 @@ inline constexpr double kMinGrip_N = 1.0;
 inline constexpr double kMaxFootPlacementError_m = 0.01;
 inline constexpr double kMaxHandDriftWhileStepping_m = 0.01;
 
-/// The figures and checks of a simulated run from its trace; m = compute_margins(trace, scenario).
+/// The figures and checks of a simulated run from its trace and the simulator's record of
+/// it (models/simulation_record.h: a fall, a numerical failure, the plan's clock, the foot
+/// steps commanded, the plant); m = compute_margins(trace, scenario).
 SimulateFigures simulate_figures(const models::Scenario& scenario, const models::Plan& plan, const models::Trace& trace,
-                                 const SimulationOutcome& outcome, const MarginsSummary& m);
+                                 const models::SimulationRecord& record, const MarginsSummary& m);
 
 }  // namespace pivotal::analysis

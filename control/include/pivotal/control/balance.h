@@ -1,6 +1,6 @@
 // The paper's balance (after Harada et al. 2005): the robot moves its CoM so that the
 // static balancing point p_s, computed from the measured hand forces (paper eqs. 4-5 as
-// derived in pivotal/analysis/balance.h), stays at the centre c of the support polygon.
+// derived in pivotal/mechanics/balance.h), stays at the centre c of the support polygon.
 //
 // The law, per control period T, from the robot's estimate of its CoM x (its kinematic
 // model) and the filtered wrist forces:

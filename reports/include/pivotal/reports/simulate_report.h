@@ -9,7 +9,7 @@
 #include "pivotal/models/check.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
-#include "pivotal/sim/simulation.h"
+#include "pivotal/models/simulation_record.h"
 #include "pivotal/reports/report.h"
 
 namespace pivotal::reports {
@@ -20,13 +20,13 @@ nlohmann::json paper_block(const analysis::PaperFigures& figures, bool balance_i
 /// summary.json "stepping": the robot's foot steps as the trace shows them (null when it did not step).
 nlohmann::json stepping_block(const analysis::SteppingFigures& stepping);
 
-nlohmann::json simulate_summary(const models::Scenario& scenario, const sim::SimulationResult& result,
+nlohmann::json simulate_summary(const models::Scenario& scenario, const models::SimulationResult& result,
                                 const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& inputs,
                                 double wall_s);
 
 /// The simulation's figures and time series, then the margins view of its trace; `plan`
 /// is the one the simulation tracked (its steps are bands on the time axes).
-Page simulate_page(const models::Scenario& scenario, const models::Plan& plan, const sim::SimulationResult& result,
+Page simulate_page(const models::Scenario& scenario, const models::Plan& plan, const models::SimulationResult& result,
                    const analysis::MarginsSummary& m, const analysis::SimulateFigures& f, const nlohmann::json& summary);
 
 }  // namespace pivotal::reports

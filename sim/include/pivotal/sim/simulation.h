@@ -14,6 +14,7 @@
 #include "pivotal/models/planner.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
+#include "pivotal/models/simulation_record.h"
 #include "pivotal/models/trace.h"
 
 namespace pivotal::sim {
@@ -23,6 +24,7 @@ using models::ContactMaterial;
 using models::ImpliedTorque;
 using models::IntegratorKind;
 using models::Scenario;
+using models::SimulationResult;  // the trace and the plain record (models/simulation_record.h)
 using models::Trace;
 
 /// A numerical failure of the simulation (exit 3): what failed and when.
@@ -83,32 +85,6 @@ struct SimulationOptions {
   std::string validate() const;
 };
 
-struct SimulationResult {
-  Trace trace;                 // SPEC.md columns and what the simulator knows besides
-  bool fell = false;
-  std::string fell_reason;
-  double fell_t_s = 0.0;
-  bool failed = false;         // the integrator gave up: the trace holds what was computed
-  bool stopped = false;        // SimulationOptions::stop ended it early: the trace holds what was computed
-  std::string failure;
-  double failure_t_s = 0.0;
-  double sim_s = 0.0, wall_s = 0.0;
-  long steps = 0, rhs_evaluations = 0;
-  long jacobian_evaluations = 0, linear_setups = 0;  // CVODE's (0 for Simbody's integrators)
-  double grasp_start_s = 0.0;  // when the pivot sequence starts (plan t = 0), in simulation time
-  models::PlanTimeline timeline;  // the plan's clock in simulation time (the steps' pauses)
-  std::vector<models::FootStep> foot_steps;  // pivot task with stepping: each foot step commanded
-  // Pivot task: when each phase of its controller began (name, time), in phase order.
-  std::vector<std::pair<std::string, double>> phase_start_s;
-  std::vector<std::pair<std::string, double>> phase_wall_s;  // wall time spent in each phase (s)
-  bool balance_in_loop = false;       // the pivot task's hand-force balance moved the CoM
-  std::string robot_profile;          // where the servo gains and the nominal posture came from
-  std::string plant = "torque-servo";  // models::PlantKind's name: what the joints are
-  std::string integrator;              // the integrator that ran (models::IntegratorKind's name)
-  double accuracy = 0.0;               // the accuracy it ran at (the options' or the scenario's)
-  std::vector<ImpliedTorque> implied_torques;  // the high-gain plant's, servo order (empty otherwise)
-  std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
-};
 
 /// Throws InputError ("simulation options") when the options are not valid.
 SimulationResult simulate(const Scenario& scenario, const SimulationOptions& options);

@@ -1,6 +1,6 @@
 // The static balancing point through the installed analysis library, against the lever
 // rule worked by hand: a 50 kg robot with its CoM at x = 0.1 m and one hand at x = 0.5 m
-// pressing 10 N down on an object puts p_s at
+// carrying 10 N of an object's weight (it pushes the object up with 10 N) puts p_s at
 //   (50 g 0.1 + 0.5 x 10) / (50 g + 10) = 0.107813... m   (g = 9.80665 m/s^2).
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,8 @@
-#include "pivotal/analysis/balance.h"
+#include "pivotal/mechanics/balance.h"
 
 #include <limits>
 
-namespace pivotal::analysis {
+namespace pivotal::mechanics {
 
 BalancePoint dynamic_balancing_point(const Eigen::Vector3d& p_WCom, const Eigen::Vector3d& a_WCom, double robot_mass_kg,
                                      std::span<const HandForce> hands, double g) {
@@ -56,4 +56,4 @@ BalancePoint static_balancing_point_as_printed(const Eigen::Vector3d& p_WCom, do
   return b;
 }
 
-}  // namespace pivotal::analysis
+}  // namespace pivotal::mechanics
