@@ -25,7 +25,7 @@ include(CMakePackageConfigHelpers)
 include(cmake/PivotalTarget.cmake)
 
 # Every dependency is a Debian bookworm package (see third_party_notes/ and
-# ../shared/DEPENDENCIES.md for the CMake names).
+# third_party_notes/ for the CMake names and their traps).
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)

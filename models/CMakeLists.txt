@@ -8,6 +8,7 @@ pivotal_library(models SOURCES
   src/interrupt.cpp
   src/scenario.cpp
   src/trace.cpp
+  src/trace_schema.cpp
   src/planner.cpp
   src/contact_model.cpp
   src/robot_model.cpp

@@ -3,13 +3,13 @@
 # includes Simbody headers, and only in its .cpp files and src/ headers: its public
 # header (pivotal/sim/simulation.h) has no Simbody type. Two traps:
 # - Debian builds Simbody without NDEBUG and a header's struct layout depends on it
-#   (trap B of ../shared/DEPENDENCIES.md): compiled with -UNDEBUG.
+#   (third_party_notes/simbody.md): compiled with -UNDEBUG.
 # - Simbody 3.7's headers are not C++20-clean (C++20's rewritten operator== makes its
 #   index-type comparisons ambiguous): C++17, and the headers it includes from the other
 #   libraries stay C++17-compatible.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 
-# The CVODE shim (trap A in ../shared/DEPENDENCIES.md): a shared library that hides its
+# The CVODE shim (third_party_notes/sundials.md): a shared library that hides its
 # static SUNDIALS copy from Simbody's.
 add_subdirectory(cvode)
 
@@ -20,6 +20,10 @@ pivotal_library(sim SOURCES
   src/box_scene.cpp
   src/world.cpp
   src/simulate.cpp
+  src/observer.cpp
+  src/sensor_model.cpp
+  src/trace_recorder.cpp
+  src/fall_detector.cpp
   src/ik.cpp
   src/reduced_dynamics.cpp
   src/robot_tree.cpp

@@ -7,22 +7,35 @@ target_compile_definitions(pivotal_test_support PRIVATE
   PIVOTAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pivotal_warnings(pivotal_test_support)
 
-# pivotal_test(name [CLI] [UNIT] LIBS...): a GoogleTest suite linking only LIBS (and the
-# test support). CLI: it runs the `pivotal` program (built first). UNIT: a unit test, fast
-# and without the simulator or the program, also run in the Debug build (label "unit":
-# scripts/test.sh builds them in build-debug/ and runs `ctest -L unit` there).
+# pivotal_test(name [CLI] [UNIT] [SIM] LIBS...): a GoogleTest suite linking only LIBS (and
+# the test support). CLI: it runs the `pivotal` program (built first). The labels say what
+# a suite does, so that `ctest -L` picks a tier:
+#   unit     fast (each test well under a second), without the simulator or the program:
+#            `ctest --test-dir build -L unit` is the seconds-long inner loop;
+#   sim      it runs the simulator, in the process or through the program;
+#   family   the family of boxes (tests/data/family);
+#   browser  the reports in headless Chromium;
+#   slow     the tests that take more than 5 s on the project's 2-core machine, named in
+#            slow_tests.cmake (with their measured times) and labelled after discovery.
 set(PIVOTAL_UNIT_TESTS "")
 function(pivotal_test name)
-  cmake_parse_arguments(ARG "CLI;UNIT" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "CLI;UNIT;SIM" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} pivotal_test_support GTest::gtest_main)
   pivotal_warnings(${name})
   if(ARG_CLI)
     add_dependencies(${name} pivotal)
   endif()
+  set(labels "")
   if(ARG_UNIT)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+    list(APPEND labels unit)
     set(PIVOTAL_UNIT_TESTS ${PIVOTAL_UNIT_TESTS} ${name} PARENT_SCOPE)
+  endif()
+  if(ARG_SIM)
+    list(APPEND labels sim)
+  endif()
+  if(labels)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${labels}")
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
   endif()
@@ -30,6 +43,7 @@ endfunction()
 
 pivotal_test(scenario_test UNIT pivotal::models)
 pivotal_test(trace_test UNIT pivotal::models)
+pivotal_test(trace_schema_test UNIT pivotal::models)
 pivotal_test(planner_test UNIT pivotal::analysis)  # the planner (models) and its checks (analysis)
 pivotal_test(contact_test UNIT pivotal::analysis)
 pivotal_test(motion_test UNIT pivotal::analysis)
@@ -38,42 +52,48 @@ pivotal_test(balance_test UNIT pivotal::analysis)
 pivotal_test(support_test UNIT pivotal::analysis)
 pivotal_test(statics_test UNIT pivotal::analysis)
 pivotal_test(paper_figures_test UNIT pivotal::analysis)
-pivotal_test(margins_test CLI pivotal::analysis nlohmann_json::nlohmann_json)
+pivotal_test(margins_test CLI SIM pivotal::analysis nlohmann_json::nlohmann_json)
 pivotal_test(streaming_test CLI pivotal::reports pivotal::estimation pivotal::analysis nlohmann_json::nlohmann_json)
-pivotal_test(sweep_test CLI nlohmann_json::nlohmann_json)
+pivotal_test(sweep_test CLI SIM nlohmann_json::nlohmann_json)
 pivotal_test(simulate_checks_test UNIT pivotal::analysis)
 pivotal_test(identify_test CLI pivotal::estimation nlohmann_json::nlohmann_json)
 pivotal_test(control_test UNIT pivotal::control)
 pivotal_test(invariants_test UNIT pivotal::analysis pivotal::control)
 pivotal_test(robot_profile_test CLI pivotal::models)
-pivotal_test(scenario_keys_test CLI pivotal::models nlohmann_json::nlohmann_json)
-pivotal_test(sim_box_test pivotal::sim)
-pivotal_test(sim_robot_test pivotal::sim pivotal::analysis)
+pivotal_test(scenario_keys_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(sim_box_test SIM pivotal::sim)
+# The plant's sensor model, trace recorder and fall detector (sim/src headers without
+# Simbody types), each on its own.
+pivotal_test(sim_sensors_test UNIT pivotal::sim)
+target_include_directories(sim_sensors_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
+pivotal_test(sim_robot_test SIM pivotal::sim pivotal::analysis)
 # An internal part of the plant (the IK's CoM Jacobian): its headers are sim/src's, and it
 # compiles Simbody's headers as pivotal_sim does (sim/CMakeLists.txt: C++17, -UNDEBUG).
 find_package(Simbody 3.7 REQUIRED CONFIG)
-pivotal_test(sim_ik_test pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
+pivotal_test(sim_ik_test SIM pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(sim_ik_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_ik_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 set_target_properties(sim_ik_test PROPERTIES CXX_STANDARD 17)
 target_compile_options(sim_ik_test PRIVATE -UNDEBUG -Wno-array-bounds)
-pivotal_test(sim_high_gain_test pivotal::sim pivotal::cvode SimTKsimbody SimTKmath SimTKcommon)
+pivotal_test(sim_high_gain_test SIM pivotal::sim pivotal::cvode SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(sim_high_gain_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_high_gain_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 set_target_properties(sim_high_gain_test PROPERTIES CXX_STANDARD 17)
 target_compile_options(sim_high_gain_test PRIVATE -UNDEBUG -Wno-array-bounds)
-pivotal_test(sim_equations_test pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
+pivotal_test(sim_equations_test SIM pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(sim_equations_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_equations_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 set_target_properties(sim_equations_test PROPERTIES CXX_STANDARD 17)
 target_compile_options(sim_equations_test PRIVATE -UNDEBUG -Wno-array-bounds)
-pivotal_test(cli_test CLI pivotal::models nlohmann_json::nlohmann_json)
-pivotal_test(output_set_test CLI pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(cli_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(output_set_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test CLI pivotal::models)
 pivotal_test(validate_test UNIT pivotal::analysis)
 
-# The unit tests, for the Debug build: cmake --build build-debug --target pivotal_unit_tests
+# The unit tests alone: cmake --build build --target pivotal_unit_tests, then ctest -L unit.
 add_custom_target(pivotal_unit_tests DEPENDS ${PIVOTAL_UNIT_TESTS})
+# The slow label, set on the discovered tests it names (after their discovery files).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake)
 
 # Issue 9's acceptance on the family of simulated boxes: one ctest per box (its simulation,
 # then four identifications), then the aggregate over all eight (coverage, what is reported).
@@ -85,10 +105,10 @@ add_dependencies(family_test pivotal)
 set(_family_boxes box_01 box_02 box_03 box_04 box_05 box_06 box_07 box_08)
 foreach(box IN LISTS _family_boxes)
   add_test(NAME Family.${box} COMMAND family_test --gtest_filter=Family/Box.SimulateThenIdentify/${box})
-  set_tests_properties(Family.${box} PROPERTIES LABELS "family;slow" FIXTURES_SETUP family_scores TIMEOUT 300)
+  set_tests_properties(Family.${box} PROPERTIES LABELS "family;sim" FIXTURES_SETUP family_scores TIMEOUT 300)
 endforeach()
 add_test(NAME Family.Aggregate COMMAND family_test --gtest_filter=FamilyAggregate.*)
-set_tests_properties(Family.Aggregate PROPERTIES LABELS "family" FIXTURES_REQUIRED family_scores)
+set_tests_properties(Family.Aggregate PROPERTIES LABELS "family;sim" FIXTURES_REQUIRED family_scores)
 
 # The exported package: installed once (the Package.Install fixture), then found from
 # projects outside Pivotal: every component together, and each component alone with only
@@ -159,7 +179,7 @@ add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
 add_test(NAME Regression.PaperRun
   COMMAND ${CMAKE_COMMAND} -DPIVOTAL=$<TARGET_FILE:pivotal> -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/data/paper_regression.yaml
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/regression-work -P ${CMAKE_CURRENT_SOURCE_DIR}/regression.cmake)
-set_tests_properties(Regression.PaperRun PROPERTIES LABELS "slow" TIMEOUT 300)
+set_tests_properties(Regression.PaperRun PROPERTIES LABELS "sim" TIMEOUT 300)
 
 add_executable(synthetic_log synthetic_log.cpp)
 target_link_libraries(synthetic_log PRIVATE pivotal_test_support)

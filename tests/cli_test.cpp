@@ -326,8 +326,9 @@ TEST(Cli, HelpOnEveryCommandAndVersion) {
 // that signal alone), against the paper's figures; bad references exit 2 naming the file.
 TEST(Cli, ValidateATraceAgainstItselfACopyAndThePaperFigures) {
   ScratchDir d;
-  const auto sim = d.path() / "sim";
-  ASSERT_EQ(run_pivotal({"simulate", "paper", "--out", sim.string()}).exit_code, 0);
+  const auto& paper = testing::paper_simulation();
+  ASSERT_EQ(paper.result.exit_code, 0) << paper.result.err;
+  const auto sim = paper.dir;
   const std::string trace = (sim / "trace.csv").string();
   const auto self = d.path() / "self";
   const auto r = run_pivotal({"validate", trace, "--reference", trace, "--out", self.string()});
@@ -401,9 +402,9 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   // the paper's own simulated result (0.091 vs 0.073 m).
   constexpr double kPlanAgreement_m = 0.03;
   constexpr double kFallTilt_deg = 30.0;  // a base tilted further is a fall by any account
-  testing::ScratchDir d;
-  const auto out = d.path() / "sim";
-  const auto r = testing::run_pivotal({"simulate", "paper", "--out", out.string()});
+  const auto& paper = testing::paper_simulation();
+  const auto& out = paper.dir;
+  const auto& r = paper.result;
   // Exit 0: every check passes; the vertex drifts under 1 mm (the impedance grip holds 25 N).
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("real time"), std::string::npos) << "progress on stderr";
@@ -594,7 +595,7 @@ TEST(CliSimulate, ALongerSequenceNeedsMaxSimSAndTheMemoryForIt) {
   const auto rd = testing::run_pivotal({"simulate", day.string(), "--max-sim-s", "86400", "--out", (d.path() / "e").string()});
   EXPECT_EQ(rd.exit_code, 2) << rd.err;
   ASSERT_EQ(rd.err_lines().size(), 1u) << rd.err;
-  EXPECT_NE(rd.err.find(day.string() + ":3: 'pivot.cycles': the run would need about 70.8478 GB for 1.72812e+07 control ticks"),
+  EXPECT_NE(rd.err.find(day.string() + ":3: 'pivot.cycles': the task's timeline lasts 86406 s, 1.72812e+07 control ticks, about 70.8478 GB"),
             std::string::npos)
       << rd.err;
   EXPECT_EQ(testing::failed_set_problem(d.path() / "e", 2, rd.err), "");

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -16,7 +19,10 @@
 #include "pivotal/models/constants.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/planner.h"
+#include "pivotal/models/robot_model.h"
 #include "pivotal/models/scenario.h"
+#include "pivotal/models/trace_schema.h"
+#include "support.h"
 
 namespace pivotal::control {
 namespace {
@@ -138,7 +144,9 @@ class SpringFacePlant : public Plant {
     t_s_ = t_s;
     if (commanded_.size() == 2) depth_m_ = {commanded_[0], commanded_[1]};
   }
-  void record(const std::vector<double>& signals) override { log.push_back({t_s_, depth_m_[kRight], depth_m_[kLeft], signals.back()}); }
+  void record(const std::vector<Signal>& outputs) override {
+    log.push_back({t_s_, depth_m_[kRight], depth_m_[kLeft], output_value(outputs, models::kPhaseColumn)});
+  }
 
   struct Row {
     double t_s, depth_right_m, depth_left_m, phase;
@@ -425,7 +433,9 @@ class NumbPlant : public Plant {
   }
   void actuate(const JointCommands&) override {}
   void advance_to(double t_s) override { t_s_ = t_s; }
-  void record(const std::vector<double>& signals) override { log.push_back({t_s_, kin_.last, signals.back()}); }
+  void record(const std::vector<Signal>& outputs) override {
+    log.push_back({t_s_, kin_.last, output_value(outputs, models::kPhaseColumn)});
+  }
   struct Row {
     double t_s;
     IkTargets targets;
@@ -515,6 +525,36 @@ TEST(PivotTask, StepsByDAtThePlansRobotStepsWithTheCoMOverTheStanceSole) {
   const IkTargets& end = plant.log.back().targets;
   EXPECT_NEAR((end.X_WLS.translation().head<2>() - Eigen::Vector2d(0.0, kSole_y) - total).norm(), 0.0, kRoundOff);
   EXPECT_NEAR((end.X_WRS.translation().head<2>() - Eigen::Vector2d(0.0, -kSole_y) - total).norm(), 0.0, kRoundOff);
+}
+
+}  // namespace
+}  // namespace pivotal::control
+
+namespace pivotal::control {
+namespace {
+
+// docs/trace-columns.md is the schema's own table: the trace schema's groups, the pivot
+// task's declared outputs and the built-in robot's joints. PIVOTAL_WRITE_DOCS=1 rewrites it.
+TEST(TraceSchema, TheDocsTableIsGeneratedFromTheSchemaAndThePivotTasksOutputs) {
+  const models::Plan plan = models::plan_pivot(models::paper_scenario());
+  IdealKinematics kin;
+  const PivotTask task(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, PivotTaskOptions{});
+  std::vector<models::ColumnDoc> outputs;
+  for (const Signal& s : task.outputs())
+    outputs.push_back({std::string(s.name), std::string(s.unit), std::string(s.frame), std::string(s.meaning)});
+  std::vector<std::string> joints;
+  const models::RobotModel& robot = models::builtin_robot();
+  for (int i : robot.actuated()) joints.push_back(robot.links[static_cast<std::size_t>(i)].joint);
+  const std::string table = models::trace_schema_markdown(outputs, joints);
+  const std::string path = testing::source_path("docs/trace-columns.md");
+  if (std::getenv("PIVOTAL_WRITE_DOCS") != nullptr) {
+    std::ofstream(path) << table;
+  }
+  EXPECT_EQ(testing::read_file(path), table) << path << " is out of step with the schema: PIVOTAL_WRITE_DOCS=1 on this test rewrites it";
+  // Each output once, the phase among them under the schema's name.
+  std::set<std::string> names;
+  for (const auto& o : outputs) EXPECT_TRUE(names.insert(o.name).second) << o.name;
+  EXPECT_TRUE(names.count(models::kPhaseColumn));
 }
 
 }  // namespace

@@ -104,17 +104,41 @@ json score(const Estimate& e, const Truth& t) {
   return s;
 }
 
-// A reported value within the accuracy and within kMaxSigmas; a null one with a reason.
-void expect_right_or_null(const Estimate& e, const Truth& t, double mass_share, double horizontal_m,
-                          double vertical_m, const std::string& what) {
+// Which of (M, c_x, c_y, c_z) a log of each box reports, measured 2026-12-21 (the family's
+// simulations and tests/degrade.h's seeded degradations are deterministic): the CoM height
+// never (its sigma 3-11 cm without a force plate and a contact point, above the 12 mm a
+// reported height needs); the horizontal CoM always; the mass where its sigma is within 2 %
+// of it: on the hardware logs (0.5 deg orientation noise, the instruments' wider sigma) in
+// boxes 03, 06 and 08, on the fused-pose and spiked logs in all but box_01.
+struct Reported {
+  bool mass, horizontal, height;
+};
+Reported expected_reported(const std::string& box, const std::string& log) {
+  const bool hw_mass = box == "box_03" || box == "box_06" || box == "box_08";
+  return {log == "hardware log" ? hw_mass : box != "box_01", true, false};
+}
+
+// Each quantity reported or null as expected_reported says: a reported one within the
+// accuracy and within kMaxSigmas of the truth, a null one with the one reason it has here
+// (too coarse: its sigma above what a reported value needs).
+void expect_reported_as_measured(const Estimate& e, const Truth& t, const std::string& box, double mass_share,
+                                 double horizontal_m, double vertical_m, const std::string& what) {
   const auto tr = truth_array(t);
+  const Reported want = expected_reported(box, what);
+  const bool reported[4] = {want.mass, want.horizontal, want.horizontal, want.height};
   const double limit[4] = {mass_share * t.mass_kg, horizontal_m, horizontal_m, vertical_m};
   const char* names[4] = {"M", "c_x", "c_y", "c_z"};
   for (std::size_t k = 0; k < 4; ++k) {
-    if (!e.value[k]) {
-      EXPECT_FALSE((k == 0 ? e.mass_reason : e.com_reason).empty()) << what << ": " << names[k] << " null without a reason";
+    if (!reported[k]) {
+      EXPECT_FALSE(e.value[k]) << what << ": " << names[k] << " reported, " << *e.value[k] << " (sigma " << e.sigma[k] << ")";
+      if (k == 0)
+        EXPECT_NE(e.mass_reason.find("(2 %) a reported mass needs"), std::string::npos) << what << ": " << e.mass_reason;
+      else
+        EXPECT_NE(e.com_reason.find(std::string("too coarse to report: ") + names[k] + " to sigma"), std::string::npos)
+            << what << ": " << e.com_reason;
       continue;
     }
+    ASSERT_TRUE(e.value[k]) << what << ": " << names[k] << " null: " << (k == 0 ? e.mass_reason : e.com_reason);
     const double err = *e.value[k] - tr[k];
     EXPECT_LE(std::abs(err), limit[k]) << what << ": " << names[k] << " off by " << err << " (sigma " << e.sigma[k] << ")";
     EXPECT_LE(std::abs(err), kMaxSigmas * e.sigma[k])
@@ -186,7 +210,7 @@ TEST_P(Box, SimulateThenIdentify) {
     const Estimate e = identify(write_log(o, "hw.csv"), box, dir / "id_hw");
     EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
     EXPECT_TRUE(e.summary["model"]["errors_in_variables"].get<std::string>().find("instruments") != std::string::npos);
-    expect_right_or_null(e, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "hardware log");
+    expect_reported_as_measured(e, truth, box, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "hardware log");
     scores["hardware"] = score(e, truth);
   }
 
@@ -196,7 +220,7 @@ TEST_P(Box, SimulateThenIdentify) {
   fused.orientation_noise_deg = 0.0;
   const Estimate clean = identify(write_log(fused, "fused.csv"), box, dir / "id_fused");
   EXPECT_EQ(clean.exit_code, 0) << clean.summary.dump().substr(0, 2000);
-  expect_right_or_null(clean, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "fused-pose log");
+  expect_reported_as_measured(clean, truth, box, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "fused-pose log");
   scores["fused"] = score(clean, truth);
 
   // Acceptance 3: 2 % spikes and one 1e150 N on that log move nothing by 2 sigma. (Each
@@ -214,7 +238,7 @@ TEST_P(Box, SimulateThenIdentify) {
       EXPECT_LE(std::abs(*e.value[k] - *clean.value[k]), kSpikeSigmas * clean.sigma[k])
           << names[k] << ": " << *clean.value[k] << " -> " << *e.value[k] << " (sigma " << clean.sigma[k] << ")";
     }
-    expect_right_or_null(e, truth, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "spiked log");
+    expect_reported_as_measured(e, truth, box, kLogMassShare, kLogComHorizontal_m, kLogComVertical_m, "spiked log");
     scores["spiked"] = score(e, truth);
   }
 
@@ -251,16 +275,13 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   std::cout << "reported: fused mass " << fused_mass << "/8, horizontal CoM " << fused_horizontal
             << "/16; hardware mass " << hw_mass << "/8, horizontal CoM " << hw_horizontal << "/16\n";
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
-  // What the fused-pose logs report (measured 2026-12-15: the mass in 6 of 8 boxes, box_01's
-  // and box_08's sigmas being above 2 % of it; the horizontal CoM in 16 of 16; the CoM height
-  // in none, its sigma 1.7-5 cm without a force plate and a contact point). A regression to
-  // null fails.
-  EXPECT_GE(fused_mass, 6);
-  // The hardware logs (0.5 deg orientation noise, the instruments' wider sigma; measured:
-  // the mass in 2 of 8, sigma above 2 % elsewhere; the horizontal CoM in 16 of 16).
-  EXPECT_GE(hw_mass, 2);
-  EXPECT_GE(hw_horizontal, 15);
-  EXPECT_GE(fused_horizontal, 15);
+  // What the logs report, the counts of expected_reported (each box's own test pins which):
+  // the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16, the
+  // hardware logs the mass in 3 of 8 and the horizontal CoM in 16 of 16.
+  EXPECT_EQ(fused_mass, 7);
+  EXPECT_EQ(hw_mass, 3);
+  EXPECT_EQ(hw_horizontal, 16);
+  EXPECT_EQ(fused_horizontal, 16);
 }
 
 TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
@@ -298,16 +319,12 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   ASSERT_TRUE(e.value[0]) << e.mass_reason;
   EXPECT_NEAR(*e.value[0], 2.0, kMaxSigmas * e.sigma[0]);
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
-  for (std::size_t k = 1; k < 4; ++k) {  // what is reported is right
-    if (e.value[k]) {
-      EXPECT_LE(std::abs(*e.value[k] - truth_array(truth_of("box_01"))[k]), kMaxSigmas * e.sigma[k]) << k;
-    }
-  }
-  // Only the floor plate's dynamic rows and the priors touch c_y (measured sigma 8.5 cm):
-  // null as undetermined or as too coarse, named either way.
-  EXPECT_TRUE(e.com_reason.find("leaves no moment") != std::string::npos ||
-              e.com_reason.find("c_y to sigma") != std::string::npos)
-      << e.com_reason;
+  // Only the floor plate's dynamic rows and the priors touch c_y: null as undetermined (no
+  // moment involves it, its sigma above half the object's size); c_x, and so the whole CoM,
+  // as too coarse (measured sigma 23.5 mm).
+  EXPECT_NE(e.com_reason.find("a component leaves no moment in this log"), std::string::npos) << e.com_reason;
+  EXPECT_NE(e.com_reason.find("c_x to sigma"), std::string::npos) << e.com_reason;
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_FALSE(e.value[k]) << k;
 }
 
 }  // namespace

@@ -49,9 +49,7 @@ testing::SyntheticOptions noisy(std::uint64_t seed) {
   return o;
 }
 
-models::Trace paper_log(const testing::SyntheticOptions& o, const models::Scenario& sc = models::paper_scenario()) {
-  return testing::synthetic_trace(sc, models::plan_pivot(sc), o);
-}
+using testing::paper_log;
 
 double horiz(const Solution& s) {
   return std::hypot(s.com.value[0].value() - kTrueCom_O.x(), s.com.value[1].value() - kTrueCom_O.y());

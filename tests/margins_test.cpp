@@ -427,9 +427,10 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   // Noise on the forces of a real robot's wrist sensors, per component (the figure).
   constexpr double kWristNoise_N = 0.5;
   testing::ScratchDir d;
-  const auto sim = d.path() / "sim";
+  const auto& paper = testing::paper_simulation();
+  const auto& sim = paper.dir;
   const auto trace = sim / "trace.csv";
-  const auto r = testing::run_pivotal({"simulate", "paper", "--out", sim.string()});
+  const auto& r = paper.result;
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // The clean trace: the hands grip (their force stays inside the cone once they press);

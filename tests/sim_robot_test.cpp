@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -174,7 +175,7 @@ TEST(SimRobot, AnotherHumanoidUrdfWithTheDocumentedFramesStands) {
   EXPECT_EQ(other.links[static_cast<std::size_t>(other.r_hand)].name, "r_hand_contact");
   for (int j : other.actuated()) EXPECT_EQ(other.links[static_cast<std::size_t>(j)].joint.rfind("part_", 0), 0u);
   Scenario sc = paper_scenario();
-  sc.robot.urdf_path = path.string();
+  sc.robot.use_urdf(path.string());
   SimulationOptions o;
   o.task = SimulationTask::Stand;
   o.duration_s = 3.0;
@@ -260,7 +261,7 @@ TEST_F(PivotTask, ARenamedHumanoidWithItsOwnProfileRunsTheSameTask) {
   const auto urdf = d.write("renamed.urdf", renamed_urdf(1.0, names));
   d.write("renamed.profile.yaml", renamed_profile(names));
   Scenario sc = paper_scenario();
-  sc.robot.urdf_path = urdf.string();
+  sc.robot.use_urdf(urdf.string());
   SimulationOptions o;
   o.task = SimulationTask::Pivot;
   o.integrator = IntegratorKind::Cvode;
@@ -317,7 +318,7 @@ TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
   testing::ScratchDir d;
   const auto urdf = d.write("noprofile.urdf", renamed_urdf(1.0, names));
   Scenario sc = paper_scenario();
-  sc.robot.urdf_path = urdf.string();
+  sc.robot.use_urdf(urdf.string());
   SimulationOptions o;
   o.task = SimulationTask::Pivot;
   o.duration_s = 1.0;  // the approach: enough to run the task's controller on the default profile
@@ -328,6 +329,32 @@ TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
   EXPECT_NE(r.warnings[0].find("no robot profile " + (d.path() / "noprofile.profile.yaml").string()), std::string::npos)
       << r.warnings[0];
   EXPECT_NE(r.warnings[0].find("using the default profile"), std::string::npos) << r.warnings[0];
+}
+
+// One source for the robot: a scenario reads its URDF and profile once, when it is loaded;
+// every stage after that (the load-time checks, the simulation) reads that copy. With the
+// files gone after loading, they still run, on the profile read then.
+TEST(SimRobot, AScenarioReadsItsUrdfOnceAndEveryStageUsesThatCopy) {
+  std::map<std::string, std::string> names;
+  testing::ScratchDir d;
+  const auto urdf = d.write("once.urdf", renamed_urdf(1.0, names));
+  const auto profile = d.write("once.profile.yaml", renamed_profile(names));
+  const auto yaml = d.write("once.yaml", "version: 1\nrobot: {model: once.urdf}\n");
+  const Scenario sc = load_scenario(yaml.string());
+  std::filesystem::remove(urdf);
+  std::filesystem::remove(profile);
+  check_simulation_inputs(sc);
+  const Scenario copy = sc;  // a sweep's variation shares the description
+  EXPECT_EQ(&copy.robot.robot_model(), &sc.robot.robot_model());
+  SimulationOptions o;
+  o.task = SimulationTask::Stand;
+  o.duration_s = 0.2;
+  const SimulationResult r = simulate(copy, o);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_FALSE(r.fell) << r.fell_reason;
+  EXPECT_EQ(r.robot_profile, profile.string());
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(r.trace.names.back(), "q_" + copy.robot.robot_model().links[static_cast<std::size_t>(copy.robot.robot_model().actuated().back())].joint);
 }
 
 TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {

@@ -27,10 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The paper's sequence as a robot would log it: 0.3 N force noise, the CoP, a force plate.
-models::Trace paper_log() {
-  const models::Scenario& sc = models::paper_scenario();
-  return testing::synthetic_trace(sc, models::plan_pivot(sc), {.force_noise_N = 0.3, .floor_force = true, .zmp = true});
-}
+models::Trace robot_like_log() { return testing::paper_log({.force_noise_N = 0.3, .floor_force = true, .zmp = true}); }
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 bool same(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
@@ -65,7 +62,7 @@ void expect_same_sample(const analysis::MarginsSample& a, const analysis::Margin
 TEST(TraceScan, TheBlocksAreTheWholeTraceInOrder) {
   testing::ScratchDir d;
   const auto path = d.path() / "log.csv";
-  models::write_trace_file(path, paper_log());
+  models::write_trace_file(path, robot_like_log());
   const models::Trace whole = models::read_trace_file(path);
   constexpr std::size_t kBlockRows = 7;  // not a divisor of the 2001 rows: a short last block
   models::Trace joined;
@@ -129,7 +126,7 @@ TEST(TraceScan, StopEndsTheReadingBetweenBlocksKeepingTheRowsRead) {
 
 TEST(MarginsStream, BlocksOfAnySizeGiveTheMarginsOfTheWholeTrace) {
   const models::Scenario& sc = models::paper_scenario();
-  const models::Trace tr = paper_log();
+  const models::Trace tr = robot_like_log();
   const analysis::MarginsSummary whole = analysis::compute_margins(tr, sc);
   ASSERT_EQ(whole.series.size(), tr.rows());
   for (const std::size_t block_rows : {std::size_t{1}, std::size_t{7}, std::size_t{333}}) {
@@ -170,7 +167,7 @@ TEST(MarginsStream, BlocksOfAnySizeGiveTheMarginsOfTheWholeTrace) {
 TEST(MarginsStream, TheDynamicPointAgreesWithTheWholeColumnFits) {
   constexpr double kTol_m = 1e-12;  // the same arithmetic in the same order: only rounding may differ
   const models::Scenario& sc = models::paper_scenario();
-  const models::Trace tr = paper_log();
+  const models::Trace tr = robot_like_log();
   const analysis::MarginsSummary m = analysis::compute_margins(tr, sc);
   const double w = analysis::MarginsOptions{}.com_acceleration_half_window_s;
   const auto& t = tr.column("t");
@@ -268,7 +265,7 @@ TEST(MarginsCli, ALongLogIsStreamedAndItsReportBounded) {
   // rest of the page is the same: 10 % is the pages' difference in number lengths.
   constexpr double kReportSizeRatio = 1.1;
   testing::ScratchDir d;
-  const models::Trace tile = paper_log();
+  const models::Trace tile = robot_like_log();
   std::map<int, std::uintmax_t> report_bytes;
   for (const int copies : {20, 100}) {
     const auto log = d.path() / ("log" + std::to_string(copies) + ".csv");

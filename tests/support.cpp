@@ -105,4 +105,15 @@ RunResult run_pivotal(const std::vector<std::string>& args) {
   return r;
 }
 
+const SharedRun& paper_simulation() {
+  static const ScratchDir dir;
+  static const SharedRun run = [] {
+    SharedRun r;
+    r.dir = dir.path() / "paper-simulation";
+    r.result = run_pivotal({"simulate", "paper", "--out", r.dir.string()});
+    return r;
+  }();
+  return run;
+}
+
 }  // namespace pivotal::testing

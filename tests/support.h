@@ -37,6 +37,15 @@ RunResult run_pivotal(const std::vector<std::string>& args);
 
 std::string read_file(const std::filesystem::path& p);
 
+/// `pivotal simulate paper`, run once per test binary (the first test that asks runs it):
+/// its output directory (summary.json, trace.csv, report.html) and what it printed. The
+/// tests of one binary that read the paper's simulation share it; none writes into it.
+struct SharedRun {
+  std::filesystem::path dir;
+  RunResult result;
+};
+const SharedRun& paper_simulation();
+
 /// What is wrong with the output directory of a command that failed with `exit_code`
 /// and printed `err` (SPEC.md: summary.json alone, "passed": false, "exit_code", and
 /// "error", the message of stderr's one line); empty when nothing is.

@@ -19,11 +19,8 @@ struct Sweep {
   int exit_code;
   std::set<std::string> failed;  // the checks that fail, exactly
   const char* why;               // what the stderr says, if anything fails
-  // Checks whose verdict is not pinned, and a bound the least grip force (of both hands,
-  // over the sequence) must fall under instead (0: none): where both hands nearly let go,
-  // whether one dips under the 1 N limit moves with rounding (0.82 N, 0.14 N, 2.2 N across
-  // three summation orders of the same physics).
-  std::set<std::string> may_fail = {};
+  // A bound the least grip force (of both hands, over the sequence) must fall under (0:
+  // none): the grip's collapse, pinned beside the checks' verdicts.
   double least_grip_below_N = 0.0;
 };
 
@@ -42,7 +39,7 @@ TEST_P(SimulateSweep, FailsLoudlyOrSucceeds) {
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
   std::set<std::string> failed;
   for (const auto& c : s["checks"])
-    if (!c["passed"].get<bool>() && !w.may_fail.count(c["name"].get<std::string>())) failed.insert(c["name"].get<std::string>());
+    if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
   EXPECT_EQ(failed, w.failed);
   if (w.least_grip_below_N > 0) {
     const auto& least = s["grasp"]["force_N"]["min"];
@@ -67,17 +64,16 @@ INSTANTIATE_TEST_SUITE_P(
               {"object does not slip on the floor", "margins: grip friction: right hand", "margins: grip friction: left hand"},
               "check failed: margins: grip friction: right hand"},
         // A 10 kg box: both palms slip, the vertex slides, the balancing point leaves the
-        // soles, and the grip collapses from 25 N to a few newtons (the least of both hands
-        // under 5 N; whether one goes under the 1 N limit is not pinned, see may_fail). The
-        // robot tips at t ~ 12.9 s (p_s ~ 2 cm outside the soles); whether it bounces off
-        // both soles for a sample or two there is a matter of the integration's error (it
-        // did once the neck and finger speeds' tolerances were set by their time scales,
-        // issue 13), so that is not pinned either.
+        // soles (3.5 cm at t = 12.92 s), and the grip collapses from 25 N to a few newtons
+        // (measured 2026-12-21: the least 2.3 N right, 3.2 N left; both above the 1 N of a
+        // hand that lets go, and a sole on the floor at every sample). Those three verdicts
+        // are on a knife's edge: earlier summation orders of the same physics put the least
+        // grip at 0.82, 0.14 and 2.2 N, and the robot's tipping once bounced it off both
+        // soles for a sample. A change that moves them changes this run: look at why.
         Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
               {"object does not slip on the floor", "margins: balance: static balancing point inside the support polygon",
                "margins: grip friction: right hand", "margins: grip friction: left hand"},
-              "check failed: margins: grip friction",
-              {"left hand keeps its grip", "right hand keeps its grip", "margins: support: a sole in contact at every sample"}, 5.0},
+              "check failed: margins: grip friction", 5.0},
         // A 2 kg box: the hands lift it off its pivot (no floor force for 2.4 s), and the
         // drift of its vertex is reported as that, not as a slide.
         Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1,

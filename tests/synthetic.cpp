@@ -124,6 +124,10 @@ models::Trace synthetic_trace(const models::Scenario& sc, const models::Plan& pl
   return tr;
 }
 
+models::Trace paper_log(const SyntheticOptions& options, const models::Scenario& scenario) {
+  return synthetic_trace(scenario, models::plan_pivot(scenario), options);
+}
+
 void append_later(models::Trace& log, const models::Trace& more, double gap_s) {
   if (log.names.empty()) {
     log = more;

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "pivotal/models/planner.h"
+#include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 
 namespace pivotal::testing {
@@ -49,6 +50,10 @@ struct SyntheticOptions {
 };
 
 models::Trace synthetic_trace(const models::Scenario& scenario, const models::Plan& plan, const SyntheticOptions& options);
+
+/// The scenario's own pivot sequence (the paper's by default) planned and logged as
+/// synthetic_trace logs it: the tests' shared "paper log".
+models::Trace paper_log(const SyntheticOptions& options = {}, const models::Scenario& scenario = models::paper_scenario());
 
 /// Appends the rows of `more` (the same columns) to `log`, its times shifted to begin
 /// gap_s after log's last: a longer log of several runs (an empty `log` takes them as they are).

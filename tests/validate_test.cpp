@@ -32,13 +32,8 @@ constexpr double kOffGridShiftTolerance_s = 0.1 * kDt_s;
 // rigid motion, sampled alike; only rounding separates them.
 constexpr double kClosedFormTolerance_m = 1e-9;
 
-models::Trace paper_log() {
-  static const models::Trace t = [] {
-    const models::Scenario sc = models::paper_scenario();
-    testing::SyntheticOptions o;
-    o.zmp = true;
-    return testing::synthetic_trace(sc, models::plan_pivot(sc), o);
-  }();
+const models::Trace& log_with_cop() {
+  static const models::Trace t = testing::paper_log({.zmp = true});
   return t;
 }
 
@@ -58,7 +53,7 @@ std::vector<std::string> failed_names(const ValidateSummary& v) {
 
 TEST(Validate, ATraceAgainstItselfPasses) {
   const models::Scenario sc = models::paper_scenario();
-  const models::Trace t = paper_log();
+  const models::Trace t = log_with_cop();
   const ValidateSummary v = validate_against_trace(t, t, sc, trace_reference());
   EXPECT_TRUE(all_passed(v.checks)) << ::testing::PrintToString(failed_names(v));
   EXPECT_NEAR(v.shift_s, 0.0, kShiftTolerance_s);
@@ -84,7 +79,7 @@ models::Trace shifted(const models::Trace& t, double by_s) {
 TEST(Validate, ACopyShiftedInTimePassesAfterAlignmentAndReportsTheShift) {
   constexpr double kShift_s = 0.2;
   const models::Scenario sc = models::paper_scenario();
-  const models::Trace t = paper_log();
+  const models::Trace t = log_with_cop();
   const ValidateSummary v = validate_against_trace(shifted(t, kShift_s), t, sc, trace_reference());
   EXPECT_TRUE(all_passed(v.checks)) << ::testing::PrintToString(failed_names(v));
   EXPECT_NEAR(v.shift_s, kShift_s, kShiftTolerance_s);
@@ -103,7 +98,7 @@ TEST(Validate, ACopyWithOneSignalPerturbedFailsOnExactlyThatSignal) {
   // so it would fail too: the comparison names the signals, p_s left out (and those the
   // synthetic log has no column for, e.g. the waist).
   const models::Scenario sc = models::paper_scenario();
-  const models::Trace t = paper_log();
+  const models::Trace t = log_with_cop();
   models::Trace p = t;
   auto& x = p.columns[static_cast<std::size_t>(p.find("com_x"))];
   for (std::size_t i = x.size() / 3; i < 2 * x.size() / 3; ++i) x[i] += 0.01;
@@ -124,7 +119,7 @@ TEST(Validate, ACopyWithOneSignalPerturbedFailsOnExactlyThatSignal) {
 
 TEST(Validate, SignalsInOnlyOneTraceAreListed) {
   const models::Scenario sc = models::paper_scenario();
-  const models::Trace t = paper_log();
+  const models::Trace t = log_with_cop();
   models::Trace more = t;
   const std::vector<double> extra(t.rows(), 1.0);
   more.names.push_back("q_EXTRA");
@@ -202,7 +197,7 @@ TEST(Validate, AFigureOutOfToleranceFailsOnExactlyThatFigure) {
   const models::Scenario sc = models::paper_scenario();
   const models::Plan plan = models::plan_pivot(sc);
   const models::Reference ref = models::parse_reference(with_dx(plan.displacement_m.x()), "figures.yaml", ".");
-  const ValidateSummary v = validate_against_figures(paper_log(), sc, ref);
+  const ValidateSummary v = validate_against_figures(log_with_cop(), sc, ref);
   ASSERT_EQ(v.figures.size(), 4u);
   EXPECT_EQ(failed_names(v), (std::vector<std::string>{"displacement of another box"}));
   // The derived displacement is the plan's: a value at an instant is read as the median
@@ -244,8 +239,8 @@ TEST(Validate, FiguresReadANoisySpikyLogAsTheCleanOne) {
       "f.yaml", ".");
   testing::DegradeOptions o;
   o.spikes.enabled = true;
-  const ValidateSummary clean = validate_against_figures(paper_log(), sc, ref);
-  const ValidateSummary noisy = validate_against_figures(testing::degrade_to_hardware_log(paper_log(), o), sc, ref);
+  const ValidateSummary clean = validate_against_figures(log_with_cop(), sc, ref);
+  const ValidateSummary noisy = validate_against_figures(testing::degrade_to_hardware_log(log_with_cop(), o), sc, ref);
   ASSERT_EQ(noisy.figures.size(), 2u);
   EXPECT_NEAR(noisy.figures[0].value, clean.figures[0].value, kDisplacementNoise_m);
   EXPECT_NEAR(noisy.figures[1].value, clean.figures[1].value, kGripNoise_N);
@@ -257,7 +252,7 @@ TEST(Validate, AFigureWhoseEventIsNotInTheLogIsNotEvaluatedAndFails) {
       "version: 1\nkind: figures\nfigures:\n  - {name: settled grip, signal: grip_right_N, statistic: mean, "
       "window_s: [sequence_start-0.5, sequence_start], expected: 25, tolerance: 2.5, unit: N, why: Fig. 9}\n",
       "f.yaml", ".");
-  const ValidateSummary v = validate_against_figures(paper_log(), sc, ref);
+  const ValidateSummary v = validate_against_figures(log_with_cop(), sc, ref);
   ASSERT_EQ(v.figures.size(), 1u);
   EXPECT_FALSE(v.figures[0].passed);
   EXPECT_TRUE(std::isnan(v.figures[0].value));
@@ -284,6 +279,15 @@ TEST(Validate, BadReferenceFilesNameTheLineAndWhatWasExpected) {
                 .find("why"),
             std::string::npos);
   EXPECT_NE(message("version: 1\nkind: movie\n").find("expected trace or figures"), std::string::npos);
+  EXPECT_NE(message("version: 1\nkind: figures\nfigures:\n  - {id: a, name: a, signal: x, statistic: final, at_most: 1, why: w}\n"
+                    "  - {id: a, name: b, signal: x, statistic: final, at_most: 1, why: w}\n")
+                .find("r.yaml:5:5: 'figures[1].id': 'a' is the id of figures[0] already"),
+            std::string::npos)
+      << message("version: 1\nkind: figures\nfigures:\n  - {id: a, name: a, signal: x, statistic: final, at_most: 1, why: w}\n"
+                 "  - {id: a, name: b, signal: x, statistic: final, at_most: 1, why: w}\n");
+  EXPECT_NE(message("version: 1\nkind: figures\nfigures:\n  - {id: Fig-8, name: a, signal: x, statistic: final, at_most: 1, why: w}\n")
+                .find("expected lower-case letters, digits and '_', found 'Fig-8'"),
+            std::string::npos);
   EXPECT_NE(message("version: 1\nkind: figures\nfigures:\n  - {name: a, signal: x, statistic: final, window_s: [soon, end], "
                     "at_most: 1, why: w}\n")
                 .find("expected a time in seconds or an event"),
@@ -295,6 +299,11 @@ TEST(Validate, ThePaperFiguresFileLoads) {
   EXPECT_EQ(r.kind, models::Reference::Kind::Figures);
   EXPECT_GE(r.figures.size(), 8u);
   for (const auto& f : r.figures) EXPECT_FALSE(f.why.empty()) << f.name;
+  // The figures the reports quote, from this file alone; the waist's shift is backwards
+  // (away from the box), as Fig. 10 shows it.
+  EXPECT_EQ(models::paper_figure("displacement_x_simulated"), 0.073);
+  EXPECT_EQ(models::paper_figure("displacement_x_hardware"), 0.06);
+  EXPECT_EQ(models::paper_figure("waist_shift_x"), -0.015);
 }
 
 }  // namespace

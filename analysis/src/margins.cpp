@@ -2,6 +2,7 @@
 #include "pivotal/analysis/motion.h"
 
 #include "pivotal/models/check_macros.h"
+#include "pivotal/models/trace_schema.h"
 #include "pivotal/models/error.h"
 
 #include <Eigen/Geometry>
@@ -381,18 +382,22 @@ struct MarginsStream::Impl {
       PIVOTAL_DEMAND_MSG(i >= 0, "column not read: list it in TraceReadOptions::required");
       return i;
     };
-    const auto three = [&](const char* a, const char* b, const char* d) { return std::array<int, 3>{col(a), col(b), col(d)}; };
-    c.t = col("t");
-    c.lfx = col("lf_x"), c.lfy = col("lf_y"), c.lfyaw = col("lf_yaw"), c.lfc = col("lf_contact");
-    c.rfx = col("rf_x"), c.rfy = col("rf_y"), c.rfyaw = col("rf_yaw"), c.rfc = col("rf_contact");
-    c.rh = three("rh_x", "rh_y", "rh_z");
-    c.lh = three("lh_x", "lh_y", "lh_z");
-    c.rhf = three("rh_fx", "rh_fy", "rh_fz");
-    c.lhf = three("lh_fx", "lh_fy", "lh_fz");
-    c.com = three("com_x", "com_y", "com_z");
-    if (out.has_zmp) c.zmp = {col("zmp_x"), col("zmp_y")};
-    if (out.has_floor_force) c.fo = three("fo_fx", "fo_fy", "fo_fz");
-    if (out.has_angular_momentum) c.L = three("com_Lx", "com_Ly", "com_Lz");
+    // The columns by the trace schema's groups (models/trace_schema.h), three at a time from `from`.
+    const auto three = [&](const std::vector<std::string>& g, std::size_t from) {
+      return std::array<int, 3>{col(g[from]), col(g[from + 1]), col(g[from + 2])};
+    };
+    const auto& feet = models::kFootColumns;  // lf_x lf_y lf_yaw lf_contact rf_x rf_y rf_yaw rf_contact
+    c.t = col(models::kTimeColumn);
+    c.lfx = col(feet[0]), c.lfy = col(feet[1]), c.lfyaw = col(feet[2]), c.lfc = col(feet[3]);
+    c.rfx = col(feet[4]), c.rfy = col(feet[5]), c.rfyaw = col(feet[6]), c.rfc = col(feet[7]);
+    c.rh = three(models::kHandPointColumns, 0);
+    c.lh = three(models::kHandPointColumns, 3);
+    c.rhf = three(models::kHandForceColumns, 0);
+    c.lhf = three(models::kHandForceColumns, 3);
+    c.com = three(models::kRobotComColumns, 0);
+    if (out.has_zmp) c.zmp = {col(models::kZmpColumns[0]), col(models::kZmpColumns[1])};
+    if (out.has_floor_force) c.fo = three(models::kFloorForceColumns, 0);
+    if (out.has_angular_momentum) c.L = three(models::kAngularMomentumColumns, 0);
     if (out.has_pose)
       for (std::size_t k = 0; k < 7; ++k) c.pose[k] = col(models::kObjectPoseColumns[k]);
     // The same rounding allowance as point_acceleration's window.
@@ -415,7 +420,7 @@ struct MarginsStream::Impl {
       for (const auto* f : {&lfc, &rfc})
         if ((*f)[i] != 0.0 && (*f)[i] != 1.0)
           throw InputError(block.source, block.line_of_row(i), 0,
-                           std::string("column '") + (f == &lfc ? "lf_contact" : "rf_contact") +
+                           "column '" + (f == &lfc ? models::kFootColumns[3] : models::kFootColumns[7]) +
                                "': expected 0 or 1, found " + std::to_string((*f)[i]));
     for (std::size_t i = 0; i < n; ++i) {
       Row r;
@@ -565,14 +570,14 @@ struct MarginsStream::Impl {
       }
     } else {
       // No pose: the floor reaction implied by eq. (2), the grip normal along the hands' line.
-      const Eigen::Vector3d f = f_floor ? *f_floor
-                                        : Eigen::Vector3d(-(hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)));
+      const Eigen::Vector3d applied = applied_force_W(M, hands, g);
+      const Eigen::Vector3d f = f_floor ? *f_floor : Eigen::Vector3d(-applied);
       x.floor_normal_N = f.z();
       x.f_floor_N = f;
       x.floor_force_N = f.norm();
       x.floor_margin_N = friction_margin(f, Eigen::Vector3d::UnitZ(), sc.floor.friction);
       if (f_floor) {
-        x.force_residual_N = (*f_floor + hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0, 0, -M * g)).norm();
+        x.force_residual_N = force_balance_residual_N(*f_floor, applied);
         force_share.add(x.force_residual_N / (M * g));
       }
       std::array<double, 2> normal{};

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pivotal/models/phase.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::analysis {
 
@@ -22,7 +23,9 @@ std::size_t row_at(const std::vector<double>& ts, double t) {
   return std::min<std::size_t>(static_cast<std::size_t>(it - ts.begin()), ts.size() - 1);
 }
 
-bool has_palm_frames(const models::Trace& t) { return t.find("rh_palm_x") >= 0 && t.find("lh_palm_x") >= 0; }
+bool has_palm_frames(const models::Trace& t) {
+  return models::has_column_group(t, models::trace_schema::kPalmFrames.columns, models::trace_schema::kPalmFrames.name);
+}
 
 double hand_drift_on_face_m(const models::Trace& t, const models::ObjectPoseColumns& pose, std::size_t hand, std::size_t from,
                             std::size_t to, const std::function<bool(std::size_t)>& counted, std::vector<double>* series) {
@@ -200,8 +203,8 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
     f.sequence_derived_rms_m = k ? std::sqrt(ssd / static_cast<double>(k)) : kNaN;
     f.sequence_printed_rms_m = k ? std::sqrt(ssp / static_cast<double>(k)) : kNaN;
   }
-  if (t.find("phase") >= 0 && m.series.cop.size() == n && m.series.p_dyn.size() == n) {
-    const auto& ph = t.column("phase");
+  if (t.has(models::kPhaseColumn) && m.series.cop.size() == n && m.series.p_dyn.size() == n) {
+    const auto& ph = t.column(models::kPhaseColumn);
     for (int p = 0; p < static_cast<int>(models::kPhaseNames.size()); ++p) {
       PaperFigures::PhaseBalance b;
       b.phase = models::kPhaseNames[static_cast<std::size_t>(p)];

@@ -1,4 +1,5 @@
 #include "pivotal/analysis/simulate_checks.h"
+#include "pivotal/models/trace_schema.h"
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +89,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
                                       " at t = " + std::to_string(t_worst) +
                                       " s (the URDF's limits; at the recorded samples, every control period)"));
     f.checks.back().t_s = t_worst;
-    f.checks.back().signal = "torque_effort_ratio";
+    f.checks.back().signal = models::kTorqueEffortColumn;
   }
   const double err = (f.displacement_m - f.planned_displacement_m).norm();
   f.checks.push_back(make_check("object ends where planned", err, R::AtMost, kDisplacementTolerance_m, "m",

@@ -28,6 +28,14 @@ std::array<double, 2> grip_friction_margins_without_pose(const std::array<HandFo
   return m;
 }
 
+Eigen::Vector3d applied_force_W(double mass_kg, const std::array<HandForce, 2>& hands, double g) {
+  return hands[0].f_W + hands[1].f_W + Eigen::Vector3d(0.0, 0.0, -mass_kg * g);
+}
+
+double force_balance_residual_N(const Eigen::Vector3d& f_floor_W, const Eigen::Vector3d& applied_W) {
+  return (f_floor_W + applied_W).norm();
+}
+
 std::string StaticsOptions::validate() const {
   if (const std::string e = contact.validate(); !e.empty()) return e;
   if (!(gravity_mps2 > 0.0) || !std::isfinite(gravity_mps2)) return "gravity must be positive";
@@ -43,10 +51,10 @@ ObjectStatics object_statics(const models::Scenario& sc, const Eigen::Matrix3d& 
   s.contact = classify_contact(box, R_WO, p_WO, opt.contact);
   const Eigen::Vector3d Mg(0.0, 0.0, -box.mass_kg * opt.gravity_mps2);
   const Eigen::Vector3d p_Wg = p_WO + R_WO * box.p_OOcm_O;
-  const Eigen::Vector3d F_applied = hands[0].f_W + hands[1].f_W + Mg;  // all but the floor
+  const Eigen::Vector3d F_applied = applied_force_W(box.mass_kg, hands, opt.gravity_mps2);  // all but the floor
   s.floor_logged = f_floor_W.has_value();
   s.f_floor_W = s.floor_logged ? *f_floor_W : Eigen::Vector3d(-F_applied);
-  if (s.floor_logged) s.force_residual_N = (s.f_floor_W + F_applied).norm();
+  if (s.floor_logged) s.force_residual_N = force_balance_residual_N(s.f_floor_W, F_applied);
 
   // Eq. (3) as printed: positions from the world origin, no floor term.
   s.printed_eq3_residual_Nm = (hands[0].p_W.cross(hands[0].f_W) + hands[1].p_W.cross(hands[1].f_W) + p_Wg.cross(Mg)).norm();

@@ -10,6 +10,7 @@
 #include "pivotal/analysis/margins.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/phase.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::analysis {
 
@@ -110,11 +111,11 @@ Events trace_events(const models::Trace& tr) {
   const auto& t = tr.column("t");
   e.start_s = t.front();
   e.end_s = t.back();
-  if (!tr.has("phase")) {
+  if (!tr.has(models::kPhaseColumn)) {
     e.why_no_sequence = "the trace has no phase column (a simulator's); give the window in seconds";
     return e;
   }
-  const auto& ph = tr.column("phase");
+  const auto& ph = tr.column(models::kPhaseColumn);
   for (std::size_t i = 0; i < t.size(); ++i)
     if (ph[i] == models::kPhaseSequenceCode) {
       e.sequence_start_s = t[i];
@@ -512,9 +513,9 @@ ValidateSummary validate_against_figures(const models::Trace& trace, const model
       if (f.statistic == models::FigureStatistic::PhaseDuration) {
         const int code = models::phase_code(f.phase);
         if (code < 0) why = "unknown phase '" + f.phase + "' (expected approach, close, settle, sequence, hold or step)";
-        else if (!trace.has("phase")) why = "the trace has no phase column";
+        else if (!trace.has(models::kPhaseColumn)) why = "the trace has no " + models::kPhaseColumn + " column";
         else {
-          const auto& ph = trace.column("phase");
+          const auto& ph = trace.column(models::kPhaseColumn);
           double d = 0.0;  // each sample in the phase stands for its interval to the next
           for (std::size_t i = i0; i <= i1 && i + 1 < t.size(); ++i)
             if (ph[i] == code) d += t[i + 1] - t[i];

@@ -1,8 +1,15 @@
 #include <cmath>
+#include <limits>
 
 #include "pivotal/control/controller.h"
 
 namespace pivotal::control {
+
+double output_value(const std::vector<Signal>& outputs, std::string_view name) {
+  for (const Signal& s : outputs)
+    if (s.name == name) return s.value;
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 std::string ClosedLoopOptions::validate() const {
   if (!(period_s > 0.0) || !std::isfinite(period_s)) return "the control period must be positive and finite";
@@ -14,7 +21,7 @@ ClosedLoopResult run_closed_loop(Plant& plant, Controller& controller, const Clo
   if (const std::string why = o.validate(); !why.empty()) throw std::invalid_argument("run_closed_loop: " + why);
   ClosedLoopResult r;
   const long periods = std::lround(std::ceil(o.end_s / o.period_s - 1e-9));
-  plant.record(controller.signals());
+  plant.record(controller.outputs());
   if (o.after_record) o.after_record(plant.time_s());
   try {
     for (long k = 1; k <= periods; ++k) {
@@ -22,7 +29,7 @@ ClosedLoopResult run_closed_loop(Plant& plant, Controller& controller, const Clo
       plant.actuate(controller.step(plant.sense()));
       ++r.ticks;
       plant.advance_to(t_next);
-      plant.record(controller.signals());
+      plant.record(controller.outputs());
       if (o.after_record) o.after_record(plant.time_s());
       if (o.stop && k < periods && o.stop()) {
         r.stopped = true;

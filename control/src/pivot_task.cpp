@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
 #include "pivotal/models/check_macros.h"
 #include "pivotal/models/phase.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::control {
 
@@ -61,7 +63,11 @@ std::string PivotTaskOptions::validate() const {
       !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns))
     return "the lift guard needs a floor share from 0 to 1 and positive gains";
   if (stepping) {
-    if (!positive(step_length_m) || step_length_m > 0.3) return "the step length must be positive and at most 0.3 m";
+    if (!positive(step_length_m) || step_length_m > models::kMaxStepLength_m) {
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", models::kMaxStepLength_m);
+      return std::string("the step length must be positive and at most ") + limit + " m";
+    }
     if (!positive(step_shift_s) || !positive(step_swing_s)) return "the step's shift and swing durations must be positive";
     if (!(step_height_m >= 0.0) || step_height_m > 0.2) return "the step height must be from 0 to 0.2 m";
     if (!positive(rmc_gain_per_s) || !positive(ik_com_integral_s))
@@ -317,18 +323,35 @@ JointCommands PivotTask::step(const Sensors& s) {
   return c;
 }
 
-std::vector<std::string> PivotTask::signal_names() const {
-  return {"rh_ref_x", "rh_ref_y", "rh_ref_z", "lh_ref_x", "lh_ref_y", "lh_ref_z", "rh_depth", "lh_depth", "com_ref_x", "com_ref_y", "ps_ctrl_x", "ps_ctrl_y", "plan_t", "hands_dz", "phase"};
-}
-
-std::vector<double> PivotTask::signals() const {
+std::vector<Signal> PivotTask::outputs() const {
   const auto& r = p_W_hand_ref_[kRight];
   const auto& l = p_W_hand_ref_[kLeft];
   // A trace holds no NaN: before the first step (or with the feet pulling) the controller's
   // balancing point is written as the CoM reference.
   const Eigen::Vector2d ps = p_s_.allFinite() ? p_s_ : com_ref_;
-  return {r.x(), r.y(), r.z(), l.x(), l.y(), l.z(), depth_m_[kRight], depth_m_[kLeft], com_ref_.x(), com_ref_.y(),
-          ps.x(), ps.y(), std::max(0.0, timeline_.plan_time(t_next_s_)), hands_dz_m_, static_cast<double>(static_cast<int>(phase_))};
+  constexpr std::string_view kPalmRef = "the palm point the IK is sent to";
+  constexpr std::string_view kDepth = "how far the hand's target is pushed past its face along the face normal";
+  static const std::string kPhaseMeaning = [] {
+    std::string m = "the task's phase code (models/phase.h):";
+    for (std::size_t k = 0; k < models::kPhaseNames.size(); ++k)
+      m += (k ? ", " : " ") + std::to_string(k) + " " + std::string(models::kPhaseNames[k]);
+    return m;
+  }();
+  return {{"rh_ref_x", r.x(), "m", "world", kPalmRef},
+          {"rh_ref_y", r.y(), "m", "world", kPalmRef},
+          {"rh_ref_z", r.z(), "m", "world", kPalmRef},
+          {"lh_ref_x", l.x(), "m", "world", kPalmRef},
+          {"lh_ref_y", l.y(), "m", "world", kPalmRef},
+          {"lh_ref_z", l.z(), "m", "world", kPalmRef},
+          {"rh_depth", depth_m_[kRight], "m", "face normal", kDepth},
+          {"lh_depth", depth_m_[kLeft], "m", "face normal", kDepth},
+          {"com_ref_x", com_ref_.x(), "m", "world", "the CoM reference the balance law gives the IK"},
+          {"com_ref_y", com_ref_.y(), "m", "world", "the CoM reference the balance law gives the IK"},
+          {"ps_ctrl_x", ps.x(), "m", "world", "the balancing point from the filtered wrist forces (the balance law's measurement)"},
+          {"ps_ctrl_y", ps.y(), "m", "world", "the balancing point from the filtered wrist forces (the balance law's measurement)"},
+          {"plan_t", std::max(0.0, timeline_.plan_time(t_next_s_)), "s", "-", "the plan's clock (stopped while the robot steps)"},
+          {"hands_dz", hands_dz_m_, "m", "world", "the lift guard's lowering of both hands' targets"},
+          {models::kPhaseColumn, static_cast<double>(static_cast<int>(phase_)), "1", "-", kPhaseMeaning}};
 }
 
 }  // namespace pivotal::control

@@ -23,6 +23,7 @@
 #include "pivotal/models/interrupt.h"
 #include "pivotal/models/memory.h"
 #include "sliding_median.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::estimation {
 
@@ -440,8 +441,9 @@ class FrontEnd {
     out.dynamics = opt.dynamics;
     out.floor_force_logged = models::has_column_group(head, models::kFloorForceColumns, "floor force");
     out.hand_couples_logged =
-        models::has_column_group(head, {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"}, "palm couple");
-    out.contact_point_logged = models::has_column_group(head, {"vtx_x", "vtx_y", "vtx_z"}, "floor contact point");
+        models::has_column_group(head, models::trace_schema::kHandCouples.columns, models::trace_schema::kHandCouples.name);
+    out.contact_point_logged =
+        models::has_column_group(head, models::trace_schema::kContactPoint.columns, models::trace_schema::kContactPoint.name);
     out.instruments = opt.errors_in_variables;
   }
 
@@ -480,7 +482,7 @@ class FrontEnd {
     const auto plausible = [](double v) { return std::abs(v) <= kMaxPlausibleForce_N; };
     detail::SlidingMedian win(2 * hw + 1);
     for (int c = 0; c < n_force; ++c) {
-      const double* x = seg.column(kForceNames[c]).data();
+      const double* x = seg.column(force_name(c)).data();
       win.clear();
       for (std::size_t j = 0; j < std::min(n, hw + 1); ++j)
         if (plausible(x[j])) win.insert(x[j]);
@@ -548,20 +550,20 @@ class FrontEnd {
   void sample_segment(const models::Trace& seg, const Analysis& an, std::size_t lo, std::size_t hi) {
     const analysis::ObjectMotion& motion = an.motion;
     const analysis::ObjectMotion* split = an.split;
-    const auto col = [&](const char* c) { return seg.column(c).data(); };
+    const auto col = [&](std::string_view c) { return seg.column(c).data(); };
     const Hands hands(seg);
     const auto& t = seg.column("t");
     const double* fo[3] = {nullptr, nullptr, nullptr};
     if (out.floor_force_logged)
-      for (int k = 0; k < 3; ++k) fo[k] = col(kForceNames[6 + k]);
+      for (int k = 0; k < 3; ++k) fo[k] = col(force_name(6 + k));
     const double* tq[6] = {};
     if (out.hand_couples_logged) {
-      const char* names[6] = {"rh_tx", "rh_ty", "rh_tz", "lh_tx", "lh_ty", "lh_tz"};
-      for (int k = 0; k < 6; ++k) tq[k] = col(names[k]);
+      for (int k = 0; k < 6; ++k) tq[k] = col(models::trace_schema::kHandCouples.columns[static_cast<std::size_t>(k)]);
     }
-    const double *cpx = out.contact_point_logged ? col("vtx_x") : nullptr,
-                 *cpy = out.contact_point_logged ? col("vtx_y") : nullptr,
-                 *cpz = out.contact_point_logged ? col("vtx_z") : nullptr;
+    const auto& contact = models::trace_schema::kContactPoint.columns;
+    const double *cpx = out.contact_point_logged ? col(contact[0]) : nullptr,
+                 *cpy = out.contact_point_logged ? col(contact[1]) : nullptr,
+                 *cpz = out.contact_point_logged ? col(contact[2]) : nullptr;
     const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
     noise_sum_ += motion.orientation_noise_rad * static_cast<double>(hi - lo);
     noise_rows_ += hi - lo;
@@ -710,12 +712,15 @@ class FrontEnd {
   double select_s = 0.0;
 
  private:
-  static constexpr const char* kForceNames[9] = {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz", "fo_fx", "fo_fy", "fo_fz"};
+  // The hands' and the floor's force columns (the trace schema's), in that order.
+  static const std::string& force_name(int k) {
+    return k < 6 ? models::kHandForceColumns[static_cast<std::size_t>(k)] : models::kFloorForceColumns[static_cast<std::size_t>(k - 6)];
+  }
   // The hands' logged points and forces, resolved once per segment.
   struct Hands {
     explicit Hands(const models::Trace& seg) {
-      const char* names[12] = {"rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz"};
-      for (int k = 0; k < 12; ++k) c[k] = seg.column(names[k]).data();
+      for (std::size_t k = 0; k < 6; ++k) c[k] = seg.column(models::kHandPointColumns[k]).data();
+      for (std::size_t k = 0; k < 6; ++k) c[6 + k] = seg.column(models::kHandForceColumns[k]).data();
     }
     Eigen::Vector3d point(int h, std::size_t i) const { return {c[3 * h][i], c[3 * h + 1][i], c[3 * h + 2][i]}; }
     Eigen::Vector3d force(int h, std::size_t i) const { return {c[6 + 3 * h][i], c[7 + 3 * h][i], c[8 + 3 * h][i]}; }

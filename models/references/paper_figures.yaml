@@ -5,12 +5,14 @@
 # tolerance and why. Our robot is an HRP-2-class model, not HRP-2, and our floor and
 # hands are compliant with friction, where the paper's simulator (OpenHRP) had its own
 # contact model; a tolerance is the distance at which a difference says the physics or
-# the controller differs, not the noise of one run.
+# the controller differs, not the noise of one run. A figure's `id` is how the reports
+# quote it (models::paper_figure): this file is the one home of the paper's figures.
 version: 1
 kind: figures
 name: paper-figures
 figures:
-  - name: "object displacement x, simulated (Fig. 8)"
+  - id: displacement_x_simulated
+    name: "object displacement x, simulated (Fig. 8)"
     signal: obj_com_dx
     statistic: final
     expected: 0.073
@@ -23,7 +25,8 @@ figures:
       the rigid figure, by amounts each contact model sets for itself. A simulation
       within 20 mm of 0.073 m reproduces the paper's; beyond it the grip or the floor
       contact differs from a firm pivot.
-  - name: "object displacement x, against HRP-2 (text)"
+  - id: displacement_x_hardware
+    name: "object displacement x, against HRP-2 (text)"
     signal: obj_com_dx
     statistic: final
     expected: 0.06
@@ -72,7 +75,8 @@ figures:
     unit: N
     source: "Fig. 9: the forces decrease during the manipulation but the object is held"
     why: "the 3 kg box needs mu f_n >= its half weight per hand at most, 14.7 N at mu 1; 5 N is a grip that is about to let go"
-  - name: "waist shift along x (Fig. 10)"
+  - id: waist_shift_x
+    name: "waist shift along x (Fig. 10)"
     signal: waist_dx
     statistic: extreme_change
     window_s: [sequence_start, sequence_end]

@@ -1,5 +1,7 @@
 #include "pivotal/models/reference.h"
 
+#include "pivotal/models/check_macros.h"
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -82,7 +84,13 @@ class ReferenceReader : public detail::YamlReader {
       if (!top.count("figures")) fail(root, "figures", "missing (expected a list of figures)");
       const YAML::Node& list = top["figures"];
       if (!list.IsSequence() || list.size() == 0) fail(list, "figures", "expected a non-empty list, found " + describe(list));
-      for (std::size_t i = 0; i < list.size(); ++i) r.figures.push_back(figure(list[i], "figures[" + std::to_string(i) + "]"));
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string key = "figures[" + std::to_string(i) + "]";
+        r.figures.push_back(figure(list[i], key));
+        const std::string& id = r.figures.back().id;
+        for (std::size_t j = 0; !id.empty() && j + 1 < r.figures.size(); ++j)
+          if (r.figures[j].id == id) fail(list[i], key + ".id", "'" + id + "' is the id of figures[" + std::to_string(j) + "] already");
+      }
     }
     return r;
   }
@@ -131,10 +139,15 @@ class ReferenceReader : public detail::YamlReader {
   }
 
   ReferenceFigure figure(const YAML::Node& n, const std::string& key) {
-    auto k = keys(n, key, {"name", "signal", "statistic", "window_s", "phase", "band", "expected", "tolerance", "at_most",
+    auto k = keys(n, key, {"id", "name", "signal", "statistic", "window_s", "phase", "band", "expected", "tolerance", "at_most",
                            "at_least", "unit", "why", "source"});
     ReferenceFigure f;
     f.line = line_of(n);
+    if (k.count("id")) {
+      f.id = text(k["id"], key + ".id");
+      if (f.id.empty() || f.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        fail(k["id"], key + ".id", "expected lower-case letters, digits and '_', found '" + f.id + "'");
+    }
     for (const char* req : {"name", "statistic", "why"})
       if (!k.count(req)) fail(n, key + "." + req, "missing");
     f.name = text(k["name"], key + ".name");
@@ -211,6 +224,18 @@ std::string_view paper_figures_yaml() {
 Reference parse_reference(std::string_view yaml_text, const std::string& source, const std::string& base_dir) {
   const YAML::Node root = detail::load_yaml(yaml_text, source);
   return ReferenceReader(source, base_dir).read(root);
+}
+
+const Reference& paper_figures() {
+  static const Reference r = parse_reference(paper_figures_yaml(), "paper-figures", ".");
+  return r;
+}
+
+double paper_figure(std::string_view id) {
+  for (const ReferenceFigure& f : paper_figures().figures)
+    if (f.id == id && f.expected) return *f.expected;
+  PIVOTAL_DEMAND_MSG(false, "paper_figure: no figure of that id with an expected value in paper_figures.yaml");
+  return 0.0;
 }
 
 Reference load_reference(const std::string& arg) {

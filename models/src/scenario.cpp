@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/io.h"
 #include "pivotal/models/robot_model.h"
@@ -200,8 +201,8 @@ class Reader : public detail::YamlReader {
     if (k.count("model")) {
       const std::string m = text(k["model"], "robot.model");
       if (m == "hrp2-like") {
+        r = RobotDescription{};
         r.model = m;
-        r.urdf_path.clear();
         robot_figures(builtin_robot(), r);
       } else {
         std::filesystem::path p(m);
@@ -211,13 +212,11 @@ class Reader : public detail::YamlReader {
           fail(k["model"], "robot.model",
                "expected the built-in model 'hrp2-like' or the path of an existing .urdf file, found '" + m + "'");
         r.model = m;
-        r.urdf_path = p.lexically_normal().string();
-        const RobotModel model = load_robot_urdf(r.urdf_path);
-        robot_figures(model, r);
-        // Its profile, checked now (exit 2 before anything runs); a missing one is the
-        // default with a warning, given where the profile is used (the simulation).
-        std::string warning;
-        resolve_robot_profile(r.urdf_path, model, warning);
+        // The URDF and its profile, read and checked now (exit 2 before anything runs) and
+        // kept for every stage; a missing profile is the default with a warning, given where
+        // the profile is used (the simulation).
+        r.use_urdf(p.lexically_normal().string());
+        robot_figures(r.robot_model(), r);
       }
     }
     if (k.count("mass_kg")) r.mass_kg = positive(k["mass_kg"], "robot.mass_kg", "mass in kilograms");
@@ -494,6 +493,39 @@ double sequence_duration_s(const Scenario& sc) {
   return s * sc.pivot.cycles;
 }
 
+const RobotModel& RobotDescription::robot_model() const {
+  PIVOTAL_DEMAND_MSG(robot_ || urdf_path.empty(), "a URDF robot is read by use_urdf (or the scenario loader)");
+  return robot_ ? *robot_ : builtin_robot();
+}
+
+const RobotProfile& RobotDescription::robot_profile() const {
+  PIVOTAL_DEMAND_MSG(profile_ || urdf_path.empty(), "a URDF robot is read by use_urdf (or the scenario loader)");
+  return profile_ ? *profile_ : builtin_robot_profile();
+}
+
+void RobotDescription::use_urdf(const std::string& path) {
+  auto robot = std::make_shared<const RobotModel>(load_robot_urdf(path));
+  std::string warning;
+  auto profile = std::make_shared<const RobotProfile>(resolve_robot_profile(path, *robot, warning));
+  urdf_path = path;
+  robot_ = std::move(robot);
+  profile_ = std::move(profile);
+  profile_warning_ = std::move(warning);
+}
+
+void check_run_budget(const Scenario& sc, double timeline_s, double max_ticks, bool names_cycles) {
+  const double ticks = std::ceil(timeline_s / sc.control.period_s);
+  const double budget = max_ticks > 0 ? max_ticks : simulation_tick_budget();
+  if (!(ticks > budget)) return;
+  const auto it = names_cycles ? sc.key_lines.find("pivot.cycles") : sc.key_lines.end();
+  std::ostringstream m;
+  m << (names_cycles ? "'pivot.cycles': the task's timeline" : "the run") << " lasts " << timeline_s << " s, " << ticks
+    << " control ticks, about " << simulation_bytes(ticks) / 1e9 << " GB (expected at most " << budget
+    << (max_ticks > 0 ? " ticks, the run's budget" : " ticks, half this machine's memory")
+    << ": fewer cycles, shorter steps or a longer control.period_s)";
+  throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0, m.str());
+}
+
 void check_simulation_inputs(const Scenario& sc) {
   const auto refuse = [&](const char* key, const std::string& found) {
     const auto it = sc.key_lines.find(key);
@@ -502,31 +534,22 @@ void check_simulation_inputs(const Scenario& sc) {
                          " (expected no override when simulating; it is for analysing a log of another robot)");
   };
   // The simulated robot steps by D: a step longer than its legs allow is not a run.
-  constexpr double kMaxStep_m = 0.3;
-  if (sc.pivot.stepping && sc.pivot.step_threshold_m > kMaxStep_m) {
+  if (sc.pivot.stepping && sc.pivot.step_threshold_m > kMaxStepLength_m) {
     const auto it = sc.key_lines.find("pivot.step_threshold_m");
     throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
                      "'pivot.step_threshold_m': the simulated robot steps by D, found " + value_text(sc.pivot.step_threshold_m) +
-                         " m (expected at most 0.3 m, or pivot.stepping: false)");
+                         " m (expected at most " + value_text(kMaxStepLength_m) + " m, or pivot.stepping: false)");
   }
   // The memory the run will need, against the machine's (a sequence raised by --max-sim-s
-  // may need more than there is: 1000 cycles of 3600 s steps ended in bad_alloc after 3 GB),
-  // by memory.h's figures. Stepping's pauses made 75 s of a 30 s sequence: an estimate
-  // here; the simulator checks the task's own timeline once it is built (sim::simulate).
+  // may need more than there is: 1000 cycles of 3600 s steps ended in bad_alloc after 3 GB).
+  // Stepping's pauses made 75 s of a 30 s sequence: an estimate here; the simulator checks
+  // the task's own timeline once it is built (sim::simulate).
   {
     constexpr double kStandUp_s = 5.0, kSteppingStretch = 2.5;
     const double sequence_s = sequence_duration_s(sc) * (sc.pivot.stepping ? kSteppingStretch : 1.0);
-    const double ticks = (kStandUp_s + sc.simulation.settle_s + sequence_s) / sc.control.period_s;
-    if (ticks > simulation_tick_budget()) {
-      const auto it = sc.key_lines.find("pivot.cycles");
-      throw InputError(sc.source, it == sc.key_lines.end() ? 0 : it->second, 0,
-                       "'pivot.cycles': the run would need about " + value_text(simulation_bytes(ticks) / 1e9) +
-                           " GB for " + value_text(ticks) + " control ticks (expected at most half this machine's " +
-                           value_text(physical_memory_bytes() / 1e9) +
-                           " GB: fewer cycles, shorter steps or a longer control.period_s)");
-    }
+    check_run_budget(sc, kStandUp_s + sc.simulation.settle_s + sequence_s);
   }
-  const RobotModel model = sc.robot.urdf_path.empty() ? builtin_robot() : load_robot_urdf(sc.robot.urdf_path);
+  const RobotModel& model = sc.robot.robot_model();
   if (sc.key_lines.count("robot.mass_kg") && sc.robot.mass_kg != model.mass_kg)
     refuse("robot.mass_kg", value_text(sc.robot.mass_kg) + " kg");
   if (sc.key_lines.count("robot.sole_m") && sc.robot.sole_m != model.sole_size_m)
@@ -538,8 +561,7 @@ void check_simulation_inputs(const Scenario& sc) {
   // box where the scenario puts it. The arms are left out: the simulation places them in
   // the ready posture, the palms 3 cm outside the faces, before it starts (a wide box's
   // near face may cross where the nominal posture holds the forearms).
-  std::string warning;
-  const RobotProfile profile = resolve_robot_profile(sc.robot.urdf_path, model, warning);
+  const RobotProfile& profile = sc.robot.robot_profile();
   OrientedBox box;
   const Eigen::Matrix3d R_WO = Eigen::AngleAxisd(sc.object.pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   box.R_WB = R_WO;

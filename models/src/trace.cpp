@@ -16,6 +16,7 @@
 
 #include "pivotal/models/error.h"
 #include "pivotal/models/io.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::models {
 
@@ -361,9 +362,17 @@ void check_positions(const Trace& trace, const std::vector<std::string>& columns
 }
 
 const std::vector<std::string>& position_columns() {
-  static const std::vector<std::string> names = {"obj_x", "obj_y", "obj_z", "rh_x",  "rh_y",  "rh_z",  "lh_x",
-                                                 "lh_y",  "lh_z",  "com_x", "com_y", "com_z", "lf_x",  "lf_y",
-                                                 "rf_x",  "rf_y",  "zmp_x", "zmp_y", "vtx_x", "vtx_y", "vtx_z"};
+  // The schema's position columns (trace_schema.h), in this order.
+  static const std::vector<std::string> names = [] {
+    namespace ts = trace_schema;
+    const auto& pose = ts::kObjectPose.columns;
+    const auto& feet = ts::kFeet.columns;  // lf_x lf_y lf_yaw lf_contact rf_x rf_y rf_yaw rf_contact
+    std::vector<std::string> n(pose.begin(), pose.begin() + 3);
+    for (const auto* g : {&ts::kHandPoints, &ts::kRobotCom}) n.insert(n.end(), g->columns.begin(), g->columns.end());
+    n.insert(n.end(), {feet[0], feet[1], feet[4], feet[5]});
+    for (const auto* g : {&ts::kCop, &ts::kContactPoint}) n.insert(n.end(), g->columns.begin(), g->columns.end());
+    return n;
+  }();
   return names;
 }
 

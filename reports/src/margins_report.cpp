@@ -1,6 +1,7 @@
 #include "pivotal/reports/margins_report.h"
 
 #include "replay.h"
+#include "pivotal/models/trace_schema.h"
 
 #include <algorithm>
 #include <charconv>
@@ -161,7 +162,7 @@ std::string margins_csv(const analysis::MarginsSummary& m) {
 MarginsThinning::MarginsThinning(std::vector<std::string> names, std::size_t max_samples)
     : names_(std::move(names)), max_(std::max<std::size_t>(max_samples, 1)) {
   for (std::size_t c = 0; c < names_.size(); ++c)
-    if (names_[c] == "phase") phase_ = static_cast<int>(c);
+    if (names_[c] == models::kPhaseColumn) phase_ = static_cast<int>(c);
 }
 
 void MarginsThinning::add(const analysis::MarginsSample& x, const double* raw) {

@@ -1,5 +1,7 @@
 #include "pivotal/reports/plan_report.h"
 
+#include "pivotal/models/reference.h"
+
 #include "pivotal/analysis/paper_figures.h"
 
 #include <cmath>
@@ -70,8 +72,8 @@ Page plan_page(const models::Scenario& sc, const models::Plan& plan, const nlohm
   d["step_threshold_m"] = sc.pivot.step_threshold_m;
   for (auto& st : d["steps"]) st["pivot_xy"] = {st["pivot_m"][0], st["pivot_m"][1]};
   d["paper"] = {
-      {"simulated_displacement_x_m", analysis::kPaperSimulatedDisplacementX_m},
-      {"hardware_displacement_x_m", analysis::kPaperHardwareDisplacementX_m},
+      {"simulated_displacement_x_m", models::paper_figure("displacement_x_simulated")},
+      {"hardware_displacement_x_m", models::paper_figure("displacement_x_hardware")},
       {"note",
        "The plan is kinematic: each incline is undone about the turned axis a', so every incline-rotate-incline "
        "back triple nets to a pure rotation about the vertical through its vertex, and the planned displacement "

@@ -6,6 +6,7 @@
 #include "pivotal/models/phase.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/reports/report.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::reports {
 
@@ -98,16 +99,16 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
   j["robot"] = nullptr;
   j["base"] = group("waist_", {"x", "y", "z", "qw", "qx", "qy", "qz"});
   try {
-    const models::RobotModel robot = sc.robot.urdf_path.empty() ? models::builtin_robot() : models::load_robot_urdf(sc.robot.urdf_path);
+    const models::RobotModel& robot = sc.robot.robot_model();
     nlohmann::json q = nlohmann::json::object();
     bool all = true;
     for (const auto& l : robot.links)
       if (l.type == models::RobotLink::Joint::Revolute) {
-        if (!tr.has("q_" + l.joint)) {
+        if (!tr.has(models::kJointColumnPrefix + l.joint)) {
           all = false;
           break;
         }
-        q[l.joint] = series(tr.column("q_" + l.joint));
+        q[l.joint] = series(tr.column(models::kJointColumnPrefix + l.joint));
       }
     if (!all || j["base"].is_null())
       j["robot_why"] = "the trace has no base pose (waist_*, waist_q*) or joint angles (q_*): a log of the robot's joints would draw it";
@@ -121,9 +122,9 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
 
 nlohmann::json phase_marks(const models::Trace& tr) {
   nlohmann::json marks = nlohmann::json::array();
-  if (!tr.has("phase") || tr.rows() == 0) return marks;
+  if (!tr.has(models::kPhaseColumn) || tr.rows() == 0) return marks;
   const auto& t = tr.column("t");
-  const auto& ph = tr.column("phase");
+  const auto& ph = tr.column(models::kPhaseColumn);
   std::size_t from = 0;
   for (std::size_t i = 1; i <= t.size(); ++i) {
     if (i < t.size() && ph[i] == ph[from]) continue;

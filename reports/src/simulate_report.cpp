@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "pivotal/models/reference.h"
 #include "pivotal/reports/margins_report.h"
 #include "replay.h"
+#include "pivotal/models/trace_schema.h"
 
 namespace pivotal::reports {
 
@@ -23,8 +25,8 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
   nlohmann::json j;
   const auto& d = p.displacement;
   j["displacement_x_m"] = {
-      {"paper_simulated", analysis::kPaperSimulatedDisplacementX_m},
-      {"paper_hardware", analysis::kPaperHardwareDisplacementX_m},
+      {"paper_simulated", models::paper_figure("displacement_x_simulated")},
+      {"paper_hardware", models::paper_figure("displacement_x_hardware")},
       {"planned", json_number(d.planned_m.x())},
       {"simulated", json_number(d.simulated_m.x())},
       {"definition", "the object's CoM on the floor, x, end of the run minus its start (the paper: Fig. 8, 'displaced by "
@@ -67,7 +69,7 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
                  {"after", both(p.grip.after_N)},
                  {"definition", "each hand's normal force on its face [right, left]: settled = mean over the 0.5 s before the "
                                 "sequence; min/max/mean during the sequence; after = mean over the hold"}};
-  j["waist_shift_x_m"] = {{"paper", analysis::kPaperWaistShiftX_m},
+  j["waist_shift_x_m"] = {{"paper", models::paper_figure("waist_shift_x")},
                           {"simulated", json_number(p.waist_shift_x_m)},
                           {"balance_in_loop", balance_in_loop},
                           {"definition", "the waist's x, its largest excursion (signed) during the sequence from where it was at "
@@ -100,13 +102,13 @@ nlohmann::json paper_block(const analysis::PaperFigures& p, bool balance_in_loop
                      "(derived eqs. 4-5) and the dynamic one (the same balance with the robot CoM's acceleration and the rate "
                      "of its angular momentum about the CoM, each from a local quadratic over +-50 ms)"}};
   if (st.steps.empty())
-    j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
+    j["stepping"] = {{"paper_step_m", models::paper_scenario().pivot.step_threshold_m},
                      {"simulated", nullptr},
                      {"why", "the robot did not step (pivot.stepping false, or the object never moved D)"}};
   else {
     nlohmann::json lengths = nlohmann::json::array();
     for (const auto& s : st.steps) lengths.push_back(json_number(s.simulated_m.norm()));
-    j["stepping"] = {{"paper_step_m", analysis::kPaperStepLength_m},
+    j["stepping"] = {{"paper_step_m", models::paper_scenario().pivot.step_threshold_m},
                      {"simulated_steps_m", lengths},
                      {"hand_drift_on_face_m", both(st.hand_drift_on_face_m)},
                      {"definition", "each foot step's sole displacement on the floor (the paper: 'steps forward by 50 mm using "
@@ -273,7 +275,7 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const m
   }
   series("floor_normal_N", m.series.floor_normal_N);
   // The high-gain plant: the largest |implied joint torque| / effort limit at each sample.
-  if (t.has("torque_effort_ratio")) series("torque_effort_ratio", t.column("torque_effort_ratio"));
+  if (t.has(models::kTorqueEffortColumn)) series(models::kTorqueEffortColumn.c_str(), t.column(models::kTorqueEffortColumn));
   if (f.vertex_drift_m.size() == t.rows()) series("vertex_drift_m", f.vertex_drift_m);
   if (t.has("zmp_x")) series("cop_x", t.column("zmp_x")), series("cop_y", t.column("zmp_y"));
   // Figs. 8 and 10's analogues: the object's CoM displacement, simulated and planned; p_s

@@ -7,4 +7,4 @@ find_program(PIVOTAL_NODE NAMES node nodejs)
 add_test(NAME report_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:pivotal> ${CMAKE_BINARY_DIR}/browser-screenshots
           ${PIVOTAL_NODE} ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "browser;slow")

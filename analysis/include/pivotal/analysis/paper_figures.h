@@ -37,12 +37,9 @@
 
 namespace pivotal::analysis {
 
-// The paper's figures (Yoshida et al. 2006), the plan's report's too: "displaced by
-// 0.073 m in the x direction" (simulation, Fig. 8), "around 0.06 m" on HRP-2.
-inline constexpr double kPaperSimulatedDisplacementX_m = 0.073;
-inline constexpr double kPaperHardwareDisplacementX_m = 0.06;
-inline constexpr double kPaperWaistShiftX_m = 0.015;             // Fig. 10: "shift along x axis of 0.015 m"
-inline constexpr double kPaperStepLength_m = 0.05;               // "steps forward by 50 mm"
+// The paper's figures themselves (0.073 m, 0.06 m, the waist's -0.015 m) are in one place,
+// models/references/paper_figures.yaml (models::paper_figure); its D = 50 mm is the paper
+// scenario's pivot.step_threshold_m.
 // The settled grip: the mean over this long before the sequence starts.
 inline constexpr double kSettledWindow_s = 0.5;
 // The quasi-static window for p_s against the CoP: the last 0.9 s of the settle phase (the

@@ -50,6 +50,14 @@ struct ObjectStatics {
   std::array<double, 2> grip_friction_margin_N{};
 };
 
+/// Eq. (2), the object's force balance f_o + sum f_i + M g = 0: the force on the object of
+/// all but the floor (the hands' and gravity's, world), whose negative is the floor's
+/// reaction it implies; with a logged reaction, |f_o + that| is the balance's residual.
+/// The one form of eq. (2) that object_statics and the margins without a pose use.
+Eigen::Vector3d applied_force_W(double mass_kg, const std::array<HandForce, 2>& hands, double g = kStandardGravity_mps2);
+/// The residual of eq. (2) with a logged floor reaction: |f_floor_W + applied_force_W|.
+double force_balance_residual_N(const Eigen::Vector3d& f_floor_W, const Eigen::Vector3d& applied_W);
+
 /// `hands` are {right, left}; `f_floor_W` the logged floor reaction, if any. Throws
 /// InputError ("statics options") when the options are not valid.
 ObjectStatics object_statics(const models::Scenario& scenario, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,

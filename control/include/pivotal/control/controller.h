@@ -5,21 +5,34 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pivotal/control/sensors.h"
 
 namespace pivotal::control {
 
+/// One value a controller publishes to the trace (its references, its phase): the column's
+/// name beside its value, so that no list of names can drift from a list of values; its
+/// unit, frame and meaning document the column (docs/trace-columns.md). The strings are the
+/// controller's literals.
+struct Signal {
+  std::string_view name;
+  double value = 0.0;
+  std::string_view unit, frame, meaning;
+};
+
+/// The value of the output of that name; NaN when there is none.
+double output_value(const std::vector<Signal>& outputs, std::string_view name);
+
 class Controller {
  public:
   virtual ~Controller() = default;
   /// One tick: the sensors at s.t_s; the commands hold until the next tick.
   virtual JointCommands step(const Sensors& s) = 0;
-  /// Signals the controller publishes to the trace (its references, its phase): fixed
-  /// names, and their values after the last step (before the first: their initial values).
-  virtual std::vector<std::string> signal_names() const { return {}; }
-  virtual std::vector<double> signals() const { return {}; }
+  /// What the controller publishes to the trace: the same names in the same order at every
+  /// call, with their values after the last step (before the first: their initial values).
+  virtual std::vector<Signal> outputs() const { return {}; }
 };
 
 /// The plant gave up (an integrator failure, a lost connection): when and why.
@@ -42,9 +55,9 @@ class Plant {
   virtual void actuate(const JointCommands& commands) = 0;
   /// Runs the plant to time t_s; throws PlantFailure.
   virtual void advance_to(double t_s) = 0;
-  /// Ground truth for the trace at the current time, with the controller's signals
-  /// beside it. Never read by a controller.
-  virtual void record(const std::vector<double>& controller_signals) = 0;
+  /// Ground truth for the trace at the current time, with the controller's outputs beside
+  /// it. Never read by a controller.
+  virtual void record(const std::vector<Signal>& controller_outputs) = 0;
 };
 
 struct ClosedLoopOptions {

@@ -128,8 +128,7 @@ class PivotTask : public Controller {
   /// the kinematics; read it back from there.
   void prepare();
   JointCommands step(const Sensors& s) override;
-  std::vector<std::string> signal_names() const override;
-  std::vector<double> signals() const override;
+  std::vector<Signal> outputs() const override;
 
   double sequence_start_s() const { return t_plan0_; }
   double end_s() const;

@@ -53,6 +53,7 @@ enum class FigureStatistic {
 std::string_view to_string(FigureStatistic s);
 
 struct ReferenceFigure {
+  std::string id;  // optional: a name for code and tables to quote it by (paper_figure), [a-z0-9_]
   std::string name;
   std::string signal;  // a trace column or a derived signal (analysis::validate_signal_names)
   FigureStatistic statistic = FigureStatistic::Final;
@@ -92,5 +93,11 @@ Reference parse_reference(std::string_view yaml_text, const std::string& source,
 
 /// `paper-figures`, a .csv trace (default tolerances) or a YAML reference file.
 Reference load_reference(const std::string& arg);
+
+/// The built-in paper figures (models/references/paper_figures.yaml), parsed once: the one
+/// home of the paper's figures, which `run` validates against and the reports quote.
+const Reference& paper_figures();
+/// The paper's figure of that id (its expected value); asserts that the file has it.
+double paper_figure(std::string_view id);
 
 }  // namespace pivotal::models

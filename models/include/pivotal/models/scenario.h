@@ -4,9 +4,12 @@
 #pragma once
 
 #include "pivotal/models/contact_model.h"
+#include "pivotal/models/robot_model.h"
+#include "pivotal/models/robot_profile.h"
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +31,24 @@ struct RobotDescription {
   double height_m = 0.0;
   Eigen::Vector2d sole_m = Eigen::Vector2d::Zero();  // sole rectangle: length (x), width (y)
   double stance_width_m = 0.0;  // lateral distance between the sole centres when standing
+
+  /// The robot itself, read once when the scenario is loaded: the built-in model and its
+  /// profile for an empty urdf_path, else the URDF's and the profile beside it (or the
+  /// default). Every stage reads these (the simulation, the load-time checks, the report's
+  /// replay); none parses the URDF again.
+  const RobotModel& robot_model() const;
+  const RobotProfile& robot_profile() const;
+  /// What to tell the user about the profile (a URDF without one: the default is used).
+  const std::string& profile_warning() const { return profile_warning_; }
+  /// Makes urdf_path this URDF, read now with its profile (the figures above stay as they
+  /// are: the loader sets them from the model). Throws InputError as load_robot_urdf.
+  void use_urdf(const std::string& urdf_path);
+
+ private:
+  // Immutable once read, shared by the copies of a scenario (the sweep's variations).
+  std::shared_ptr<const RobotModel> robot_;
+  std::shared_ptr<const RobotProfile> profile_;
+  std::string profile_warning_;
 };
 
 struct ObjectPlacement {
@@ -72,6 +93,11 @@ struct PivotStep {
   double duration_s = 0.0;
   int line = 0;  // where the step stands in its file, for messages
 };
+
+// The longest step the simulated robot takes (pivot.step_threshold_m with pivot.stepping):
+// HRP-2's legs reach about 0.3 m per step; the scenario refuses a longer D at load and the
+// stepping controller refuses a longer step length (control/pivot_task.cpp): one figure.
+inline constexpr double kMaxStepLength_m = 0.3;
 
 struct PivotSequence {
   std::vector<PivotStep> steps;
@@ -157,6 +183,14 @@ void check_simulation_inputs(const Scenario& scenario);
 /// The pivot sequence's planned length: the cycles times the steps' durations (s), before
 /// the stepping pauses the controller adds.
 double sequence_duration_s(const Scenario& scenario);
+
+/// The one check of a run's memory budget (models/memory.h: 4 kB per control tick above a
+/// 64 MB base, at most `max_ticks` ticks; 0: half this machine's memory): a timeline of
+/// `timeline_s` at the scenario's control period, ceil(timeline_s / period_s) ticks. Over
+/// it, an InputError naming 'pivot.cycles' and its line when `names_cycles` (the pivot
+/// task's length is the scenario's) and the figures. Called with the estimated timeline at
+/// load (check_simulation_inputs) and with the task's own by the simulator.
+void check_run_budget(const Scenario& scenario, double timeline_s, double max_ticks = 0.0, bool names_cycles = true);
 
 /// The built-in paper scenario (models/scenarios/paper.yaml, compiled in).
 const Scenario& paper_scenario();

@@ -1,0 +1,11 @@
+# ctest include file (tests/CMakeLists.txt adds it after the suites' discovery files): the
+# discovered tests that take more than 5 s on the project's 2-core machine get the label
+# `slow` beside their suite's `sim` (measured 2026-12-21, Release, ctest -j2).
+# report_browser is labelled where it is added.
+set_tests_properties(
+  PivotTask.BalancingPointIsTheSimulatedCentreOfPressure       # 9.9 s: two paper runs (Simbody, CVODE)
+  PivotTask.SimbodyAndCvodeAgree                               # 9.9 s: the same fixture
+  PivotTask.ARenamedHumanoidWithItsOwnProfileRunsTheSameTask  # 9.0 s: a paper run on a renamed URDF
+  OutputSet.SimulateKilledInItsCommitOrInterruptedKeepsOneSet # 9.5 s: a dozen simulate runs killed
+  CliSimulate.TwoCyclesWalkTheBoxWithTheHandsOnIt             # 5.0 s: two cycles with stepping
+  PROPERTIES LABELS "sim;slow")
