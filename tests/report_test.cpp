@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <regex>
 
+#include "pivotal/analysis/margins.h"
+#include "pivotal/analysis/support.h"
+#include "pivotal/models/scenario.h"
+#include "pivotal/reports/margins_report.h"
 #include "pivotal/reports/report.h"
 #include "pivotal/reports/run_report.h"
 
@@ -135,6 +139,56 @@ TEST(RunVerdict, AStageThatDidNotRunOrFailedFailsTheRun) {
   EXPECT_TRUE(j["identify"]["ran"].get<bool>());
   EXPECT_FALSE(j["identify"]["passed"].get<bool>());
   EXPECT_TRUE(j["identify"]["numerical_failure"].get<bool>());
+}
+
+// The replay draws the soles and the support polygon as the analysis computes them: one
+// entry from the first frame, a new one where a sole lifts, one where it lands again 0.1 m
+// ahead; each entry the analysis' hull of the soles in contact (support.h), which the page
+// draws without a geometry of its own.
+TEST(Replay, TheSolesAndTheSupportPolygonAreTheAnalysisOnesWhereTheyChange) {
+  const auto& sc = models::paper_scenario();
+  models::Trace log;
+  log.source = "step.csv";
+  for (const char* c : {"t", "rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy",
+                        "lh_fz", "com_x", "com_y", "com_z", "lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y",
+                        "rf_yaw", "rf_contact"})
+    log.add_column(c);
+  const double w = sc.robot.stance_width_m / 2;
+  constexpr int kRows = 100, kLift = 40, kLand = 60;  // 100 Hz: the left sole lifts at 0.4 s, lands at 0.6 s
+  for (int k = 0; k < kRows; ++k) {
+    const double lf_x = k >= kLand ? 0.1 : 0.0, lf_c = k >= kLift && k < kLand ? 0.0 : 1.0;
+    log.append_row(std::array<double, 24>{0.01 * k, 0.4, -0.2, 0.6, 0.4, 0.2, 0.6, 0, 0, 0, 0, 0, 0, 0.0, -w, 0.8, lf_x, w,
+                                          0.0, lf_c, 0.0, -w, 0.0, 1.0});
+  }
+  const analysis::MarginsSummary m = analysis::compute_margins(log, sc);
+  const nlohmann::json summary = margins_summary(sc, m, {{"trace", log.source}}, 0.0);
+  const Page page = margins_page(sc, m, summary, &log);
+  const nlohmann::json& R = page.data["replay"];
+  const nlohmann::json& S = R["support"];
+  ASSERT_TRUE(S.is_object()) << R.dump().substr(0, 500);
+  ASSERT_EQ(S["frame"].size(), 3u) << S["frame"].dump();
+  const auto& t = R["t"];
+  const std::size_t lift = S["frame"][1].get<std::size_t>(), land = S["frame"][2].get<std::size_t>();
+  EXPECT_EQ(S["frame"][0].get<std::size_t>(), 0u);
+  EXPECT_GE(t[lift].get<double>(), 0.01 * kLift - 1e-9);
+  EXPECT_GT(t[lift].get<double>(), t[lift - 1].get<double>());
+  EXPECT_LT(t[lift - 1].get<double>(), 0.01 * kLift);
+  EXPECT_GE(t[land].get<double>(), 0.01 * kLand - 1e-9);
+  EXPECT_LT(t[land - 1].get<double>(), 0.01 * kLand);
+  // Each entry: the analysis' soles and hull at that frame's row.
+  const auto polygon = [&](double lf_x, bool left_down) {
+    const std::array<analysis::SolePlacement, 2> soles{analysis::SolePlacement{{lf_x, w}, 0.0, left_down},
+                                                       analysis::SolePlacement{{0.0, -w}, 0.0, true}};
+    nlohmann::json a = nlohmann::json::array();
+    for (const Eigen::Vector2d& q : analysis::support_polygon(soles, sc.robot.sole_m).vertices) a.push_back({q.x(), q.y()});
+    return a;
+  };
+  EXPECT_EQ(S["polygon"][0], polygon(0.0, true));
+  EXPECT_EQ(S["polygon"][1], polygon(0.0, false));
+  EXPECT_EQ(S["polygon"][1].size(), 4u);  // the right sole alone
+  EXPECT_EQ(S["polygon"][2], polygon(0.1, true));
+  EXPECT_EQ(S["polygon"][2].size(), 6u);  // the staggered soles' hull
+  EXPECT_EQ(S["soles"][2][0][1][0].get<double>(), 0.1 + sc.robot.sole_m.x() / 2);  // the left sole's front right corner
 }
 
 }  // namespace

@@ -260,6 +260,8 @@ void MarginsSeries::push(const MarginsSample& x) {
   margin_m.push_back(x.margin_m);
   nearest_edge.push_back(x.nearest_edge);
   support.push_back(x.support);
+  support_back_x_m.push_back(x.support_back_x_m);
+  support_front_x_m.push_back(x.support_front_x_m);
   widened_margin_m.push_back(x.widened_margin_m);
   cop.push_back(x.cop);
   for (int h = 0; h < 2; ++h) {
@@ -289,6 +291,8 @@ MarginsSample MarginsSeries::at(std::size_t i) const {
   x.margin_m = margin_m[i];
   x.nearest_edge = nearest_edge[i];
   x.support = support[i];
+  x.support_back_x_m = support_back_x_m[i];
+  x.support_front_x_m = support_front_x_m[i];
   x.widened_margin_m = widened_margin_m[i];
   x.cop = cop[i];
   for (int h = 0; h < 2; ++h) {
@@ -359,6 +363,7 @@ struct MarginsStream::Impl {
   std::array<double, 8> cached_feet{};
   bool have_cache = false;
   Polygon poly;
+  double poly_back_x = std::numeric_limits<double>::quiet_NaN(), poly_front_x = std::numeric_limits<double>::quiet_NaN();  // its extent along x
   std::vector<Eigen::Vector2d> wide_points;
   double ss_cop = 0.0, ss_dyn = 0.0;
   std::size_t n_cop = 0, n_dyn = 0;
@@ -476,9 +481,16 @@ struct MarginsStream::Impl {
       feet[0] = {{fk[0], fk[1]}, fk[2], fk[3] == 1.0};
       feet[1] = {{fk[4], fk[5]}, fk[6], fk[7] == 1.0};
       poly = support_polygon(feet, sc.robot.sole_m);
+      poly_back_x = poly_front_x = std::numeric_limits<double>::quiet_NaN();
+      for (const Eigen::Vector2d& q : poly.vertices) {
+        poly_back_x = std::isnan(poly_back_x) ? q.x() : std::min(poly_back_x, q.x());
+        poly_front_x = std::isnan(poly_front_x) ? q.x() : std::max(poly_front_x, q.x());
+      }
       cached_feet = fk;
       have_cache = true;
     }
+    x.support_back_x_m = poly_back_x;
+    x.support_front_x_m = poly_front_x;
     x.support = feet[0].in_contact ? (feet[1].in_contact ? Support::Double : Support::Left)
                                    : (feet[1].in_contact ? Support::Right : Support::None);
     const std::array<HandForce, 2> hands = {HandForce{vec(v, c.rh), vec(v, c.rhf)}, HandForce{vec(v, c.lh), vec(v, c.lhf)}};

@@ -253,6 +253,7 @@ Page margins_page(const models::Scenario& sc, const analysis::MarginsSummary& m,
     worst["ps"] = {m.worst->p_s.x(), m.worst->p_s.y()};
     worst["com"] = {m.worst->com_xy.x(), m.worst->com_xy.y()};
     worst["nearest_edge"] = m.worst->nearest_edge;
+    worst["margin_m"] = json_number(m.worst->margin_m);  // the analysis' signed distance: the page computes none
   }
   d["worst"] = worst;
   return page;

@@ -1,5 +1,6 @@
 #include "pivotal/reports/plan_report.h"
 
+#include "pivotal/analysis/support.h"
 #include "pivotal/models/reference.h"
 
 #include "pivotal/analysis/paper_figures.h"
@@ -110,12 +111,18 @@ Page plan_page(const models::Scenario& sc, const models::Plan& plan, const nlohm
   }
   for (const auto& f : fps)
     for (const auto& q : f["xy"]) grow(q[0].get<double>(), q[1].get<double>());
-  // The robot's soles at the start: midpoint of the soles at the origin, facing +x (SPEC.md).
+  // The robot's soles at the start: midpoint of the soles at the origin, facing +x (SPEC.md),
+  // their outlines the analysis' (support.h).
   nlohmann::json soles = nlohmann::json::array();
-  const double L = sc.robot.sole_m.x() / 2, W = sc.robot.sole_m.y() / 2, yc = sc.robot.stance_width_m / 2;
   for (double side : {-1.0, 1.0}) {
-    nlohmann::json xy = {{-L, side * yc - W}, {L, side * yc - W}, {L, side * yc + W}, {-L, side * yc + W}};
-    for (const auto& q : xy) grow(q[0].get<double>(), q[1].get<double>());
+    analysis::SolePlacement start;
+    start.p_W = {0.0, side * sc.robot.stance_width_m / 2};
+    start.in_contact = true;
+    nlohmann::json xy = nlohmann::json::array();
+    for (const Eigen::Vector2d& q : analysis::sole_corners(start, sc.robot.sole_m)) {
+      xy.push_back({q.x(), q.y()});
+      grow(q.x(), q.y());
+    }
     soles.push_back({{"xy", xy}});
   }
   d["footprints"] = fps;

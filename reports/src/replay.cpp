@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "pivotal/analysis/support.h"
 #include "pivotal/models/phase.h"
 #include "pivotal/models/robot_model.h"
 #include "pivotal/reports/report.h"
@@ -52,6 +53,46 @@ nlohmann::json robot_json(const models::RobotModel& r) {
   return {{"links", links}};
 }
 
+// The soles' outlines and their support polygon (analysis/support.h: the convex hull of the
+// soles in contact) at the replay's frames, for the page to draw as they are: an entry at
+// each frame where a sole moved more than kSupportMove_m, turned more than kSupportTurn_rad
+// or touched down or lifted since the last entry (the page draws the last entry at or
+// before its frame). A standing log has one entry, a stepping run one per few frames of
+// each swing. Null without the feet columns.
+constexpr double kSupportMove_m = 5e-4;  // a tenth of a line width at the replay's scale
+constexpr double kSupportTurn_rad = 0.1 * M_PI / 180.0;
+nlohmann::json support_json(const models::Trace& tr, const models::Scenario& sc, const std::vector<std::size_t>& rows) {
+  if (!models::has_column_group(tr, models::kFootColumns, "feet")) return nullptr;
+  const auto& f = models::kFootColumns;  // lf_x lf_y lf_yaw lf_contact rf_x rf_y rf_yaw rf_contact
+  const auto sole = [&](std::size_t i, std::size_t from) {
+    analysis::SolePlacement s;
+    s.p_W = {tr.column(f[from])[i], tr.column(f[from + 1])[i]};
+    s.yaw_rad = tr.column(f[from + 2])[i];
+    s.in_contact = tr.column(f[from + 3])[i] != 0.0;
+    return s;
+  };
+  const auto xy = [](const auto& points) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const Eigen::Vector2d& p : points) a.push_back({json_number(p.x()), json_number(p.y())});
+    return a;
+  };
+  nlohmann::json frames = nlohmann::json::array(), soles = nlohmann::json::array(), hulls = nlohmann::json::array();
+  std::array<analysis::SolePlacement, 2> last{};
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::array<analysis::SolePlacement, 2> now{sole(rows[k], 0), sole(rows[k], 4)};
+    bool changed = k == 0;
+    for (std::size_t s = 0; s < 2 && !changed; ++s)
+      changed = (now[s].p_W - last[s].p_W).norm() > kSupportMove_m || std::abs(now[s].yaw_rad - last[s].yaw_rad) > kSupportTurn_rad ||
+                now[s].in_contact != last[s].in_contact;
+    if (!changed) continue;
+    last = now;
+    frames.push_back(k);
+    soles.push_back({xy(analysis::sole_corners(now[0], sc.robot.sole_m)), xy(analysis::sole_corners(now[1], sc.robot.sole_m))});
+    hulls.push_back(xy(analysis::support_polygon(now, sc.robot.sole_m).vertices));
+  }
+  return {{"frame", frames}, {"soles", soles}, {"polygon", hulls}};
+}
+
 }  // namespace
 
 nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, const analysis::MarginsSummary* m) {
@@ -86,6 +127,7 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
   j["lh"] = group("lh_", {"x", "y", "z", "fx", "fy", "fz"});
   j["vtx"] = group("vtx_", {"x", "y", "z"});
   j["feet"] = group("", {"lf_x", "lf_y", "lf_yaw", "lf_contact", "rf_x", "rf_y", "rf_yaw", "rf_contact"});
+  j["support"] = support_json(tr, sc, rows);
   j["com"] = group("com_", {"x", "y", "z"});
   j["cop"] = nullptr;
   if (tr.has("zmp_x") && tr.has("zmp_y")) j["cop"] = {{"x", series(tr.column("zmp_x"))}, {"y", series(tr.column("zmp_y"))}};

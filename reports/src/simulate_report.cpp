@@ -296,19 +296,13 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const m
     series("plan_yaw_deg", f.paper.planned_yaw_deg);
   }
   if (m.series.p_s.size() == t.rows()) {
-    std::vector<double> psx, front, back;
-    const auto& lfx = t.column("lf_x");
-    const auto& rfx = t.column("rf_x");
-    for (std::size_t i = 0; i < t.rows(); ++i) {
-      psx.push_back(m.series.p_s[i].x());
-      const double c = 0.5 * (lfx[i] + rfx[i]);
-      front.push_back(c + 0.5 * sc.robot.sole_m.x());
-      back.push_back(c - 0.5 * sc.robot.sole_m.x());
-    }
+    std::vector<double> psx;
+    for (std::size_t i = 0; i < t.rows(); ++i) psx.push_back(m.series.p_s[i].x());
     series("ps_x", psx);
     series("com_x", t.column("com_x"));
-    series("sole_front_x", front);
-    series("sole_back_x", back);
+    // The support polygon's front and back, as the margins computed it.
+    series("sole_front_x", m.series.support_front_x_m);
+    series("sole_back_x", m.series.support_back_x_m);
   }
   page.data["sim_series"] = ts;
   return page;

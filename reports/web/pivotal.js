@@ -515,37 +515,6 @@
     });
   }
 
-  // Signed distance from p to the convex polygon's boundary (+ inside).
-  function polygonMargin(poly, p) {
-    let inside = true, d = Infinity, area = 0;
-    for (let i = 0; i < poly.length; i++) {
-      const a = poly[i], b = poly[(i + 1) % poly.length];
-      area += a[0] * b[1] - b[0] * a[1];
-    }
-    for (let i = 0; i < poly.length; i++) {
-      const a = poly[i], b = poly[(i + 1) % poly.length];
-      const ex = b[0] - a[0], ey = b[1] - a[1], L2 = ex * ex + ey * ey || 1e-12;
-      const s = Math.max(0, Math.min(1, ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / L2));
-      d = Math.min(d, Math.hypot(p[0] - a[0] - s * ex, p[1] - a[1] - s * ey));
-      if (Math.sign(ex * (p[1] - a[1]) - ey * (p[0] - a[0])) === -Math.sign(area)) inside = false;
-    }
-    return inside ? d : -d;
-  }
-  // Convex hull (Andrew's monotone chain) of 2D points.
-  function hull(pts) {
-    const p = pts.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
-    if (p.length < 3) return p;
-    const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    const lo = [], hi = [];
-    for (const q of p) { while (lo.length >= 2 && cross(lo[lo.length - 2], lo[lo.length - 1], q) <= 0) lo.pop(); lo.push(q); }
-    for (const q of p.slice().reverse()) { while (hi.length >= 2 && cross(hi[hi.length - 2], hi[hi.length - 1], q) <= 0) hi.pop(); hi.push(q); }
-    return lo.slice(0, -1).concat(hi.slice(0, -1));
-  }
-  function soleCorners(x, y, yaw, L, W) {
-    const c = Math.cos(yaw), s = Math.sin(yaw);
-    return [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(([a, b]) => [x + c * a * L / 2 - s * b * W / 2, y + s * a * L / 2 + c * b * W / 2]);
-  }
-
   // ---------------------------------------------------------------- 3D replay
   // Controls (slider over replay.t, play/pause in real time, speed) always; the three.js
   // scene when WebGL and three.js are there. The slider drives the page's time.
@@ -698,9 +667,11 @@
     });
     const vtx = R.vtx ? new THREE.Mesh(new THREE.SphereGeometry(0.012, 12, 8), new THREE.MeshBasicMaterial({ color: 0x8e44ad })) : null;
     if (vtx) scene.add(vtx);
-    const F = R.feet || {}, sole = Array.isArray(R.sole_m) ? R.sole_m : null;
-    const soles = sole && Array.isArray(F.lf_x) ? [["lf", loop(0x5b6475, 4)], ["rf", loop(0x5b6475, 4)]] : [];
-    soles.forEach(([, l]) => scene.add(l));
+    // The soles and their support polygon as the analysis computed them (replay.support:
+    // an entry from each of its frames on); the page computes no geometry of its own.
+    const S = R.support && Array.isArray(R.support.frame) ? R.support : null;
+    const soles = S ? [loop(0x5b6475, 4), loop(0x5b6475, 4)] : [];
+    soles.forEach(l => scene.add(l));
     const support = loop(0x2f5fb3, 8);
     scene.add(support);
     const dots = [["ps", 0xc62828], ["cop", 0x1a7f37], ["com", 0xd9822b]].filter(([k]) => R[k]).map(([k, col]) => {
@@ -764,14 +735,15 @@
         a.setLength(L, Math.min(0.04, 0.3 * L), Math.min(0.025, 0.2 * L));
       }
       if (vtx) { vtx.visible = at(R.vtx, k); if (vtx.visible) vtx.position.copy(v3(R.vtx, k)); }
-      const inContact = [];
-      for (const [f, l] of soles) {
-        if (!isNum(F[f + "_x"][k])) { l.visible = false; continue; }
-        const pts = soleCorners(F[f + "_x"][k], F[f + "_y"][k], F[f + "_yaw"][k] || 0, sole[0], sole[1]);
-        setLoop(l, pts, 0.002);
-        if (F[f + "_contact"] && F[f + "_contact"][k]) inContact.push(...pts);
-      }
-      setLoop(support, hull(inContact), 0.003);
+      if (S) {
+        let e = 0;  // the last entry at or before frame k
+        for (let lo = 0, hi = S.frame.length - 1; lo <= hi;) {
+          const mid = (lo + hi) >> 1;
+          if (S.frame[mid] <= k) { e = mid; lo = mid + 1; } else hi = mid - 1;
+        }
+        soles.forEach((l, i) => setLoop(l, S.soles[e][i], 0.002));
+        setLoop(support, S.polygon[e], 0.003);
+      } else support.visible = false;
       for (const { d, s } of dots) { d.visible = at(s, k); if (d.visible) d.position.set(s.x[k], s.y[k], 0.004); }
       if (com3) { com3.visible = at(R.com, k); if (com3.visible) com3.position.copy(v3(R.com, k)); }
       render();
@@ -1036,8 +1008,8 @@
     if (Array.isArray(w.polygon) && w.polygon.length) section(ctx, `Support polygon at the worst instant, t = ${tstr(w.t_s)}`, s => {
       const all = [...w.polygon, ...(w.widened || []), w.ps, w.com].filter(Boolean);
       const xs = all.map(p => p[0]), ys = all.map(p => p[1]);
-      // p_s's distance to the boundary: the margin at that instant (computed if absent).
-      const d = isNum(S.min_margin_m) ? S.min_margin_m : w.ps ? polygonMargin(w.polygon, w.ps) : null;
+      // p_s's distance to the boundary: the analysis' margin at that instant.
+      const d = isNum(S.min_margin_m) ? S.min_margin_m : isNum(w.margin_m) ? w.margin_m : null;
       if (isNum(d)) s.append(el("p", { class: d >= 0 ? "big" : "big failtxt" },
         `p_s is ${lengthText(Math.abs(d))} ${d >= 0 ? "inside" : "outside"} the support polygon's boundary at t = ${tstr(w.t_s)}.`));
       const outlines = [{ xy: w.polygon, color: 0x2f5fb3 }];

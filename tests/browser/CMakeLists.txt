@@ -7,4 +7,6 @@ find_program(PIVOTAL_NODE NAMES node nodejs)
 add_test(NAME report_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:pivotal> ${CMAKE_BINARY_DIR}/browser-screenshots
           ${PIVOTAL_NODE} ${CMAKE_CURRENT_BINARY_DIR}/work)
-set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "browser;slow")
+# COST: ctest -j starts the costliest tests first; on a fresh build (no timings yet) this
+# one, a minute long, would otherwise start last and run alone at the end.
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "browser;slow" COST 60)

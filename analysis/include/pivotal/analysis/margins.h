@@ -100,6 +100,9 @@ struct MarginsSample {
   double margin_m = kNaN;
   int nearest_edge = -1;
   Support support = Support::None;
+  // The support polygon's extent along the world x (its back and front), NaN without one:
+  // what the paper's Fig. 10 draws p_s against.
+  double support_back_x_m = kNaN, support_front_x_m = kNaN;
   double widened_margin_m = kNaN;
   std::array<double, 2> grip_margin_N{kNaN, kNaN}, grip_normal_N{kNaN, kNaN}, grip_force_N{kNaN, kNaN};
   double floor_margin_N = kNaN, floor_normal_N = kNaN, floor_force_N = kNaN;
@@ -118,6 +121,7 @@ struct MarginsSeries {
   std::vector<double> margin_m;              // p_s to the support polygon's boundary, + inside
   std::vector<int> nearest_edge;
   std::vector<Support> support;
+  std::vector<double> support_back_x_m, support_front_x_m;  // the support polygon's extent along x
   std::vector<double> widened_margin_m;      // combined CoM to the hull of soles + object contact
   std::vector<Eigen::Vector2d> cop;          // measured centre of pressure (zmp_*), if logged
   std::array<std::vector<double>, 2> grip_margin_N, grip_normal_N, grip_force_N;  // right, left; |f| last
