@@ -9,6 +9,7 @@ pivotal_library(models SOURCES
   src/scenario.cpp
   src/trace.cpp
   src/trace_schema.cpp
+  src/trace_segments.cpp
   src/planner.cpp
   src/contact_model.cpp
   src/robot_model.cpp

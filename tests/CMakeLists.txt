@@ -44,6 +44,7 @@ endfunction()
 pivotal_test(scenario_test UNIT pivotal::models)
 pivotal_test(trace_test UNIT pivotal::models)
 pivotal_test(trace_schema_test UNIT pivotal::models)
+pivotal_test(trace_segments_test UNIT pivotal::models)
 pivotal_test(planner_test UNIT pivotal::analysis)  # the planner (models) and its checks (analysis)
 pivotal_test(contact_test UNIT pivotal::analysis)
 pivotal_test(motion_test UNIT pivotal::analysis)
@@ -151,8 +152,8 @@ endfunction()
 # Debian's Ceres is a static archive: a binary that links it needs its glog (and SuiteSparse).
 # Linked --no-as-needed (every library on the link line becomes NEEDED), but for reports:
 # its link line carries the estimation's archive and so Ceres for the identify page, whose
-# objects a margins or plan report never pulls in; linked as Debian's toolchain links by
-# default (--as-needed), its binary needs no Ceres, and its link line names no simulator.
+# objects a margins or plan report never pulls in; linked --as-needed (Debian's toolchain's
+# default), its binary needs no Ceres, and its link line names no simulator.
 set(_sim_libs "SimTK|pivotal_cvode|sundials|pivotal_sim")
 pivotal_component_consumer(models REQUIRED yaml-cpp urdfdom FORBIDDEN "gmp|mpfr|ceres|glog|${_sim_libs}")
 pivotal_component_consumer(mechanics REQUIRED yaml-cpp FORBIDDEN "gmp|mpfr|ceres|glog|${_sim_libs}")

@@ -3,13 +3,13 @@
 
 #include "pivotal/models/check_macros.h"
 #include "pivotal/models/trace_schema.h"
+#include "pivotal/models/trace_segments.h"
 #include "pivotal/models/error.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <deque>
 #include <optional>
 #include <sstream>
 
@@ -345,17 +345,20 @@ struct MarginsStream::Impl {
     std::array<int, 2> zmp{-1, -1};
     std::array<int, 7> pose{-1, -1, -1, -1, -1, -1, -1};
   } c{};
-  // The rows of the window of the next sample to compute: rows whose time is within
-  // reach of it, behind and ahead, and the rows not yet computed.
-  struct Row {
-    std::size_t index = 0;
-    std::vector<double> v;
-  };
-  std::deque<Row> window;
-  std::vector<std::vector<double>> spare;  // popped rows' storage, reused
-  std::size_t next = 0;                    // window position of the next sample to compute
+  // The one windowed scan of a streamed trace (models/trace_segments.h): each core of rows
+  // is computed once the rows within reach of its samples, behind and ahead, are in; `buf`
+  // is the scan's buffer while a core is computed.
+  std::optional<models::TraceSegments> segments;
+  const models::Trace* buf = nullptr;
+  std::vector<double> raw;  // a row's values, for the sink
   std::size_t rows_in = 0;
   double reach = 0.0;
+  // A row of the buffer.
+  struct Row {
+    const models::Trace* b;
+    std::size_t i;
+    double operator[](std::size_t k) const { return b->columns[k][i]; }
+  };
   int min_per_side = 2;  // point_acceleration's default
 
   // Summary state.
@@ -411,9 +414,17 @@ struct MarginsStream::Impl {
     cone_right.emplace(sc.grasp.friction, fr.min_grip_normal_N, fr);
     cone_left.emplace(sc.grasp.friction, fr.min_grip_normal_N, fr);
     cone_floor.emplace(sc.floor.friction, fr.min_floor_normal_N, fr);
+    segments.emplace(kCoreRows, reach, 0, [this](const models::Trace& b, std::size_t lo, std::size_t hi) {
+      buf = &b;
+      for (std::size_t p = lo; p < hi; ++p) compute(p);
+      buf = nullptr;
+    });
   }
+  // Rows computed at a time: any number gives the same samples (the fits' windows are by
+  // time); a few hundred keep the buffer's shifts rare.
+  static constexpr std::size_t kCoreRows = 256;
 
-  double time(std::size_t pos) const { return window[pos].v[static_cast<std::size_t>(c.t)]; }
+  double time(std::size_t pos) const { return buf->columns[static_cast<std::size_t>(c.t)][pos]; }
 
   void add(const models::Trace& block) {
     PIVOTAL_DEMAND_MSG(block.names == names && block.first_row == rows_in, "margins: blocks of one trace, in order");
@@ -427,45 +438,23 @@ struct MarginsStream::Impl {
           throw InputError(block.source, block.line_of_row(i), 0,
                            "column '" + (f == &lfc ? models::kFootColumns[3] : models::kFootColumns[7]) +
                                "': expected 0 or 1, found " + std::to_string((*f)[i]));
-    for (std::size_t i = 0; i < n; ++i) {
-      Row r;
-      r.index = rows_in++;
-      if (!spare.empty()) {
-        r.v = std::move(spare.back());
-        spare.pop_back();
-      }
-      r.v.resize(names.size());
-      for (std::size_t k = 0; k < names.size(); ++k) r.v[k] = block.columns[k][i];
-      window.push_back(std::move(r));
-      // Every sample whose window is complete: a row beyond its reach has come in.
-      while (next < window.size() && time(window.size() - 1) - time(next) > reach) compute(next++);
-      drop_behind();
-    }
-  }
-
-  // Rows no longer in reach behind the next sample to compute.
-  void drop_behind() {
-    while (next > 0 && (next >= window.size() || time(next) - time(0) > reach)) {
-      spare.push_back(std::move(window.front().v));
-      window.pop_front();
-      --next;
-    }
+    rows_in += n;
+    segments->add(block);
   }
 
   MarginsSummary finish() {
-    while (next < window.size()) compute(next++);
-    window.clear();
+    segments->finish();
     return checks();
   }
 
-  Eigen::Vector3d vec(const std::vector<double>& v, const std::array<int, 3>& k) const {
+  Eigen::Vector3d vec(const Row& v, const std::array<int, 3>& k) const {
     return {v[static_cast<std::size_t>(k[0])], v[static_cast<std::size_t>(k[1])], v[static_cast<std::size_t>(k[2])]};
   }
 
-  // The sample at window position p.
+  // The sample at buffer position p.
   void compute(std::size_t p) {
-    const std::vector<double>& v = window[p].v;
-    const std::size_t i = window[p].index;
+    const Row v{buf, p};
+    const std::size_t i = buf->first_row + p;
     const auto at_ = [&](int k) { return v[static_cast<std::size_t>(k)]; };
     MarginsSample x;
     x.row = i;
@@ -622,10 +611,14 @@ struct MarginsStream::Impl {
     cone_right->add(i, t, x.grip_margin_N[0], x.grip_normal_N[0], x.grip_force_N[0]);
     cone_left->add(i, t, x.grip_margin_N[1], x.grip_normal_N[1], x.grip_force_N[1]);
     cone_floor->add(i, t, x.floor_margin_N, x.floor_normal_N, x.floor_force_N);
-    if (sink) sink(x, v.data());
+    if (sink) {
+      raw.resize(names.size());
+      for (std::size_t k = 0; k < names.size(); ++k) raw[k] = v[k];
+      sink(x, raw.data());
+    }
   }
 
-  // The dynamic balancing point at window position p: the CoM's acceleration, the rate of
+  // The dynamic balancing point at buffer position p: the CoM's acceleration, the rate of
   // its angular momentum and the hand forces from one local quadratic over +-w, as
   // point_acceleration fits them (every term of the balance at one bandwidth: faster force
   // ripple, a box chattering on its corners, 3-9 N sample to sample at 200 Hz, is taken up
@@ -635,18 +628,18 @@ struct MarginsStream::Impl {
     std::size_t lo = p, hi = p + 1;
     const double tp = time(p);
     while (lo > 0 && tp - time(lo - 1) <= reach) --lo;
-    while (hi < window.size() && time(hi) - tp <= reach) ++hi;
+    while (hi < buf->rows() && time(hi) - tp <= reach) ++hi;
     if (p - lo < static_cast<std::size_t>(min_per_side) || hi - p - 1 < static_cast<std::size_t>(min_per_side)) return;
     const double w = opt.com_acceleration_half_window_s;
     const auto tt = [&](std::size_t j) { return time(j); };
     const auto fit = [&](const std::array<int, 3>& k) {
-      return quadratic_fit_at(tt, [&](std::size_t j) { return vec(window[j].v, k); }, lo, hi, p, w);
+      return quadratic_fit_at(tt, [&](std::size_t j) { return vec(Row{buf, j}, k); }, lo, hi, p, w);
     };
     const QuadraticFit a = fit(c.com), fr = fit(c.rhf), fl = fit(c.lhf);
     std::optional<QuadraticFit> L;
     if (out.has_angular_momentum) L = fit(c.L);
     if (!(a.valid && (!L || L->valid) && fr.valid && fl.valid)) return;
-    const std::vector<double>& v = window[p].v;
+    const Row v{buf, p};
     const std::array<HandForce, 2> hands_w = {HandForce{vec(v, c.rh), fr.p}, HandForce{vec(v, c.lh), fl.p}};
     const BalancePoint dyn = dynamic_balancing_point(com, a.a, L ? L->v : Eigen::Vector3d::Zero(), M_R, hands_w, g);
     if (!dyn.valid) return;

@@ -53,8 +53,9 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   const double seq0 = tl.sequence_start_s;
   PaperFigures f;
   f.grip_desired_N = sc.grasp.impedance.force_N;
+  namespace schema = models::trace_schema;
   for (const char* c : {"t", "rh_x", "rh_y", "rh_z", "lh_x", "lh_y", "lh_z", "lf_x", "lf_y", "rf_x", "rf_y", "waist_x"})
-    if (t.find(c) < 0) {
+    if (!t.has(schema::column(c))) {
       f.why_not = std::string("the trace has no ") + c + " column";
       return f;
     }
@@ -164,9 +165,9 @@ PaperFigures paper_figures(const models::Scenario& sc, const models::Plan& plan,
   }
 
   // ---- balance (Fig. 10) ----
-  const auto& lfx = t.column("lf_x");
-  const auto& rfx = t.column("rf_x");
-  const auto& wx = t.column("waist_x");
+  const auto& lfx = t.column(schema::column("lf_x"));
+  const auto& rfx = t.column(schema::column("rf_x"));
+  const auto& wx = t.column(schema::column("waist_x"));
   const auto centre_x = [&](std::size_t i) { return 0.5 * (lfx[i] + rfx[i]); };
   if (m.series.p_s.size() == n) {
     f.ps_x_at_start_m = m.series.p_s[i_seq].x() - centre_x(i_seq);

@@ -43,9 +43,10 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     f.grip_min_N[h] = k ? lo : std::numeric_limits<double>::quiet_NaN();
     f.grip_max_N[h] = k ? hi : std::numeric_limits<double>::quiet_NaN();
   }
-  if (i0 < n && t.find("waist_x") >= 0) {
-    const auto& wx = t.column("waist_x");
-    const auto& wy = t.column("waist_y");
+  namespace schema = models::trace_schema;
+  if (i0 < n && t.has(schema::column("waist_x"))) {
+    const auto& wx = t.column(schema::column("waist_x"));
+    const auto& wy = t.column(schema::column("waist_y"));
     for (std::size_t i = i0; i < n; ++i) f.waist_shift_m = std::max(f.waist_shift_m, std::hypot(wx[i] - wx[i0], wy[i] - wy[i0]));
   }
   // The pivot vertex of each step, from the simulated pose, against where it was at the
@@ -100,10 +101,10 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   for (std::size_t h = 0; h < 2; ++h) f.checks[f.checks.size() - 2 + h].signal = h == 0 ? "grip_right_N" : "grip_left_N";
   // The floor's force on the object over the sequence, scanned once: whether it ever lets
   // go (the slip check's detail says so) and for how long (the next check).
-  const bool has_floor_force = t.find("fo_fz") >= 0 && i0 < n;
+  const bool has_floor_force = t.has(schema::column("fo_fz")) && i0 < n;
   bool lifted = false;
   if (has_floor_force) {
-    const auto& fz = t.column("fo_fz");
+    const auto& fz = t.column(schema::column("fo_fz"));
     const double t_end = r.timeline.run_time(plan.duration_s, true);
     for (std::size_t i = i0; i < n && ts[i] <= t_end; ++i) {
       if (fz[i] > kLiftOff_N) continue;
@@ -139,7 +140,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
   // The robot's steps.
   if (!r.foot_steps.empty() && has_pose) {
     SteppingFigures& sf = f.stepping;
-    const bool soles = t.find("lf_x") >= 0 && t.find("rf_x") >= 0 && t.find("lf_fz") >= 0 && t.find("rf_fz") >= 0;
+    const bool soles = t.has(schema::column("lf_x")) && t.has(schema::column("rf_x")) && t.has(schema::column("lf_fz")) && t.has(schema::column("rf_fz"));
     for (const auto& fs : r.foot_steps) {
       SteppingFigures::Step st;
       st.foot = fs.foot;

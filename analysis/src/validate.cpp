@@ -192,7 +192,8 @@ SignalSet trace_signals(const models::Trace& tr, const models::Scenario& sc) {
   } else {
     for (const char* d : {"obj_com_dx", "obj_com_dy", "obj_yaw_deg"}) s.missing[d] = "the trace has no object pose (obj_*)";
   }
-  if (tr.has("waist_x") && n > 0) add("waist_dx", from_start(tr.column("t"), tr.column("waist_x")), "m");
+  if (tr.has(models::trace_schema::column("waist_x")) && n > 0)
+    add("waist_dx", from_start(tr.column(models::kTimeColumn), tr.column(models::trace_schema::column("waist_x"))), "m");
   else s.missing["waist_dx"] = "the trace has no waist_x (a simulator's column)";
   bool margins = n > 0;
   std::string lacking;

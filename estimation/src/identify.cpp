@@ -24,6 +24,7 @@
 #include "pivotal/models/memory.h"
 #include "sliding_median.h"
 #include "pivotal/models/trace_schema.h"
+#include "pivotal/models/trace_segments.h"
 
 namespace pivotal::estimation {
 
@@ -1514,59 +1515,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A log fed in blocks, cut into segments for the front end: each core of kSegmentRows rows
-// goes out with the rows its windows reach on each side (FrontEnd::context_s and
-// context_rows), the buffer starting at an even row of the log. Memory: a segment and its
-// context, whatever the log's length.
-class Segments {
- public:
-  using Process = std::function<void(const models::Trace& segment, std::size_t lo, std::size_t hi)>;
-  Segments(std::size_t segment_rows, double context_s, std::size_t context_rows, Process process)
-      : segment_rows_(segment_rows), context_s_(context_s), context_rows_(context_rows), process_(std::move(process)) {
-    PIVOTAL_DEMAND(segment_rows > 0);
-  }
-
-  void add(const models::Trace& block) {
-    if (buf_.names.empty()) {
-      buf_.names = block.names;
-      buf_.source = block.source;
-      buf_.columns.assign(block.names.size(), {});
-    }
-    for (std::size_t c = 0; c < block.columns.size(); ++c)
-      buf_.columns[c].insert(buf_.columns[c].end(), block.columns[c].begin(), block.columns[c].end());
-    while (true) {
-      const std::size_t lo = next_ - buf_.first_row, hi = lo + segment_rows_, n = buf_.rows();
-      if (hi > n || n - hi < context_rows_) return;
-      const auto& t = buf_.column("t");
-      if (!(t.back() - t[hi - 1] > context_s_)) return;
-      process_(buf_, lo, hi);
-      next_ += segment_rows_;
-      // Keep what the next core's windows reach back to, from an even row of the log.
-      // The first row beyond the context too: a contact run that goes on across a gap
-      // in the log then still starts before the segment's first core row, as in the whole log.
-      std::size_t keep = hi;
-      while (keep > 0 && t[hi] - t[keep - 1] <= context_s_) --keep;
-      if (keep > 0) --keep;
-      keep = std::min(keep, hi - std::min(hi, context_rows_));
-      if ((buf_.first_row + keep) % 2) --keep;
-      for (auto& c : buf_.columns) c.erase(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(keep));
-      buf_.first_row += keep;
-    }
-  }
-
-  void finish() {
-    if (buf_.rows() > next_ - buf_.first_row) process_(buf_, next_ - buf_.first_row, buf_.rows());
-  }
-
- private:
-  std::size_t segment_rows_;
-  double context_s_;
-  std::size_t context_rows_;
-  Process process_;
-  models::Trace buf_;
-  std::size_t next_ = 0;  // the log's first row not yet processed
-};
-
 // The fit and its checks, from the front end's samples.
 IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const IdentifyOptions& opt) {
   Eigen::Matrix4d corr = Eigen::Matrix4d::Identity();
@@ -1640,7 +1588,7 @@ IdentifySummary identify_log_file(const std::filesystem::path& path, const model
   std::optional<FrontEnd> fe;
   // Pass 1: the tare (and every value checked, the rows counted).
   const auto pass = [&](bool tare) {
-    std::optional<Segments> segments;
+    std::optional<models::TraceSegments> segments;  // the one windowed scan (models/trace_segments.h)
     const models::TraceScan scan = models::scan_trace_file(path, read, [&](const models::Trace& block) {
       if (!fe) fe.emplace(sc, opt, block.names, block.source);
       if (!segments)

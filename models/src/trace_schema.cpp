@@ -23,6 +23,15 @@ ColumnGroup with_columns(const ColumnGroup& group, std::vector<std::string> colu
   return g;
 }
 
+const std::string& column(std::string_view name) {
+  for (const ColumnGroup* g : groups())
+    for (const std::string& c : g->columns)
+      if (c == name) return c;
+  static const std::string none;
+  PIVOTAL_DEMAND_MSG(false, "trace_schema::column: a column the trace schema does not declare");
+  return none;
+}
+
 ColumnGroup joint_angles(const std::vector<std::string>& joints) {
   std::vector<std::string> c;
   c.reserve(joints.size());

@@ -111,8 +111,9 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
   const auto group = [&](const std::string& prefix, std::initializer_list<const char*> names) -> nlohmann::json {
     nlohmann::json g;
     for (const char* s : names) {
-      if (!tr.has(prefix + s)) return nullptr;
-      g[s] = series(tr.column(prefix + s));
+      const std::string& name = models::trace_schema::column(prefix + s);
+      if (!tr.has(name)) return nullptr;
+      g[s] = series(tr.column(name));
     }
     return g;
   };
@@ -130,7 +131,8 @@ nlohmann::json replay_json(const models::Trace& tr, const models::Scenario& sc, 
   j["support"] = support_json(tr, sc, rows);
   j["com"] = group("com_", {"x", "y", "z"});
   j["cop"] = nullptr;
-  if (tr.has("zmp_x") && tr.has("zmp_y")) j["cop"] = {{"x", series(tr.column("zmp_x"))}, {"y", series(tr.column("zmp_y"))}};
+  if (models::has_column_group(tr, models::kZmpColumns, models::trace_schema::kCop.name))
+    j["cop"] = {{"x", series(tr.column(models::kZmpColumns[0]))}, {"y", series(tr.column(models::kZmpColumns[1]))}};
   j["ps"] = nullptr;
   if (m && m->series.p_s.size() == n) {
     std::vector<double> x(n), y(n);

@@ -260,7 +260,8 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const m
     for (std::size_t i : rows) a.push_back(json_number(v[i]));
     ts[name] = a;
   };
-  for (const char* c : {"t", "lf_fz", "rf_fz", "waist_z", "waist_tilt_deg", "obj_x", "obj_y", "obj_z"}) series(c, t.column(c));
+  for (const char* c : {"t", "lf_fz", "rf_fz", "waist_z", "waist_tilt_deg", "obj_x", "obj_y", "obj_z"})
+    series(c, t.column(models::trace_schema::column(c)));
   series("grip_right_N", m.series.grip_normal_N[0]);
   series("grip_left_N", m.series.grip_normal_N[1]);
   {  // the tangential part of each hand's force on its face: sqrt(|f|^2 - f_n^2)
@@ -277,7 +278,7 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const m
   // The high-gain plant: the largest |implied joint torque| / effort limit at each sample.
   if (t.has(models::kTorqueEffortColumn)) series(models::kTorqueEffortColumn.c_str(), t.column(models::kTorqueEffortColumn));
   if (f.vertex_drift_m.size() == t.rows()) series("vertex_drift_m", f.vertex_drift_m);
-  if (t.has("zmp_x")) series("cop_x", t.column("zmp_x")), series("cop_y", t.column("zmp_y"));
+  if (t.has(models::kZmpColumns[0])) series("cop_x", t.column(models::kZmpColumns[0])), series("cop_y", t.column(models::kZmpColumns[1]));
   // Figs. 8 and 10's analogues: the object's CoM displacement, simulated and planned; p_s
   // and the robot's CoM along x with the soles' front and back.
   if (f.paper.valid) {
@@ -299,7 +300,7 @@ Page simulate_page(const models::Scenario& sc, const models::Plan& plan, const m
     std::vector<double> psx;
     for (std::size_t i = 0; i < t.rows(); ++i) psx.push_back(m.series.p_s[i].x());
     series("ps_x", psx);
-    series("com_x", t.column("com_x"));
+    series("com_x", t.column(models::kRobotComColumns[0]));
     // The support polygon's front and back, as the margins computed it.
     series("sole_front_x", m.series.support_front_x_m);
     series("sole_back_x", m.series.support_back_x_m);

@@ -3,7 +3,9 @@
 # machine where CMake sees only that component's third-party packages (run_component.cmake
 # hides the others with CMAKE_DISABLE_FIND_PACKAGE_<Name>), then builds and links
 # <component>.cpp. PIVOTAL_NO_AS_NEEDED links with --no-as-needed, so that every library
-# on the link line becomes a NEEDED entry that run_component.cmake reads with readelf -d.
+# on the link line becomes a NEEDED entry that run_component.cmake reads with readelf -d;
+# off, with --as-needed, said explicitly (Debian's GCC drops its default --as-needed under
+# -fsanitize, as in the sanitizer build's install).
 cmake_minimum_required(VERSION 3.25)
 project(pivotal_component_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -28,4 +30,6 @@ add_executable(consumer ${PIVOTAL_COMPONENT}.cpp)
 target_link_libraries(consumer PRIVATE pivotal::${PIVOTAL_COMPONENT})
 if(PIVOTAL_NO_AS_NEEDED)
   target_link_options(consumer PRIVATE LINKER:--no-as-needed)
+else()
+  target_link_options(consumer PRIVATE LINKER:--as-needed)
 endif()

@@ -98,6 +98,11 @@ ColumnGroup with_columns(const ColumnGroup& group, std::vector<std::string> colu
 /// The joint-angle group of these joints (q_<joint>, in this order).
 ColumnGroup joint_angles(const std::vector<std::string>& joints);
 
+/// A column read by name, looked up in the schema: the schema's own name, asserting that it
+/// declares it (joint angles go by kJointColumnPrefix): a reader cannot ask for a column
+/// the schema does not have.
+const std::string& column(std::string_view name);
+
 }  // namespace trace_schema
 
 std::string_view to_string(ColumnSource source);
