@@ -103,6 +103,7 @@ struct SimulatedRun {
 SimulatedRun simulate_into(const std::string& who, const models::Scenario& sc, const models::Plan& plan, OutputSet& out) {
   sim::SimulationOptions opt;
   opt.task = sim::SimulationTask::Pivot;
+  opt.plan = &plan;  // planned once: the run's plan stage and the simulation track the same
   opt.stop = [] { return interrupted(); };
   opt.progress = [&who](double sim_s, double wall_s) {
     char line[160];

@@ -18,8 +18,11 @@ pivotal_warnings(pivotal_test_support)
 #   slow     the tests that take more than 5 s on the project's 2-core machine, named in
 #            slow_tests.cmake (with their measured times) and labelled after discovery.
 set(PIVOTAL_UNIT_TESTS "")
+# PAPER: its tests read the paper's simulation (testing::paper_simulation), run once per
+# ctest run by the PaperSimulation fixture.
+set(PIVOTAL_PAPER_SIMULATION_DIR ${CMAKE_CURRENT_BINARY_DIR}/paper-simulation)
 function(pivotal_test name)
-  cmake_parse_arguments(ARG "CLI;UNIT;SIM" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "CLI;UNIT;SIM;PAPER" "" "" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} pivotal_test_support GTest::gtest_main)
   pivotal_warnings(${name})
@@ -34,8 +37,15 @@ function(pivotal_test name)
   if(ARG_SIM)
     list(APPEND labels sim)
   endif()
+  set(props "")
   if(labels)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS "${labels}")
+    list(APPEND props LABELS "${labels}")
+  endif()
+  if(ARG_PAPER)
+    list(APPEND props FIXTURES_REQUIRED paper_simulation ENVIRONMENT PIVOTAL_PAPER_SIMULATION=${PIVOTAL_PAPER_SIMULATION_DIR})
+  endif()
+  if(props)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ${props})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
   endif()
@@ -53,7 +63,7 @@ pivotal_test(balance_test UNIT pivotal::analysis)
 pivotal_test(support_test UNIT pivotal::analysis)
 pivotal_test(statics_test UNIT pivotal::analysis)
 pivotal_test(paper_figures_test UNIT pivotal::analysis)
-pivotal_test(margins_test CLI SIM pivotal::analysis nlohmann_json::nlohmann_json)
+pivotal_test(margins_test CLI SIM PAPER pivotal::analysis nlohmann_json::nlohmann_json)
 pivotal_test(streaming_test CLI pivotal::reports pivotal::estimation pivotal::analysis nlohmann_json::nlohmann_json)
 pivotal_test(sweep_test CLI SIM nlohmann_json::nlohmann_json)
 pivotal_test(simulate_checks_test UNIT pivotal::analysis)
@@ -86,7 +96,7 @@ target_include_directories(sim_equations_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/
 target_include_directories(sim_equations_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 set_target_properties(sim_equations_test PROPERTIES CXX_STANDARD 17)
 target_compile_options(sim_equations_test PRIVATE -UNDEBUG -Wno-array-bounds)
-pivotal_test(cli_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
+pivotal_test(cli_test CLI SIM PAPER pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(output_set_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(degrade_test CLI pivotal::models)
 pivotal_test(validate_test UNIT pivotal::analysis)
@@ -121,7 +131,7 @@ set_tests_properties(Package.Install PROPERTIES FIXTURES_SETUP pivotal_installed
 add_test(NAME Package.FindPackageConsumer
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-set_tests_properties(Package.FindPackageConsumer PROPERTIES FIXTURES_REQUIRED pivotal_installed)
+set_tests_properties(Package.FindPackageConsumer PROPERTIES FIXTURES_REQUIRED pivotal_installed LABELS slow)
 find_program(PIVOTAL_READELF NAMES readelf REQUIRED)
 # pivotal_component_consumer(component NEEDS <third-party packages it may see>
 #   REQUIRED <regexes its NEEDED entries must match> FORBIDDEN <regex none may match>
@@ -148,6 +158,9 @@ function(pivotal_component_consumer component)
             -DNO_AS_NEEDED=${no_as_needed} -DREADELF=${PIVOTAL_READELF} -DARGS=${ARG_ARGS}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_component.cmake)
   set_tests_properties(Package.Consumer.${component} PROPERTIES FIXTURES_REQUIRED pivotal_installed)
+  if(component STREQUAL "reports" OR component STREQUAL "estimation")  # 5.6-6.9 s: a consumer that builds the most
+    set_tests_properties(Package.Consumer.${component} PROPERTIES LABELS slow)
+  endif()
 endfunction()
 # Debian's Ceres is a static archive: a binary that links it needs its glog (and SuiteSparse).
 # Linked --no-as-needed (every library on the link line becomes NEEDED), but for reports:
@@ -175,6 +188,12 @@ add_test(NAME Link.MarginsTestHasNoSimulationOrEstimation
   COMMAND ${CMAKE_COMMAND} -DLINK_TXT=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/margins_test.dir/link.txt
           -DREQUIRED=libpivotal_analysis -DFORBIDDEN=SimTK|pivotal_cvode|sundials|ceres|glog|pivotal_sim|pivotal_estimation
           -P ${CMAKE_CURRENT_SOURCE_DIR}/link_line_check.cmake)
+
+# The paper's simulation, once per ctest run, for the suites marked PAPER.
+add_test(NAME PaperSimulation
+  COMMAND ${CMAKE_COMMAND} -DPIVOTAL=$<TARGET_FILE:pivotal> -DDIR=${PIVOTAL_PAPER_SIMULATION_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/paper_simulation.cmake)
+set_tests_properties(PaperSimulation PROPERTIES FIXTURES_SETUP paper_simulation LABELS sim COST 5)
 
 # The regression reference: this build's paper run against the checked-in one.
 add_test(NAME Regression.PaperRun

@@ -109,6 +109,14 @@ const SharedRun& paper_simulation() {
   static const ScratchDir dir;
   static const SharedRun run = [] {
     SharedRun r;
+    if (const char* fixture = std::getenv("PIVOTAL_PAPER_SIMULATION"); fixture != nullptr && *fixture != '\0') {
+      const std::filesystem::path f(fixture);
+      r.dir = f / "run";
+      r.result.exit_code = std::stoi(read_file(f / "exit_code.txt"));
+      r.result.out = read_file(f / "out.txt");
+      r.result.err = read_file(f / "err.txt");
+      return r;
+    }
     r.dir = dir.path() / "paper-simulation";
     r.result = run_pivotal({"simulate", "paper", "--out", r.dir.string()});
     return r;

@@ -37,9 +37,11 @@ RunResult run_pivotal(const std::vector<std::string>& args);
 
 std::string read_file(const std::filesystem::path& p);
 
-/// `pivotal simulate paper`, run once per test binary (the first test that asks runs it):
-/// its output directory (summary.json, trace.csv, report.html) and what it printed. The
-/// tests of one binary that read the paper's simulation share it; none writes into it.
+/// `pivotal simulate paper`, run once: under ctest by the PaperSimulation fixture (its
+/// directory in $PIVOTAL_PAPER_SIMULATION, tests/paper_simulation.cmake), else by the first
+/// test of the binary that asks. Its output directory (summary.json, trace.csv, report.html)
+/// and what it printed; the tests that read the paper's simulation share it, none writes
+/// into it.
 struct SharedRun {
   std::filesystem::path dir;
   RunResult result;

@@ -35,6 +35,9 @@ std::vector<Core> scan(const Trace& log, std::size_t block_rows, std::size_t cor
   const auto& t = log.column("t");
   TraceSegments seg(core_rows, context_s, context_rows, [&](const Trace& b, std::size_t lo, std::size_t hi) {
     EXPECT_EQ(b.first_row % 2, 0u) << "the buffer starts at an even row";
+    // Bounded memory: a block, a core not yet complete and the contexts on either side
+    // (0.4 s is at most 67 rows at the log's closest spacing, 6 ms), never the whole log.
+    EXPECT_LE(b.rows(), block_rows + 2 * core_rows + 2 * (67 + context_rows) + 2);
     const auto& bx = b.column("x");
     for (std::size_t p = lo; p < hi; ++p) EXPECT_EQ(bx[p], static_cast<double>(b.first_row + p));  // the trace's rows
     // The context: every row of the trace within context_s or context_rows of the core is in the buffer.
@@ -49,16 +52,7 @@ std::vector<Core> scan(const Trace& log, std::size_t block_rows, std::size_t cor
     }
     cores.push_back({first, last});
   });
-  for (std::size_t r = 0; r < log.rows(); r += block_rows) {
-    Trace block;
-    block.names = log.names;
-    block.first_row = r;
-    block.columns.resize(log.names.size());
-    const std::size_t e = std::min(log.rows(), r + block_rows);
-    for (std::size_t c = 0; c < log.names.size(); ++c)
-      block.columns[c].assign(log.columns[c].begin() + static_cast<std::ptrdiff_t>(r), log.columns[c].begin() + static_cast<std::ptrdiff_t>(e));
-    seg.add(block);
-  }
+  for (std::size_t r = 0; r < log.rows(); r += block_rows) seg.add(rows_of(log, r, std::min(log.rows(), r + block_rows)));
   seg.finish();
   return cores;
 }

@@ -706,7 +706,9 @@ bool MarginsStream::has_zmp() const { return impl_->out.has_zmp; }
 MarginsSummary compute_margins(const models::Trace& tr, const models::Scenario& sc, const MarginsOptions& opt) {
   MarginsSeries series;
   MarginsStream stream(sc, opt, tr.names, tr.source, [&](const MarginsSample& x, const double*) { series.push(x); });
-  if (tr.rows() > 0) stream.add(tr);
+  // In blocks, as a streamed log comes: the scan's buffer stays a block and its context.
+  for (std::size_t r = 0; r < tr.rows(); r += models::kTraceBlockRows)
+    stream.add(models::rows_of(tr, r, std::min(tr.rows(), r + models::kTraceBlockRows)));
   MarginsSummary out = stream.finish();
   out.series = std::move(series);
   return out;

@@ -44,6 +44,18 @@ void Trace::append_row(const double* values, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) columns[i].push_back(values[i]);
 }
 
+Trace rows_of(const Trace& tr, std::size_t from, std::size_t to) {
+  PIVOTAL_DEMAND(from <= to && to <= tr.rows());
+  Trace b;
+  b.source = tr.source;
+  b.names = tr.names;
+  b.first_row = tr.first_row + from;
+  b.columns.resize(tr.columns.size());
+  for (std::size_t c = 0; c < tr.columns.size(); ++c)
+    b.columns[c].assign(tr.columns[c].begin() + static_cast<std::ptrdiff_t>(from), tr.columns[c].begin() + static_cast<std::ptrdiff_t>(to));
+  return b;
+}
+
 bool has_column_group(const Trace& tr, const std::vector<std::string>& group, const std::string& what) {
   std::size_t present = 0;
   std::string missing;

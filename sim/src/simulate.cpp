@@ -146,7 +146,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   std::unique_ptr<control::PivotTask> task;
   bool po_balance = false;
   if (pivot) {
-    plan = plan_pivot(sc);
+    plan = opt.plan != nullptr ? *opt.plan : plan_pivot(sc);
     // The IK starts from, and is pulled towards, the robot profile's nominal posture
     // (HRP-2's half-sitting for the built-in model), the soles on the floor about the origin.
     std::vector<double> qn(w.joint_link.size(), 0.0);

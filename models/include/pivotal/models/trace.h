@@ -114,6 +114,9 @@ TraceScan scan_trace(std::string_view text, const std::string& source, const Tra
 /// Parses trace text held in memory (tests, benchmarks).
 Trace parse_trace(std::string_view text, const std::string& source, const TraceReadOptions& options = {});
 
+/// Rows [from, to) of a trace as a block of it (first_row set: messages name the file's lines).
+Trace rows_of(const Trace& trace, std::size_t from, std::size_t to);
+
 /// CSV text of a trace: shortest round-trip representation of every value.
 std::string format_trace(const Trace& trace);
 /// Writes a trace atomically (write, then rename).

@@ -77,6 +77,10 @@ struct SimulationOptions {
   double duration_s = 0.0;     // Stand tasks: how long; Pivot: 0 means the whole sequence
   std::function<void(double sim_s, double wall_s)> progress;  // called about once a wall second
   std::function<bool()> stop;  // asked at each control tick: true ends the simulation there (SIGINT)
+  // Pivot: the plan to track, when the caller has planned the scenario already (`run` plans
+  // once for its plan stage and its simulation); null: planned here. It must be the
+  // scenario's own plan (models::plan_pivot of the same scenario).
+  const models::Plan* plan = nullptr;
   // The most control ticks the run may take (its memory: models/memory.h); 0: half this
   // machine's memory. Checked on the task's own timeline, stepping pauses included, before
   // the first tick: a run over it is refused (InputError naming pivot.cycles).
