@@ -7,7 +7,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 #include "pivotal/control/controller.h"
 #include "pivotal/control/pivot_task.h"
@@ -16,7 +15,6 @@
 #include "pivotal/models/error.h"
 #include "pivotal/sim/simulation.h"
 
-#include "pivotal/models/memory.h"
 #include "fall_detector.h"
 #include "ik.h"
 #include "observer.h"
