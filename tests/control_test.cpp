@@ -262,46 +262,6 @@ TEST(PivotTask, RefusesInvalidOptions) {
   EXPECT_THROW(PivotTask(plan, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity(), kin, o), std::invalid_argument);
 }
 
-// The grip loop of eq. (1) closed on a spring face through the N-sample mean filter and
-// one period of actuation delay, linearised: the state (x_H, v_H, the filter's last N
-// readings, the depth in flight) maps linearly from one period to the next. Its spectral
-// radius says whether the loop settles (< 1) or not: a second model of the loop, written
-// here from eq. (1)'s closed form, against which the controller is run.
-double grip_loop_spectral_radius(const ImpedanceGripOptions& g, int N, double k_N_per_m) {
-  const double T = g.period_s, a = g.damping_Ns_per_m / g.mass_kg, e = std::exp(-a * T);
-  const int n = 2 + N + 1;  // x, v, N readings, the depth in flight
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd s0 = Eigen::VectorXd::Zero(n);
-    s0(j) = 1.0;
-    const double x = s0(0), v = s0(1), in_flight = s0(n - 1);
-    Eigen::VectorXd readings(N);
-    readings(0) = k_N_per_m * in_flight;  // the face pushes back on the depth commanded a period ago
-    for (int i = 1; i < N; ++i) readings(i) = s0(2 + i - 1);
-    const double u = -readings.mean() / g.mass_kg;  // (f_d - f) / m about the fixed point
-    // v(T) = v e^{-aT} + (u / a)(1 - e^{-aT});  x(T) = x + (u / a) T + (v - u / a)(1 - e^{-aT}) / a
-    const double v1 = v * e + (u / a) * (1 - e);
-    const double x1 = x + (u / a) * T + (v - u / a) * (1 - e) / a;
-    Eigen::VectorXd s1(n);
-    s1(0) = x1;
-    s1(1) = v1;
-    s1.segment(2, N) = readings;
-    s1(n - 1) = x1;
-    A.col(j) = s1;
-  }
-  return A.eigenvalues().cwiseAbs().maxCoeff();
-}
-
-// The stiffest face on which the loop settles (bisection on the spectral radius).
-double grip_loop_stiffness_limit(const ImpedanceGripOptions& g, int N) {
-  double lo = 100.0, hi = 1e6;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (grip_loop_spectral_radius(g, N, mid) < 1.0 ? lo : hi) = mid;
-  }
-  return lo;
-}
-
 struct GripRun {
   std::vector<double> right_force_N;  // k max(depth, 0) per tick, settle phase only
   double left_depth_first_m = 0.0, left_depth_last_m = 0.0;

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -157,26 +158,28 @@ TEST_P(Box, SimulateThenIdentify) {
   json scores;
 
   // The simulation runs to the end without a fall. With the paper's grip (the right hand
-  // impedance-controlled, eq. 1; the left in position) the pivot vertex of five boxes
-  // slides on the floor: those exit 1 with exactly the two floor-slip checks failed, and
-  // the hands lift two of them (boxes 01, 02: 2-2.5 kg) off the floor for 0.3-2.3 s
-  // (measured 2026-12-15; the lift guard, pivot_task.h, lowers the hands but not fast
-  // enough for those); box_08 (3.5 kg) stays on the floor, its left hand at its friction
-  // cone instead; the other three pass.
+  // impedance-controlled, eq. 1; the left in position), measured 2026-12-22 (the IK's hands
+  // near-hard, sim/src/ik.h): boxes 03 and 07 pass; the floor's friction at the vertex
+  // reaches its cone on 01, 02, 04, 06 and 08, the vertex sliding more than 1 mm in a step
+  // on 04, 06 and 08; the left palm reaches its cone on 05 (while closing, at t = 1.48 s)
+  // and 08. (Before, with the hands millimetres off their targets, the hands lifted 01 and
+  // 02 off the floor for 0.3-2.3 s and the vertex of five boxes slid.)
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  const bool slides = box != "box_03" && box != "box_05" && box != "box_07";
-  ASSERT_EQ(sim.exit_code, slides ? 1 : 0) << sim.err;
+  const bool fails = box != "box_03" && box != "box_07";
+  ASSERT_EQ(sim.exit_code, fails ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
   std::vector<std::string> failed;
   for (const auto& c : ss["checks"])
     if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
-  const std::vector<std::string> floor_slip = {"object does not slip on the floor",
-                                               "margins: floor friction at the object's contact"};
-  std::vector<std::string> expected_failed = slides ? floor_slip : std::vector<std::string>{};
-  if (box == "box_01" || box == "box_02") expected_failed.insert(expected_failed.begin() + 1, "object stays on the floor");
-  if (box == "box_08") expected_failed.insert(expected_failed.begin() + 1, "margins: grip friction: left hand");
+  const std::string slip = "object does not slip on the floor", floor_cone = "margins: floor friction at the object's contact",
+                    left_cone = "margins: grip friction: left hand";
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"box_01", {floor_cone}},       {"box_02", {floor_cone}}, {"box_03", {}}, {"box_04", {slip, floor_cone}},
+      {"box_05", {left_cone}},        {"box_06", {slip, floor_cone}}, {"box_07", {}},
+      {"box_08", {slip, left_cone, floor_cone}}};
+  const std::vector<std::string>& expected_failed = expected.at(box);
   EXPECT_EQ(failed, expected_failed);
   const fs::path full_trace = dir / "sim" / "trace.csv";
 
@@ -285,16 +288,17 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
 }
 
 TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
-  // Acceptance 4: box_01 rests on its far edge after the set-down (t > 13.2 s in its
-  // simulation). Identify on only that, from a log with the force plate's force but not
-  // its centre of pressure (vtx_*, which would fix the point along the edge): the far
-  // edge runs along the object's y axis, so no moment about it involves c_y. It is null
-  // with its reason, the mass (the plate's vertical balance) is reported, never exit 3.
-  // c_x is confounded with the edge's contact offset; only the box's small rocking, over a
-  // 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t quantile), speaks to it. Before that
-  // factor it was reported 23 mm off at 4.5 sigma; now null, too coarse (sigma 3 cm).
-  const fs::path trace = work_dir() / "box_01" / "sim" / "trace.csv";
-  ASSERT_TRUE(fs::exists(trace)) << "Family.box_01 must run first";
+  // Acceptance 4: box_08 rests on its far edge after the set-down (t > 13.2 s in its
+  // simulation, measured 2026-12-22; box_01 did until the IK held the hands to their
+  // targets, and now sets down within 2 mm of flat). Identify on only that, from a log with
+  // the force plate's force but not its centre of pressure (vtx_*, which would fix the
+  // point along the edge): the far edge runs along the object's y axis, so no moment about
+  // it involves c_y. It is null with its reason, the mass (the plate's vertical balance) is
+  // reported, never exit 3. c_x is confounded with the edge's contact offset; only the
+  // box's small rocking, over a 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t
+  // quantile), speaks to it: null, too coarse (measured sigma 31 mm; box_01's was 30).
+  const fs::path trace = work_dir() / "box_08" / "sim" / "trace.csv";
+  ASSERT_TRUE(fs::exists(trace)) << "Family.box_08 must run first";
   const auto tr = models::read_trace_file(trace);
   models::Trace tail;
   std::vector<std::size_t> kept;
@@ -313,15 +317,15 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   const fs::path dir = work_dir() / "one_edge";
   fs::create_directories(dir);
   models::write_trace_file(dir / "tail.csv", tail);
-  const Estimate e = identify(dir / "tail.csv", "box_01", dir / "id");
+  const Estimate e = identify(dir / "tail.csv", "box_08", dir / "id");
   EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
   EXPECT_EQ(e.summary["samples"]["edge_contact"].get<double>(), e.summary["samples"]["used"].get<double>());
   ASSERT_TRUE(e.value[0]) << e.mass_reason;
-  EXPECT_NEAR(*e.value[0], 2.0, kMaxSigmas * e.sigma[0]);
+  EXPECT_NEAR(*e.value[0], truth_of("box_08").mass_kg, kMaxSigmas * e.sigma[0]);
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
   // Only the floor plate's dynamic rows and the priors touch c_y: null as undetermined (no
   // moment involves it, its sigma above half the object's size); c_x, and so the whole CoM,
-  // as too coarse (measured sigma 23.5 mm).
+  // as too coarse (measured sigma 31 mm).
   EXPECT_NE(e.com_reason.find("a component leaves no moment in this log"), std::string::npos) << e.com_reason;
   EXPECT_NE(e.com_reason.find("c_x to sigma"), std::string::npos) << e.com_reason;
   for (std::size_t k = 1; k < 4; ++k) EXPECT_FALSE(e.value[k]) << k;

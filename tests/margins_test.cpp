@@ -434,7 +434,7 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   // The clean trace: the hands grip (their force stays inside the cone once they press);
-  // in step 4 the floor contact comes closest to its cone, at t = 9.09 s, when the floor
+  // in step 4 the floor contact comes closest to its cone, at t = 9.16 s, when the floor
   // normal force falls as it takes the few newtons by which the position-controlled left
   // hand pushes less than the impedance-controlled right one. Before the lift guard
   // (pivot_task.h) lowered the hands there, it reached the cone for 0.125 s (9.115-9.24 s,
@@ -456,19 +456,21 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   const auto& fc = check_named(s, "floor friction at the object's contact");
   EXPECT_EQ(fc["unit"], "s");
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
-  // The least margins stay in the summary: the floor's 1.13 N at t = 9.09 s (just outside
-  // the 1 N at which a contact counts as at its cone), and the right grip's least once it
-  // presses, 4.81 N. Pinned to 0.06 N, the run's own integration error in a grip (0.055 N
+  // The least margins stay in the summary: the floor's 4.89 N at t = 9.16 s (outside the
+  // 1 N at which a contact counts as at its cone), and the right grip's least once it
+  // presses, 2.87 N. Pinned to 0.06 N, the run's own integration error in a grip (0.055 N
   // between accuracies 1e-4 and 1e-5): a change of the integration within it moves these
   // figures as much (measured: 2026-12-15, 4.80 N; 2026-12-19, the neck and finger speeds'
   // tolerances set by their time scales, 4.788 N and the floor's 1.140 N; 2026-12-20, the IK
-  // on the Eigen tree, the floor's 1.127 N; CVODE on the Eigen equations, 4.828 N). The
-  // floor's pin still says "outside the 1 N": 1.13 - 0.06 > 1.
+  // on the Eigen tree, the floor's 1.127 N; CVODE on the Eigen equations, 4.828 N;
+  // 2026-12-22, the IK's hands near-hard and its half step, sim/src/ik.h: the floor's
+  // 1.13 N at 9.09 s became 4.89 N, the grip's 4.81 N 2.87 N, the hands now where the plan
+  // puts them rather than where the IK's compromise with the CoM left them).
   constexpr double kMarginPin_N = 0.06;
   constexpr double kTimePin_s = 0.010;  // two control periods
-  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 1.13, kMarginPin_N);
-  EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.09, kTimePin_s);
-  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 4.81, kMarginPin_N);
+  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 4.89, kMarginPin_N);
+  EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.16, kTimePin_s);
+  EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 2.87, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;
 
   // `simulate` judged its trace with the same checks (analysis::simulate_figures takes
@@ -504,7 +506,7 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   EXPECT_EQ(nr.exit_code, 0) << nr.err;
   const nlohmann::json ns = summary_at(d.path() / "noisy");
   // The contacts the clean trace keeps well inside their cones stay there; the floor
-  // contact, 1.13 N from its cone at the closest, is within the noise of it: its verdict may
+  // contact, 4.89 N from its cone at the closest, is within the noise of it: its verdict may
   // flip, but its least margin moves by no more than
   // the noise does (3 sigma of the 0.5 N on each of its three components: 2.6 N).
   auto noisy_verdicts = verdicts(ns);

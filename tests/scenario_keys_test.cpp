@@ -19,7 +19,7 @@ grasp:
   impedance:
     hand: left
     mass_kg: 12.0
-    damping_Ns_per_m: 100.0
+    damping_Ns_per_m: 250.0
     both_hands: false
 pivot:
   step_threshold_m: 0.1
@@ -65,20 +65,22 @@ TEST(ScenarioKeys, SimulateRefusesTheOverrideWithExit2BeforeSimulating) {
 }
 
 // The whole simulation with those keys set: no warning, nothing listed, and the balance off
-// shows in the summary (balance_in_loop false). Measured: exit 1, the position-controlled
-// right hand (the left is on eq. 1 with a lighter damping) at its friction cone for 50 ms.
+// shows in the summary (balance_in_loop false). Measured 2026-12-22: exit 0, every check
+// held. (The damping was 100 N s/m until then: on 12 kg that loop settles only on faces
+// softer than 2.3 kN/m, control::grip_loop_stiffness_limit, against the palm's ~5.5 kN/m,
+// and the left hand's force swung +-15 N at ~2 Hz; 250 puts the limit at 6.5 kN/m.)
 TEST(ScenarioKeys, SimulateHonoursTheKeysWithoutWarnings) {
   testing::ScratchDir d;
   const auto sc = d.write("unbuilt.yaml", kUnbuilt);
   const auto out = d.path() / "o";
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   std::set<std::string> failed;
   for (const auto& c : s["checks"])
     if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
-  EXPECT_EQ(failed, (std::set<std::string>{"margins: grip friction: left hand"}));
+  EXPECT_EQ(failed, (std::set<std::string>{}));
   EXPECT_TRUE(s.at("ignored_inputs").empty());
   EXPECT_FALSE(s["paper"]["balancing_point_x_m"]["balance_in_loop"].get<bool>());
 }

@@ -9,4 +9,5 @@ set_tests_properties(
   OutputSet.SimulateKilledInItsCommitOrInterruptedKeepsOneSet # 9.5 s: a dozen simulate runs killed
   CliSimulate.TwoCyclesWalkTheBoxWithTheHandsOnIt             # 5.0 s: two cycles with stepping
   MarginsCli.ALongLogIsStreamedAndItsReportBounded             # 5.3 s: margins of 40 k and 200 k rows
+  IkLoop.TheIterationMapPredictsTheFlip                        # 23 s: four chattering runs, the IK's map every 10 ticks
   PROPERTIES LABELS "sim;slow" COST 10)  # COST: started early by ctest -j on a fresh build

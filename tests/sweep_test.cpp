@@ -54,37 +54,31 @@ TEST_P(SimulateSweep, FailsLoudlyOrSucceeds) {
 INSTANTIATE_TEST_SUITE_P(
     Paper, SimulateSweep,
     ::testing::Values(
-        // Halving the hand friction (1.0 -> 0.5) makes the grip slip: with the balance moving
-        // the CoM back, the right palm sits at its friction cone for 1.6 s. (Without the
-        // balance in the loop it did not: the palms kept inside their cones.)
-        Sweep{"hand_friction_half", "grasp: {friction: 0.5}\n", 1, {"margins: grip friction: right hand"},
-              "check failed: margins: grip friction: right hand"},
-        // At 0.3 both palms reach their friction cones and the pivot vertex slides.
+        // Measured 2026-12-22, with the IK's hands near-hard and its half step (sim/src/ik.h):
+        // before, the IK's compromise with an out-of-reach CoM left the hands millimetres off
+        // their targets and the verdicts below were failures (the grip at its cone, the
+        // vertex sliding, the box lifted).
+        // Halving the hand friction (1.0 -> 0.5): every check holds (least grip 21 N).
+        Sweep{"hand_friction_half", "grasp: {friction: 0.5}\n", 0, {}, ""},
+        // At 0.3 both palms reach their friction cones (the 25 N grip holds 2 x 0.3 x 25 =
+        // 15 N of tangential force against the hands' share of the 29 N weight); the vertex
+        // no longer slides.
         Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1,
-              {"object does not slip on the floor", "margins: grip friction: right hand", "margins: grip friction: left hand"},
+              {"margins: grip friction: right hand", "margins: grip friction: left hand"},
               "check failed: margins: grip friction: right hand"},
-        // A 10 kg box: both palms slip, the vertex slides, the balancing point leaves the
-        // soles (3.5 cm at t = 12.92 s), and the grip collapses from 25 N to a few newtons
-        // (measured 2026-12-21: the least 2.3 N right, 3.2 N left; both above the 1 N of a
-        // hand that lets go, and a sole on the floor at every sample). Those three verdicts
-        // are on a knife's edge: earlier summation orders of the same physics put the least
-        // grip at 0.82, 0.14 and 2.2 N, and the robot's tipping once bounced it off both
-        // soles for a sample. A change that moves them changes this run: look at why.
+        // A 10 kg box on the paper's 25 N grip: both palms at their friction cones (the hands'
+        // 50 N of tangential capacity at mu 1 against their share of the 98 N weight), the
+        // grip down to 9-13 N at the least; the vertex holds and the balancing point stays
+        // inside the soles.
         Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
-              {"object does not slip on the floor", "margins: balance: static balancing point inside the support polygon",
-               "margins: grip friction: right hand", "margins: grip friction: left hand"},
-              "check failed: margins: grip friction", 5.0},
-        // A 2 kg box: the hands lift it off its pivot (no floor force for 2.4 s), and the
-        // drift of its vertex is reported as that, not as a slide.
-        Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1,
-              {"object does not slip on the floor", "object stays on the floor",
-               "margins: floor friction at the object's contact"},
-              "the box was lifted off the floor"},
-        // The left hand impedance-controlled instead of the right: the right hand, now in
-        // position, pushes harder through the rotations and the pivot vertex slides in step 4.
-        Sweep{"impedance_left", "grasp: {impedance: {hand: left}}\n", 1,
-              {"object does not slip on the floor", "margins: floor friction at the object's contact"},
-              "check failed: object does not slip on the floor"},
+              {"margins: grip friction: right hand", "margins: grip friction: left hand"}, "check failed: margins: grip friction",
+              15.0},
+        // A 2 kg box: the floor's friction at the vertex reaches its cone (the floor carries
+        // little of so light a box while the hands push it round); it is no longer lifted.
+        Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1, {"margins: floor friction at the object's contact"},
+              "check failed: margins: floor friction at the object's contact"},
+        // The left hand impedance-controlled instead of the right: every check holds.
+        Sweep{"impedance_left", "grasp: {impedance: {hand: left}}\n", 0, {}, ""},
         // Both hands impedance-controlled: every check holds.
         Sweep{"impedance_both", "grasp: {impedance: {both_hands: true}}\n", 0, {}, ""}),
     [](const ::testing::TestParamInfo<Sweep>& i) { return std::string(i.param.name); });
@@ -92,9 +86,10 @@ INSTANTIATE_TEST_SUITE_P(
 // The paper's Fig. 10 claim, both ways: without its balance x_s "would keep increasing" as
 // the arms extend; with it (the paper scenario, cli_test) it stays within 15 mm of the
 // centre. Measured without: 31 mm in front of the soles' centre at the sequence's start,
-// 63 mm at the most, 46 mm on average; the waist moves 5 mm forward.
+// 60 mm at the most, 43 mm on average; the waist moves 5 mm forward (2026-12-22; 63 and 46
+// mm before the IK held its hands to their targets).
 TEST(FigTen, WithoutTheBalanceTheBalancingPointDriftsForward) {
-  constexpr double kAtStart_m = 0.031, kMax_m = 0.063;
+  constexpr double kAtStart_m = 0.031, kMax_m = 0.060;
   constexpr double kPin_m = 0.002;  // the run's rounding across integrator paths is far below
   testing::ScratchDir d;
   const auto sc = d.write("off.yaml", "version: 1\nname: off\ncontrol: {balance: false}\n");

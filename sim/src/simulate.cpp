@@ -86,6 +86,8 @@ std::string SimulationOptions::validate() const {
   if (!(accuracy >= 0.0) || !std::isfinite(accuracy)) return "the accuracy must be 0 (the scenario's) or positive";
   if (!(duration_s >= 0.0) || !std::isfinite(duration_s)) return "the duration must be 0 (the whole task) or positive";
   if (!(max_ticks >= 0.0)) return "the tick budget must be 0 (the machine's) or positive";
+  if (!(ik_step_fraction >= 0.0 && ik_step_fraction <= 1.0)) return "the IK's step fraction must be from 0 (its own) to 1";
+  if (ik_map_every_ticks < 0) return "the IK map's interval must be 0 (never) or a number of ticks";
   return {};
 }
 
@@ -140,6 +142,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   const bool pivot = opt.task == SimulationTask::Pivot;
   models::Plan plan;
   std::unique_ptr<WholeBodyIk> ik;
+  double ik_map_t_s = 0.0;  // the time the IK's map diagnostics are stamped with (the last tick's)
   std::unique_ptr<SimbodyKinematics> kinematics;
   std::unique_ptr<control::PivotTask> task;
   bool po_balance = false;
@@ -155,7 +158,9 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     w.set_robot(s, Transform(Vec3(-mid[0], -mid[1], -mid[2] - kPreload_m)), qn);
     w.system.realize(s, Stage::Position);
     ik = std::make_unique<WholeBodyIk>(w, s, qn);
-    kinematics = std::make_unique<SimbodyKinematics>(*ik);
+    IkWeights weights;
+    if (opt.ik_step_fraction > 0.0) weights.step_fraction = opt.ik_step_fraction;
+    kinematics = std::make_unique<SimbodyKinematics>(*ik, weights, SimbodyKinematics::Diagnostics{opt.ik_map_every_ticks, &res.ik_map, &ik_map_t_s});
     control::PivotTaskOptions po;
     po.period_s = sc.control.period_s;
     po.force_filter_samples = sc.control.force_filter_samples;
@@ -228,6 +233,7 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
   std::array<double, control::kPhaseCount> phase_wall_s{};
   double last_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   lo.after_record = [&](double t_s) {
+    ik_map_t_s = t_s;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (pivot) phase_wall_s[static_cast<std::size_t>(task->phase())] += wall - last_wall;
     last_wall = wall;

@@ -53,4 +53,13 @@ class ImpedanceGrip {
   double x_ = 0.0, v_ = 0.0;
 };
 
+/// The grip loop of eq. (1) closed on a spring face of stiffness k through the N-sample
+/// mean filter and one period of actuation delay, linearised: the state (x_H, v_H, the
+/// filter's last N readings, the depth in flight) maps linearly from one period to the
+/// next. Its spectral radius says whether the loop settles (< 1) or not.
+double grip_loop_spectral_radius(const ImpedanceGripOptions& options, int filter_samples, double k_N_per_m);
+/// The stiffest face on which that loop settles (bisection on the spectral radius over
+/// 100 N/m to 1 MN/m, to 1e-12 relative).
+double grip_loop_stiffness_limit(const ImpedanceGripOptions& options, int filter_samples);
+
 }  // namespace pivotal::control

@@ -15,6 +15,16 @@
 
 namespace pivotal::models {
 
+/// The whole-body IK's one-iteration map linearised where it stood (sim's IkIterationMap),
+/// sampled when a simulation is asked to (sim::SimulationOptions::ik_map_every_ticks): the
+/// per-tick IK is a discrete-time system, unstable once a mode leaves the unit circle.
+struct IkMapSample {
+  double t_s = 0.0;
+  double spectral_radius = 0.0;
+  double most_negative = 1.0;  // the most negative real mode (below -1: the commands flip tick to tick)
+  double com_residual_m = 0.0; // how far the IK's CoM stood from its target
+};
+
 struct SimulationRecord {
   bool fell = false;
   std::string fell_reason;
@@ -42,6 +52,7 @@ struct SimulationRecord {
   double accuracy = 0.0;               // the accuracy it ran at (the options' or the scenario's)
   std::vector<ImpliedTorque> implied_torques;  // the high-gain plant's, servo order (empty otherwise)
   std::vector<std::string> warnings;  // for the user (e.g. no robot profile: the default was used)
+  std::vector<IkMapSample> ik_map;    // a diagnostic, when asked for (empty otherwise)
 };
 
 /// A simulated run: its trace (the trace schema's columns, models/trace_schema.h) and the

@@ -85,6 +85,12 @@ struct SimulationOptions {
   // machine's memory. Checked on the task's own timeline, stepping pauses included, before
   // the first tick: a run over it is refused (InputError naming pivot.cycles).
   double max_ticks = 0.0;
+  // Diagnostics of the whole-body IK (no scenario key sets them): the fraction of each
+  // Gauss-Newton step it takes (0: its own, sim/src/ik.h IkWeights::step_fraction), and
+  // every ik_map_every_ticks control ticks its iteration map into the result's ik_map
+  // (0: never; each costs 72 linearisations).
+  double ik_step_fraction = 0.0;
+  int ik_map_every_ticks = 0;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
