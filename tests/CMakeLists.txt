@@ -81,7 +81,7 @@ pivotal_test(sim_robot_test SIM pivotal::sim pivotal::analysis)
 # An internal part of the plant (the IK's CoM Jacobian): its headers are sim/src's, and it
 # compiles Simbody's headers as pivotal_sim does (sim/CMakeLists.txt: C++17, -UNDEBUG).
 find_package(Simbody 3.7 REQUIRED CONFIG)
-pivotal_test(sim_ik_loop_test SIM pivotal::sim)
+pivotal_test(sim_ik_loop_test SIM pivotal::sim pivotal::analysis)
 pivotal_test(sim_ik_test SIM pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(sim_ik_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_ik_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

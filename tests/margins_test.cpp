@@ -23,6 +23,9 @@ const Check& check(const MarginsSummary& m, const std::string& phrase) {
   throw std::logic_error("no check " + phrase);
 }
 
+// The check that judges a logged CoP against the dynamic balancing point.
+constexpr const char* kDisagreementCheck = "balance: dynamic balancing point agrees with the measured centre of pressure";
+
 TEST(Margins, BalancedPaperTraceKeepsPsAtTheSoleMidpoint) {
   // The generator's balance control puts p_s at the soles' midpoint; the hull of two
   // L x W soles with centres s apart is L x (s + W), so the margin there is
@@ -35,7 +38,13 @@ TEST(Margins, BalancedPaperTraceKeepsPsAtTheSoleMidpoint) {
   EXPECT_NEAR(m.margin.value, std::min(half_length, (sc.robot.stance_width_m + sc.robot.sole_m.y()) / 2), kTol_m);
   for (std::size_t i = 0; i < m.samples; i += 100) EXPECT_NEAR(m.series.p_s[i].norm(), 0.0, kTol_m);
   EXPECT_LT(m.max_ps_minus_cop_m, kTol_m);
-  for (const auto& c : m.checks) EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
+  // Every check holds but one: the generator's hand forces jump where the object's floor
+  // contact changes (its least-norm split of the grip), and its CoM, put where they balance
+  // statically, jumps with them, by accelerations no robot's CoM has; its CoP is the static
+  // point. The disagreement check sees that the log's CoP does not follow its CoM's motion.
+  for (const auto& c : m.checks)
+    EXPECT_EQ(c.passed, c.name != kDisagreementCheck) << c.name << ": " << c.detail;
+  EXPECT_GT(m.p99_pdyn_minus_cop_m, MarginsOptions{}.max_balancing_point_cop_disagreement_m);
   // The printed eqs. (4)-(5) put p_s elsewhere when the hands carry vertical load.
   EXPECT_GT(m.max_printed_ps_difference_m, 1e-3);
   // While the hands hold the box on its vertex, the widened hull includes that vertex.
@@ -313,8 +322,11 @@ TEST(MarginsCli, WritesSummaryCsvAndReport) {
   testing::ScratchDir d;
   const auto log = d.write("log.csv", trace_text({.zmp = true}));
   const auto r = testing::run_pivotal({"margins", log.string(), "--out", (d.path() / "o").string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Exit 1 on the one check the synthetic log cannot pass (its CoP is the static point while
+  // its CoM jumps: Margins.BalancedPaperTraceKeepsPsAtTheSoleMidpoint).
+  ASSERT_EQ(r.exit_code, 1) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
+  for (const auto& c : s["checks"]) EXPECT_EQ(c["passed"].get<bool>(), c["name"] != kDisagreementCheck) << c["name"];
   for (const char* k : {"command", "version", "scenario", "inputs", "checks", "passed", "wall_s", "min_margin_m",
                         "t_min_margin_s", "samples", "samples_outside"})
     EXPECT_TRUE(s.contains(k)) << k;
@@ -444,6 +456,9 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   const nlohmann::json s = summary_at(d.path() / "clean");
   const std::map<std::string, bool> expected = {
       {"balance: static balancing point inside the support polygon", true},
+      {kDisagreementCheck, true},
+      {"hand force ripple: right hand", true},
+      {"hand force ripple: left hand", true},
       {"support: a sole in contact at every sample", true},
       {"grip friction: right hand", true},
       {"grip friction: left hand", true},

@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
+#include "pivotal/analysis/margins.h"
 #include "pivotal/models/phase.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace_schema.h"
@@ -38,6 +40,11 @@ struct LoopRun {
   double least_mode = 1.0;     // the most negative mode in the sequence
   double largest_radius = 0.0; // the largest spectral radius in the sequence
   double t0_s = 0.0;
+  // The margins' limit-cycle checks on the run's trace (analysis/margins.h): each hand's
+  // ripple check and the balancing point against the simulated CoP.
+  std::array<bool, 2> ripple_passed{false, false};
+  std::array<double, 2> ripple_p95_N{NAN, NAN};
+  bool cop_agreement_passed = false;
 };
 
 // The prediction's tolerance, on the time from the sequence's start to the onset: 20 %
@@ -92,8 +99,24 @@ LoopRun run_at(double x_m, double step_fraction) {
     if (run >= kFlipSustained_ticks) out.flip_t_s = t[k - kFlipSustained_ticks + 1];
   }
   out.t0_s = t0;
-  std::printf("x %.3f m, step %.2f: seed %.4f N, least mode %.3f, radius %.3f, predicted %.3f s, flip %.3f s\n", x_m,
-              step_fraction, seed_N, out.least_mode, out.largest_radius, out.predicted_t_s, out.flip_t_s);
+  const analysis::MarginsSummary ms = analysis::compute_margins(r.trace, sc);
+  int found = 0;
+  for (const Check& c : ms.checks) {
+    for (std::size_t h = 0; h < 2; ++h)
+      if (c.name == std::string("hand force ripple: ") + (h == 0 ? "right" : "left") + " hand") {
+        out.ripple_passed[h] = c.passed;
+        out.ripple_p95_N[h] = c.value;
+        ++found;
+      }
+    if (c.name == "balance: dynamic balancing point agrees with the measured centre of pressure") {
+      out.cop_agreement_passed = c.passed;
+      ++found;
+    }
+  }
+  EXPECT_EQ(found, 3) << "the margins' limit-cycle checks";
+  std::printf("x %.3f m, step %.2f: seed %.4f N, least mode %.3f, radius %.3f, predicted %.3f s, flip %.3f s, ripple %.2f / %.2f N\n",
+              x_m, step_fraction, seed_N, out.least_mode, out.largest_radius, out.predicted_t_s, out.flip_t_s,
+              out.ripple_p95_N[0], out.ripple_p95_N[1]);
   return out;
 }
 
@@ -107,6 +130,10 @@ TEST(IkLoop, TheIterationMapPredictsTheFlip) {
     ASSERT_FALSE(std::isnan(r.flip_t_s)) << "the full step's flip no longer shows: the test pins nothing";
     ASSERT_FALSE(std::isnan(r.predicted_t_s));
     EXPECT_NEAR(r.predicted_t_s, r.flip_t_s, kOnsetTolerance * (r.flip_t_s - r.t0_s));
+    // The destabilised loop fails the margins' ripple check on both hands (measured: 19-47 N
+    // against the 3 N limit; 0.22 N with the half step).
+    EXPECT_FALSE(r.ripple_passed[0]) << r.ripple_p95_N[0];
+    EXPECT_FALSE(r.ripple_passed[1]) << r.ripple_p95_N[1];
   }
 }
 
@@ -122,6 +149,9 @@ TEST(IkLoop, TheHalfStepKeepsTheMapInsideTheUnitCircle) {
     EXPECT_GT(r.least_mode, kLeastModeAllowed);
     EXPECT_LT(r.largest_radius, 1.0);
     EXPECT_TRUE(std::isnan(r.flip_t_s));
+    EXPECT_TRUE(r.ripple_passed[0]) << r.ripple_p95_N[0];
+    EXPECT_TRUE(r.ripple_passed[1]) << r.ripple_p95_N[1];
+    EXPECT_TRUE(r.cop_agreement_passed);
   }
 }
 

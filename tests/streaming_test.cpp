@@ -272,7 +272,12 @@ TEST(MarginsCli, ALongLogIsStreamedAndItsReportBounded) {
     models::write_trace_file(log, testing::tiled(tile, copies));
     const auto out = d.path() / ("out" + std::to_string(copies));
     const auto r = testing::run_pivotal({"margins", log.string(), "--out", out.string()});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Exit 1: the synthetic log's CoP is its static balancing point while its CoM jumps at
+    // the contact changes (margins_test, Margins.BalancedPaperTraceKeepsPsAtTheSoleMidpoint).
+    ASSERT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("check failed: balance: dynamic balancing point agrees with the measured centre of pressure"),
+              std::string::npos)
+        << r.err;
     const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
     const std::size_t rows = tile.rows() * static_cast<std::size_t>(copies);
     EXPECT_EQ(s["samples"].get<std::size_t>(), rows);

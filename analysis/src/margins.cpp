@@ -153,6 +153,9 @@ std::string MarginsOptions::validate() const {
     return "the equilibrium check's limit must be a share between 0 and 1";
   if (!(min_equilibrium_lever_m > 0.0 && std::isfinite(min_equilibrium_lever_m)))
     return "the equilibrium check's least lever must be positive";
+  if (!(max_hand_force_ripple_N > 0.0 && std::isfinite(max_hand_force_ripple_N))) return "the hand-force ripple limit must be positive";
+  if (!(max_balancing_point_cop_disagreement_m > 0.0 && std::isfinite(max_balancing_point_cop_disagreement_m)))
+    return "the balancing point's disagreement limit must be positive";
   return friction.validate();
 }
 
@@ -248,6 +251,15 @@ double ShareMedian::median() const {
   if (n_ == 0) return kNaN;
   if (n_ % 2) return order_statistic(n_ / 2);
   return 0.5 * (order_statistic(n_ / 2 - 1) + order_statistic(n_ / 2));
+}
+
+double ShareMedian::quantile(double q) const {
+  if (n_ == 0) return kNaN;
+  const double pos = std::clamp(q, 0.0, 1.0) * static_cast<double>(n_ - 1);
+  const auto k = static_cast<std::size_t>(std::floor(pos));
+  const double a = order_statistic(k);
+  if (k + 1 >= n_) return a;
+  return a + (pos - static_cast<double>(k)) * (order_statistic(k + 1) - a);
 }
 
 void MarginsSeries::push(const MarginsSample& x) {
@@ -371,6 +383,11 @@ struct MarginsStream::Impl {
   double ss_cop = 0.0, ss_dyn = 0.0;
   std::size_t n_cop = 0, n_dyn = 0;
   ShareMedian force_share, moment_share;  // the equilibrium residuals as shares (MarginsOptions)
+  // The hand-force ripple: each hand's force at the last sample and whether it pressed then.
+  std::array<Eigen::Vector3d, 2> last_hand_force{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<bool, 2> last_pressed{false, false};
+  std::array<ShareMedian, 2> ripple_hist;
+  ShareMedian pdyn_cop_hist;
   std::optional<FrictionVerdictBuilder> cone_right, cone_left, cone_floor;
   double t_first = kNaN, t_last = kNaN;
 
@@ -599,6 +616,23 @@ struct MarginsStream::Impl {
       }
     }
     for (std::size_t h = 0; h < 2; ++h) x.grip_force_N[h] = hands[h].f_W.norm();
+    // The ripple: the largest component change since the last sample, both pressing.
+    for (std::size_t h = 0; h < 2; ++h) {
+      const bool pressed = x.grip_normal_N[h] >= opt.friction.min_grip_normal_N;
+      if (pressed && last_pressed[h]) {
+        const double d = (hands[h].f_W - last_hand_force[h]).cwiseAbs().maxCoeff();
+        ripple_hist[h].add(d);
+        MarginsSummary::Ripple& r = out.ripple[h];
+        ++r.pairs;
+        if (std::isnan(r.max_N) || d > r.max_N) {
+          r.max_N = d;
+          r.t_max_s = t;
+          r.row_max = i;
+        }
+      }
+      last_pressed[h] = pressed;
+      last_hand_force[h] = hands[h].f_W;
+    }
     track(out.grip_right, x.grip_margin_N[0], t, i);
     track(out.grip_left, x.grip_margin_N[1], t, i);
     track(out.floor_friction, x.floor_margin_N, t, i);
@@ -649,6 +683,7 @@ struct MarginsStream::Impl {
       out.max_pdyn_minus_cop_m = std::isnan(out.max_pdyn_minus_cop_m) ? d : std::max(out.max_pdyn_minus_cop_m, d);
       ss_dyn += d * d;
       ++n_dyn;
+      pdyn_cop_hist.add(d);
     }
   }
 
@@ -690,6 +725,33 @@ struct MarginsStream::Impl {
   out.checks.push_back(friction_check(tr, "floor friction at the object's contact", out.floor_cone, fr,
                                       "the floor's reaction on the object, mu = " + num(sc.floor.friction) +
                                           (out.has_floor_force ? ", logged" : ", implied by eq. (2)")));
+  // A limit cycle: the hand forces' ripple from sample to sample, judged where there are
+  // enough pairs for a 95th percentile to mean something.
+  constexpr std::size_t kMinRipplePairs = 20;
+  for (std::size_t h = 0; h < 2; ++h) {
+    MarginsSummary::Ripple& r = out.ripple[h];
+    r.p95_N = ripple_hist[h].quantile(0.95);
+    if (r.pairs < kMinRipplePairs) continue;
+    const double dt = (t_last - t_first) / static_cast<double>(std::max<std::size_t>(out.samples - 1, 1));
+    out.checks.push_back(make_check(
+        std::string("hand force ripple: ") + (h == 0 ? "right" : "left") + " hand", r.p95_N, Check::Relation::AtMost,
+        opt.max_hand_force_ripple_N, "N",
+        "95th percentile of the largest change of a component of the hand's force from one sample to the next, over " +
+            std::to_string(r.pairs) + " pairs of samples where it presses (f_n >= " + num(fr.min_grip_normal_N) +
+            " N; a sample every " + num(1e3 * dt) + " ms on average); largest " + num(r.max_N) + " N at " +
+            at(tr, r.t_max_s, r.row_max) + "; a loop cycling at the control rate shows here"));
+  }
+  if (out.has_zmp && n_dyn >= kMinRipplePairs) {
+    out.pdyn_cop_samples = n_dyn;
+    out.p99_pdyn_minus_cop_m = pdyn_cop_hist.quantile(0.99);
+    out.checks.push_back(make_check(
+        "balance: dynamic balancing point agrees with the measured centre of pressure", out.p99_pdyn_minus_cop_m,
+        Check::Relation::AtMost, opt.max_balancing_point_cop_disagreement_m, "m",
+        "99th percentile of |p_dyn - CoP| over " + std::to_string(n_dyn) + " samples (largest " +
+            num(out.max_pdyn_minus_cop_m) + " m, rms " + num(out.rms_pdyn_minus_cop_m) +
+            " m): p_dyn from the hand forces, the CoM's acceleration and its angular momentum's rate, the CoP from the "
+            "logged zmp_*; a hand force cycling, or a wrong model of the hands or the robot, shows here"));
+  }
   return std::move(out);
   }
 };

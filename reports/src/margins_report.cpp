@@ -89,9 +89,24 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
       {"printed_eq4_5_t_max_difference_s", m.t_max_printed_ps_difference_s},
       {"max_ps_minus_cop_m", num(m.max_ps_minus_cop_m)},
       {"rms_ps_minus_cop_m", num(m.rms_ps_minus_cop_m)},
+      {"max_dynamic_minus_cop_m", num(m.max_pdyn_minus_cop_m)},
+      {"rms_dynamic_minus_cop_m", num(m.rms_pdyn_minus_cop_m)},
+      {"p99_dynamic_minus_cop_m", num(m.p99_pdyn_minus_cop_m)},
+      {"dynamic_cop_samples", m.pdyn_cop_samples},
       {"note",
        "p_s from the robot's moment balance with the hand reactions -f_i; the paper's eqs. (4)-(5) carry the "
        "opposite sign on the vertical-force term (a load held in front would move p_s backwards)."}};
+  {
+    nlohmann::json r = nlohmann::json::object();
+    for (std::size_t h = 0; h < 2; ++h) {
+      const analysis::MarginsSummary::Ripple& x = m.ripple[h];
+      r[h == 0 ? "right" : "left"] = {{"p95_N", num(x.p95_N)}, {"max_N", num(x.max_N)}, {"t_max_s", num(x.t_max_s)}, {"pairs", x.pairs}};
+    }
+    r["definition"] =
+        "the largest change of a component of a hand's force from one sample to the next, over the pairs of samples "
+        "where the hand presses; its 95th percentile is the ripple check's figure (a loop cycling at the control rate)";
+    s["hand_force_ripple"] = r;
+  }
   s["widened"] = {
       {"min_margin_m", num(m.widened_margin.value)},
       {"t_min_margin_s", num(m.widened_margin.t_s)},

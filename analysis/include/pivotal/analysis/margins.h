@@ -81,6 +81,20 @@ struct MarginsOptions {
   // leave more than half of the weight or of its moment unbalanced at most samples.
   double max_median_equilibrium_share = 0.5;
   double min_equilibrium_lever_m = 0.01;
+  // A limit cycle at the control rate (sim/src/ik.h: the IK's flip; any loop whose gain
+  // outruns its delay) shows first in the hand forces: the 95th percentile, over the
+  // samples where a hand presses (f_n >= friction.min_grip_normal_N) and the one before
+  // it too, of the largest change of a component of its force from one sample to the next.
+  // 3 N: the paper run's is 0.2 N (200 Hz), a wrist sensor's white noise of sigma per
+  // component adds 2.77 sigma (the 95th percentile of a difference of two readings:
+  // 1.4 N at the 0.5 N of a robot's wrist sensor); the chattering runs measured 8-95 N.
+  double max_hand_force_ripple_N = 3.0;
+  // Where a centre of pressure is logged: the 99th percentile of the distance from the
+  // dynamic balancing point (the hand forces' balance with the CoM's acceleration) to it.
+  // 20 mm: on the paper run the two stay within 2.6 mm (1.1 mm rms) over the sequence; a
+  // foot sensor's CoP is good to a few millimetres; where the hand forces chattered the
+  // point jumped 80-200 mm from the CoP in isolated samples while the CoP stayed inside.
+  double max_balancing_point_cop_disagreement_m = 0.02;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -216,6 +230,18 @@ struct MarginsSummary {
   double rms_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
   double max_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();  // the dynamic one, where the CoM's acceleration is known
   double rms_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();
+  double p99_pdyn_minus_cop_m = std::numeric_limits<double>::quiet_NaN();   // what the disagreement check judges
+  std::size_t pdyn_cop_samples = 0;
+  // The hand-force ripple (MarginsOptions::max_hand_force_ripple_N), right then left: the
+  // 95th percentile and the largest of the per-sample change, over `pairs` pairs of
+  // samples, the largest at t_max_s (row row_max); NaN where no pair was judged.
+  struct Ripple {
+    double p95_N = std::numeric_limits<double>::quiet_NaN();
+    double max_N = std::numeric_limits<double>::quiet_NaN();
+    double t_max_s = std::numeric_limits<double>::quiet_NaN();
+    std::size_t row_max = 0, pairs = 0;
+  };
+  std::array<Ripple, 2> ripple;
   std::optional<MarginsSample> worst;  // the sample of the least margin (margin.index)
   Polygon worst_polygon;           // the support polygon at the minimum margin
   Polygon worst_widened_polygon;   // soles + object contact at that instant
@@ -270,6 +296,9 @@ class ShareMedian {
   void add(double v);  // v >= 0
   std::size_t count() const { return n_; }
   double median() const;  // NaN when empty
+  /// The q-quantile (0 <= q <= 1), linear between the order statistics around q (n - 1);
+  /// NaN when empty. For any non-negative values in that range, not only shares.
+  double quantile(double q) const;
 
  private:
   double order_statistic(std::size_t k) const;
