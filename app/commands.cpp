@@ -21,6 +21,7 @@
 #include "pivotal/models/trace.h"
 #include "pivotal/analysis/margins.h"
 #include "pivotal/analysis/plan_checks.h"
+#include "pivotal/analysis/preflight.h"
 #include "pivotal/analysis/simulate_checks.h"
 #include "pivotal/estimation/identify.h"
 #include "pivotal/estimation/truth_checks.h"
@@ -66,14 +67,39 @@ void report_failed_checks(const std::string& command, const std::vector<Check>& 
                 << c.detail << ")\n";
 }
 
+// The preflight's verdict for summary.json (analysis/preflight.h): feasible, the refusal's
+// sentence, the grip chosen and why, the grip loop's figures, its checks.
+nlohmann::json preflight_json(const analysis::Preflight& p) {
+  return {{"feasible", p.feasible},
+          {"headline", p.headline.empty() ? nlohmann::json() : nlohmann::json(p.headline)},
+          {"grip", {{"force_N", p.grip_N}, {"source", p.grip_source}, {"why", p.grip_why},
+                    {"required_squeeze_N", p.required_squeeze_N}, {"t_required_s", p.t_required_s},
+                    {"vertex_samples", p.vertex_samples}}},
+          {"grip_loop", {{"palm_stiffness_N_per_m", p.palm_stiffness_N_per_m},
+                         {"stiffness_limit_N_per_m", p.grip_loop_stiffness_limit_N_per_m},
+                         {"spectral_radius", p.grip_loop_radius}}},
+          {"warnings", p.warnings},
+          {"checks", reports::checks_json(p.checks)}};
+}
+
+std::vector<Check> prefixed(const std::string& stage, std::vector<Check> checks) {
+  for (Check& c : checks) c.name = stage + ": " + c.name;
+  return checks;
+}
+
 // Plans and writes summary.json, plan.csv and report.html into `out`.
 int plan_into(const std::string& command, const std::string& scenario_arg, const models::ScenarioLimits& limits,
               OutputSet& out) {
   const auto t0 = Clock::now();
   const models::Scenario sc = models::load_scenario(scenario_arg, limits);
   const models::Plan plan = models::plan_pivot(sc);
-  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  // The preflight (analysis/preflight.h): whether the task can be done, its checks beside
+  // the plan's.
+  const analysis::Preflight pre = analysis::preflight(sc, plan);
+  for (Check& c : prefixed("preflight", pre.checks)) plan_checks.push_back(std::move(c));
   nlohmann::json summary = reports::plan_summary(sc, plan, plan_checks, command, 0.0);
+  summary["preflight"] = preflight_json(pre);
   models::write_trace_file(out.file("plan.csv"), models::plan_trace(plan));
   summary["wall_s"] = seconds_since(t0);
   const auto page = reports::plan_page(sc, plan, summary);
@@ -87,6 +113,7 @@ int plan_into(const std::string& command, const std::string& scenario_arg, const
                 command.c_str(), sc.name.c_str(), plan.displacement_m.x(), plan.displacement_m.y(),
                 summary["object"]["final_yaw_deg"].get<double>(), passed, plan_checks.size());
   std::cerr << line << "; wrote " << (out.dir() / "summary.json").string() << ", plan.csv, report.html\n";
+  if (!pre.feasible) std::cerr << "pivotal " << command << ": the task cannot be done: " << pre.headline << "\n";
   report_failed_checks(command, plan_checks);
   return code;
 }
@@ -211,31 +238,41 @@ int run_command(const std::string& scenario_arg, const models::ScenarioLimits& l
     return code;
   };
 
-  // 1. Plan.
+  // 1. Plan, and the preflight (analysis/preflight.h): its checks are the plan stage's.
   const models::Plan plan = models::plan_pivot(sc);
-  const std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  std::vector<Check> plan_checks = analysis::plan_checks(plan);
+  const bool plan_ok = all_passed(plan_checks);
+  const analysis::Preflight pre = analysis::preflight(sc, plan);
+  for (Check& c : prefixed("preflight", pre.checks)) plan_checks.push_back(std::move(c));
   models::write_trace_file(out.file("plan.csv"), models::plan_trace(plan));
   nlohmann::json plan_s = reports::plan_summary(sc, plan, plan_checks, "plan", 0.0);
+  plan_s["preflight"] = preflight_json(pre);
   parts["plan"] = reports::plan_page(sc, plan, plan_s).data;
   summary["plan"] = plan_s;
+  summary["preflight"] = plan_s["preflight"];
   append_prefixed(checks, "plan", plan_checks);
   stages.push_back(reports::stage_that_ran("plan", {"plan.csv"}, plan_checks));
   std::cerr << "pivotal run: plan: CoM displacement (" << plan.displacement_m.x() << ", " << plan.displacement_m.y() << ") m\n";
   if (!stages.back().passed) {
-    stages.push_back(reports::stage_not_run("simulate", "the plan failed a check: the sequence cannot be carried out"));
+    stages.push_back(reports::stage_not_run("simulate", plan_ok ? "the task cannot be done: " + pre.headline
+                                                                : "the plan failed a check: the sequence cannot be carried out"));
     stages.push_back(reports::stage_not_run("identify", "nothing simulated to identify from"));
     stages.push_back(reports::stage_not_run("validate", "nothing simulated to validate"));
     return finish();
   }
 
-  // 2. Simulate, and the margins of its trace.
-  const SimulatedRun sim = simulate_into("pivotal run: simulate", sc, plan, out);
+  // 2. Simulate, and the margins of its trace (with the preflight's grip where the
+  // scenario sets none).
+  const models::Scenario sc_run = analysis::with_preflight_grip(sc, pre);
+  if (pre.grip_source == "derived") std::cerr << "pivotal run: grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
+  for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
+  const SimulatedRun sim = simulate_into("pivotal run: simulate", sc_run, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const analysis::SimulateFigures& f = sim.figures;
   write_file_atomic(out.file("margins.csv"), reports::margins_csv(m));
-  nlohmann::json sim_s = reports::simulate_summary(sc, r, m, f, inputs, r.wall_s);
-  parts["simulate"] = reports::simulate_page(sc, plan, r, m, f, sim_s).data;
+  nlohmann::json sim_s = reports::simulate_summary(sc_run, r, m, f, inputs, r.wall_s);
+  parts["simulate"] = reports::simulate_page(sc_run, plan, r, m, f, sim_s).data;
   summary["simulate"] = sim_s;
   // The simulate keys of SPEC.md at the top level too: `run` is `simulate` and more.
   for (const char* k : {"object", "robot", "grasp", "balance", "equilibrium", "performance", "ignored_inputs", "paper"})
@@ -313,23 +350,34 @@ int simulate_command(const std::string& scenario_arg, const models::ScenarioLimi
   models::check_simulation_inputs(sc);
   const models::Plan plan = models::plan_pivot(sc);
   const std::vector<Check> plan_checks = analysis::plan_checks(plan);
-  if (!all_passed(plan_checks)) {
-    // Nothing simulated: the summary holds the plan's checks, which say why.
-    nlohmann::json summary = reports::summary_base("simulate", sc.name, {{"scenario", sc.source}}, plan_checks, seconds_since(t0));
+  const analysis::Preflight pre = analysis::preflight(sc, plan);
+  if (!all_passed(plan_checks) || !pre.feasible) {
+    // Nothing simulated: the summary holds the plan's checks and the preflight's, which say why.
+    std::vector<Check> checks = plan_checks;
+    for (Check& c : prefixed("preflight", pre.checks)) checks.push_back(std::move(c));
+    nlohmann::json summary = reports::summary_base("simulate", sc.name, {{"scenario", sc.source}}, checks, seconds_since(t0));
     summary["simulated"] = false;
+    summary["preflight"] = preflight_json(pre);
+    const std::string why = !all_passed(plan_checks) ? "the sequence cannot be carried out (see the failed plan checks)"
+                                                     : "the task cannot be done: " + pre.headline;
+    summary["headline"] = why;
     commit(out, summary, exit_code(false));
-    report_failed_checks("simulate", plan_checks);
-    std::cerr << "pivotal simulate: the sequence cannot be carried out (see the failed plan checks); nothing simulated; wrote "
-              << (out.dir() / "summary.json").string() << "\n";
+    report_failed_checks("simulate", checks);
+    std::cerr << "pivotal simulate: " << why << "; nothing simulated; wrote " << (out.dir() / "summary.json").string() << "\n";
     return exit_code(false);
   }
-  const SimulatedRun sim = simulate_into("pivotal simulate", sc, plan, out);
+  // The grip the preflight chose where the scenario sets none.
+  const models::Scenario sc_run = analysis::with_preflight_grip(sc, pre);
+  if (pre.grip_source == "derived") std::cerr << "pivotal simulate: grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
+  for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
+  const SimulatedRun sim = simulate_into("pivotal simulate", sc_run, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
   const analysis::SimulateFigures& f = sim.figures;
-  nlohmann::json summary = reports::simulate_summary(sc, r, m, f, {{"scenario", sc.source}}, 0.0);
+  nlohmann::json summary = reports::simulate_summary(sc_run, r, m, f, {{"scenario", sc.source}}, 0.0);
+  summary["preflight"] = preflight_json(pre);
   summary["wall_s"] = seconds_since(t0);
-  write_file_atomic(out.file("report.html"), reports::render_html(reports::simulate_page(sc, plan, r, m, f, summary)));
+  write_file_atomic(out.file("report.html"), reports::render_html(reports::simulate_page(sc_run, plan, r, m, f, summary)));
   const int code = interrupted() ? interrupt_exit_code() : r.failed ? kNumericalFailure : exit_code(all_passed(f.checks));
   commit(out, summary, code);
   const std::size_t passed = count_passed(f.checks);

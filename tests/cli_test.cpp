@@ -162,10 +162,14 @@ TEST(Cli, RunWhoseIdentificationFailsFails) {
 // A run whose robot falls (issue 12, acceptance 4): a 30 kg box inclined 25 degrees with
 // the balance off tips the robot over within the incline; the run exits 1, its verdict's
 // first sentence is the fall, and the report carries it.
+// A 30 kg box inclined 25 deg: the preflight lets it run at a 60 N grip (each palm must
+// squeeze 56 N; without the grip set it would derive 223 N, over a hand's 150 N, and refuse
+// the task), warning that the controllers want four times the need; the robot falls.
 TEST(Cli, RunWhoseRobotFallsSaysSoFirst) {
   ScratchDir d;
   const auto sc = d.write("steep.yaml",
-                          "version: 1\nname: steep-incline\nobject: {mass_kg: 30}\ncontrol: {balance: false}\npivot:\n  steps:\n"
+                          "version: 1\nname: steep-incline\nobject: {mass_kg: 30}\ngrasp: {impedance: {force_N: 60}}\n"
+                          "control: {balance: false}\npivot:\n  steps:\n"
                           "    - {type: incline, vertex: near-right, axis: [3, -1, 0], angle_deg: 25, duration_s: 1}\n"
                           "    - {type: incline_back, vertex: near-right, angle_deg: -25, duration_s: 1}\n");
   const auto out = d.path() / "o";

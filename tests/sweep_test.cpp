@@ -36,7 +36,11 @@ TEST_P(SimulateSweep, FailsLoudlyOrSucceeds) {
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
   ASSERT_EQ(r.exit_code, w.exit_code) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
-  EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  // A task the preflight refuses is not simulated (summary.json "simulated": false).
+  const bool simulated = !s.contains("simulated") || s["simulated"].get<bool>();
+  if (simulated) {
+    EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  }
   std::set<std::string> failed;
   for (const auto& c : s["checks"])
     if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
@@ -60,19 +64,15 @@ INSTANTIATE_TEST_SUITE_P(
         // vertex sliding, the box lifted).
         // Halving the hand friction (1.0 -> 0.5): every check holds (least grip 21 N).
         Sweep{"hand_friction_half", "grasp: {friction: 0.5}\n", 0, {}, ""},
-        // At 0.3 both palms reach their friction cones (the 25 N grip holds 2 x 0.3 x 25 =
-        // 15 N of tangential force against the hands' share of the 29 N weight); the vertex
-        // no longer slides.
-        Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1,
-              {"margins: grip friction: right hand", "margins: grip friction: left hand"},
-              "check failed: margins: grip friction: right hand"},
-        // A 10 kg box on the paper's 25 N grip: both palms at their friction cones (the hands'
-        // 50 N of tangential capacity at mu 1 against their share of the 98 N weight), the
-        // grip down to 9-13 N at the least; the vertex holds and the balancing point stays
-        // inside the soles.
-        Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 1,
-              {"margins: grip friction: right hand", "margins: grip friction: left hand"}, "check failed: margins: grip friction",
-              15.0},
+        // At 0.3 the preflight refuses the task, nothing simulated: the palms reached their
+        // cones at every grip tried (25, 33, 44 N), under the 0.5 the grip is built for
+        // (analysis/preflight.h).
+        Sweep{"hand_friction_0_3", "grasp: {friction: 0.3}\n", 1, {"preflight: the palms' friction is within the controllers' range"},
+              "the task cannot be done: the palms' friction 0.3 is below the 0.5"},
+        // A 10 kg box, the grip not set: the preflight derives 76 N (each palm must squeeze
+        // 19 N; four times that), and every check holds (least grip 57 N). On the paper's
+        // 25 N both palms sat at their cones.
+        Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 0, {}, ""},
         // A 2 kg box: the floor's friction at the vertex reaches its cone (the floor carries
         // little of so light a box while the hands push it round); it is no longer lifted.
         Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1, {"margins: floor friction at the object's contact"},

@@ -22,6 +22,7 @@ object:
 floor: {friction: 0.60}
 grasp:
   height_m: 0.55               # 0.15 m below the top face
+  impedance: {force_N: 25.0}   # the paper's, set: the bench's grip (without it the preflight derives one)
   # paper's 25 N grip: 2 x 1.0 x 0.7 x 25 N = 35 N >= the 29.4 N weight the hands may carry
 # The family is the identification bench, simulated without the hand-force balance: with
 # it every box of the family fails a check (README, "What the simulation shows").

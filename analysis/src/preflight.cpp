@@ -1,0 +1,170 @@
+#include "pivotal/analysis/preflight.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+
+#include "pivotal/mechanics/grip_loop.h"
+#include "pivotal/models/constants.h"
+#include "pivotal/models/error.h"
+
+namespace pivotal::analysis {
+
+namespace {
+
+std::string fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+}  // namespace
+
+std::string PreflightOptions::validate() const {
+  if (!(grip_safety_factor >= 1.0 && std::isfinite(grip_safety_factor))) return "the grip's safety factor must be at least 1";
+  if (!(min_grip_N > 0.0 && max_grip_N >= min_grip_N && std::isfinite(max_grip_N)))
+    return "the grip's bounds must be positive, the largest at least the least";
+  if (!(lifted_m > 0.0 && std::isfinite(lifted_m))) return "the lifted tolerance must be positive";
+  if (!(min_palm_friction >= 0.0 && std::isfinite(min_palm_friction))) return "the least palm friction must be 0 or more";
+  return {};
+}
+
+double least_norm_squeeze_N(const Eigen::Vector3d& rR, const Eigen::Vector3d& rL, const Eigen::Vector3d& rg,
+                            const Eigen::Vector3d& nR, const Eigen::Vector3d& nL, double weight_N, double mu) {
+  const auto skew = [](const Eigen::Vector3d& a) {
+    Eigen::Matrix3d S;
+    S << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return S;
+  };
+  // The least-norm palm forces that hold the weight's moment about the vertex (the floor's
+  // point contact takes the net force), and the squeeze that, added along both normals,
+  // puts each inside its friction cone: |t_h| <= mu (n_h . f_h + squeeze).
+  Eigen::Matrix<double, 3, 6> A;
+  A.block<3, 3>(0, 0) = skew(rR);
+  A.block<3, 3>(0, 3) = skew(rL);
+  const Eigen::Vector3d b = -rg.cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
+  const Eigen::Matrix<double, 6, 1> x = A.completeOrthogonalDecomposition().solve(b);
+  double need = 0.0;
+  for (const auto& [f, n] : {std::pair{Eigen::Vector3d(x.head<3>()), nR}, std::pair{Eigen::Vector3d(x.tail<3>()), nL}}) {
+    const double fn = f.dot(n);
+    need = std::max(need, (f - fn * n).norm() / mu - fn);
+  }
+  return need;
+}
+
+Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const PreflightOptions& o) {
+  if (const std::string why = o.validate(); !why.empty()) throw InputError("preflight options", 0, 0, why);
+  Preflight out;
+  const double M = sc.object.mass_kg, g = kStandardGravity_mps2, mu_p = sc.grasp.friction;
+  const Eigen::Vector3d Mg(0.0, 0.0, -M * g);
+  // The squeeze the plan needs (the header's least-norm palm forces).
+  for (const models::PlannedStep& st : plan.steps) {
+    for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan.t_s.size(); ++k) {
+      const Eigen::Matrix3d& R = plan.R_WO[k];
+      const Eigen::Vector3d& p = plan.p_WO[k];
+      // The pivot vertex, and whether it is alone on the floor.
+      const Eigen::Vector3d v = p + R * models::vertex_position_O(sc.object, st.step.vertex);
+      bool alone = true;
+      for (int q = 0; q < 4; ++q) {
+        const auto vq = static_cast<models::Vertex>(q);
+        if (vq == st.step.vertex) continue;
+        if ((p + R * models::vertex_position_O(sc.object, vq)).z() - v.z() <= o.lifted_m) alone = false;
+      }
+      if (!alone) continue;
+      ++out.vertex_samples;
+      const Eigen::Vector3d nR = R.col(1), nL = -R.col(1);  // the right palm pushes +y_O, the left -y_O
+      const Eigen::Vector3d rR = plan.p_WRH[k] - v, rL = plan.p_WLH[k] - v, rg = plan.p_WOcm[k] - v;
+      const double need = least_norm_squeeze_N(rR, rL, rg, nR, nL, M * g, mu_p);
+      if (need > out.required_squeeze_N) {
+        out.required_squeeze_N = need;
+        out.t_required_s = plan.t_s[k];
+      }
+    }
+  }
+  // The grip: the scenario's, or derived from the need.
+  const bool set = sc.key_lines.count("grasp.impedance.force_N") > 0;
+  const std::string need_text = fmt("%.0f", out.required_squeeze_N) + " N to hold " + fmt("%g", M) + " kg at mu " +
+                                fmt("%g", mu_p) + " (t = " + fmt("%.2f", out.t_required_s) + " s of the plan)";
+  if (set) {
+    out.grip_N = sc.grasp.impedance.force_N;
+    out.grip_source = "scenario";
+    out.grip_why = "grasp.impedance.force_N, as the scenario sets it";
+  } else {
+    out.grip_N = std::max(o.min_grip_N, o.grip_safety_factor * out.required_squeeze_N);
+    out.grip_source = "derived";
+    out.grip_why = "each palm must squeeze " + need_text + "; " + fmt("%g", o.grip_safety_factor) +
+                   " times that, at least the paper's " + fmt("%g", o.min_grip_N) + " N";
+  }
+  {
+    const double wanted = o.grip_safety_factor * out.required_squeeze_N;
+    if (out.grip_N < wanted)
+      out.warnings.push_back("the grip " + fmt("%.0f", out.grip_N) + " N is " + fmt("%.1f", out.grip_N / out.required_squeeze_N) +
+                             " times the least each palm must squeeze (" + fmt("%.0f", out.required_squeeze_N) +
+                             " N); the controllers were measured to need " + fmt("%g", o.grip_safety_factor) +
+                             " times (analysis/preflight.h): expect the palms at their friction cones");
+    Check c = make_check("the grip holds the object", out.grip_N, Check::Relation::AtLeast, out.required_squeeze_N, "N",
+                         "each palm must squeeze " + need_text +
+                             " with the palm forces shared evenly (the least-norm forces that hold its weight's moment "
+                             "about the pivot vertex, over the plan's " + std::to_string(out.vertex_samples) +
+                             " samples on the vertex alone: below it no controller holds the object); the controllers were "
+                             "measured to need " + fmt("%g", o.grip_safety_factor) + " times that (analysis/preflight.h); the grip "
+                             "is the " + out.grip_source + "'s");
+    out.checks.push_back(c);
+    if (!c.passed) {
+      out.feasible = false;
+      out.headline = "each palm must squeeze " + need_text + "; the grip is set to " + fmt("%.0f", out.grip_N) + " N";
+    }
+  }
+  {
+    Check c = make_check("the grip is within the hands' strength", out.grip_N, Check::Relation::AtMost, o.max_grip_N, "N",
+                         "the grip a hand must hold (" + out.grip_source + ") against the most an HRP-2-class hand squeezes");
+    out.checks.push_back(c);
+    if (!c.passed && out.feasible) {
+      out.feasible = false;
+      out.headline = set ? "the grip is set to " + fmt("%.0f", out.grip_N) + " N; a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N"
+                         : "each palm must squeeze " + need_text + " (" + fmt("%.0f", out.grip_N) + " N with the safety factor " +
+                               fmt("%g", o.grip_safety_factor) + "); a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N";
+    }
+  }
+  {
+    Check c = make_check("the palms' friction is within the controllers' range", mu_p, Check::Relation::AtLeast, o.min_palm_friction, "",
+                         "grasp.friction against the least the grip is built for (analysis/preflight.h: at 0.3 the palms "
+                         "reach their cones at any grip)");
+    out.checks.push_back(c);
+    if (!c.passed && out.feasible) {
+      out.feasible = false;
+      out.headline = "the palms' friction " + fmt("%g", mu_p) + " is below the " + fmt("%g", o.min_palm_friction) +
+                     " the grip is built for: at 0.3 the palms slip at any grip up to 4 times the need";
+    }
+  }
+  // The grip loop, on the palm the contact gives at that grip.
+  const auto& im = sc.grasp.impedance;
+  out.palm_stiffness_N_per_m = mechanics::palm_contact_stiffness_N_per_m(sc.simulation.hand_box.stiffness_N_per_m1_5, out.grip_N);
+  const mechanics::GripLoop loop{im.mass_kg, im.damping_Ns_per_m, sc.control.period_s, sc.control.force_filter_samples};
+  out.grip_loop_stiffness_limit_N_per_m = mechanics::grip_loop_stiffness_limit(loop);
+  out.grip_loop_radius = mechanics::grip_loop_spectral_radius(loop, out.palm_stiffness_N_per_m);
+  {
+    Check c = make_check("the grip loop settles on the palm", out.grip_loop_stiffness_limit_N_per_m, Check::Relation::AtLeast,
+                         out.palm_stiffness_N_per_m, "N/m",
+                         "eq. (1) with m " + fmt("%g", im.mass_kg) + " kg, c " + fmt("%g", im.damping_Ns_per_m) + " N s/m through the " +
+                             std::to_string(sc.control.force_filter_samples) + "-sample filter at " + fmt("%g", 1e3 * sc.control.period_s) +
+                             " ms settles on faces softer than its limit (mechanics/grip_loop.h); the palm's contact stiffness at " +
+                             fmt("%.0f", out.grip_N) + " N is " + fmt("%.0f", out.palm_stiffness_N_per_m) +
+                             " N/m (spectral radius there " + fmt("%.4f", out.grip_loop_radius) + ")");
+    out.checks.push_back(c);
+    if (!c.passed && out.feasible) {
+      out.feasible = false;
+      out.headline = "the grip's impedance (m " + fmt("%g", im.mass_kg) + " kg, c " + fmt("%g", im.damping_Ns_per_m) +
+                     " N s/m) settles only on faces softer than " + fmt("%.0f", out.grip_loop_stiffness_limit_N_per_m) +
+                     " N/m; the palm is " + fmt("%.0f", out.palm_stiffness_N_per_m) + " N/m at " + fmt("%.0f", out.grip_N) + " N";
+    }
+  }
+  return out;
+}
+
+models::Scenario with_preflight_grip(models::Scenario sc, const Preflight& p) {
+  if (p.grip_source == "derived") sc.grasp.impedance.force_N = p.grip_N;
+  return sc;
+}
+
+}  // namespace pivotal::analysis

@@ -1,0 +1,132 @@
+// The preflight (analysis/preflight.h) against what it did not compute: the squeeze a
+// symmetric grasp needs in closed form, its linearity in the object's mass, the grip loop's
+// limit from the mechanics' own model (which control_test runs the controller against), and
+// through the command line: a refused task exits 1 with its one sentence and nothing
+// simulated.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "pivotal/analysis/preflight.h"
+#include "pivotal/mechanics/grip_loop.h"
+#include "pivotal/models/planner.h"
+#include "pivotal/models/scenario.h"
+#include "support.h"
+
+namespace pivotal::analysis {
+namespace {
+
+// Floating-point rounding in a 3 x 6 least-norm solve of entries of order 1-100.
+constexpr double kSolveTolerance_N = 1e-9;
+
+TEST(PreflightSqueeze, ASymmetricGraspNeedsTheWeightsMomentOverTwiceTheHandsHeightAndMu) {
+  // The vertex at the origin, the palms at (0, -+a, h) on faces whose normals are -+y, the
+  // CoM at (c, 0, z): the weight's moment about the vertex is (0, c W, 0); by symmetry the
+  // least-norm palm forces are equal, f = (-c W / (2 h), 0, 0) each, tangential to both
+  // faces, so each palm must squeeze c W / (2 h mu).
+  const double a = 0.175, h = 0.62, c = 0.1, z = 0.6, W = 29.42;
+  const Eigen::Vector3d rR(0, -a, h), rL(0, a, h), rg(c, 0, z), nR(0, 1, 0), nL(0, -1, 0);
+  for (const double mu : {1.0, 0.5, 0.8}) {
+    EXPECT_NEAR(least_norm_squeeze_N(rR, rL, rg, nR, nL, W, mu), c * W / (2 * h * mu), kSolveTolerance_N) << mu;
+  }
+  // The CoM over the vertex: no moment, nothing to squeeze.
+  EXPECT_NEAR(least_norm_squeeze_N(rR, rL, Eigen::Vector3d(0, 0, z), nR, nL, W, 1.0), 0.0, kSolveTolerance_N);
+}
+
+TEST(Preflight, TheNeedScalesWithTheMassAndTheDerivedGripIsFourTimesIt) {
+  models::Scenario sc = models::paper_scenario();
+  const models::Plan plan = models::plan_pivot(sc);
+  const Preflight p = preflight(sc, plan);
+  ASSERT_TRUE(p.feasible) << p.headline;
+  EXPECT_EQ(p.grip_source, "scenario");  // the paper sets its 25 N
+  EXPECT_EQ(p.grip_N, 25.0);
+  EXPECT_GT(p.vertex_samples, 0u);
+  // The weight's moment, and so the least-norm forces, are linear in the mass: twice the
+  // mass, twice the need (the plan is the same: it is kinematic).
+  models::Scenario heavy = sc;
+  heavy.object.mass_kg = 2.0 * sc.object.mass_kg;
+  heavy.key_lines.erase("grasp.impedance.force_N");  // the grip not set: derived
+  const Preflight q = preflight(heavy, plan);
+  EXPECT_NEAR(q.required_squeeze_N, 2.0 * p.required_squeeze_N, 1e-9 * p.required_squeeze_N);
+  EXPECT_EQ(q.grip_source, "derived");
+  EXPECT_DOUBLE_EQ(q.grip_N, std::max(PreflightOptions{}.min_grip_N, PreflightOptions{}.grip_safety_factor * q.required_squeeze_N));
+  EXPECT_EQ(with_preflight_grip(heavy, q).grasp.impedance.force_N, q.grip_N);
+  EXPECT_EQ(with_preflight_grip(sc, p).grasp.impedance.force_N, 25.0);
+}
+
+TEST(Preflight, RefusesWithTheFigureAndTheCapacityItNames) {
+  const models::Scenario paper = models::paper_scenario();
+  // A grip below the need: no controller holds the object.
+  {
+    models::Scenario sc = paper;
+    sc.object.mass_kg = 20.0;
+    sc.grasp.impedance.force_N = 25.0;  // set (the paper's key line stands)
+    const models::Plan plan = models::plan_pivot(sc);
+    const Preflight p = preflight(sc, plan);
+    ASSERT_GT(p.required_squeeze_N, 25.0);
+    EXPECT_FALSE(p.feasible);
+    EXPECT_EQ(p.headline.rfind("each palm must squeeze ", 0), 0u) << p.headline;
+    EXPECT_NE(p.headline.find("to hold 20 kg at mu 1"), std::string::npos) << p.headline;
+    EXPECT_NE(p.headline.find("the grip is set to 25 N"), std::string::npos) << p.headline;
+  }
+  // A need that asks more than a hand gives.
+  {
+    models::Scenario sc = paper;
+    sc.object.mass_kg = 20.0;
+    sc.key_lines.erase("grasp.impedance.force_N");
+    const Preflight p = preflight(sc, models::plan_pivot(sc));
+    ASSERT_GT(PreflightOptions{}.grip_safety_factor * p.required_squeeze_N, PreflightOptions{}.max_grip_N);
+    EXPECT_FALSE(p.feasible);
+    EXPECT_NE(p.headline.find("a hand squeezes at most 150 N"), std::string::npos) << p.headline;
+  }
+  // Palms too slippery for the grip as built.
+  {
+    models::Scenario sc = paper;
+    sc.grasp.friction = 0.3;
+    const Preflight p = preflight(sc, models::plan_pivot(sc));
+    EXPECT_FALSE(p.feasible);
+    EXPECT_NE(p.headline.find("the palms' friction 0.3 is below the 0.5"), std::string::npos) << p.headline;
+  }
+  // Impedance gains that cannot settle on the palm: the limit is the mechanics' model's.
+  {
+    models::Scenario sc = paper;
+    sc.grasp.impedance.mass_kg = 12.0;
+    sc.grasp.impedance.damping_Ns_per_m = 100.0;
+    const Preflight p = preflight(sc, models::plan_pivot(sc));
+    const double limit = mechanics::grip_loop_stiffness_limit({12.0, 100.0, sc.control.period_s, sc.control.force_filter_samples});
+    const double palm = mechanics::palm_contact_stiffness_N_per_m(sc.simulation.hand_box.stiffness_N_per_m1_5, 25.0);
+    ASSERT_LT(limit, palm);
+    EXPECT_FALSE(p.feasible);
+    EXPECT_NEAR(p.grip_loop_stiffness_limit_N_per_m, limit, 1e-9 * limit);
+    char figures[128];
+    std::snprintf(figures, sizeof figures, "settles only on faces softer than %.0f N/m; the palm is %.0f N/m", limit, palm);
+    EXPECT_NE(p.headline.find(figures), std::string::npos) << p.headline;
+    EXPECT_GT(p.grip_loop_radius, 1.0);
+  }
+}
+
+// Through `simulate`: exit 1, the sentence as the line's reason, summary.json saying the
+// task was not simulated and why, no trace.
+TEST(PreflightCli, ARefusedTaskIsNotSimulated) {
+  testing::ScratchDir d;
+  const auto sc = d.write("slippery.yaml", "version: 1\nname: slippery\ngrasp: {friction: 0.3}\n");
+  const auto out = d.path() / "o";
+  const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("pivotal simulate: the task cannot be done: the palms' friction 0.3 is below the 0.5"), std::string::npos)
+      << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  EXPECT_FALSE(s["simulated"].get<bool>());
+  EXPECT_FALSE(s["preflight"]["feasible"].get<bool>());
+  EXPECT_FALSE(s["passed"].get<bool>());
+  EXPECT_FALSE(std::filesystem::exists(out / "trace.csv"));
+  // `plan` says the same, and exits 1.
+  const auto p = testing::run_pivotal({"plan", sc.string(), "--out", (d.path() / "p").string()});
+  EXPECT_EQ(p.exit_code, 1) << p.err;
+  EXPECT_NE(p.err.find("the task cannot be done"), std::string::npos) << p.err;
+}
+
+}  // namespace
+}  // namespace pivotal::analysis
