@@ -83,6 +83,7 @@ pivotal_test(sim_robot_test SIM pivotal::sim pivotal::analysis)
 # compiles Simbody's headers as pivotal_sim does (sim/CMakeLists.txt: C++17, -UNDEBUG).
 find_package(Simbody 3.7 REQUIRED CONFIG)
 pivotal_test(sim_ik_loop_test SIM pivotal::sim pivotal::analysis)
+pivotal_test(closed_loop_family_test CLI SIM pivotal::models nlohmann_json::nlohmann_json)
 pivotal_test(sim_ik_test SIM pivotal::sim SimTKsimbody SimTKmath SimTKcommon)
 target_include_directories(sim_ik_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 target_include_directories(sim_ik_test SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -105,17 +105,19 @@ json score(const Estimate& e, const Truth& t) {
   return s;
 }
 
-// Which of (M, c_x, c_y, c_z) a log of each box reports, measured 2026-12-21 (the family's
-// simulations and tests/degrade.h's seeded degradations are deterministic): the CoM height
-// never (its sigma 3-11 cm without a force plate and a contact point, above the 12 mm a
-// reported height needs); the horizontal CoM always; the mass where its sigma is within 2 %
-// of it: on the hardware logs (0.5 deg orientation noise, the instruments' wider sigma) in
-// boxes 03, 06 and 08, on the fused-pose and spiked logs in all but box_01.
+// Which of (M, c_x, c_y, c_z) a log of each box reports, measured 2026-12-22 (the family's
+// simulations, with the default controllers, and tests/degrade.h's seeded degradations are
+// deterministic): the CoM height never (its sigma 3-11 cm without a force plate and a
+// contact point, above the 12 mm a reported height needs); the horizontal CoM always; the
+// mass where its sigma is within 2 % of it: on the hardware logs (0.5 deg orientation
+// noise, the instruments' wider sigma) in boxes 03 and 08 (06 too while the family ran
+// without the balance: now its sigma is 2.5 %), on the fused-pose and spiked logs in all
+// but box_01.
 struct Reported {
   bool mass, horizontal, height;
 };
 Reported expected_reported(const std::string& box, const std::string& log) {
-  const bool hw_mass = box == "box_03" || box == "box_06" || box == "box_08";
+  const bool hw_mass = box == "box_03" || box == "box_08";
   return {log == "hardware log" ? hw_mass : box != "box_01", true, false};
 }
 
@@ -157,16 +159,14 @@ TEST_P(Box, SimulateThenIdentify) {
   fs::create_directories(dir);
   json scores;
 
-  // The simulation runs to the end without a fall. With the paper's grip (the right hand
-  // impedance-controlled, eq. 1; the left in position), measured 2026-12-22 (the IK's hands
-  // near-hard, sim/src/ik.h): boxes 03 and 07 pass; the floor's friction at the vertex
-  // reaches its cone on 01, 02, 04, 06 and 08, the vertex sliding more than 1 mm in a step
-  // on 04, 06 and 08; the left palm reaches its cone on 05 (while closing, at t = 1.48 s)
-  // and 08. (Before, with the hands millimetres off their targets, the hands lifted 01 and
-  // 02 off the floor for 0.3-2.3 s and the vertex of five boxes slid.)
+  // The simulation runs to the end without a fall, with the default controllers (the
+  // hand-force balance on, the grip the preflight derives: four times the squeeze each palm
+  // needs, at least 25 N). Measured 2026-12-22: boxes 01, 02, 03, 05 and 07 hold every
+  // check; the vertex slides more than 1 mm in a step on 04 (floor friction 0.50), 06 (0.40)
+  // and 08 (0.45), where the floor's friction also reaches its cone on 08.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  const bool fails = box != "box_03" && box != "box_07";
+  const bool fails = box == "box_04" || box == "box_06" || box == "box_08";
   ASSERT_EQ(sim.exit_code, fails ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
@@ -175,10 +175,10 @@ TEST_P(Box, SimulateThenIdentify) {
     if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
   const std::string slip = "object does not slip on the floor", floor_cone = "margins: floor friction at the object's contact",
                     left_cone = "margins: grip friction: left hand";
+  (void)left_cone;
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"box_01", {floor_cone}},       {"box_02", {floor_cone}}, {"box_03", {}}, {"box_04", {slip, floor_cone}},
-      {"box_05", {left_cone}},        {"box_06", {slip, floor_cone}}, {"box_07", {}},
-      {"box_08", {slip, left_cone, floor_cone}}};
+      {"box_01", {}}, {"box_02", {}}, {"box_03", {}}, {"box_04", {slip}}, {"box_05", {}}, {"box_06", {slip}}, {"box_07", {}},
+      {"box_08", {slip, floor_cone}}};
   const std::vector<std::string>& expected_failed = expected.at(box);
   EXPECT_EQ(failed, expected_failed);
   const fs::path full_trace = dir / "sim" / "trace.csv";
@@ -280,25 +280,25 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
   // What the logs report, the counts of expected_reported (each box's own test pins which):
   // the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16, the
-  // hardware logs the mass in 3 of 8 and the horizontal CoM in 16 of 16.
+  // hardware logs the mass in 2 of 8 and the horizontal CoM in 16 of 16.
   EXPECT_EQ(fused_mass, 7);
-  EXPECT_EQ(hw_mass, 3);
+  EXPECT_EQ(hw_mass, 2);
   EXPECT_EQ(hw_horizontal, 16);
   EXPECT_EQ(fused_horizontal, 16);
 }
 
 TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
-  // Acceptance 4: box_08 rests on its far edge after the set-down (t > 13.2 s in its
-  // simulation, measured 2026-12-22; box_01 did until the IK held the hands to their
-  // targets, and now sets down within 2 mm of flat). Identify on only that, from a log with
-  // the force plate's force but not its centre of pressure (vtx_*, which would fix the
-  // point along the edge): the far edge runs along the object's y axis, so no moment about
-  // it involves c_y. It is null with its reason, the mass (the plate's vertical balance) is
-  // reported, never exit 3. c_x is confounded with the edge's contact offset; only the
-  // box's small rocking, over a 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t
-  // quantile), speaks to it: null, too coarse (measured sigma 31 mm; box_01's was 30).
-  const fs::path trace = work_dir() / "box_08" / "sim" / "trace.csv";
-  ASSERT_TRUE(fs::exists(trace)) << "Family.box_08 must run first";
+  // Acceptance 4: box_02 rests on its far edge after the set-down (t > 13.2 s in its
+  // simulation, measured 2026-12-22 with the default controllers; box_01, then box_08, did
+  // under the controllers before). Identify on only that, from a log with the force plate's
+  // force but not its centre of pressure (vtx_*, which would fix the point along the edge):
+  // the far edge runs along the object's y axis, so no moment about it involves c_y. It is
+  // null with its reason, the mass (the plate's vertical balance) is reported, never exit 3.
+  // c_x is confounded with the edge's contact offset; only the box's small rocking, over a
+  // 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t quantile), speaks to it: null, too
+  // coarse.
+  const fs::path trace = work_dir() / "box_02" / "sim" / "trace.csv";
+  ASSERT_TRUE(fs::exists(trace)) << "Family.box_02 must run first";
   const auto tr = models::read_trace_file(trace);
   models::Trace tail;
   std::vector<std::size_t> kept;
@@ -317,15 +317,15 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   const fs::path dir = work_dir() / "one_edge";
   fs::create_directories(dir);
   models::write_trace_file(dir / "tail.csv", tail);
-  const Estimate e = identify(dir / "tail.csv", "box_08", dir / "id");
+  const Estimate e = identify(dir / "tail.csv", "box_02", dir / "id");
   EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
   EXPECT_EQ(e.summary["samples"]["edge_contact"].get<double>(), e.summary["samples"]["used"].get<double>());
   ASSERT_TRUE(e.value[0]) << e.mass_reason;
-  EXPECT_NEAR(*e.value[0], truth_of("box_08").mass_kg, kMaxSigmas * e.sigma[0]);
+  EXPECT_NEAR(*e.value[0], truth_of("box_02").mass_kg, kMaxSigmas * e.sigma[0]);
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
   // Only the floor plate's dynamic rows and the priors touch c_y: null as undetermined (no
   // moment involves it, its sigma above half the object's size); c_x, and so the whole CoM,
-  // as too coarse (measured sigma 31 mm).
+  // as too coarse.
   EXPECT_NE(e.com_reason.find("a component leaves no moment in this log"), std::string::npos) << e.com_reason;
   EXPECT_NE(e.com_reason.find("c_x to sigma"), std::string::npos) << e.com_reason;
   for (std::size_t k = 1; k < 4; ++k) EXPECT_FALSE(e.value[k]) << k;

@@ -4,14 +4,10 @@
 #   (origin at the centre of the bottom face; z = 0.40 of the 0.70 m height);
 #   size 0.25 x 0.35 x 0.70 m, floor friction 0.60, hand friction 1.0.
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
-# Checked 2026-12-15: `pivotal simulate` (commit b351847, tracking mode, CVODE 1e-4) completes
-#   (exit 1), the robot does not fall; object displacement (0.0800, -0.0075) m
-#   against the plan's (0.0906, -0.0119) m; floor normal force (fo_fz) 0.0 to
-#   45.6 N over the pivot sequence; 2901 samples at 200 Hz; 7.0 s wall.
-#   Exit 1: the pivot vertex drifts 33.5 mm in its step (limit 1 mm) and the floor
-#   friction at the object saturates (mu f_n - |f_t| = 0), as on the paper scenario.
-#   The hands lift the box off the floor (fo_fz = 0, up to 1.8 mm) for 391 samples
-#   between t = 9.11 and 11.46 s (steps 4-6 carry it: the tracking-mode grip).
+# Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
+#   the preflight derives: 31.9 N, 8.0 N needed per palm), CVODE 1e-4; the robot
+#   stays up; object displacement (0.0905, -0.0114) m against the plan's (0.0906, -0.0119);
+#   every check holds.
 version: 1
 name: family-box_02
 object:
@@ -22,8 +18,3 @@ object:
 floor: {friction: 0.60}
 grasp:
   height_m: 0.55               # 0.15 m below the top face
-  impedance: {force_N: 25.0}   # the paper's, set: the bench's grip (without it the preflight derives one)
-  # paper's 25 N grip: 2 x 1.0 x 0.7 x 25 N = 35 N >= the 29.4 N weight the hands may carry
-# The family is the identification bench, simulated without the hand-force balance: with
-# it every box of the family fails a check (README, "What the simulation shows").
-control: {balance: false}

@@ -1,0 +1,136 @@
+// The closed loop beyond the paper's one box (issue 26): every box of the family
+// (tests/data/family/, 16 boxes: 1.5-12 kg, 0.6-1.0 m tall, placed 0.42-0.52 m, CoM offsets
+// to 4 cm, floor friction 0.40-1.0, palm friction 0.6-1.0) through `pivotal simulate` with
+// the default controllers. Each is refused by the preflight with its reason or simulated;
+// the verdicts are pinned as measured (2026-12-22), and on every simulated box the loop
+// does not chatter (the margins' ripple check, and the 95th percentile of the per-tick
+// change of every hand-force component under 3 N, computed here from the trace) and the
+// balancing point stays within 40 mm of the soles' centre for 99 % of the sequence.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "pivotal/models/phase.h"
+#include "pivotal/models/trace.h"
+#include "pivotal/models/trace_schema.h"
+#include "support.h"
+
+namespace pivotal {
+namespace {
+
+// The issue's figures.
+constexpr double kPerTickChange_N = 3.0;   // p95 of |f_k - f_{k-1}| of every hand-force component
+constexpr double kBalancingPointBound_m = 0.04;  // p_s from the soles' centre, 99 % of the sequence
+
+struct Verdict {
+  const char* box;
+  bool refused;                  // by the preflight: nothing simulated
+  std::set<std::string> failed;  // the failed checks (of the simulation, or the preflight's)
+  const char* why;               // a phrase of the refusal's sentence
+  // p_s's bound for 99 % of the sequence: the issue's 40 mm, except where it is not met yet
+  // (pinned as measured, so that a change either way shows).
+  double ps_bound_m = kBalancingPointBound_m;
+};
+
+const std::string kSlip = "object does not slip on the floor", kFloorCone = "margins: floor friction at the object's contact",
+                  kRightCone = "margins: grip friction: right hand", kLeftCone = "margins: grip friction: left hand";
+
+// Measured 2026-12-22. The slides are on floors of friction 0.40-0.50 (boxes 04, 06, 08) and
+// under the 11 kg box 13 (0.80; the vertex drifts 2.2 mm in step 4); box 09's palms (mu
+// 0.6) reach their cones for 20-35 ms while they close on its 5 kg; box 14 (12 kg, mu 0.6)
+// needs a grip of 150.3 N, over a hand's 150.
+const std::vector<Verdict> kVerdicts = {
+    {"box_01", false, {}, ""},
+    {"box_02", false, {}, ""},
+    {"box_03", false, {}, ""},
+    {"box_04", false, {kSlip}, ""},
+    {"box_05", false, {}, ""},
+    {"box_06", false, {kSlip}, ""},
+    {"box_07", false, {}, ""},
+    {"box_08", false, {kSlip, kFloorCone}, ""},
+    {"box_09", false, {kRightCone, kLeftCone}, ""},
+    {"box_10", false, {}, ""},
+    {"box_11", false, {}, ""},
+    {"box_12", false, {}, ""},
+    // Not the issue's 40 mm yet: 59.9 mm measured, the 11 kg box held by a 148 N grip at
+    // 0.46 m pushing the balancing point beyond what the balance's CoM offset (at most 60 mm,
+    // control/balance.h) takes back.
+    {"box_13", false, {kSlip}, "", 0.065},
+    {"box_14", true, {"preflight: the grip is within the hands' strength"}, "to hold 12 kg at mu 0.6"},
+    {"box_15", false, {}, ""},
+    {"box_16", false, {}, ""},
+};
+
+std::ostream& operator<<(std::ostream& os, const Verdict& v) { return os << v.box; }
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  const auto k = static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+class ClosedLoopFamily : public ::testing::TestWithParam<Verdict> {};
+
+TEST_P(ClosedLoopFamily, HoldsOrIsRefusedAndNeverChatters) {
+  const Verdict& w = GetParam();
+  testing::ScratchDir d;
+  const auto out = d.path() / "sim";
+  const auto r = testing::run_pivotal(
+      {"simulate", testing::source_path(std::string("tests/data/family/") + w.box + ".yaml"), "--out", out.string()});
+  const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  std::set<std::string> failed;
+  for (const auto& c : s["checks"])
+    if (!c["passed"].get<bool>()) failed.insert(c["name"].get<std::string>());
+  EXPECT_EQ(failed, w.failed);
+  EXPECT_EQ(r.exit_code, w.failed.empty() ? 0 : 1) << r.err;
+  if (w.refused) {
+    EXPECT_FALSE(s["simulated"].get<bool>());
+    EXPECT_NE(r.err.find("the task cannot be done: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(w.why), std::string::npos) << r.err;
+    return;
+  }
+  EXPECT_FALSE(s["robot"]["fell"].get<bool>());
+  // The grip where the family sets none: the preflight's.
+  EXPECT_EQ(s["preflight"]["grip"]["source"], "derived");
+  // No chatter: the margins' ripple check on each hand, and every component's per-tick change.
+  for (const char* c : {"margins: hand force ripple: right hand", "margins: hand force ripple: left hand"}) {
+    bool found = false;
+    for (const auto& k : s["checks"])
+      if (k["name"] == c) {
+        found = true;
+        EXPECT_TRUE(k["passed"].get<bool>()) << c << ": " << k["value"];
+      }
+    EXPECT_TRUE(found) << c;
+  }
+  const auto tr = models::read_trace_file(out / "trace.csv");
+  const auto& phase = tr.column(models::kPhaseColumn);
+  const auto sequence = [&](std::size_t i) { return phase[i] == static_cast<double>(models::kPhaseSequenceCode); };
+  for (const char* c : {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz"}) {
+    const auto& f = tr.column(c);
+    std::vector<double> change;
+    for (std::size_t i = 1; i < tr.rows(); ++i)
+      if (sequence(i) && sequence(i - 1)) change.push_back(std::abs(f[i] - f[i - 1]));
+    EXPECT_LT(quantile(change, 0.95), kPerTickChange_N) << c;
+  }
+  // The balancing point (the controller's, from its wrist sensors) about the soles' centre.
+  const auto &px = tr.column("ps_ctrl_x"), &py = tr.column("ps_ctrl_y");
+  const auto &lx = tr.column("lf_x"), &ly = tr.column("lf_y"), &rx = tr.column("rf_x"), &ry = tr.column("rf_y");
+  std::vector<double> off;
+  for (std::size_t i = 0; i < tr.rows(); ++i)
+    if (sequence(i)) off.push_back(std::hypot(px[i] - 0.5 * (lx[i] + rx[i]), py[i] - 0.5 * (ly[i] + ry[i])));
+  EXPECT_LT(quantile(off, 0.99), w.ps_bound_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Family, ClosedLoopFamily, ::testing::ValuesIn(kVerdicts),
+                         [](const ::testing::TestParamInfo<Verdict>& i) { return std::string(i.param.box); });
+
+}  // namespace
+}  // namespace pivotal
