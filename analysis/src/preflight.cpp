@@ -57,8 +57,9 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
   Preflight out;
   const double M = sc.object.mass_kg, g = kStandardGravity_mps2, mu_p = sc.grasp.friction;
   const Eigen::Vector3d Mg(0.0, 0.0, -M * g);
-  // The squeeze the plan needs (the header's least-norm palm forces).
-  for (const models::PlannedStep& st : plan.steps) {
+  // The squeeze the plan needs (the header's least-norm palm forces); palms without
+  // friction hold nothing whatever the squeeze (refused below by the friction range).
+  for (const models::PlannedStep& st : mu_p > 0.0 ? plan.steps : std::vector<models::PlannedStep>{}) {
     for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan.t_s.size(); ++k) {
       const Eigen::Matrix3d& R = plan.R_WO[k];
       const Eigen::Vector3d& p = plan.p_WO[k];
@@ -96,8 +97,19 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
                    " times that, at least the paper's " + fmt("%g", o.min_grip_N) + " N";
   }
   {
+    Check c = make_check("the palms' friction is within the controllers' range", mu_p, Check::Relation::AtLeast, o.min_palm_friction, "",
+                         "grasp.friction against the least the grip is built for (analysis/preflight.h: at 0.3 the palms "
+                         "reach their cones at any grip)");
+    out.checks.push_back(c);
+    if (!c.passed && out.feasible) {
+      out.feasible = false;
+      out.headline = "the palms' friction " + fmt("%g", mu_p) + " is below the " + fmt("%g", o.min_palm_friction) +
+                     " the grip is built for: at 0.3 the palms slip at any grip up to 4 times the need";
+    }
+  }
+  {
     const double wanted = o.grip_safety_factor * out.required_squeeze_N;
-    if (out.grip_N < wanted)
+    if (out.grip_N < wanted && out.required_squeeze_N > 0.0)
       out.warnings.push_back("the grip " + fmt("%.0f", out.grip_N) + " N is " + fmt("%.1f", out.grip_N / out.required_squeeze_N) +
                              " times the least each palm must squeeze (" + fmt("%.0f", out.required_squeeze_N) +
                              " N); the controllers were measured to need " + fmt("%g", o.grip_safety_factor) +
@@ -110,7 +122,7 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
                              "measured to need " + fmt("%g", o.grip_safety_factor) + " times that (analysis/preflight.h); the grip "
                              "is the " + out.grip_source + "'s");
     out.checks.push_back(c);
-    if (!c.passed) {
+    if (!c.passed && out.feasible) {
       out.feasible = false;
       out.headline = "each palm must squeeze " + need_text + "; the grip is set to " + fmt("%.0f", out.grip_N) + " N";
     }
@@ -124,17 +136,6 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
       out.headline = set ? "the grip is set to " + fmt("%.0f", out.grip_N) + " N; a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N"
                          : "each palm must squeeze " + need_text + " (" + fmt("%.0f", out.grip_N) + " N with the safety factor " +
                                fmt("%g", o.grip_safety_factor) + "); a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N";
-    }
-  }
-  {
-    Check c = make_check("the palms' friction is within the controllers' range", mu_p, Check::Relation::AtLeast, o.min_palm_friction, "",
-                         "grasp.friction against the least the grip is built for (analysis/preflight.h: at 0.3 the palms "
-                         "reach their cones at any grip)");
-    out.checks.push_back(c);
-    if (!c.passed && out.feasible) {
-      out.feasible = false;
-      out.headline = "the palms' friction " + fmt("%g", mu_p) + " is below the " + fmt("%g", o.min_palm_friction) +
-                     " the grip is built for: at 0.3 the palms slip at any grip up to 4 times the need";
     }
   }
   // The grip loop, on the palm the contact gives at that grip.
