@@ -87,6 +87,14 @@ std::vector<Check> prefixed(const std::string& stage, std::vector<Check> checks)
   return checks;
 }
 
+// The scenario a run simulates: with the preflight's grip where the scenario sets none,
+// what was chosen and any warning said on stderr.
+models::Scenario scenario_to_simulate(const std::string& who, const models::Scenario& sc, const analysis::Preflight& pre) {
+  if (pre.grip_source == "derived") std::cerr << who << ": grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
+  for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
+  return analysis::with_preflight_grip(sc, pre);
+}
+
 // Plans and writes summary.json, plan.csv and report.html into `out`.
 int plan_into(const std::string& command, const std::string& scenario_arg, const models::ScenarioLimits& limits,
               OutputSet& out) {
@@ -263,9 +271,7 @@ int run_command(const std::string& scenario_arg, const models::ScenarioLimits& l
 
   // 2. Simulate, and the margins of its trace (with the preflight's grip where the
   // scenario sets none).
-  const models::Scenario sc_run = analysis::with_preflight_grip(sc, pre);
-  if (pre.grip_source == "derived") std::cerr << "pivotal run: grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
-  for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
+  const models::Scenario sc_run = scenario_to_simulate("pivotal run", sc, pre);
   const SimulatedRun sim = simulate_into("pivotal run: simulate", sc_run, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;
@@ -367,9 +373,7 @@ int simulate_command(const std::string& scenario_arg, const models::ScenarioLimi
     return exit_code(false);
   }
   // The grip the preflight chose where the scenario sets none.
-  const models::Scenario sc_run = analysis::with_preflight_grip(sc, pre);
-  if (pre.grip_source == "derived") std::cerr << "pivotal simulate: grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
-  for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
+  const models::Scenario sc_run = scenario_to_simulate("pivotal simulate", sc, pre);
   const SimulatedRun sim = simulate_into("pivotal simulate", sc_run, plan, out);
   const sim::SimulationResult& r = sim.result;
   const analysis::MarginsSummary& m = sim.margins;

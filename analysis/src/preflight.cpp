@@ -59,7 +59,8 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
   const Eigen::Vector3d Mg(0.0, 0.0, -M * g);
   // The squeeze the plan needs (the header's least-norm palm forces); palms without
   // friction hold nothing whatever the squeeze (refused below by the friction range).
-  for (const models::PlannedStep& st : mu_p > 0.0 ? plan.steps : std::vector<models::PlannedStep>{}) {
+  for (const models::PlannedStep& st : plan.steps) {
+    if (!(mu_p > 0.0)) break;
     for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan.t_s.size(); ++k) {
       const Eigen::Matrix3d& R = plan.R_WO[k];
       const Eigen::Vector3d& p = plan.p_WO[k];

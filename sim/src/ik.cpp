@@ -235,6 +235,29 @@ void advance(const World& world, IkPoint& x, const Eigen::VectorXd& du, bool cla
   }
 }
 
+// The step H du = g with the joints `frozen` names held still (their rows and columns out
+// of the system).
+Eigen::VectorXd step_holding(Eigen::MatrixXd H, Eigen::VectorXd g, const std::vector<bool>& frozen) {
+  for (std::size_t j = 0; j < frozen.size(); ++j)
+    if (frozen[j]) {
+      const int c = 6 + static_cast<int>(j);
+      H.row(c).setZero();
+      H.col(c).setZero();
+      H(c, c) = 1.0;
+      g(c) = 0.0;
+    }
+  return H.ldlt().solve(g);
+}
+
+// The point the IK stands at in a kinematic state: the base's Free q and the joint angles.
+IkPoint point_in(const World& world, const State& state) {
+  IkPoint x;
+  const Vector qb0 = world.matter.getMobilizedBody(world.base).getQAsVector(state);
+  for (int k = 0; k < 7; ++k) x.qb[static_cast<std::size_t>(k)] = qb0[k];
+  x.q = world.joint_angles(state);
+  return x;
+}
+
 // The Gauss-Newton step H du = g with the joint limits as an active set: a joint at a limit
 // whose step points further out is frozen (its row and column out of the system), so that
 // the other joints take up the motion; `frozen` says which.
@@ -243,17 +266,7 @@ Eigen::VectorXd limited_step(const World& world, const std::vector<double>& q, c
   frozen.assign(q.size(), false);
   Eigen::VectorXd du;
   for (int pass = 0; pass < 4; ++pass) {
-    Eigen::MatrixXd Hp = H;
-    Eigen::VectorXd gp = g;
-    for (std::size_t j = 0; j < q.size(); ++j)
-      if (frozen[j]) {
-        const int c = 6 + static_cast<int>(j);
-        Hp.row(c).setZero();
-        Hp.col(c).setZero();
-        Hp(c, c) = 1.0;
-        gp(c) = 0.0;
-      }
-    du = Hp.ldlt().solve(gp);
+    du = step_holding(H, g, frozen);
     bool changed = false;
     for (std::size_t j = 0; j < q.size(); ++j) {
       const RobotLink& l = world.robot.links[static_cast<std::size_t>(world.joint_link[j])];
@@ -274,12 +287,7 @@ Eigen::VectorXd limited_step(const World& world, const std::vector<double>& q, c
 double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w) {
   const MobilizedBody& base_mb = world_.matter.getMobilizedBody(world_.base);
   // The state the IK iterates on: the base's quaternion and origin, the joint angles.
-  IkPoint x;
-  {
-    const Vector qb0 = base_mb.getQAsVector(state_);
-    for (int k = 0; k < 7; ++k) x.qb[static_cast<std::size_t>(k)] = qb0[k];
-  }
-  x.q = world_.joint_angles(state_);
+  IkPoint x = point_in(world_, state_);
   const int n = 6 + static_cast<int>(x.q.size());
   double& lambda = lambda_;
   if (lambda < w.damping) lambda = w.damping;
@@ -327,13 +335,7 @@ double WholeBodyIk::solve(const IkTargets& t, int iterations, const IkWeights& w
 }
 
 IkIterationMap WholeBodyIk::iteration_map(const IkTargets& t, const IkWeights& w) const {
-  const MobilizedBody& base_mb = world_.matter.getMobilizedBody(world_.base);
-  IkPoint x;
-  {
-    const Vector qb0 = base_mb.getQAsVector(state_);
-    for (int k = 0; k < 7; ++k) x.qb[static_cast<std::size_t>(k)] = qb0[k];
-  }
-  x.q = world_.joint_angles(state_);
+  const IkPoint x = point_in(world_, state_);
   const int n = 6 + static_cast<int>(x.q.size());
   const double lambda = std::max(lambda_, w.damping);
   Linearisation lin;
@@ -351,15 +353,7 @@ IkIterationMap WholeBodyIk::iteration_map(const IkTargets& t, const IkWeights& w
     Eigen::MatrixXd Hs;
     Eigen::VectorXd gs;
     gauss_newton(l, nominal_, at.q, w, lambda, n, Hs, gs);
-    for (std::size_t j = 0; j < frozen.size(); ++j)
-      if (frozen[j]) {
-        const int c = 6 + static_cast<int>(j);
-        Hs.row(c).setZero();
-        Hs.col(c).setZero();
-        Hs(c, c) = 1.0;
-        gs(c) = 0.0;
-      }
-    return Eigen::VectorXd(Hs.ldlt().solve(gs));
+    return step_holding(std::move(Hs), std::move(gs), frozen);
   };
   // The step map x -> x + f du(x) differentiated by central differences along each free
   // mobility (the joints unclamped: the map's derivative, not the limits'): its Jacobian is
