@@ -12,6 +12,8 @@
 #include "pivotal/sim/simulation.h"
 #include "support.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -313,22 +315,29 @@ TEST(SimRobot, ARunOverItsTickBudgetIsRefusedBeforeItStarts) {
   }
 }
 
-TEST(SimRobot, AUrdfWithoutAProfileRunsWithTheDefaultAndSaysSo) {
+// Issue 26, acceptance 5: the same robot renamed, with no profile, holds the paper task on
+// the profile derived from its URDF (the knees bent, the arms forward, the gains from the
+// effort limits: robot_profile.h), and says on stderr and in summary.json what was derived.
+// Every check of `pivotal run` is pinned: the derived profile is for a robot like the
+// built-in one what the hand-set profile is (measured: 48/48 checks, as with it).
+TEST(SimRobot, ARenamedUrdfWithoutAProfileHoldsThePaperTaskOnTheDerivedProfile) {
   std::map<std::string, std::string> names;
   testing::ScratchDir d;
   const auto urdf = d.write("noprofile.urdf", renamed_urdf(1.0, names));
-  Scenario sc = paper_scenario();
-  sc.robot.use_urdf(urdf.string());
-  SimulationOptions o;
-  o.task = SimulationTask::Pivot;
-  o.duration_s = 1.0;  // the approach: enough to run the task's controller on the default profile
-  const SimulationResult r = simulate(sc, o);
-  ASSERT_FALSE(r.failed) << r.failure;
-  EXPECT_EQ(r.robot_profile, "default");
-  ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_NE(r.warnings[0].find("no robot profile " + (d.path() / "noprofile.profile.yaml").string()), std::string::npos)
-      << r.warnings[0];
-  EXPECT_NE(r.warnings[0].find("using the default profile"), std::string::npos) << r.warnings[0];
+  const auto sc = d.write("s.yaml", "version: 1\nname: noprofile\nrobot: {model: noprofile.urdf}\n");
+  const auto out = d.path() / "o";
+  const auto r = testing::run_pivotal({"run", sc.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: no robot profile " + (d.path() / "noprofile.profile.yaml").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the legs bent at the knee by 50 deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(30 of 30 joints"), std::string::npos) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
+  EXPECT_TRUE(s["passed"].get<bool>());
+  std::size_t held = 0;
+  for (const auto& c : s["checks"]) held += c["passed"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(held, s["checks"].size());
+  EXPECT_GE(held, 40u);  // the whole run's checks (48 measured), not a stage's
+  EXPECT_EQ(s["simulate"]["robot_profile"], "derived from the URDF");
 }
 
 // One source for the robot: a scenario reads its URDF and profile once, when it is loaded;

@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 #include <filesystem>
 #include <set>
 
@@ -32,6 +35,121 @@ RobotProfile default_robot_profile() {
   p.is_default = true;
   p.default_kp_Nm_per_rad = 1e4;
   p.kd_per_kp_s = 0.03;
+  return p;
+}
+
+namespace {
+
+// The revolute joints (their links' indices) from the root down to `end`, root first.
+std::vector<int> chain_to(const RobotModel& robot, int end) {
+  std::vector<int> c;
+  for (int i = end; i > 0; i = robot.links[static_cast<std::size_t>(i)].parent)
+    if (robot.links[static_cast<std::size_t>(i)].type == RobotLink::Joint::Revolute) c.push_back(i);
+  return {c.rbegin(), c.rend()};
+}
+
+std::vector<int> minus(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> out;
+  for (int j : a)
+    if (std::find(b.begin(), b.end(), j) == b.end()) out.push_back(j);
+  return out;
+}
+
+std::string deg(double rad) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f deg", rad * 180.0 / 3.14159265358979323846);
+  return b;
+}
+
+}  // namespace
+
+RobotProfile derive_robot_profile(const RobotModel& robot, std::vector<std::string>& notes) {
+  RobotProfile p = default_robot_profile();
+  p.source = "derived from the URDF";
+  const auto X = robot.zero_pose_X_RL();
+  const auto at = [&](int i) -> const Eigen::Isometry3d& { return X[static_cast<std::size_t>(i)]; };
+  const auto link = [&](int i) -> const RobotLink& { return robot.links[static_cast<std::size_t>(i)]; };
+  // The robot's forward and lateral directions: the soles' x and y axes (the frame contract).
+  const Eigen::Vector3d forward = (at(robot.r_sole).linear().col(0) + at(robot.l_sole).linear().col(0)).normalized();
+  const Eigen::Vector3d lateral = (at(robot.r_sole).linear().col(1) + at(robot.l_sole).linear().col(1)).normalized();
+  const auto axis_W = [&](int j) { return Eigen::Vector3d(at(j).linear() * link(j).axis_J); };
+  const auto origin_W = [&](int j) { return Eigen::Vector3d(at(j).translation()); };
+  const auto pitch_joints = [&](const std::vector<int>& chain) {
+    std::vector<int> out;
+    for (int j : chain)
+      if (std::abs(axis_W(j).dot(lateral)) >= std::cos(kPitchAxisTolerance_rad)) out.push_back(j);
+    return out;
+  };
+  // The sign of the rotation about joint j that moves the point `end` forward.
+  const auto forward_sign = [&](int j, const Eigen::Vector3d& end) {
+    return axis_W(j).cross(end - origin_W(j)).dot(forward) >= 0.0 ? 1.0 : -1.0;
+  };
+  // Sets the angles when every one is within its joint's limits; else says why not.
+  const auto set_all = [&](const std::vector<std::pair<int, double>>& angles, const std::string& what) {
+    for (const auto& [j, q] : angles)
+      if (q < link(j).lower_rad || q > link(j).upper_rad) {
+        notes.push_back(what + ": not bent, joint '" + link(j).joint + "' would need " + deg(q) + ", outside its limits [" +
+                        deg(link(j).lower_rad) + ", " + deg(link(j).upper_rad) + "]; its joints at 0");
+        return false;
+      }
+    for (const auto& [j, q] : angles) p.nominal_posture_rad[link(j).joint] = q;
+    return true;
+  };
+  const std::vector<int> r_leg = chain_to(robot, robot.r_sole), l_leg = chain_to(robot, robot.l_sole);
+  bool legs_bent = true;
+  for (const auto& [name, sole, own] : {std::tuple{"the right leg", robot.r_sole, minus(r_leg, l_leg)},
+                                        std::tuple{"the left leg", robot.l_sole, minus(l_leg, r_leg)}}) {
+    const std::vector<int> pitch = pitch_joints(own);
+    if (pitch.size() != 3) {
+      notes.push_back(std::string(name) + ": " + std::to_string(pitch.size()) +
+                      " pitch joints between the root and its sole (expected 3: hip, knee, ankle); straight, its joints at 0 "
+                      "(a straight knee is singular for the IK: give the robot a profile)");
+      legs_bent = false;
+      continue;
+    }
+    const int hip = pitch[0], knee = pitch[1], ankle = pitch[2];
+    const Eigen::Vector3d foot = origin_W(sole);
+    const double a = (origin_W(knee) - origin_W(hip)).norm(), b = (origin_W(ankle) - origin_W(knee)).norm();
+    const double k = kDerivedKneeFlexion_rad;
+    const double alpha = std::atan2(b * std::sin(k), a + b * std::cos(k)), beta = k - alpha;
+    // The thigh forward by alpha, the shank back by alpha + beta from it, the foot level.
+    legs_bent = set_all({{hip, alpha * forward_sign(hip, foot)},
+                         {knee, -k * forward_sign(knee, foot)},
+                         {ankle, beta * forward_sign(ankle, foot)}},
+                        name) && legs_bent;
+  }
+  if (legs_bent)
+    notes.push_back("the legs bent at the knee by " + deg(kDerivedKneeFlexion_rad) +
+                    " (HRP-2's half-sitting; the hip over the ankle, the soles flat), their hip, knee and ankle the first, second "
+                    "and third pitch joints from the root");
+  const std::vector<int> r_arm = chain_to(robot, robot.r_hand), l_arm = chain_to(robot, robot.l_hand);
+  bool arms_forward = true;
+  for (const auto& [name, hand, own] : {std::tuple{"the right arm", robot.r_hand, minus(r_arm, l_arm)},
+                                        std::tuple{"the left arm", robot.l_hand, minus(l_arm, r_arm)}}) {
+    const std::vector<int> pitch = pitch_joints(own);
+    if (pitch.size() < 2) {
+      notes.push_back(std::string(name) + ": " + std::to_string(pitch.size()) +
+                      " pitch joints between the trunk and its palm (expected a shoulder and an elbow); its joints at 0");
+      arms_forward = false;
+      continue;
+    }
+    const Eigen::Vector3d palm = origin_W(hand);
+    arms_forward = set_all({{pitch[0], kDerivedShoulderPitch_rad * forward_sign(pitch[0], palm)},
+                            {pitch[1], kDerivedElbowFlexion_rad * forward_sign(pitch[1], palm)}},
+                           name) && arms_forward;
+  }
+  if (arms_forward)
+    notes.push_back("the arms forward: the first pitch joint of each arm " + deg(kDerivedShoulderPitch_rad) +
+                    ", the second " + deg(kDerivedElbowFlexion_rad) + " (HRP-2's profile for the paper task)");
+  notes.push_back("the trunk, the neck and every other joint at 0");
+  int limited = 0;
+  for (int j : robot.actuated())
+    if (link(j).effort_Nm > 0.0) p.kp_Nm_per_rad[link(j).joint] = link(j).effort_Nm / kDerivedSaturationError_rad, ++limited;
+  char g[200];
+  std::snprintf(g, sizeof g,
+                "each servo's kp its effort limit / %.2f rad (%d of %zu joints; a joint without a limit 1e4 N m/rad), kd 0.03 s x kp",
+                kDerivedSaturationError_rad, limited, robot.actuated().size());
+  notes.push_back(g);
   return p;
 }
 
@@ -149,10 +267,11 @@ RobotProfile resolve_robot_profile(const std::string& urdf_path, const RobotMode
   if (urdf_path.empty()) return builtin_robot_profile();
   const std::string path = robot_profile_path(urdf_path);
   if (std::filesystem::exists(path)) return parse_robot_profile(read_text_file(path), path, robot);
-  warning = "no robot profile " + path + " next to " + urdf_path +
-            ": using the default profile (nominal posture all joints 0, every servo kp 1e4 N m/rad, kd 0.03 s x kp; "
-            "models/robots/README.md, \"Robot profiles\")";
-  return default_robot_profile();
+  std::vector<std::string> notes;
+  RobotProfile p = derive_robot_profile(robot, notes);
+  warning = "no robot profile " + path + " next to " + urdf_path + ": derived from the URDF (models/robots/README.md, \"The derived profile\"):";
+  for (std::size_t k = 0; k < notes.size(); ++k) warning += (k ? "; " : " ") + notes[k];
+  return p;
 }
 
 }  // namespace pivotal::models
