@@ -195,11 +195,13 @@ TEST(DerivedProfile, ALegItCannotBendIsLeftStraightAndTheNoteSaysWhy) {
       parse_robot_urdf(edit_joint(builtin_urdf_text(), "RLEG_JOINT3", "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"1 0 0\"/>"), "rolled.urdf");
   std::vector<std::string> notes;
   const RobotProfile p = derive_robot_profile(rolled, notes);
-  for (const char* j : {"RLEG_JOINT2", "RLEG_JOINT3", "RLEG_JOINT4", "RLEG_JOINT5"}) EXPECT_EQ(p.nominal_rad(j), 0.0) << j;
-  EXPECT_NE(p.nominal_rad("LLEG_JOINT3"), 0.0);
+  // Both legs straight: one bent and one not would be a lopsided posture. The arms still forward.
+  for (const char* j : {"RLEG_JOINT2", "RLEG_JOINT3", "RLEG_JOINT4", "LLEG_JOINT2", "LLEG_JOINT3", "LLEG_JOINT4"})
+    EXPECT_EQ(p.nominal_rad(j), 0.0) << j;
+  EXPECT_NE(p.nominal_rad("RARM_JOINT3"), 0.0);
   std::string all;
   for (const auto& n : notes) all += n + "\n";
-  EXPECT_NE(all.find("the right leg: 2 pitch joints between the root and its sole (expected 3: hip, knee, ankle)"), std::string::npos) << all;
+  EXPECT_NE(all.find("the right leg: 2 pitch joints between the root and its sole (expected 3: hip, knee, ankle); both legs straight"), std::string::npos) << all;
   EXPECT_EQ(all.find("the legs bent at the knee"), std::string::npos) << all;
   // A knee whose limits forbid the flexion: that leg straight, the joint and its limits named.
   const RobotModel stiff = parse_robot_urdf(
@@ -207,10 +209,10 @@ TEST(DerivedProfile, ALegItCannotBendIsLeftStraightAndTheNoteSaysWhy) {
   notes.clear();
   const RobotProfile q = derive_robot_profile(stiff, notes);
   EXPECT_EQ(q.nominal_rad("LLEG_JOINT3"), 0.0);
-  EXPECT_NE(q.nominal_rad("RLEG_JOINT3"), 0.0);
+  EXPECT_EQ(q.nominal_rad("RLEG_JOINT3"), 0.0);
   all.clear();
   for (const auto& n : notes) all += n + "\n";
-  EXPECT_NE(all.find("the left leg: not bent, joint 'LLEG_JOINT3' would need 50 deg, outside its limits [-2 deg, 29 deg]"),
+  EXPECT_NE(all.find("the left leg: not bent, joint 'LLEG_JOINT3' would need 50 deg, outside its limits [-2 deg, 29 deg]; both legs straight"),
             std::string::npos)
       << all;
 }

@@ -3,9 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
-#include <tuple>
 #include <filesystem>
 #include <set>
 
@@ -57,7 +57,7 @@ std::vector<int> minus(const std::vector<int>& a, const std::vector<int>& b) {
 
 std::string deg(double rad) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.0f deg", rad * 180.0 / 3.14159265358979323846);
+  std::snprintf(b, sizeof b, "%.0f deg", rad * 180.0 / M_PI);
   return b;
 }
 
@@ -84,61 +84,75 @@ RobotProfile derive_robot_profile(const RobotModel& robot, std::vector<std::stri
   const auto forward_sign = [&](int j, const Eigen::Vector3d& end) {
     return axis_W(j).cross(end - origin_W(j)).dot(forward) >= 0.0 ? 1.0 : -1.0;
   };
-  // Sets the angles when every one is within its joint's limits; else says why not.
-  const auto set_all = [&](const std::vector<std::pair<int, double>>& angles, const std::string& what) {
-    for (const auto& [j, q] : angles)
-      if (q < link(j).lower_rad || q > link(j).upper_rad) {
-        notes.push_back(what + ": not bent, joint '" + link(j).joint + "' would need " + deg(q) + ", outside its limits [" +
-                        deg(link(j).lower_rad) + ", " + deg(link(j).upper_rad) + "]; its joints at 0");
-        return false;
-      }
-    for (const auto& [j, q] : angles) p.nominal_posture_rad[link(j).joint] = q;
+  // A pair of limbs, right and left: each the revolute joints between the root and its end
+  // and not the other's, and the pitch joints among them.
+  struct Limb {
+    std::string name;
+    int end;
+    std::vector<int> pitch;
+  };
+  const auto limbs = [&](const char* what, int r_end, int l_end) {
+    const std::vector<int> r = chain_to(robot, r_end), l = chain_to(robot, l_end);
+    return std::array<Limb, 2>{Limb{std::string("the right ") + what, r_end, pitch_joints(minus(r, l))},
+                               Limb{std::string("the left ") + what, l_end, pitch_joints(minus(l, r))}};
+  };
+  // Sets both limbs' angles when every one is within its joint's limits, else neither (a
+  // posture bent on one side only is lopsided), and says why.
+  using Angles = std::vector<std::pair<int, double>>;
+  const auto bend_both = [&](const std::array<Limb, 2>& limb, const std::array<Angles, 2>& angles, const char* neither) {
+    for (std::size_t h = 0; h < 2; ++h)
+      for (const auto& [j, q] : angles[h])
+        if (q < link(j).lower_rad || q > link(j).upper_rad) {
+          notes.push_back(limb[h].name + ": not bent, joint '" + link(j).joint + "' would need " + deg(q) + ", outside its limits [" +
+                          deg(link(j).lower_rad) + ", " + deg(link(j).upper_rad) + "]; " + neither);
+          return false;
+        }
+    for (const Angles& a : angles)
+      for (const auto& [j, q] : a) p.nominal_posture_rad[link(j).joint] = q;
     return true;
   };
-  const std::vector<int> r_leg = chain_to(robot, robot.r_sole), l_leg = chain_to(robot, robot.l_sole);
+  // The legs: three pitch joints each (hip, knee, ankle), the knee bent.
+  const std::array<Limb, 2> legs = limbs("leg", robot.r_sole, robot.l_sole);
   bool legs_bent = true;
-  for (const auto& [name, sole, own] : {std::tuple{"the right leg", robot.r_sole, minus(r_leg, l_leg)},
-                                        std::tuple{"the left leg", robot.l_sole, minus(l_leg, r_leg)}}) {
-    const std::vector<int> pitch = pitch_joints(own);
-    if (pitch.size() != 3) {
-      notes.push_back(std::string(name) + ": " + std::to_string(pitch.size()) +
-                      " pitch joints between the root and its sole (expected 3: hip, knee, ankle); straight, its joints at 0 "
-                      "(a straight knee is singular for the IK: give the robot a profile)");
+  std::array<Angles, 2> leg_angles;
+  for (std::size_t h = 0; h < 2; ++h) {
+    const Limb& leg = legs[h];
+    if (leg.pitch.size() != 3) {
+      notes.push_back(leg.name + ": " + std::to_string(leg.pitch.size()) +
+                      " pitch joints between the root and its sole (expected 3: hip, knee, ankle); both legs straight, their "
+                      "joints at 0 (a straight knee is singular for the IK: give the robot a profile)");
       legs_bent = false;
-      continue;
+      break;
     }
-    const int hip = pitch[0], knee = pitch[1], ankle = pitch[2];
-    const Eigen::Vector3d foot = origin_W(sole);
+    const int hip = leg.pitch[0], knee = leg.pitch[1], ankle = leg.pitch[2];
+    const Eigen::Vector3d foot = origin_W(leg.end);
     const double a = (origin_W(knee) - origin_W(hip)).norm(), b = (origin_W(ankle) - origin_W(knee)).norm();
     const double k = kDerivedKneeFlexion_rad;
     const double alpha = std::atan2(b * std::sin(k), a + b * std::cos(k)), beta = k - alpha;
     // The thigh forward by alpha, the shank back by alpha + beta from it, the foot level.
-    legs_bent = set_all({{hip, alpha * forward_sign(hip, foot)},
-                         {knee, -k * forward_sign(knee, foot)},
-                         {ankle, beta * forward_sign(ankle, foot)}},
-                        name) && legs_bent;
+    leg_angles[h] = {{hip, alpha * forward_sign(hip, foot)}, {knee, -k * forward_sign(knee, foot)}, {ankle, beta * forward_sign(ankle, foot)}};
   }
-  if (legs_bent)
+  if (legs_bent && bend_both(legs, leg_angles, "both legs straight, their joints at 0"))
     notes.push_back("the legs bent at the knee by " + deg(kDerivedKneeFlexion_rad) +
                     " (HRP-2's half-sitting; the hip over the ankle, the soles flat), their hip, knee and ankle the first, second "
                     "and third pitch joints from the root");
-  const std::vector<int> r_arm = chain_to(robot, robot.r_hand), l_arm = chain_to(robot, robot.l_hand);
+  // The arms: forward at their first two pitch joints (shoulder, elbow).
+  const std::array<Limb, 2> arms = limbs("arm", robot.r_hand, robot.l_hand);
   bool arms_forward = true;
-  for (const auto& [name, hand, own] : {std::tuple{"the right arm", robot.r_hand, minus(r_arm, l_arm)},
-                                        std::tuple{"the left arm", robot.l_hand, minus(l_arm, r_arm)}}) {
-    const std::vector<int> pitch = pitch_joints(own);
-    if (pitch.size() < 2) {
-      notes.push_back(std::string(name) + ": " + std::to_string(pitch.size()) +
-                      " pitch joints between the trunk and its palm (expected a shoulder and an elbow); its joints at 0");
+  std::array<Angles, 2> arm_angles;
+  for (std::size_t h = 0; h < 2; ++h) {
+    const Limb& arm = arms[h];
+    if (arm.pitch.size() < 2) {
+      notes.push_back(arm.name + ": " + std::to_string(arm.pitch.size()) +
+                      " pitch joints between the trunk and its palm (expected a shoulder and an elbow); both arms' joints at 0");
       arms_forward = false;
-      continue;
+      break;
     }
-    const Eigen::Vector3d palm = origin_W(hand);
-    arms_forward = set_all({{pitch[0], kDerivedShoulderPitch_rad * forward_sign(pitch[0], palm)},
-                            {pitch[1], kDerivedElbowFlexion_rad * forward_sign(pitch[1], palm)}},
-                           name) && arms_forward;
+    const Eigen::Vector3d palm = origin_W(arm.end);
+    arm_angles[h] = {{arm.pitch[0], kDerivedShoulderPitch_rad * forward_sign(arm.pitch[0], palm)},
+                     {arm.pitch[1], kDerivedElbowFlexion_rad * forward_sign(arm.pitch[1], palm)}};
   }
-  if (arms_forward)
+  if (arms_forward && bend_both(arms, arm_angles, "both arms' joints at 0"))
     notes.push_back("the arms forward: the first pitch joint of each arm " + deg(kDerivedShoulderPitch_rad) +
                     ", the second " + deg(kDerivedElbowFlexion_rad) + " (HRP-2's profile for the paper task)");
   notes.push_back("the trunk, the neck and every other joint at 0");
@@ -147,8 +161,8 @@ RobotProfile derive_robot_profile(const RobotModel& robot, std::vector<std::stri
     if (link(j).effort_Nm > 0.0) p.kp_Nm_per_rad[link(j).joint] = link(j).effort_Nm / kDerivedSaturationError_rad, ++limited;
   char g[200];
   std::snprintf(g, sizeof g,
-                "each servo's kp its effort limit / %.2f rad (%d of %zu joints; a joint without a limit 1e4 N m/rad), kd 0.03 s x kp",
-                kDerivedSaturationError_rad, limited, robot.actuated().size());
+                "each servo's kp its effort limit / %.2f rad (%d of %zu joints; a joint without a limit %g N m/rad), kd %g s x kp",
+                kDerivedSaturationError_rad, limited, robot.actuated().size(), p.default_kp_Nm_per_rad, p.kd_per_kp_s);
   notes.push_back(g);
   return p;
 }

@@ -73,9 +73,10 @@ inline constexpr double kDerivedSaturationError_rad = 0.02;
 /// other) forward at its first two pitch joints when it has them; every other joint at 0;
 /// servo gains from the effort limits (above), kd = 0.03 s x kp (the default's). The sign
 /// of each angle from the geometry: the rotation that moves the chain's end forward (the
-/// soles' x axis) or back, never from a joint's name. An angle outside its joint's limits
-/// leaves that chain at 0. `notes` gets one sentence per assumption and per chain that
-/// could not be bent, with the reason.
+/// soles' x axis) or back, never from a joint's name. A leg (an arm) that cannot be bent,
+/// for its pitch joints or an angle outside its joint's limits, leaves both legs (both
+/// arms) at 0: a posture bent on one side only is lopsided. `notes` gets one sentence per
+/// assumption and per limb that could not be bent, with the reason.
 RobotProfile derive_robot_profile(const RobotModel& robot, std::vector<std::string>& notes);
 
 /// Parses a profile and checks it against `robot`: every joint it names must be one of
