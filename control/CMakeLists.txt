@@ -4,6 +4,6 @@
 # Depends on pivotal::models (descriptions, the plan), pivotal::mechanics (the balancing
 # point the balance law centres: the one copy of the equations, which the analysis shares)
 # and Eigen: no Simbody, no Ceres, no CGAL. Its headers stay C++17-compatible (pivotal::sim, C++17, includes them).
-pivotal_library(control SOURCES src/force_filter.cpp src/closed_loop.cpp src/pivot_task.cpp src/impedance_grip.cpp src/balance.cpp)
+pivotal_library(control SOURCES src/force_filter.cpp src/closed_loop.cpp src/pivot_task.cpp src/pivot_laws.cpp src/impedance_grip.cpp src/balance.cpp)
 target_link_libraries(pivotal_control PRIVATE pivotal::mechanics)
 target_link_libraries(pivotal_control PUBLIC pivotal::models Eigen3::Eigen)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "pivotal/models/check_macros.h"
+#include "pivotal/models/constants.h"
 #include "pivotal/models/phase.h"
 #include "pivotal/models/trace_schema.h"
 
@@ -23,29 +24,34 @@ Eigen::Vector3d unit(const Eigen::Vector3d& v) {
 }
 double dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
 
-ImpedanceGripOptions grip_options(const PivotTaskOptions& o) {
-  ImpedanceGripOptions g = o.impedance;
-  g.force_N = o.grip_force_N;
+// The options, refused (std::invalid_argument) before any law is built from them.
+const PivotTaskOptions& valid(const PivotTaskOptions& o) {
+  if (const std::string why = o.validate(); !why.empty()) throw std::invalid_argument("PivotTask: " + why);
+  return o;
+}
+
+GripHandOptions grip_hand_options(const PivotTaskOptions& o, std::size_t hand) {
+  GripHandOptions g;
   g.period_s = o.period_s;
-  // Invalid options are refused by PivotTaskOptions::validate in the constructor's body.
-  return g.validate().empty() ? g : ImpedanceGripOptions{};
+  g.approach_s = o.approach_s;
+  g.pre_grasp_m = o.pre_grasp_m;
+  g.approach_end_m = o.approach_end_m;
+  g.close_speed_mps = o.close_speed_mps;
+  g.max_squeeze_m = o.max_squeeze_m;
+  g.grip_force_N = o.grip_force_N;
+  g.impedance = o.impedance_hand[hand];
+  g.impedance_law = o.impedance;
+  return g;
 }
 
 BalanceOptions balance_options(const PivotTaskOptions& o, const WholeBodyKinematics& kin) {
   BalanceOptions b = o.balance_law;
   b.robot_mass_kg = kin.mass_kg();
   b.period_s = o.period_s;
-  return b.validate().empty() ? b : BalanceOptions{};  // the rest is refused in the body
+  return b.validate().empty() ? b : BalanceOptions{};  // the kinematics' mass is checked there
 }
 
 }  // namespace
-
-static_assert(kPhaseCount == models::kPhaseNames.size(), "one name per phase (models/phase.h)");
-
-const char* to_string(Phase p) {
-  const auto k = static_cast<std::size_t>(p);
-  return k < models::kPhaseNames.size() ? models::kPhaseNames[k].data() : "?";  // the names are literals: NUL-terminated
-}
 
 std::string PivotTaskOptions::validate() const {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -86,39 +92,53 @@ std::string PivotTaskOptions::validate() const {
 
 PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, const Eigen::Isometry3d& X_WRS,
                      WholeBodyKinematics& kinematics, const PivotTaskOptions& options)
-    : plan_(plan), X_WLS_(X_WLS), X_WRS_(X_WRS), kin_(kinematics), o_(options),
-      filter_{ForceFilter(std::max(options.force_filter_samples, 1)), ForceFilter(std::max(options.force_filter_samples, 1))},
-      grip_{ImpedanceGrip(grip_options(options)), ImpedanceGrip(grip_options(options))},
-      balance_(balance_options(options, kinematics)) {
-  if (const std::string why = o_.validate(); !why.empty()) throw std::invalid_argument("PivotTask: " + why);
+    : plan_(plan), X_WLS_(X_WLS), X_WRS_(X_WRS), kin_(kinematics), o_(valid(options)),
+      filter_{ForceFilter(o_.force_filter_samples), ForceFilter(o_.force_filter_samples)},
+      hands_{GripHand(grip_hand_options(o_, kRight)), GripHand(grip_hand_options(o_, kLeft))},
+      balance_(balance_options(o_, kinematics)),
+      ik_com_(o_.period_s, o_.ik_com_max_correction_m),
+      lift_({o_.period_s, o_.object_weight_N, o_.min_floor_share, o_.lift_guard_gain_m_per_Ns, o_.lift_guard_return_s, o_.lift_guard_max_m}),
+      step_admittance_({o_.period_s, o_.step_admittance_m_per_Ns, o_.lift_guard_return_s, o_.lift_guard_max_m}) {
   PIVOTAL_DEMAND_MSG(plan_.t_s.size() >= 2, "a plan has at least two samples");
   t_plan0_ = o_.approach_s + o_.close_s + o_.settle_s;
   timeline_.sequence_start_s = t_plan0_;
   if (o_.stepping) {
     // Each step: the CoM onto the right foot, the left foot forward, the CoM onto it, the
     // right foot forward, the CoM to the middle (the paper's Fig. 11).
-    const double Ts = o_.step_shift_s, Tm = std::sqrt(2.0) * Ts, Tw = o_.step_swing_s;
+    const StepSequencerOptions so{o_.period_s, o_.step_shift_s, o_.step_swing_s, o_.step_height_m, o_.rmc_gain_per_s};
+    std::vector<Eigen::Vector2d> delta_W;
     for (const models::RobotStepEvent& e : plan_.robot_steps) {
       const double moved = e.object_moved_m.norm();
       if (!(moved > 0.0)) continue;
-      timeline_.pauses.push_back({e.t_s, 2 * Ts + Tm + 2 * Tw});
-      step_delta_W_.push_back(o_.step_length_m * e.object_moved_m / moved);
+      timeline_.pauses.push_back({e.t_s, StepSequencer::pause_s(so)});
+      delta_W.push_back(o_.step_length_m * e.object_moved_m / moved);
     }
-    std::array<Eigen::Vector3d, 2> sole{X_WRS_.translation(), X_WLS_.translation()};
-    for (std::size_t k = 0; k < timeline_.pauses.size(); ++k) {
-      const double a = timeline_.pause_start_s(k);
-      const Eigen::Vector3d d(step_delta_W_[k].x(), step_delta_W_[k].y(), 0.0);
-      for (const auto& [foot, t0] : {std::pair{kLeft, a + Ts}, std::pair{kRight, a + Ts + Tm + Tw}}) {
-        foot_steps_.push_back({foot == kLeft ? "left" : "right", t0, t0 + Tw, sole[foot], sole[foot] + d});
-        sole[foot] += d;
-      }
-    }
+    steps_ = StepSequencer(so, timeline_, std::move(delta_W));
+    foot_steps_ = steps_.foot_steps(X_WRS_.translation(), X_WLS_.translation());
   }
-  depth_m_ = {-o_.pre_grasp_m, -o_.pre_grasp_m};
   centre_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
   com_ref_ = centre_;
   p_s_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
   phase_start_s_.fill(std::numeric_limits<double>::quiet_NaN());
+}
+
+PivotTaskOptions pivot_task_options(const models::Scenario& sc) {
+  PivotTaskOptions po;
+  po.period_s = sc.control.period_s;
+  po.force_filter_samples = sc.control.force_filter_samples;
+  po.grip_force_N = sc.grasp.impedance.force_N;
+  po.settle_s = sc.simulation.settle_s;
+  const auto& im = sc.grasp.impedance;
+  po.impedance.mass_kg = im.mass_kg;
+  po.impedance.damping_Ns_per_m = im.damping_Ns_per_m;
+  po.impedance_hand = {im.both_hands || im.hand == models::Hand::Right, im.both_hands || im.hand == models::Hand::Left};
+  // The hand-force balance (balance.h): the CoM moves so that the balancing point from the
+  // wrist sensors stays at the soles' middle (scenario control.balance).
+  po.balance = sc.control.balance;
+  po.stepping = sc.pivot.stepping;
+  po.step_length_m = sc.pivot.step_threshold_m;
+  po.object_weight_N = sc.object.mass_kg * kStandardGravity_mps2;
+  return po;
 }
 
 double PivotTask::end_s() const { return timeline_.run_time(plan_.duration_s, true) + o_.hold_after_s; }
@@ -144,70 +164,12 @@ IkTargets PivotTask::targets_at(double t) const {
   for (std::size_t h = 0; h < 2; ++h) {
     Eigen::Vector3d p, n;
     planned(tau, h, p, n);
-    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + depth_m_[h] * n + Eigen::Vector3d(0.0, 0.0, hands_dz_m_ + step_dz_m_[h]);
+    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + hands_[h].depth_m() * n + Eigen::Vector3d(0.0, 0.0, lift_.dz_m() + step_admittance_.dz_m()[h]);
     (h == kRight ? tg.n_RH_W : tg.n_LH_W) = n;
   }
   // The CoM where the balance puts it (balance.h), or over the soles' midpoint without it.
   tg.p_WCom_xy = com_ref_;
   return tg;
-}
-
-Eigen::Vector2d PivotTask::ik_com_target(const Eigen::Vector2d& wanted, double integral_s) {
-  // The IK's CoM error, integrated: the target leads what is wanted by what the IK leaves.
-  ik_com_bias_ += (o_.period_s / integral_s) * (wanted - kin_.com_W().head<2>());
-  const double cap = o_.ik_com_max_correction_m;
-  ik_com_bias_ = ik_com_bias_.cwiseMax(-cap).cwiseMin(cap);
-  return wanted + ik_com_bias_;
-}
-
-void PivotTask::step_feet_and_com(double t_next) {
-  const std::size_t k = static_cast<std::size_t>(pause_);
-  // The middle shift, from foot to foot, is twice as far: sqrt 2 longer for the same peak
-  // acceleration (the ZMP's lead on the CoM, z a / g).
-  const double Ts = o_.step_shift_s, Tm = std::sqrt(2.0) * Ts, Tw = o_.step_swing_s;
-  const double u = t_next - timeline_.pause_start_s(k);
-  const Eigen::Vector3d d(step_delta_W_[k].x(), step_delta_W_[k].y(), 0.0);
-  const Eigen::Vector3d R0 = sole_at_pause_[kRight].translation(), L0 = sole_at_pause_[kLeft].translation();
-  const Eigen::Vector3d R1 = R0 + d, L1 = L0 + d;
-  // The CoM's waypoints keep its offset from the support it stood over.
-  const Eigen::Vector2d off = com_at_pause_ - centre_at_pause_;
-  const Eigen::Vector2d wR = R0.head<2>() + off, wL = L1.head<2>() + off, w3 = 0.5 * (R1 + L1).head<2>() + off;
-  const auto shift = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double t0, double T) {
-    return a + models::step_profile(std::clamp((u - t0) / T, 0.0, 1.0)) * (b - a);
-  };
-  // A swing: lift, travel (quintic, within the middle 60 %), set down; the height
-  // 16 s^2 (1 - s)^2 h has zero rate at lift-off and touch-down.
-  const auto swing = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t0) {
-    const double sw = std::clamp((u - t0) / Tw, 0.0, 1.0);
-    const double along = models::step_profile(std::clamp((sw - 0.2) / 0.6, 0.0, 1.0));
-    Eigen::Vector3d p = a + along * (b - a);
-    p.z() += 16.0 * sw * sw * (1 - sw) * (1 - sw) * o_.step_height_m;
-    return p;
-  };
-  Eigen::Vector2d target;
-  Eigen::Vector3d pr = R0, pl = L0;
-  if (u < Ts) {
-    target = shift(com_at_pause_, wR, 0.0, Ts);
-  } else if (u < Ts + Tw) {
-    target = wR;
-    pl = swing(L0, L1, Ts);
-  } else if (u < Ts + Tm + Tw) {
-    target = shift(wR, wL, Ts + Tw, Tm);
-    pl = L1;
-  } else if (u < Ts + Tm + 2 * Tw) {
-    target = wL;
-    pl = L1;
-    pr = swing(R0, R1, Ts + Tm + Tw);
-  } else {
-    target = shift(wL, w3, Ts + Tm + 2 * Tw, Ts);
-    pl = L1;
-    pr = R1;
-  }
-  X_WRS_.translation() = pr;
-  X_WLS_.translation() = pl;
-  // Resolved momentum: P = k M (p~ - p), the reference CoM's rate k (p~ - p).
-  rmc_p_ += o_.period_s * o_.rmc_gain_per_s * (target - rmc_p_);
-  com_ref_ = ik_com_target(rmc_p_, o_.ik_com_integral_s);
 }
 
 void PivotTask::prepare() {
@@ -224,59 +186,37 @@ JointCommands PivotTask::step(const Sensors& s) {
   // its end.
   const double t_next = s.t_s + o_.period_s;
   t_next_s_ = t_next;
+  // The grip: each hand's depth, on the normal force it feels along its face's normal at
+  // the plan's start (closing) and now (eq. 1).
   for (std::size_t h = 0; h < 2; ++h) {
-    if (t_next <= o_.approach_s) {
-      depth_m_[h] = -o_.pre_grasp_m + (o_.pre_grasp_m - o_.approach_end_m) * models::step_profile(t_next / o_.approach_s);
-    } else if (!closed_[h]) {
-      Eigen::Vector3d p, n;
-      planned(0.0, h, p, n);
-      // The normal force the hand exerts on its face, along the direction it pushes.
-      const double f = dot(filtered_[h], n);
-      if (f >= o_.grip_force_N || depth_m_[h] >= o_.max_squeeze_m) {
-        closed_[h] = true;
-        closed_depth_m_[h] = depth_m_[h];
-      } else {
-        depth_m_[h] += o_.close_speed_mps * o_.period_s;
-      }
-    } else if (o_.impedance_hand[h]) {
-      // Eq. (1) on the filtered normal force: the hand's offset from where it closed.
-      Eigen::Vector3d p, n;
-      planned(std::max(0.0, timeline_.plan_time(s.t_s)), h, p, n);
-      depth_m_[h] = closed_depth_m_[h] + grip_[h].step(dot(filtered_[h], n));
-    }
+    Eigen::Vector3d p, n0, n;
+    planned(0.0, h, p, n0);
+    planned(std::max(0.0, timeline_.plan_time(s.t_s)), h, p, n);
+    hands_[h].step(t_next, dot(filtered_[h], n0), dot(filtered_[h], n));
   }
-  Phase next;
   const int pause = timeline_.pause_at(t_next);
-  if (t_next <= o_.approach_s) next = Phase::Approach;
-  else if (pause >= 0) next = Phase::Step;
-  else if (t_next > timeline_.run_time(plan_.duration_s, true)) next = Phase::Hold;
-  else if (t_next > t_plan0_) next = Phase::Sequence;
-  // A hand still closing when the sequence starts keeps closing (as before the phases
-  // were named): the sequence's start is a time, not an event.
-  else if (!(closed_[kRight] && closed_[kLeft])) next = Phase::Close;
-  else next = Phase::Settle;
+  const Phase next = next_phase(t_next, pause, o_.approach_s, timeline_.run_time(plan_.duration_s, true), t_plan0_,
+                                hands_[kRight].closed() && hands_[kLeft].closed());
   if (std::isnan(phase_start_s_[static_cast<std::size_t>(next)])) phase_start_s_[static_cast<std::size_t>(next)] = s.t_s;
   phase_ = next;
 
   // Balance on the forces just filtered and the hands and CoM as last commanded.
   const std::array<HandReading, 2> hands{HandReading{p_W_hand_ref_[kRight], filtered_[kRight]},
                                          HandReading{p_W_hand_ref_[kLeft], filtered_[kLeft]}};
-  if (pause >= 0 && pause != pause_) {  // a step begins
-    pause_ = pause;
-    sole_at_pause_ = {X_WRS_, X_WLS_};
-    com_at_pause_ = kin_.com_W().head<2>();
-    centre_at_pause_ = centre_;
-    rmc_p_ = com_at_pause_;
-    ik_com_bias_ = com_ref_ - com_at_pause_;  // the IK's CoM error as it stood
-    fz_at_pause_N_ = {filtered_[kRight].z(), filtered_[kLeft].z()};
+  if (pause >= 0 && pause != steps_.pause()) {  // a step begins
+    const Eigen::Vector2d com = kin_.com_W().head<2>();
+    steps_.begin(pause, {X_WRS_, X_WLS_}, com, centre_);
+    ik_com_.set_bias(com_ref_ - com);  // the IK's CoM error as it stood
+    step_admittance_.begin({filtered_[kRight].z(), filtered_[kLeft].z()});
   }
-  const bool step_ended = pause < 0 && pause_ >= 0;
+  const bool step_ended = pause < 0 && steps_.pause() >= 0;
   if (step_ended) {  // the support is the new soles
-    pause_ = -1;
+    steps_.end();
     centre_ = 0.5 * (X_WLS_.translation() + X_WRS_.translation()).head<2>();
   }
-  if (pause_ >= 0) {
-    step_feet_and_com(t_next);
+  if (steps_.pause() >= 0) {
+    const Eigen::Vector2d rmc_p = steps_.step(t_next, X_WRS_, X_WLS_);
+    com_ref_ = ik_com_.target(rmc_p, kin_.com_W().head<2>(), o_.ik_com_integral_s);
     p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);
   } else {
     Eigen::Vector2d nominal;
@@ -285,7 +225,7 @@ JointCommands PivotTask::step(const Sensors& s) {
       p_s_ = balance_.balancing_point();
       // The IK leaves its CoM 25-50 mm from its target (the hands and the posture pull it):
       // the balance asks for a CoM, so the target carries the integral of what the IK leaves.
-      nominal = ik_com_target(nominal, o_.balance_ik_com_integral_s);
+      nominal = ik_com_.target(nominal, kin_.com_W().head<2>(), o_.balance_ik_com_integral_s);
     } else {
       nominal = centre_;
       p_s_ = balance_.balancing_point_of(kin_.com_W(), hands);  // measured all the same, for the trace
@@ -301,19 +241,10 @@ JointCommands PivotTask::step(const Sensors& s) {
         std::isnan(t_step_end_s_) ? Eigen::Vector2d::Zero() : Eigen::Vector2d(after_step_offset_ * std::exp(-(t_next - t_step_end_s_) / kAfterStepReturn_s));
     com_ref_ = nominal + left_over;
   }
-  // The lift guard, once both hands hold the object.
-  if (o_.object_weight_N > 0.0 && closed_[kRight] && closed_[kLeft] && t_next > t_plan0_) {
-    const double carried = filtered_[kRight].z() + filtered_[kLeft].z();  // the hands' upward force on the object
-    const double excess = carried - (1.0 - o_.min_floor_share) * o_.object_weight_N;
-    if (excess > 0.0) hands_dz_m_ -= o_.lift_guard_gain_m_per_Ns * excess * o_.period_s;
-    else hands_dz_m_ -= hands_dz_m_ * o_.period_s / o_.lift_guard_return_s;
-    hands_dz_m_ = std::clamp(hands_dz_m_, -o_.lift_guard_max_m, 0.0);
-  }
-  for (std::size_t h = 0; h < 2; ++h) {
-    if (pause_ >= 0) step_dz_m_[h] -= o_.step_admittance_m_per_Ns * (filtered_[h].z() - fz_at_pause_N_[h]) * o_.period_s;
-    else step_dz_m_[h] -= step_dz_m_[h] * o_.period_s / o_.lift_guard_return_s;
-    step_dz_m_[h] = std::clamp(step_dz_m_[h], -o_.lift_guard_max_m, o_.lift_guard_max_m);
-  }
+  // The lift guard, once both hands hold the object; the hands' vertical admittance.
+  if (o_.object_weight_N > 0.0 && hands_[kRight].closed() && hands_[kLeft].closed() && t_next > t_plan0_)
+    lift_.step(filtered_[kRight].z() + filtered_[kLeft].z());  // the hands' upward force on the object
+  step_admittance_.step(steps_.pause() >= 0, {filtered_[kRight].z(), filtered_[kLeft].z()});
   const IkTargets tg = targets_at(t_next);
   kin_.solve(tg, o_.ik_iterations_per_tick);
   p_W_hand_ref_ = {tg.p_WRH, tg.p_WLH};
@@ -343,14 +274,14 @@ std::vector<Signal> PivotTask::outputs() const {
           {"lh_ref_x", l.x(), "m", "world", kPalmRef},
           {"lh_ref_y", l.y(), "m", "world", kPalmRef},
           {"lh_ref_z", l.z(), "m", "world", kPalmRef},
-          {"rh_depth", depth_m_[kRight], "m", "face normal", kDepth},
-          {"lh_depth", depth_m_[kLeft], "m", "face normal", kDepth},
+          {"rh_depth", hands_[kRight].depth_m(), "m", "face normal", kDepth},
+          {"lh_depth", hands_[kLeft].depth_m(), "m", "face normal", kDepth},
           {"com_ref_x", com_ref_.x(), "m", "world", "the CoM reference the balance law gives the IK"},
           {"com_ref_y", com_ref_.y(), "m", "world", "the CoM reference the balance law gives the IK"},
           {"ps_ctrl_x", ps.x(), "m", "world", "the balancing point from the filtered wrist forces (the balance law's measurement)"},
           {"ps_ctrl_y", ps.y(), "m", "world", "the balancing point from the filtered wrist forces (the balance law's measurement)"},
           {"plan_t", std::max(0.0, timeline_.plan_time(t_next_s_)), "s", "-", "the plan's clock (stopped while the robot steps)"},
-          {"hands_dz", hands_dz_m_, "m", "world", "the lift guard's lowering of both hands' targets"},
+          {"hands_dz", lift_.dz_m(), "m", "world", "the lift guard's lowering of both hands' targets"},
           {models::kPhaseColumn, static_cast<double>(static_cast<int>(phase_)), "1", "-", kPhaseMeaning}};
 }
 

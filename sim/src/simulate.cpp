@@ -161,22 +161,8 @@ SimulationResult simulate(const Scenario& sc, const SimulationOptions& opt) {
     IkWeights weights;
     if (opt.ik_step_fraction > 0.0) weights.step_fraction = opt.ik_step_fraction;
     kinematics = std::make_unique<SimbodyKinematics>(*ik, weights, SimbodyKinematics::Diagnostics{opt.ik_map_every_ticks, &res.ik_map, &ik_map_t_s});
-    control::PivotTaskOptions po;
-    po.period_s = sc.control.period_s;
-    po.force_filter_samples = sc.control.force_filter_samples;
-    po.grip_force_N = sc.grasp.impedance.force_N;
-    po.settle_s = sc.simulation.settle_s;
-    const auto& im = sc.grasp.impedance;
-    po.impedance.mass_kg = im.mass_kg;
-    po.impedance.damping_Ns_per_m = im.damping_Ns_per_m;
-    // The hand-force balance (control/balance.h): the CoM moves so that the balancing point
-    // from the wrist sensors stays at the soles' middle (scenario control.balance).
-    po.balance = sc.control.balance;
+    const control::PivotTaskOptions po = control::pivot_task_options(sc);
     po_balance = po.balance;
-    po.stepping = sc.pivot.stepping;
-    po.step_length_m = sc.pivot.step_threshold_m;
-    po.object_weight_N = sc.object.mass_kg * pivotal::kStandardGravity_mps2;
-    po.impedance_hand = {im.both_hands || im.hand == models::Hand::Right, im.both_hands || im.hand == models::Hand::Left};
     task = std::make_unique<control::PivotTask>(plan, to_eigen(X_lsole0), to_eigen(X_rsole0), *kinematics, po);
     // The ready posture, before t = 0: hands 3 cm outside the faces.
     task->prepare();

@@ -25,6 +25,12 @@
 //             carries an integral of the IK's own CoM error (kinematic, no dynamics in that
 //             loop): the CoM moves by the waypoints' offsets from where it stood;
 //   hold      the plan's last pose, for hold_after_s.
+// Each law is a value type of pivot_laws.h (the grip hand, the lift guard, the step
+// admittance, the IK CoM integral, the step sequencer, the phase machine) and balance.h's
+// BalanceLaw, tested alone there; PivotTask composes them over one state, in one order per
+// tick: filter the wrist forces, the grip, the phase, a step's start or end, the CoM
+// reference (the step sequencer's, or the balance's), the lift guard, the admittance, the IK.
+// The scenario's keys become its options in one place, pivot_task_options().
 #pragma once
 
 #include <array>
@@ -37,13 +43,11 @@
 #include "pivotal/control/force_filter.h"
 #include "pivotal/control/impedance_grip.h"
 #include "pivotal/control/kinematics.h"
+#include "pivotal/control/pivot_laws.h"
 #include "pivotal/models/planner.h"
+#include "pivotal/models/scenario.h"
 
 namespace pivotal::control {
-
-enum class Phase { Approach = 0, Close = 1, Settle = 2, Sequence = 3, Hold = 4, Step = 5 };
-inline constexpr std::size_t kPhaseCount = 6;  // = models::kPhaseNames.size() (pivot_task.cpp checks)
-const char* to_string(Phase p);
 
 struct PivotTaskOptions {
   double period_s = 0.005;        // control period (scenario control.period_s)
@@ -117,6 +121,12 @@ struct PivotTaskOptions {
   std::string validate() const;
 };
 
+/// The one place the scenario's keys become the task's options (the grip, the balance,
+/// the stepping, the object's weight for the lift guard; every other option its default).
+/// The scenario loader has checked each key's range; the task's constructor checks the
+/// whole (PivotTaskOptions::validate).
+PivotTaskOptions pivot_task_options(const models::Scenario& scenario);
+
 class PivotTask : public Controller {
  public:
   /// X_WLS, X_WRS: where the soles stand (held there). Throws std::invalid_argument when
@@ -144,45 +154,32 @@ class PivotTask : public Controller {
  private:
   void planned(double tau, std::size_t hand, Eigen::Vector3d& p_W, Eigen::Vector3d& n_W) const;
   IkTargets targets_at(double t) const;
-  void step_feet_and_com(double t_next);  // the step phase's soles and CoM target at t_next
-  // The IK's CoM target for a wanted CoM: with the integral (over integral_s) of the CoM
-  // error the IK leaves, capped at ik_com_max_correction_m.
-  Eigen::Vector2d ik_com_target(const Eigen::Vector2d& wanted, double integral_s);
 
   const models::Plan& plan_;
-  Eigen::Isometry3d X_WLS_, X_WRS_;
+  Eigen::Isometry3d X_WLS_, X_WRS_;  // the soles' targets (moved by the steps)
   WholeBodyKinematics& kin_;
   PivotTaskOptions o_;
   double t_plan0_ = 0.0;
+  models::PlanTimeline timeline_;
+  std::vector<models::FootStep> foot_steps_;
+  // The task's state: the laws (pivot_laws.h), each a value, and what they share.
   std::array<ForceFilter, 2> filter_;
   std::array<Eigen::Vector3d, 2> filtered_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<double, 2> depth_m_{};
-  std::array<double, 2> closed_depth_m_{};  // where each hand stopped closing
-  std::array<ImpedanceGrip, 2> grip_;
+  std::array<GripHand, 2> hands_;
   BalanceLaw balance_;
+  IkComIntegral ik_com_;
+  LiftGuard lift_;
+  StepAdmittance step_admittance_;
+  StepSequencer steps_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();  // the soles' midpoint, where the balance puts p_s
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_s_ = Eigen::Vector2d::Zero();  // the controller's balancing point (trace ps_ctrl_*)
-  std::array<bool, 2> closed_{false, false};
   std::array<Eigen::Vector3d, 2> p_W_hand_ref_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   Phase phase_ = Phase::Approach;
   std::array<double, kPhaseCount> phase_start_s_;
-  // Stepping.
-  models::PlanTimeline timeline_;
-  std::vector<models::FootStep> foot_steps_;
-  std::vector<Eigen::Vector2d> step_delta_W_;  // per pause: the step's displacement
-  double t_next_s_ = 0.0;                      // the time the last step's commands are for
-  int pause_ = -1;                             // the pause being stepped, or -1
-  std::array<Eigen::Isometry3d, 2> sole_at_pause_;   // [right, left] at the pause's start
-  Eigen::Vector2d com_at_pause_ = Eigen::Vector2d::Zero();    // the IK's CoM then
-  Eigen::Vector2d centre_at_pause_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d rmc_p_ = Eigen::Vector2d::Zero();           // p, the RMC reference
-  Eigen::Vector2d ik_com_bias_ = Eigen::Vector2d::Zero();     // the IK CoM error's integral
-  Eigen::Vector2d after_step_offset_ = Eigen::Vector2d::Zero();  // com_ref - centre as the last step ended
+  double t_next_s_ = 0.0;                                        // the time the last step's commands are for
+  Eigen::Vector2d after_step_offset_ = Eigen::Vector2d::Zero();  // com_ref - nominal as the last step ended
   double t_step_end_s_ = std::numeric_limits<double>::quiet_NaN();
-  double hands_dz_m_ = 0.0;  // the lift guard's lowering of both hands (<= 0)
-  std::array<double, 2> step_dz_m_{};       // each hand's vertical admittance offset (stepping)
-  std::array<double, 2> fz_at_pause_N_{};   // each hand's vertical force as the step began
 };
 
 }  // namespace pivotal::control
