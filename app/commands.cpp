@@ -75,6 +75,9 @@ nlohmann::json preflight_json(const analysis::Preflight& p) {
           {"grip", {{"force_N", p.grip_N}, {"source", p.grip_source}, {"why", p.grip_why},
                     {"required_squeeze_N", p.required_squeeze_N}, {"t_required_s", p.t_required_s},
                     {"vertex_samples", p.vertex_samples}}},
+          {"grip_mode", {{"both_hands", p.both_hands}, {"source", p.mode_source}, {"why", p.mode_why},
+                         {"floor_use_one_hand", p.floor_use_one_hand}, {"floor_use_both_hands", p.floor_use_both_hands},
+                         {"t_floor_use_s", p.t_floor_use_s}}},
           {"grip_loop", {{"palm_stiffness_N_per_m", p.palm_stiffness_N_per_m},
                          {"stiffness_limit_N_per_m", p.grip_loop_stiffness_limit_N_per_m},
                          {"spectral_radius", p.grip_loop_radius}}},
@@ -91,6 +94,7 @@ std::vector<Check> prefixed(const std::string& stage, std::vector<Check> checks)
 // what was chosen and any warning said on stderr.
 models::Scenario scenario_to_simulate(const std::string& who, const models::Scenario& sc, const analysis::Preflight& pre) {
   if (pre.grip_source == "derived") std::cerr << who << ": grip " << pre.grip_N << " N (" << pre.grip_why << ")\n";
+  if (pre.mode_source == "derived" && pre.both_hands) std::cerr << who << ": " << pre.mode_why << "\n";
   for (const std::string& w : pre.warnings) std::cerr << "pivotal: warning: " << w << "\n";
   return analysis::with_preflight_grip(sc, pre);
 }

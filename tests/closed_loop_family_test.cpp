@@ -1,7 +1,7 @@
 // The closed loop beyond the paper's one box (issue 26): every box of the family
 // (tests/data/family/, 16 boxes: 1.5-12 kg, 0.6-1.0 m tall, placed 0.42-0.52 m, CoM offsets
 // to 4 cm, floor friction 0.40-1.0, palm friction 0.6-1.0) through `pivotal simulate` with
-// the default controllers. Each is refused by the preflight with its reason or simulated;
+// the default controllers (the grip and its mode the preflight derives). Each is refused by the preflight with its reason or simulated;
 // the verdicts are pinned as measured (2026-12-22), and on every simulated box the loop
 // does not chatter (the margins' ripple check, and the 95th percentile of the per-tick
 // change of every hand-force component under 3 N, computed here from the trace) and the
@@ -37,24 +37,31 @@ struct Verdict {
   // p_s's bound for 99 % of the sequence: the issue's 40 mm, except where it is not met yet
   // (pinned as measured, so that a change either way shows).
   double ps_bound_m = kBalancingPointBound_m;
+  // The grip's mode the preflight derives (analysis/preflight.h): both hands on eq. (1)
+  // where one would use over 0.8 of the floor's friction.
+  bool both_hands = false;
 };
 
 const std::string kSlip = "object does not slip on the floor", kFloorCone = "margins: floor friction at the object's contact",
                   kRightCone = "margins: grip friction: right hand", kLeftCone = "margins: grip friction: left hand";
 
-// Measured 2026-12-22. The slides are on floors of friction 0.40-0.50 (boxes 04, 06, 08) and
-// under the 11 kg box 13 (0.80; the vertex drifts 2.2 mm in step 4); box 09's palms (mu
-// 0.6) reach their cones for 20-35 ms while they close on its 5 kg; box 14 (12 kg, mu 0.6)
-// needs a grip of 150.3 N, over a hand's 150.
+// Measured 2026-12-22. With one impedance hand the roll moment about the corner vertex is
+// held by a push across the faces that the floor must hold; the preflight puts both hands on
+// eq. (1) where that would use over 0.8 of the floor's friction: boxes 04 (floor 0.50, one
+// hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). 04 then holds; 06 still slides
+// 1.006 mm in step 4 and 08 4 mm, its floor at its cone (both hands' model 0.67). The 11 kg
+// box 13 (floor 0.80) slides 2.2 mm in step 4; box 09's palms (mu 0.6) reach their cones for
+// 20-35 ms while they close on its 5 kg; box 14 (12 kg, mu 0.6) needs a grip of 150.3 N,
+// over a hand's 150.
 const std::vector<Verdict> kVerdicts = {
     {"box_01", false, {}, ""},
     {"box_02", false, {}, ""},
     {"box_03", false, {}, ""},
-    {"box_04", false, {kSlip}, ""},
+    {"box_04", false, {}, "", kBalancingPointBound_m, true},
     {"box_05", false, {}, ""},
-    {"box_06", false, {kSlip}, ""},
+    {"box_06", false, {kSlip}, "", kBalancingPointBound_m, true},
     {"box_07", false, {}, ""},
-    {"box_08", false, {kSlip, kFloorCone}, ""},
+    {"box_08", false, {kSlip, kFloorCone}, "", kBalancingPointBound_m, true},
     {"box_09", false, {kRightCone, kLeftCone}, ""},
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
@@ -98,8 +105,10 @@ TEST_P(ClosedLoopFamily, HoldsOrIsRefusedAndNeverChatters) {
     return;
   }
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
-  // The grip where the family sets none: the preflight's.
+  // The grip and its mode where the family sets none: the preflight's.
   EXPECT_EQ(s["preflight"]["grip"]["source"], "derived");
+  EXPECT_EQ(s["preflight"]["grip_mode"]["source"], "derived");
+  EXPECT_EQ(s["preflight"]["grip_mode"]["both_hands"].get<bool>(), w.both_hands);
   // No chatter: the margins' ripple check on each hand, and every component's per-tick change.
   for (const char* c : {"margins: hand force ripple: right hand", "margins: hand force ripple: left hand"}) {
     bool found = false;

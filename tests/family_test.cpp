@@ -110,14 +110,14 @@ json score(const Estimate& e, const Truth& t) {
 // deterministic): the CoM height never (its sigma 3-11 cm without a force plate and a
 // contact point, above the 12 mm a reported height needs); the horizontal CoM always; the
 // mass where its sigma is within 2 % of it: on the hardware logs (0.5 deg orientation
-// noise, the instruments' wider sigma) in boxes 03 and 08 (06 too while the family ran
-// without the balance: now its sigma is 2.5 %), on the fused-pose and spiked logs in all
-// but box_01.
+// noise, the instruments' wider sigma) in box 03 (06 too while the family ran without the
+// balance, 08 until the preflight put its hands both on eq. (1): now 2.5 % and 2.15 %), on
+// the fused-pose and spiked logs in all but box_01.
 struct Reported {
   bool mass, horizontal, height;
 };
 Reported expected_reported(const std::string& box, const std::string& log) {
-  const bool hw_mass = box == "box_03" || box == "box_08";
+  const bool hw_mass = box == "box_03";
   return {log == "hardware log" ? hw_mass : box != "box_01", true, false};
 }
 
@@ -161,12 +161,13 @@ TEST_P(Box, SimulateThenIdentify) {
 
   // The simulation runs to the end without a fall, with the default controllers (the
   // hand-force balance on, the grip the preflight derives: four times the squeeze each palm
-  // needs, at least 25 N). Measured 2026-12-22: boxes 01, 02, 03, 05 and 07 hold every
-  // check; the vertex slides more than 1 mm in a step on 04 (floor friction 0.50), 06 (0.40)
-  // and 08 (0.45), where the floor's friction also reaches its cone on 08.
+  // needs, at least 25 N; both hands on eq. (1) on 04, 06 and 08, whose floors would hold
+  // one hand's push with too little margin). Measured 2026-12-22: boxes 01-05 and 07 hold
+  // every check; the vertex slides more than 1 mm in a step on 06 (floor friction 0.40:
+  // 1.006 mm) and 08 (0.45), where the floor's friction also reaches its cone.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  const bool fails = box == "box_04" || box == "box_06" || box == "box_08";
+  const bool fails = box == "box_06" || box == "box_08";
   ASSERT_EQ(sim.exit_code, fails ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
@@ -177,7 +178,7 @@ TEST_P(Box, SimulateThenIdentify) {
                     left_cone = "margins: grip friction: left hand";
   (void)left_cone;
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"box_01", {}}, {"box_02", {}}, {"box_03", {}}, {"box_04", {slip}}, {"box_05", {}}, {"box_06", {slip}}, {"box_07", {}},
+      {"box_01", {}}, {"box_02", {}}, {"box_03", {}}, {"box_04", {}}, {"box_05", {}}, {"box_06", {slip}}, {"box_07", {}},
       {"box_08", {slip, floor_cone}}};
   const std::vector<std::string>& expected_failed = expected.at(box);
   EXPECT_EQ(failed, expected_failed);
@@ -280,9 +281,9 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
   // What the logs report, the counts of expected_reported (each box's own test pins which):
   // the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16, the
-  // hardware logs the mass in 2 of 8 and the horizontal CoM in 16 of 16.
+  // hardware logs the mass in 1 of 8 and the horizontal CoM in 16 of 16.
   EXPECT_EQ(fused_mass, 7);
-  EXPECT_EQ(hw_mass, 2);
+  EXPECT_EQ(hw_mass, 1);
   EXPECT_EQ(hw_horizontal, 16);
   EXPECT_EQ(fused_horizontal, 16);
 }

@@ -56,6 +56,56 @@ TEST(Preflight, TheNeedScalesWithTheMassAndTheDerivedGripIsFourTimesIt) {
   EXPECT_EQ(with_preflight_grip(sc, p).grasp.impedance.force_N, 25.0);
 }
 
+TEST(PreflightFloor, TheHandsNetForceThatHoldsAMomentAndTheFloorsShareOfFriction) {
+  // A moment m = (0, M_y, 0) about the vertex from hands at r = (0, 0, h): the least-norm
+  // force is (M_y / h, 0, 0) (r x F = m), the floor's reaction (-M_y / h, 0, W), its share
+  // of the friction (M_y / h) / (mu W).
+  const double My = 6.0, h = 0.6, W = 49.0;
+  for (const double mu : {0.4, 0.8}) {
+    EXPECT_NEAR(floor_use(Eigen::Vector3d(0, My, 0), Eigen::Vector3d(0, 0, h), W, mu), (My / h) / (mu * W), 1e-12) << mu;
+  }
+  // A roll moment held across the faces adds its push: (M_x, M_y) from the same point.
+  const double Mx = -8.0;
+  EXPECT_NEAR(floor_use(Eigen::Vector3d(Mx, My, 0), Eigen::Vector3d(0, 0, h), W, 0.5), std::hypot(Mx, My) / h / (0.5 * W), 1e-12);
+  // A force that would lift the object off the floor: the floor cannot give it.
+  EXPECT_TRUE(std::isinf(floor_use(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, h), -1.0, 0.5)));
+}
+
+TEST(PreflightFloor, TheGripsModeFollowsTheFloorsFrictionWhereTheScenarioSetsNone) {
+  // The paper names its impedance hand: kept, whatever the floor.
+  models::Scenario sc = models::paper_scenario();
+  const models::Plan plan = models::plan_pivot(sc);
+  const Preflight p = preflight(sc, plan);
+  EXPECT_EQ(p.mode_source, "scenario");
+  EXPECT_FALSE(p.both_hands);
+  // Without the key the mode is derived: on the paper's floor (mu 0.8) one hand; on a floor
+  // half as slippery the same plan's one-hand share doubles (the share is 1 / mu), and past
+  // 0.8 the hands are both on eq. (1). The couple's share is always below the push's.
+  models::Scenario open = sc;
+  open.key_lines.erase("grasp.impedance.hand");
+  open.key_lines.erase("grasp.impedance.both_hands");
+  const Preflight q = preflight(open, plan);
+  EXPECT_EQ(q.mode_source, "derived");
+  EXPECT_FALSE(q.both_hands);
+  EXPECT_NEAR(q.floor_use_one_hand, p.floor_use_one_hand, 1e-12);
+  EXPECT_LT(q.floor_use_both_hands, q.floor_use_one_hand);
+  models::Scenario slippery = open;
+  slippery.floor.friction = 0.8 * q.floor_use_one_hand / (PreflightOptions{}.max_floor_use + 0.05);
+  const Preflight r = preflight(slippery, plan);
+  EXPECT_NEAR(r.floor_use_one_hand, q.floor_use_one_hand * 0.8 / slippery.floor.friction, 1e-9);
+  EXPECT_TRUE(r.both_hands) << r.mode_why;
+  EXPECT_TRUE(with_preflight_grip(slippery, r).grasp.impedance.both_hands);
+  EXPECT_FALSE(with_preflight_grip(sc, p).grasp.impedance.both_hands);
+  // The family's box_04 (5 kg, floor 0.5): 1.02 by the one-hand model and 0.53 by the
+  // couple's, as a second computation from its plan.csv (object pose, CoM and palms, in a
+  // script of the note) gave.
+  const models::Scenario b4 = models::load_scenario(testing::source_path("tests/data/family/box_04.yaml"));
+  const Preflight f = preflight(b4, models::plan_pivot(b4));
+  EXPECT_NEAR(f.floor_use_one_hand, 1.02, 0.005);
+  EXPECT_NEAR(f.floor_use_both_hands, 0.53, 0.005);
+  EXPECT_TRUE(f.both_hands);
+}
+
 TEST(Preflight, RefusesWithTheFigureAndTheCapacityItNames) {
   const models::Scenario paper = models::paper_scenario();
   // A grip below the need: no controller holds the object.

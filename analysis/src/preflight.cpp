@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "pivotal/mechanics/grip_loop.h"
 #include "pivotal/models/constants.h"
@@ -52,10 +53,17 @@ double least_norm_squeeze_N(const Eigen::Vector3d& rR, const Eigen::Vector3d& rL
   return need;
 }
 
+double floor_use(const Eigen::Vector3d& m, const Eigen::Vector3d& r, double weight_N, double mu) {
+  const Eigen::Vector3d F = m.cross(r) / r.squaredNorm();
+  const Eigen::Vector3d R = Eigen::Vector3d(0.0, 0.0, weight_N) - F;
+  if (!(R.z() > 0.0) || !(mu > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::hypot(R.x(), R.y()) / (mu * R.z());
+}
+
 Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const PreflightOptions& o) {
   if (const std::string why = o.validate(); !why.empty()) throw InputError("preflight options", 0, 0, why);
   Preflight out;
-  const double M = sc.object.mass_kg, g = kStandardGravity_mps2, mu_p = sc.grasp.friction;
+  const double M = sc.object.mass_kg, g = kStandardGravity_mps2, mu_p = sc.grasp.friction, mu_f = sc.floor.friction;
   const Eigen::Vector3d Mg(0.0, 0.0, -M * g);
   // The squeeze the plan needs (the header's least-norm palm forces); palms without
   // friction hold nothing whatever the squeeze (refused below by the friction range).
@@ -81,8 +89,33 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
         out.required_squeeze_N = need;
         out.t_required_s = plan.t_s[k];
       }
+      // The floor's friction each grip mode uses (the header's models).
+      const Eigen::Vector3d m = -rg.cross(Mg), r_mid = 0.5 * (rR + rL);
+      const Eigen::Vector3d x_O = R.col(0);
+      const double one = floor_use(m, r_mid, M * g, mu_f);
+      const double both = floor_use(m - m.dot(x_O) * x_O, r_mid, M * g, mu_f);
+      if (one > out.floor_use_one_hand) out.floor_use_one_hand = one, out.t_floor_use_s = plan.t_s[k];
+      out.floor_use_both_hands = std::max(out.floor_use_both_hands, both);
     }
   }
+  // The grip's mode: the scenario's, or derived from the floor's friction.
+  const bool mode_set = sc.key_lines.count("grasp.impedance.hand") > 0 || sc.key_lines.count("grasp.impedance.both_hands") > 0;
+  const std::string use_text = "the floor's friction (mu " + fmt("%g", mu_f) + ") " + fmt("%.2f", out.floor_use_one_hand) +
+                               " used with one impedance hand, " + fmt("%.2f", out.floor_use_both_hands) + " with both (t = " +
+                               fmt("%.2f", out.t_floor_use_s) + " s of the plan)";
+  if (mode_set) {
+    out.both_hands = sc.grasp.impedance.both_hands;
+    out.mode_source = "scenario";
+    out.mode_why = "grasp.impedance, as the scenario sets it; " + use_text;
+  } else {
+    out.both_hands = out.floor_use_one_hand > o.max_floor_use;
+    out.mode_source = "derived";
+    out.mode_why = (out.both_hands ? "both hands on eq. (1): " : "one impedance hand (the paper's): ") + use_text + "; both hands above " +
+                   fmt("%g", o.max_floor_use);
+  }
+  const double use = out.both_hands ? out.floor_use_both_hands : out.floor_use_one_hand;
+  if (use > 1.0)
+    out.warnings.push_back("the floor's friction is short: " + use_text + " (analysis/preflight.h): expect the pivot vertex to slide");
   // The grip: the scenario's, or derived from the need.
   const bool set = sc.key_lines.count("grasp.impedance.force_N") > 0;
   const std::string need_text = fmt("%.0f", out.required_squeeze_N) + " N to hold " + fmt("%g", M) + " kg at mu " +
@@ -166,6 +199,7 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
 
 models::Scenario with_preflight_grip(models::Scenario sc, const Preflight& p) {
   if (p.grip_source == "derived") sc.grasp.impedance.force_N = p.grip_N;
+  if (p.mode_source == "derived") sc.grasp.impedance.both_hands = p.both_hands;
   return sc;
 }
 

@@ -5,9 +5,10 @@
 #   size 0.35 x 0.45 x 0.90 m, floor friction 0.50, hand friction 1.0.
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
-#   the preflight derives: 55.6 N, 13.9 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1174, -0.0147) m against the plan's (0.1165, -0.0153);
-#   exit 1: object does not slip on the floor.
+#   the preflight derives: 55.6 N, 13.9 N needed per palm; both hands on eq. (1), which it derives
+#   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
+#   stays up; object displacement (0.1176, -0.0130) m against the plan's (0.1165, -0.0153);
+#   every check holds.
 version: 1
 name: family-box_04
 object:

@@ -5,9 +5,10 @@
 #   size 0.20 x 0.45 x 0.75 m, floor friction 0.40, hand friction 1.0.
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
-#   the preflight derives: 76.1 N, 19.0 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1162, -0.0135) m against the plan's (0.1165, -0.0153);
-#   exit 1: object does not slip on the floor.
+#   the preflight derives: 76.1 N, 19.0 N needed per palm; both hands on eq. (1), which it derives
+#   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
+#   stays up; object displacement (0.1164, -0.0135) m against the plan's (0.1165, -0.0153);
+#   exit 1: object does not slip on the floor (1.006 mm).
 version: 1
 name: family-box_06
 object:

@@ -24,6 +24,25 @@
 // warning (the controllers were measured to need that); where the scenario sets none, the
 // grip is four times the need, at least the paper's 25 N. A grip over max_grip_N is refused.
 //
+// The grip's mode. With one hand on eq. (1) and its partner in position (the paper's), the
+// partner is stiffer across its face than along it, so the weight's roll moment about a
+// corner vertex is held by a net push of the two hands across the faces, which the floor's
+// friction must hold: the hands' net force carries the whole moment, F = (m x r) / |r|^2
+// (m the moment the hands must give about the vertex, r the palms' midpoint from it), and
+// the floor's reaction (0, 0, W) - F. Measured on box_04 (5 kg, floor mu 0.5): a 13 N push,
+// the floor at 0.39 of its normal force where the model says 0.51 at the peak. With both
+// hands on eq. (1) the push goes (their normal forces both at the grip: 1-5 N measured) and
+// the hands' vertical forces take the roll moment as a couple: the net force carries only
+// the moment about the faces' normal's perpendicular in the faces' plane (m less its
+// component along the object's x axis). Where the scenario names no impedance hand
+// (grasp.impedance.hand, .both_hands), the mode is derived: both hands where the one-hand
+// model puts the floor beyond max_floor_use of its friction, else the paper's one hand (the
+// couple costs the palms' friction and holds the landings less stiffly: measured on the
+// family, both hands on every box held 9 of 16, one hand 10). Measured: the boxes the
+// one-hand model puts above 0.8 slid with one hand (04: 1.02, 06: 1.11, 08: 1.18) and the
+// highest below held (02: 0.71); 04 and 06 hold with both hands (0.53, 0.48 by the
+// couple's model). A mode whose model puts the floor beyond its friction is warned about.
+//
 // The grip loop. Eq. (1)'s hand settles on its face only while the face is softer than
 // the loop's stiffness limit (mechanics/grip_loop.h): the palm's contact stiffness at the
 // grip force (the scenario's hand-box Hunt-Crossley contact, linearised) must be below it;
@@ -54,6 +73,9 @@ struct PreflightOptions {
   // the grip (25 N, 33 N, 44 N: 2.3, 3 and 4 times the need): the position-controlled hand's
   // tangential pushes do not shrink with the grip.
   double min_palm_friction = 0.5;
+  // Both hands on eq. (1) where one would use more of the floor's friction than this (the
+  // header: between the family's 0.71 that held and 1.02 that slid).
+  double max_floor_use = 0.8;
   // A vertex "alone on the floor": the other bottom vertices above it by more than this.
   double lifted_m = 1.0e-3;
   std::string validate() const;
@@ -72,6 +94,14 @@ struct Preflight {
   std::string grip_source;
   std::string grip_why;
   std::vector<std::string> warnings;  // for the user (a grip under the controllers' margin)
+  // The grip's mode: both hands on eq. (1) or one; "scenario" or "derived", and why; the
+  // largest share of the floor's friction each mode's model needs over the plan (the
+  // header), and when.
+  bool both_hands = false;
+  std::string mode_source;
+  std::string mode_why;
+  double floor_use_one_hand = 0.0, floor_use_both_hands = 0.0;
+  double t_floor_use_s = 0.0;
   // The grip loop: the palm's stiffness at the grip, the loop's limit, its spectral radius
   // there (the impedance hand's; none when no hand is on eq. 1).
   double palm_stiffness_N_per_m = 0.0;
@@ -86,11 +116,17 @@ struct Preflight {
 double least_norm_squeeze_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
                             const Eigen::Vector3d& n_R, const Eigen::Vector3d& n_L, double weight_N, double mu);
 
+/// The share of the floor's friction mu the vertex's reaction uses when the hands' net force
+/// carries the moment m (N m, about the vertex) from their midpoint r (m, from the vertex)
+/// and the object weighs weight_N: |R_t| / (mu R_n), R = (0, 0, W) - (m x r) / |r|^2;
+/// infinity when the floor would have to pull.
+double floor_use(const Eigen::Vector3d& m, const Eigen::Vector3d& r, double weight_N, double mu);
+
 /// Throws InputError ("preflight options") for invalid options.
 Preflight preflight(const models::Scenario& scenario, const models::Plan& plan, const PreflightOptions& options = {});
 
-/// The scenario with the preflight's grip in grasp.impedance.force_N (unchanged when the
-/// scenario set it).
+/// The scenario with the preflight's grip in grasp.impedance.force_N and its mode in
+/// grasp.impedance.both_hands (each unchanged when the scenario set it).
 models::Scenario with_preflight_grip(models::Scenario scenario, const Preflight& preflight);
 
 }  // namespace pivotal::analysis
