@@ -48,21 +48,23 @@ const std::string kSlip = "object does not slip on the floor", kFloorCone = "mar
 // Measured 2026-12-22. With one impedance hand the roll moment about the corner vertex is
 // held by a push across the faces that the floor must hold; the preflight puts both hands on
 // eq. (1) where that would use over 0.8 of the floor's friction: boxes 04 (floor 0.50, one
-// hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). 04 then holds; 06 still slides
-// 1.006 mm in step 4 and 08 4 mm, its floor at its cone (both hands' model 0.67). The 11 kg
-// box 13 (floor 0.80) slides 2.2 mm in step 4; box 09's palms (mu 0.6) reach their cones for
-// 20-35 ms while they close on its 5 kg; box 14 (12 kg, mu 0.6) needs a grip of 150.3 N,
-// over a hand's 150.
+// hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). 04 and 06 then hold; 08 slides
+// 4 mm, its floor at its cone (both hands' model 0.67). The hands close without dragging
+// their faces (control/pivot_task.h, close_admittance_m_per_Ns): box 09's palms (mu 0.6)
+// no longer reach their cones while closing; box_02 (3 kg, floor 0.6, one hand's model 0.71)
+// now has its floor at its cone for 0.45 s in step 1 (it was at 0.90 of it: the hands carry
+// 11 N of its 29 N while inclining it). The 11 kg box 13 (floor 0.80) slides 2.2 mm in
+// step 4; box 14 (12 kg, mu 0.6) needs a grip of 150.3 N, over a hand's 150.
 const std::vector<Verdict> kVerdicts = {
     {"box_01", false, {}, ""},
-    {"box_02", false, {}, ""},
+    {"box_02", false, {kFloorCone}, ""},
     {"box_03", false, {}, ""},
     {"box_04", false, {}, "", kBalancingPointBound_m, true},
     {"box_05", false, {}, ""},
-    {"box_06", false, {kSlip}, "", kBalancingPointBound_m, true},
+    {"box_06", false, {}, "", kBalancingPointBound_m, true},
     {"box_07", false, {}, ""},
     {"box_08", false, {kSlip, kFloorCone}, "", kBalancingPointBound_m, true},
-    {"box_09", false, {kRightCone, kLeftCone}, ""},
+    {"box_09", false, {}, ""},
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
     {"box_12", false, {}, ""},
@@ -76,6 +78,16 @@ const std::vector<Verdict> kVerdicts = {
 };
 
 std::ostream& operator<<(std::ostream& os, const Verdict& v) { return os << v.box; }
+
+// The issue's three quarters, over the verdicts each box's own test pins: 12 of 16 hold
+// every check (a refusal is not a pass).
+TEST(ClosedLoopFamilyCount, AtLeastThreeQuartersHoldEveryCheck) {
+  std::size_t held = 0;
+  for (const Verdict& v : kVerdicts) held += !v.refused && v.failed.empty() ? 1 : 0;
+  EXPECT_GE(kVerdicts.size(), 16u);
+  EXPECT_GE(4 * held, 3 * kVerdicts.size()) << held << " of " << kVerdicts.size();
+  EXPECT_EQ(held, 12u);
+}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;

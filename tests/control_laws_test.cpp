@@ -94,6 +94,27 @@ TEST(GripHand, TheImpedanceHandSettlesAtTheGripForceOnASpringFace) {
   EXPECT_NEAR(k * hand.depth_m(), o.grip_force_N, kSettled_N);
 }
 
+TEST(GripHand, WhileClosingItFollowsItsVerticalForceAndKeepsTheHeightOnceItHolds) {
+  // dz' = -k f_z while the hand closes (after the approach, before it holds); then kept.
+  GripHandOptions o = hand_options(false);
+  o.close_admittance_m_per_Ns = 1.0e-3;
+  GripHand hand(o);
+  hand.step(0.5 * o.approach_s, 0.0, 0.0, 3.0);  // approaching: not yet
+  EXPECT_EQ(hand.dz_m(), 0.0);
+  double t = o.approach_s;
+  for (int i = 0; i < 10; ++i) hand.step(t += o.period_s, 0.0, 0.0, 3.0);  // 3 N up on the face
+  EXPECT_NEAR(hand.dz_m(), -o.close_admittance_m_per_Ns * 3.0 * o.period_s * 10, kRounding);
+  hand.step(t += o.period_s, o.grip_force_N, o.grip_force_N, 3.0);  // the tick it closes
+  ASSERT_TRUE(hand.closed());
+  const double kept = hand.dz_m();
+  for (int i = 0; i < 100; ++i) hand.step(t += o.period_s, 30.0, 30.0, -20.0);
+  EXPECT_EQ(hand.dz_m(), kept);
+  // Off (0): no offset whatever the force.
+  GripHand off(hand_options(false));
+  for (int i = 0; i < 100; ++i) off.step(o.approach_s + i * o.period_s, 0.0, 0.0, 50.0);
+  EXPECT_EQ(off.dz_m(), 0.0);
+}
+
 TEST(LiftGuard, LowersAtItsGainPerNewtonOfExcessAndReturnsGeometrically) {
   const LiftGuardOptions o{0.005, 50.0, 0.5, 1.0e-3, 2.0, 0.03};
   LiftGuard g(o);

@@ -162,12 +162,12 @@ TEST_P(Box, SimulateThenIdentify) {
   // The simulation runs to the end without a fall, with the default controllers (the
   // hand-force balance on, the grip the preflight derives: four times the squeeze each palm
   // needs, at least 25 N; both hands on eq. (1) on 04, 06 and 08, whose floors would hold
-  // one hand's push with too little margin). Measured 2026-12-22: boxes 01-05 and 07 hold
-  // every check; the vertex slides more than 1 mm in a step on 06 (floor friction 0.40:
-  // 1.006 mm) and 08 (0.45), where the floor's friction also reaches its cone.
+  // one hand's push with too little margin). Measured 2026-12-22: boxes 01, 03-07 hold
+  // every check; box_02's floor friction reaches its cone in step 1 (0.45 s), box_08's vertex
+  // slides more than 1 mm (floor friction 0.45) and its floor reaches its cone.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  const bool fails = box == "box_06" || box == "box_08";
+  const bool fails = box == "box_02" || box == "box_08";
   ASSERT_EQ(sim.exit_code, fails ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
@@ -178,7 +178,7 @@ TEST_P(Box, SimulateThenIdentify) {
                     left_cone = "margins: grip friction: left hand";
   (void)left_cone;
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"box_01", {}}, {"box_02", {}}, {"box_03", {}}, {"box_04", {}}, {"box_05", {}}, {"box_06", {slip}}, {"box_07", {}},
+      {"box_01", {}}, {"box_02", {floor_cone}}, {"box_03", {}}, {"box_04", {}}, {"box_05", {}}, {"box_06", {}}, {"box_07", {}},
       {"box_08", {slip, floor_cone}}};
   const std::vector<std::string>& expected_failed = expected.at(box);
   EXPECT_EQ(failed, expected_failed);

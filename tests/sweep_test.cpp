@@ -73,10 +73,10 @@ INSTANTIATE_TEST_SUITE_P(
         // 19 N; four times that), and every check holds (least grip 57 N). On the paper's
         // 25 N both palms sat at their cones.
         Sweep{"box_10_kg", "object: {mass_kg: 10.0}\n", 0, {}, ""},
-        // A 2 kg box: the floor's friction at the vertex reaches its cone (the floor carries
-        // little of so light a box while the hands push it round); it is no longer lifted.
-        Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 1, {"margins: floor friction at the object's contact"},
-              "check failed: margins: floor friction at the object's contact"},
+        // A 2 kg box: every check holds since the hands close without dragging their faces
+        // (control/pivot_task.h, close_admittance_m_per_Ns); before, the floor's friction at
+        // the vertex reached its cone (the floor carries little of so light a box).
+        Sweep{"box_2_kg", "object: {mass_kg: 2.0}\n", 0, {}, ""},
         // The left hand impedance-controlled instead of the right: every check holds.
         Sweep{"impedance_left", "grasp: {impedance: {hand: left}}\n", 0, {}, ""},
         // Both hands impedance-controlled: every check holds.

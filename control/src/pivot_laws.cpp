@@ -38,7 +38,9 @@ ImpedanceGripOptions law_options(const GripHandOptions& o) {
 
 GripHand::GripHand(const GripHandOptions& o) : o_(o), law_(law_options(o)), depth_m_(-o.pre_grasp_m) {}
 
-double GripHand::step(double t_next, double f_start_N, double f_now_N) {
+double GripHand::step(double t_next, double f_start_N, double f_now_N, double f_vertical_N) {
+  if (t_next > o_.approach_s && !closed_ && o_.close_admittance_m_per_Ns > 0.0)
+    dz_m_ = std::clamp(dz_m_ - o_.close_admittance_m_per_Ns * f_vertical_N * o_.period_s, -o_.max_dz_m, o_.max_dz_m);
   if (t_next <= o_.approach_s) {
     depth_m_ = -o_.pre_grasp_m + (o_.pre_grasp_m - o_.approach_end_m) * models::step_profile(t_next / o_.approach_s);
   } else if (!closed_) {

@@ -41,6 +41,8 @@ GripHandOptions grip_hand_options(const PivotTaskOptions& o, std::size_t hand) {
   g.grip_force_N = o.grip_force_N;
   g.impedance = o.impedance_hand[hand];
   g.impedance_law = o.impedance;
+  g.close_admittance_m_per_Ns = o.close_admittance_m_per_Ns;
+  g.max_dz_m = o.lift_guard_max_m;
   return g;
 }
 
@@ -66,7 +68,8 @@ std::string PivotTaskOptions::validate() const {
   if (!positive(balance_ik_com_integral_s) || !positive(ik_com_max_correction_m)) return "the IK CoM correction needs positive gains";
   if (!(object_weight_N >= 0.0) || !std::isfinite(object_weight_N)) return "the object's weight must be non-negative";
   if (!(min_floor_share >= 0.0 && min_floor_share <= 1.0) || !positive(lift_guard_gain_m_per_Ns) || !positive(lift_guard_return_s) ||
-      !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns))
+      !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns) ||
+      !(close_admittance_m_per_Ns >= 0.0) || !std::isfinite(close_admittance_m_per_Ns))
     return "the lift guard needs a floor share from 0 to 1 and positive gains";
   if (stepping) {
     if (!positive(step_length_m) || step_length_m > models::kMaxStepLength_m) {
@@ -164,7 +167,7 @@ IkTargets PivotTask::targets_at(double t) const {
   for (std::size_t h = 0; h < 2; ++h) {
     Eigen::Vector3d p, n;
     planned(tau, h, p, n);
-    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + hands_[h].depth_m() * n + Eigen::Vector3d(0.0, 0.0, lift_.dz_m() + step_admittance_.dz_m()[h]);
+    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + hands_[h].depth_m() * n + Eigen::Vector3d(0.0, 0.0, lift_.dz_m() + hands_[h].dz_m() + step_admittance_.dz_m()[h]);
     (h == kRight ? tg.n_RH_W : tg.n_LH_W) = n;
   }
   // The CoM where the balance puts it (balance.h), or over the soles' midpoint without it.
@@ -192,7 +195,7 @@ JointCommands PivotTask::step(const Sensors& s) {
     Eigen::Vector3d p, n0, n;
     planned(0.0, h, p, n0);
     planned(std::max(0.0, timeline_.plan_time(s.t_s)), h, p, n);
-    hands_[h].step(t_next, dot(filtered_[h], n0), dot(filtered_[h], n));
+    hands_[h].step(t_next, dot(filtered_[h], n0), dot(filtered_[h], n), filtered_[h].z());
   }
   const int pause = timeline_.pause_at(t_next);
   const Phase next = next_phase(t_next, pause, o_.approach_s, timeline_.run_time(plan_.duration_s, true), t_plan0_,

@@ -7,7 +7,7 @@
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 31.9 N, 8.0 N needed per palm), CVODE 1e-4; the robot
 #   stays up; object displacement (0.0905, -0.0114) m against the plan's (0.0906, -0.0119);
-#   every check holds.
+#   exit 1: margins: floor friction at the object's contact (0.45 s in step 1).
 version: 1
 name: family-box_02
 object:

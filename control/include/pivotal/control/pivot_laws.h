@@ -41,6 +41,10 @@ struct GripHandOptions {
   double grip_force_N = 25.0;    // the closing stops at this normal force
   bool impedance = false;        // once closed: eq. (1) (true) or held in position
   ImpedanceGripOptions impedance_law;  // its force_N is grip_force_N, its period_s period_s
+  // While closing, the hand is compliant along the vertical towards no vertical force on its
+  // face: dz' = -close_admittance f_z, dz within +-max_dz_m, kept once it holds (0: off).
+  double close_admittance_m_per_Ns = 0.0;
+  double max_dz_m = 0.03;
 };
 
 class GripHand {
@@ -50,8 +54,11 @@ class GripHand {
   /// normal; negative outside) for the period ending at t_next. f_start_N: the filtered
   /// force along the face's normal at the plan's start (what the closing feels); f_now_N:
   /// along its normal now (what eq. (1) regulates once the hand holds).
-  double step(double t_next_s, double f_start_N, double f_now_N);
+  /// f_vertical_N: the hand's vertical force on the object (the closing's admittance).
+  double step(double t_next_s, double f_start_N, double f_now_N, double f_vertical_N = 0.0);
   double depth_m() const { return depth_m_; }
+  /// The hand's height offset the closing left (kept once it holds).
+  double dz_m() const { return dz_m_; }
   bool closed() const { return closed_; }
 
  private:
@@ -59,6 +66,7 @@ class GripHand {
   ImpedanceGrip law_;
   double depth_m_;
   double closed_depth_m_ = 0.0;  // where the hand stopped closing
+  double dz_m_ = 0.0;
   bool closed_ = false;
 };
 

@@ -117,6 +117,16 @@ struct PivotTaskOptions {
   // without it: 15-27 N up and down on a 25 N grip, at the cone). After the step the
   // offsets return over lift_guard_return_s.
   double step_admittance_m_per_Ns = 1.0e-3;
+  // While a hand closes on its face (from the approach's end until it holds the grip
+  // force) it is compliant along the vertical the same way, towards no vertical force, and
+  // keeps the height it reached (GripHand, pivot_laws.h): the arm's sag changes as the hand
+  // moves in, and a palm that drags its face under a few newtons of normal force is at its
+  // friction cone (measured on a 5 kg box at palm friction 0.6: the palm 0.3 mm up while
+  // closing, 2.9 N up at 5 N normal, at its cone for 35 ms; returning the offset after the
+  // closing lifted a 3 kg box off its floor friction in the first incline). Loop: the palm's
+  // tangential stiffness on the face (~1e4 N/m) times the gain, 10 /s, the lift guard's
+  // margin against the filter's delay. 0: off.
+  double close_admittance_m_per_Ns = 1.0e-3;
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
