@@ -68,9 +68,10 @@ std::string PivotTaskOptions::validate() const {
   if (!positive(balance_ik_com_integral_s) || !positive(ik_com_max_correction_m)) return "the IK CoM correction needs positive gains";
   if (!(object_weight_N >= 0.0) || !std::isfinite(object_weight_N)) return "the object's weight must be non-negative";
   if (!(min_floor_share >= 0.0 && min_floor_share <= 1.0) || !positive(lift_guard_gain_m_per_Ns) || !positive(lift_guard_return_s) ||
-      !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns) ||
-      !(close_admittance_m_per_Ns >= 0.0) || !std::isfinite(close_admittance_m_per_Ns))
+      !positive(lift_guard_max_m) || !positive(step_admittance_m_per_Ns))
     return "the lift guard needs a floor share from 0 to 1 and positive gains";
+  if (!(close_admittance_m_per_Ns >= 0.0) || !std::isfinite(close_admittance_m_per_Ns))
+    return "the closing's vertical admittance must be 0 (off) or positive";
   if (stepping) {
     if (!positive(step_length_m) || step_length_m > models::kMaxStepLength_m) {
       char limit[32];
