@@ -486,11 +486,14 @@ TEST(CliSimulate, PaperRunsTheWholeSequenceWithoutAFall) {
   for (int h = 0; h < 2; ++h) EXPECT_LT(a["hand_slip_on_face_m"][h].get<double>(), kPalmOnItsPoint_m) << h;
   EXPECT_EQ(a["hand_slip_measured_on"], "the palm frames (rh_palm_*, lh_palm_*)");
   // Eqs. 4-5 against the simulated CoP in the quasi-static settle: the derived form within
-  // 2 mm (measured 1.4), the printed one farther (9.6); over the sequence 7.6 against 22 mm rms.
+  // 2 mm (measured 1.4), the printed one farther (9.6); over the sequence, not quasi-static,
+  // the derived form nearer as well (measured 8.7 against 10.5 mm rms; the two differ by
+  // the hands' vertical forces, which the hands' static share keeps small: sim_robot_test's
+  // BalancingPointIsTheSimulatedCentreOfPressure compares them where they differ).
   const auto& e = P["eqs_4_5_against_cop_m"];
   EXPECT_LT(e["quasi_static_derived_max"].get<double>(), 0.002);
   EXPECT_GT(e["quasi_static_printed_max"].get<double>(), e["quasi_static_derived_max"].get<double>());
-  EXPECT_GT(e["sequence_printed_rms"].get<double>(), 2 * e["sequence_derived_rms"].get<double>());
+  EXPECT_GT(e["sequence_printed_rms"].get<double>(), e["sequence_derived_rms"].get<double>());
   // Balance in the loop (the paper's, control.balance): p_s stays within the issue's bound
   // of the soles' centre (measured 2026-12-22: 0.5 mm at the start, 10.2 mm at most, -0.8 mm
   // mean; the waist 30 mm back). Without it (sweep_test) it drifts forward from 31 to 60 mm.
@@ -688,10 +691,11 @@ namespace {
 // The high-gain plant (simulation.plant: high-gain) is a different model of the robot and
 // says so: summary.json `plant` names it with every joint's implied torque against its
 // limit, its check is there, the integrator that ran is dopri5 (its default), and the
-// verdict on the paper task is pinned: the stiffer hands reach their friction cones, and
-// the floor's at the vertex (README "The two plants on the paper task"), so exit 1 with
-// exactly those failures (measured 2026-12-22; the box no longer lifted nor its vertex
-// sliding since the IK holds the hands to their targets, sim/src/ik.h).
+// verdict on the paper task is pinned: the stiffer hands reach their friction cones (README
+// "The two plants on the paper task"), so exit 1 with exactly those failures (measured
+// 2026-12-22; the box no longer lifted nor its vertex sliding since the IK holds the hands
+// to their targets, sim/src/ik.h; the floor's friction at the vertex no longer at its cone
+// since the hands follow their static share, control/pivot_task.h).
 TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
   testing::ScratchDir d;
   const auto sc = d.write("hg.yaml", "version: 1\nsimulation: {plant: high-gain}\n");
@@ -715,8 +719,7 @@ TEST(CliSimulate, HighGainPlantIsLabelledAndChecksItsTorques) {
     }
   }
   EXPECT_TRUE(torque_check);
-  EXPECT_EQ(failed, (std::set<std::string>{"margins: grip friction: right hand", "margins: grip friction: left hand",
-                                           "margins: floor friction at the object's contact"}));
+  EXPECT_EQ(failed, (std::set<std::string>{"margins: grip friction: right hand", "margins: grip friction: left hand"}));
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
   // The report's embedded data says so too (pivotal.js, inlined in every report, carries
   // the word itself: the data's key and value are what the page draws its label from).
@@ -749,28 +752,35 @@ TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
   }
 }
 
-// Issue 11, acceptance 6: two cycles with D = 50 mm. The robot steps by D after each
-// half cycle (the plan's four robot steps: 8 foot steps), stays up, lands each sole where it
-// was sent and keeps its hands on their faces. Measured 2026-12-22 (the paper's balance on
-// between the steps; the IK's hands near-hard, sim/src/ik.h): placement within 5.3 mm,
-// hands within 3.5 mm, least stability margin while stepping 53 mm; the run exits 1: the
-// floor's friction at the vertex reaches its cone for 0.1 s (before: the palms at their
-// cones for 2.2 s, the box off the floor for 0.49 s, its vertex drifting 17 mm).
+// Issue 11, acceptance 6, and issue 26, acceptance 2: two cycles with D = 50 mm. The robot
+// steps by D after each half cycle (the plan's four robot steps: 8 foot steps), stays up,
+// lands each sole where it was sent, keeps its hands on their faces, and every check holds.
+// Measured 2026-12-22 (the paper's balance on between the steps; the hands' static share,
+// control/pivot_task.h): placement within 5.0 mm, hands within 5.0 mm, the pivot vertex
+// 0.09 mm; exit 0 (narrowly: the floor's friction at the vertex and the left palm touch their
+// cones for less than the checks' 20 ms) (before the share: the floor's friction at the vertex at its cone for
+// 45 ms; before that, the palms at their cones for 2.2 s, the box off the floor for 0.49 s,
+// its vertex drifting 17 mm).
 TEST(CliSimulate, TwoCyclesWalkTheBoxWithTheHandsOnIt) {
   constexpr double kFootPlacement_m = 0.01;   // the check's own limit (simulate_checks.h)
   constexpr double kHandsOnFaces_m = 0.01;    // the issue's figure
   constexpr double kPlanAgreement_m = 0.03;   // as for the paper run
+  constexpr double kVertexDrift_m = 0.001;    // the issue's figure (the check's own limit)
   testing::ScratchDir d;
   const auto sc = d.write("two.yaml", "version: 1\nname: two-cycles\npivot: {cycles: 2, stepping: true}\n");
   const auto out = d.path() / "sim";
   const auto r = testing::run_pivotal({"simulate", sc.string(), "--out", out.string()});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(out / "summary.json"));
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());
   std::vector<std::string> failed;
-  for (const auto& c : s["checks"])
+  for (const auto& c : s["checks"]) {
     if (!c["passed"].get<bool>()) failed.push_back(c["name"].get<std::string>());
-  EXPECT_EQ(failed, (std::vector<std::string>{"margins: floor friction at the object's contact"}));
+    if (c["name"] == "object does not slip on the floor") {
+      EXPECT_LT(c["value"].get<double>(), kVertexDrift_m);
+    }
+  }
+  EXPECT_EQ(failed, std::vector<std::string>{});
   const auto& st = s["stepping"];
   ASSERT_TRUE(st.is_object()) << s.dump();
   EXPECT_EQ(st["count"].get<int>(), 8);

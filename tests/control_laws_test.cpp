@@ -1,6 +1,7 @@
 // The pivot task's laws (control/pivot_laws.h), each alone against its closed form or a
 // fake plant: the phase machine's table, the grip hand against a spring face, the lift
-// guard's and the step admittance's integrators, the IK CoM integral against an IK that
+// guard's and the step admittance's integrators, the hands' static share against its
+// moment balance and a spring plant, the IK CoM integral against an IK that
 // reaches only part of its target, the step sequencer's timing and geometry. PivotTask
 // composes them; the whole task's traces are pinned elsewhere (paper_regression, the
 // family).
@@ -147,6 +148,81 @@ TEST(StepAdmittance, EachHandFollowsItsForceChangeWhileSteppingAndReturnsAfter) 
   for (int i = 0; i < 100000; ++i) a.step(true, {-1000.0, 1000.0});
   EXPECT_EQ(a.dz_m()[0], o.max_m);
   EXPECT_EQ(a.dz_m()[1], -o.max_m);
+}
+
+TEST(StaticHandLift, TheHandsNetForceHoldsTheWeightsMomentAboutTheVertex) {
+  // The hands' midpoint at d = 0.1 m out from the vertex and h = 0.5 m up, the CoM at
+  // (0.12, 0.05, 0.3) m: the moment to hold is m = (W c_y, -W c_x, 0) (the weight's is
+  // -m), and the least-norm force at r = (d, 0, h) has F_z = (m x r)_z / |r|^2 =
+  // -m_y d / (d^2 + h^2) = W c_x d / (d^2 + h^2), shared evenly.
+  constexpr double W = 30.0, d = 0.1, h = 0.5;
+  const Eigen::Vector3d r_R(d, -0.2, h), r_L(d, 0.2, h), r_g(0.12, 0.05, 0.3);
+  const std::array<double, 2> f = static_hand_lift_N(r_R, r_L, r_g, W);
+  const double F_z = W * r_g.x() * d / (d * d + h * h);
+  EXPECT_NEAR(f[0], 0.5 * F_z, kRounding);
+  EXPECT_NEAR(f[1], 0.5 * F_z, kRounding);
+  // A second way: the least-norm force's moment about the vertex is m less its part along r
+  // (what a single force at r cannot give), and the force is square to r.
+  const Eigen::Vector3d m = -r_g.cross(Eigen::Vector3d(0.0, 0.0, -W)), r = 0.5 * (r_R + r_L);
+  const Eigen::Vector3d F = m.cross(r) / r.squaredNorm();
+  EXPECT_NEAR((r.cross(F) - (m - m.dot(r) / r.squaredNorm() * r)).norm(), 0.0, kRounding);
+  EXPECT_NEAR(F.dot(r), 0.0, kRounding);
+  EXPECT_NEAR(F.z(), f[0] + f[1], kRounding);
+  // The CoM straight over the hands' line (c_x = 0): nothing to lift.
+  const std::array<double, 2> none = static_hand_lift_N(r_R, r_L, Eigen::Vector3d(0.0, 0.05, 0.3), W);
+  EXPECT_NEAR(none[0], 0.0, kRounding);
+}
+
+TEST(HandShare, OnTheVertexEachHandSettlesAtItsShareOnASpringAndOnAFaceItGivesWayAlongIt) {
+  // A spring plant: the hand's vertical force rises by k per metre it is raised, and its
+  // force along the face's tangent t by k per metre it moves along t. On the vertex the
+  // vertical error decays by (1 - gain k dt) a period; on a face the tangential one does,
+  // and the other part of the offset is held.
+  const HandShareOptions o{0.005, 2.0e-3, 5.0e-4, 0.03};
+  constexpr double k = 1.0e4;  // N/m: pivot_task.h's loop figure
+  HandShare s(o);
+  const Eigen::Vector3d t(0.6, 0.8, 0.0);
+  const std::array<double, 2> f0{12.0, -2.0}, want{1.5, 1.5};
+  const auto forces = [&](const HandShare& law) {
+    std::array<Eigen::Vector3d, 2> f;
+    for (std::size_t h = 0; h < 2; ++h) {
+      const Eigen::Vector3d& d = law.offset_m()[h];
+      f[h] = Eigen::Vector3d(0.0, 0.0, f0[h] + k * d.z()) + (5.0 + k * d.dot(t)) * t;  // 5 N along t at no offset
+    }
+    return f;
+  };
+  constexpr int n = 200;
+  for (int i = 0; i < n; ++i) s.step(true, true, want, t, forces(s));
+  const double decay = std::pow(1.0 - o.vertical_gain_m_per_Ns * k * o.period_s, n);
+  for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_NEAR(forces(s)[h].z(), want[h] + (f0[h] - want[h]) * decay, 1e-9) << h;
+    EXPECT_EQ(s.offset_m()[h].head<2>(), Eigen::Vector2d::Zero()) << h;  // along the face: held
+  }
+  const std::array<Eigen::Vector3d, 2> before = s.offset_m();
+  for (int i = 0; i < n; ++i) s.step(true, false, want, t, forces(s));
+  const double decay_t = std::pow(1.0 - o.tangential_gain_m_per_Ns * k * o.period_s, n);
+  for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_NEAR(forces(s)[h].dot(t), 5.0 * decay_t, 1e-9) << h;
+    EXPECT_EQ(s.offset_m()[h].z(), before[h].z()) << h;  // vertical: held
+    const Eigen::Vector3d& d = s.offset_m()[h];
+    EXPECT_NEAR(Eigen::Vector3d(d.x(), d.y(), 0.0).cross(t).norm(), 0.0, kRounding) << h;  // only along t
+  }
+  // Not active: everything held, whatever the forces.
+  const std::array<Eigen::Vector3d, 2> held = s.offset_m();
+  s.step(false, true, {100.0, 100.0}, t, {Eigen::Vector3d::Constant(50.0), Eigen::Vector3d::Constant(-50.0)});
+  EXPECT_EQ(s.offset_m()[0], held[0]);
+  EXPECT_EQ(s.offset_m()[1], held[1]);
+  // Capped: the vertical part at +-max_m, the horizontal part's length at max_m.
+  HandShare c(o);
+  for (int i = 0; i < 100000; ++i) c.step(true, true, {0.0, 0.0}, t, {Eigen::Vector3d(0, 0, -100.0), Eigen::Vector3d(0, 0, 100.0)});
+  EXPECT_EQ(c.offset_m()[0].z(), o.max_m);
+  EXPECT_EQ(c.offset_m()[1].z(), -o.max_m);
+  for (int i = 0; i < 100000; ++i) c.step(true, false, {0.0, 0.0}, t, {100.0 * t, -100.0 * t});
+  EXPECT_NEAR(c.offset_m()[0].head<2>().norm(), o.max_m, kRounding);
+  // A zero gain holds its part (both hands on eq. (1): the vertical part off).
+  HandShare off({0.005, 0.0, 5.0e-4, 0.03});
+  for (int i = 0; i < 100; ++i) off.step(true, true, {0.0, 0.0}, t, {Eigen::Vector3d(0, 0, 10.0), Eigen::Vector3d(0, 0, -10.0)});
+  EXPECT_EQ(off.offset_m()[0], Eigen::Vector3d::Zero());
 }
 
 TEST(IkComIntegral, AgainstAnIkThatReachesPartOfItsTargetTheCoMGoesWhereWanted) {

@@ -162,12 +162,13 @@ TEST_P(Box, SimulateThenIdentify) {
   // The simulation runs to the end without a fall, with the default controllers (the
   // hand-force balance on, the grip the preflight derives: four times the squeeze each palm
   // needs, at least 25 N; both hands on eq. (1) on 04, 06 and 08, whose floors would hold
-  // one hand's push with too little margin). Measured 2026-12-22: boxes 01, 03-07 hold
-  // every check; box_02's floor friction reaches its cone in step 1 (0.45 s), box_08's vertex
-  // slides more than 1 mm (floor friction 0.45) and its floor reaches its cone.
+  // one hand's push with too little margin). Measured 2026-12-22: boxes 01-07 hold every
+  // check (box_02's floor friction at its cone for 0.45 s in step 1 before the hands carried
+  // their static share, control/pivot_task.h); box_08's vertex slides more than 1 mm (floor
+  // friction 0.45) and its floor reaches its cone.
   const auto sim = testing::run_pivotal(
       {"simulate", testing::source_path("tests/data/family/" + box + ".yaml"), "--out", (dir / "sim").string()});
-  const bool fails = box == "box_02" || box == "box_08";
+  const bool fails = box == "box_08";
   ASSERT_EQ(sim.exit_code, fails ? 1 : 0) << sim.err;
   const json ss = json::parse(testing::read_file(dir / "sim" / "summary.json"));
   ASSERT_FALSE(ss["robot"]["fell"].get<bool>());
@@ -178,7 +179,7 @@ TEST_P(Box, SimulateThenIdentify) {
                     left_cone = "margins: grip friction: left hand";
   (void)left_cone;
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"box_01", {}}, {"box_02", {floor_cone}}, {"box_03", {}}, {"box_04", {}}, {"box_05", {}}, {"box_06", {}}, {"box_07", {}},
+      {"box_01", {}}, {"box_02", {}}, {"box_03", {}}, {"box_04", {}}, {"box_05", {}}, {"box_06", {}}, {"box_07", {}},
       {"box_08", {slip, floor_cone}}};
   const std::vector<std::string>& expected_failed = expected.at(box);
   EXPECT_EQ(failed, expected_failed);
@@ -289,40 +290,21 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
 }
 
 TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
-  // Acceptance 4: box_02 rests on its far edge after the set-down (t > 13.2 s in its
-  // simulation, measured 2026-12-22 with the default controllers; box_01, then box_08, did
-  // under the controllers before). Identify on only that, from a log with the force plate's
-  // force but not its centre of pressure (vtx_*, which would fix the point along the edge):
-  // the far edge runs along the object's y axis, so no moment about it involves c_y. It is
-  // null with its reason, the mass (the plate's vertical balance) is reported, never exit 3.
-  // c_x is confounded with the edge's contact offset; only the box's small rocking, over a
-  // 1.2 s tail (2 sandwich blocks: sigma x6.5 by the t quantile), speaks to it: null, too
-  // coarse.
-  const fs::path trace = work_dir() / "box_02" / "sim" / "trace.csv";
-  ASSERT_TRUE(fs::exists(trace)) << "Family.box_02 must run first";
-  const auto tr = models::read_trace_file(trace);
-  models::Trace tail;
-  std::vector<std::size_t> kept;
-  for (std::size_t c = 0; c < tr.names.size(); ++c)
-    if (tr.names[c].rfind("vtx_", 0) != 0) {
-      tail.add_column(tr.names[c]);
-      kept.push_back(c);
-    }
-  const auto& t = tr.column("t");
-  std::vector<double> row(kept.size());
-  for (std::size_t i = 0; i < tr.rows(); ++i) {
-    if (t[i] < 13.3) continue;
-    for (std::size_t c = 0; c < kept.size(); ++c) row[c] = tr.columns[kept[c]][i];
-    tail.append_row(row.data(), row.size());
-  }
+  // Acceptance 4: a log of box_04 resting on its far edge after its set-down (recorded with
+  // the controllers of 2026-12-22 before the hands gave way along the faces, which now let
+  // every box settle flat: tests/data/family/README.md). Identify on only that, from a log
+  // with the force plate's force but not its centre of pressure (vtx_*, which would fix the
+  // point along the edge): the far edge runs along the object's y axis, so no moment about
+  // it involves c_y. It is null with its reason, the mass (the plate's vertical balance) is
+  // reported, never exit 3. c_x is confounded with the edge's contact offset; only the box's
+  // small rocking, over a 1 s tail, speaks to it: null, too coarse.
   const fs::path dir = work_dir() / "one_edge";
   fs::create_directories(dir);
-  models::write_trace_file(dir / "tail.csv", tail);
-  const Estimate e = identify(dir / "tail.csv", "box_02", dir / "id");
+  const Estimate e = identify(testing::source_path("tests/data/family/box_04_far_edge_tail.csv"), "box_04", dir / "id");
   EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
   EXPECT_EQ(e.summary["samples"]["edge_contact"].get<double>(), e.summary["samples"]["used"].get<double>());
   ASSERT_TRUE(e.value[0]) << e.mass_reason;
-  EXPECT_NEAR(*e.value[0], truth_of("box_02").mass_kg, kMaxSigmas * e.sigma[0]);
+  EXPECT_NEAR(*e.value[0], truth_of("box_04").mass_kg, kMaxSigmas * e.sigma[0]);
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
   // Only the floor plate's dynamic rows and the priors touch c_y: null as undetermined (no
   // moment involves it, its sigma above half the object's size); c_x, and so the whole CoM,

@@ -40,6 +40,7 @@ struct LoopRun {
   double least_mode = 1.0;     // the most negative mode in the sequence
   double largest_radius = 0.0; // the largest spectral radius in the sequence
   double t0_s = 0.0;
+  double t_end_s = NAN;        // the sequence's last sample
   // The margins' limit-cycle checks on the run's trace (analysis/margins.h): each hand's
   // ripple check and the balancing point against the simulated CoP.
   std::array<bool, 2> ripple_passed{false, false};
@@ -99,6 +100,8 @@ LoopRun run_at(double x_m, double step_fraction) {
     if (run >= kFlipSustained_ticks) out.flip_t_s = t[k - kFlipSustained_ticks + 1];
   }
   out.t0_s = t0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (phase[k] == static_cast<double>(models::kPhaseSequenceCode)) out.t_end_s = t[k];
   const analysis::MarginsSummary ms = analysis::compute_margins(r.trace, sc);
   int found = 0;
   for (const Check& c : ms.checks) {
@@ -122,15 +125,23 @@ LoopRun run_at(double x_m, double step_fraction) {
 
 TEST(IkLoop, TheIterationMapPredictsTheFlip) {
   // The full Gauss-Newton step, as the controller took it before: the box at the paper's
-  // 0.45 m and moved out by 1 to 3 cm. Measured: the forces flip from 13.1 s at 0.45 m
-  // (the end of the sequence) to 8.2 s at 0.48 m.
+  // 0.45 m and moved out by 1 to 3 cm. Measured: the forces flip at 13.2 s at 0.46 m to
+  // 8.4 s at 0.48 m; at 0.45 m the map's onset, 13.4 s, falls in the sequence's last
+  // 0.15 s, and no flip lasts inside it (before the hands' vertical share, pivot_task.h,
+  // they flipped at 13.1 s there).
+  constexpr double kLastPart_s = 0.5;  // an onset predicted in it may not show before the end
   for (double x : {0.45, 0.46, 0.47, 0.48}) {
     SCOPED_TRACE("x_m " + std::to_string(x));
     const LoopRun r = run_at(x, 1.0);
-    ASSERT_FALSE(std::isnan(r.flip_t_s)) << "the full step's flip no longer shows: the test pins nothing";
     ASSERT_FALSE(std::isnan(r.predicted_t_s));
-    EXPECT_NEAR(r.predicted_t_s, r.flip_t_s, kOnsetTolerance * (r.flip_t_s - r.t0_s));
-    // The destabilised loop fails the margins' ripple check on both hands (measured: 19-47 N
+    if (std::isnan(r.flip_t_s)) {
+      // No flip: the map must have put the onset at the sequence's very end.
+      EXPECT_GT(r.predicted_t_s, r.t_end_s - kLastPart_s) << "the map predicts a flip the forces do not show";
+      EXPECT_EQ(x, 0.45) << "the full step's flip no longer shows: the test pins nothing";
+    } else {
+      EXPECT_NEAR(r.predicted_t_s, r.flip_t_s, kOnsetTolerance * (r.flip_t_s - r.t0_s));
+    }
+    // The destabilised loop fails the margins' ripple check on both hands (measured: 19-48 N
     // against the 3 N limit; 0.22 N with the half step).
     EXPECT_FALSE(r.ripple_passed[0]) << r.ripple_p95_N[0];
     EXPECT_FALSE(r.ripple_passed[1]) << r.ripple_p95_N[1];

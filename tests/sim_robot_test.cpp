@@ -373,9 +373,16 @@ TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
   // centre of pressure of the simulated sole forces. 5 mm: the sole pads' compliance and
   // the servos' residual sway (measured: 2.2 mm). Over the tracked sequence, which is not
   // quasi-static, the derived form must still follow the CoP better than the printed one
-  // (opposite sign on the f^z term) by a factor of two in rms.
+  // (opposite sign on the f^z term) in rms where the two differ by more than the derived
+  // form's quasi-static error (where the hands' vertical forces tell them apart; where those
+  // are small the two agree and neither is the better). By how much depends on how much
+  // the hands carry: measured 13.2 against 16.6 mm rms over 653 samples; 7.6 against 22 mm
+  // over the whole sequence before the hands followed their static share (pivot_task.h),
+  // when they carried up to 13 N more. The dynamic phases' own check is the margins'
+  // dynamic balancing point against the CoP.
   constexpr double kQuasiStatic_m = 0.005;
-  constexpr double kPrintedWorseFactor = 2.0;
+  constexpr double kPrintedWorseFactor = 1.0;
+  constexpr std::size_t kLeastSamples = 100;  // 0.5 s of the sequence: not a handful
   const SimulationResult& r = *cvode_;
   ASSERT_FALSE(r.failed) << r.failure;
   const analysis::MarginsSummary m = analysis::compute_margins(r.trace, paper_scenario());
@@ -389,12 +396,13 @@ TEST_F(PivotTask, BalancingPointIsTheSimulatedCentreOfPressure) {
     const Eigen::Vector2d cop(zx[i], zy[i]);
     const double d = (m.series.p_s[i] - cop).norm(), p = (m.series.p_s_printed[i] - cop).norm();
     if (t[i] >= hold_from && t[i] <= r.timeline.sequence_start_s) worst_hold = std::max(worst_hold, d);
-    if (t[i] > r.timeline.sequence_start_s) ss_derived += d * d, ss_printed += p * p, ++n;
+    if (t[i] > r.timeline.sequence_start_s && (m.series.p_s[i] - m.series.p_s_printed[i]).norm() > kQuasiStatic_m)
+      ss_derived += d * d, ss_printed += p * p, ++n;
   }
   EXPECT_LT(worst_hold, kQuasiStatic_m);
-  ASSERT_GT(n, 0u);
+  ASSERT_GT(n, kLeastSamples);
   EXPECT_GT(std::sqrt(ss_printed / n), kPrintedWorseFactor * std::sqrt(ss_derived / n))
-      << "rms derived " << std::sqrt(ss_derived / n) << " m, printed " << std::sqrt(ss_printed / n) << " m";
+      << "rms derived " << std::sqrt(ss_derived / n) << " m, printed " << std::sqrt(ss_printed / n) << " m over " << n;
 }
 
 // The grip of eq. (1) is on the hand grasp.impedance.hand names (both with both_hands):

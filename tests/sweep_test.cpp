@@ -85,11 +85,12 @@ INSTANTIATE_TEST_SUITE_P(
 
 // The paper's Fig. 10 claim, both ways: without its balance x_s "would keep increasing" as
 // the arms extend; with it (the paper scenario, cli_test) it stays within 15 mm of the
-// centre. Measured without: 31 mm in front of the soles' centre at the sequence's start,
-// 60 mm at the most, 43 mm on average; the waist moves 5 mm forward (2026-12-22; 63 and 46
-// mm before the IK held its hands to their targets).
+// centre. Measured without: 30 mm in front of the soles' centre at the sequence's start,
+// 58 mm at the most; the waist moves 4 mm forward (2026-12-22, the hands carrying their
+// static share; 31 and 60 mm before; 63 and 46 mm before the IK held its hands to their
+// targets).
 TEST(FigTen, WithoutTheBalanceTheBalancingPointDriftsForward) {
-  constexpr double kAtStart_m = 0.031, kMax_m = 0.060;
+  constexpr double kAtStart_m = 0.030, kMax_m = 0.058;
   constexpr double kPin_m = 0.002;  // the run's rounding across integrator paths is far below
   testing::ScratchDir d;
   const auto sc = d.write("off.yaml", "version: 1\nname: off\ncontrol: {balance: false}\n");

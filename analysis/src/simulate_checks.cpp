@@ -50,12 +50,16 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     for (std::size_t i = i0; i < n; ++i) f.waist_shift_m = std::max(f.waist_shift_m, std::hypot(wx[i] - wx[i0], wy[i] - wy[i0]));
   }
   // The pivot vertex of each step, from the simulated pose, against where it was at the
-  // step's start.
+  // step's start: where the box touches the floor there, its rounded corner's centre
+  // (models::BoxObject::corner_radius_m), which stays over the contact while the box turns
+  // about it; the sharp corner turns about that point (0.7 mm in a 15 deg rotation).
   if (has_pose) {
     f.vertex_drift_m.assign(n, std::numeric_limits<double>::quiet_NaN());
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
-      const auto at = [&](std::size_t i) { return on_floor(*pose, i, v_O); };
+      const double rc = sc.object.corner_radius_m;
+      const Eigen::Vector3d c_O = v_O + Eigen::Vector3d(v_O.x() > 0 ? -rc : rc, v_O.y() > 0 ? -rc : rc, rc);
+      const auto at = [&](std::size_t i) { return on_floor(*pose, i, c_O); };
       const models::PlanTimeline tl = r.timeline;
       const double a = tl.run_time(st.t_start_s, true), b = tl.run_time(st.t_end_s, false);
       const std::size_t k0 = static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), a) - ts.begin());

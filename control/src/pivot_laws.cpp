@@ -65,6 +65,33 @@ double LiftGuard::step(double carried_N) {
   return dz_m_;
 }
 
+std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
+                                         double weight_N) {
+  const Eigen::Vector3d m = -r_g.cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
+  const Eigen::Vector3d r = 0.5 * (r_R + r_L);
+  const double F_z = r.squaredNorm() > 0.0 ? m.cross(r).z() / r.squaredNorm() : 0.0;
+  return {0.5 * F_z, 0.5 * F_z};
+}
+
+void HandShare::step(bool active, bool on_vertex, const std::array<double, 2>& wanted_z_N, const Eigen::Vector3d& t_W,
+                     const std::array<Eigen::Vector3d, 2>& f_W_N) {
+  if (!active) return;
+  Eigen::Vector3d t(t_W.x(), t_W.y(), 0.0);
+  const double t_norm = t.norm();
+  for (std::size_t h = 0; h < 2; ++h) {
+    Eigen::Vector3d& d = offset_m_[h];
+    if (on_vertex) {
+      d.z() = std::clamp(d.z() - o_.vertical_gain_m_per_Ns * (f_W_N[h].z() - wanted_z_N[h]) * o_.period_s, -o_.max_m, o_.max_m);
+    } else if (t_norm > 0.0) {
+      const Eigen::Vector3d u = t / t_norm;
+      Eigen::Vector3d xy(d.x(), d.y(), 0.0);
+      xy -= o_.tangential_gain_m_per_Ns * f_W_N[h].dot(u) * o_.period_s * u;
+      if (xy.norm() > o_.max_m) xy *= o_.max_m / xy.norm();
+      d.x() = xy.x(), d.y() = xy.y();
+    }
+  }
+}
+
 void StepAdmittance::step(bool stepping, const std::array<double, 2>& fz_N) {
   for (std::size_t h = 0; h < 2; ++h) {
     if (stepping) dz_m_[h] -= o_.gain_m_per_Ns * (fz_N[h] - fz0_N_[h]) * o_.period_s;

@@ -46,6 +46,15 @@ GripHandOptions grip_hand_options(const PivotTaskOptions& o, std::size_t hand) {
   return g;
 }
 
+// The hands' vertical share only with one hand on eq. (1) (pivot_task.h says why).
+bool share_vertical(const PivotTaskOptions& o) {
+  return o.hand_share_m_per_Ns > 0.0 && o.impedance_hand[kRight] != o.impedance_hand[kLeft];
+}
+
+HandShareOptions hand_share_options(const PivotTaskOptions& o) {
+  return {o.period_s, share_vertical(o) ? o.hand_share_m_per_Ns : 0.0, o.hand_share_tangential_m_per_Ns, o.lift_guard_max_m};
+}
+
 BalanceOptions balance_options(const PivotTaskOptions& o, const WholeBodyKinematics& kin) {
   BalanceOptions b = o.balance_law;
   b.robot_mass_kg = kin.mass_kg();
@@ -72,6 +81,10 @@ std::string PivotTaskOptions::validate() const {
     return "the lift guard needs a floor share from 0 to 1 and positive gains";
   if (!(close_admittance_m_per_Ns >= 0.0) || !std::isfinite(close_admittance_m_per_Ns))
     return "the closing's vertical admittance must be 0 (off) or positive";
+  if (!(hand_share_m_per_Ns >= 0.0) || !std::isfinite(hand_share_m_per_Ns) || !(hand_share_tangential_m_per_Ns >= 0.0) ||
+      !std::isfinite(hand_share_tangential_m_per_Ns))
+    return "the hands' share admittances must be 0 (off) or positive";
+  if (!object_size_m.allFinite() || !(object_size_m.minCoeff() >= 0.0)) return "the object's size must be non-negative";
   if (stepping) {
     if (!positive(step_length_m) || step_length_m > models::kMaxStepLength_m) {
       char limit[32];
@@ -102,8 +115,32 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
       balance_(balance_options(o_, kinematics)),
       ik_com_(o_.period_s, o_.ik_com_max_correction_m),
       lift_({o_.period_s, o_.object_weight_N, o_.min_floor_share, o_.lift_guard_gain_m_per_Ns, o_.lift_guard_return_s, o_.lift_guard_max_m}),
-      step_admittance_({o_.period_s, o_.step_admittance_m_per_Ns, o_.lift_guard_return_s, o_.lift_guard_max_m}) {
+      step_admittance_({o_.period_s, o_.step_admittance_m_per_Ns, o_.lift_guard_return_s, o_.lift_guard_max_m}),
+      share_(hand_share_options(o_)) {
   PIVOTAL_DEMAND_MSG(plan_.t_s.size() >= 2, "a plan has at least two samples");
+  // Where the object stands on its pivot vertex alone (the others over 1 mm up, as the
+  // preflight counts them) and, with one hand on eq. (1), each hand's vertical force there
+  // in the plan's statics.
+  share_enabled_ = (share_vertical(o_) || o_.hand_share_tangential_m_per_Ns > 0.0) && o_.object_size_m.minCoeff() > 0.0;
+  share_N_.assign(plan_.t_s.size(), {0.0, 0.0});
+  share_on_vertex_.assign(plan_.t_s.size(), 0);
+  if (share_enabled_) {
+    constexpr double kAlone_m = 1.0e-3;  // = analysis::PreflightOptions::lifted_m
+    for (const models::PlannedStep& st : plan_.steps) {
+      for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan_.t_s.size(); ++k) {
+        std::array<double, 4> z{};
+        for (std::size_t q = 0; q < 4; ++q) {
+          const Eigen::Vector3d c_O(((q & 1) ? 0.5 : -0.5) * o_.object_size_m.x(), ((q & 2) ? 0.5 : -0.5) * o_.object_size_m.y(), 0.0);
+          z[q] = (plan_.p_WO[k] + plan_.R_WO[k] * c_O).z();
+        }
+        std::sort(z.begin(), z.end());
+        if (z[1] - z[0] <= kAlone_m) continue;
+        share_on_vertex_[k] = 1;
+        if (share_vertical(o_))
+          share_N_[k] = static_hand_lift_N(plan_.p_WRH[k] - st.p_WV, plan_.p_WLH[k] - st.p_WV, plan_.p_WOcm[k] - st.p_WV, o_.object_weight_N);
+      }
+    }
+  }
   t_plan0_ = o_.approach_s + o_.close_s + o_.settle_s;
   timeline_.sequence_start_s = t_plan0_;
   if (o_.stepping) {
@@ -142,6 +179,7 @@ PivotTaskOptions pivot_task_options(const models::Scenario& sc) {
   po.stepping = sc.pivot.stepping;
   po.step_length_m = sc.pivot.step_threshold_m;
   po.object_weight_N = sc.object.mass_kg * kStandardGravity_mps2;
+  po.object_size_m = sc.object.size_m;
   return po;
 }
 
@@ -168,7 +206,7 @@ IkTargets PivotTask::targets_at(double t) const {
   for (std::size_t h = 0; h < 2; ++h) {
     Eigen::Vector3d p, n;
     planned(tau, h, p, n);
-    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + hands_[h].depth_m() * n + Eigen::Vector3d(0.0, 0.0, lift_.dz_m() + hands_[h].dz_m() + step_admittance_.dz_m()[h]);
+    (h == kRight ? tg.p_WRH : tg.p_WLH) = p + hands_[h].depth_m() * n + Eigen::Vector3d(0.0, 0.0, lift_.dz_m() + hands_[h].dz_m() + step_admittance_.dz_m()[h]) + share_.offset_m()[h];
     (h == kRight ? tg.n_RH_W : tg.n_LH_W) = n;
   }
   // The CoM where the balance puts it (balance.h), or over the soles' midpoint without it.
@@ -249,6 +287,14 @@ JointCommands PivotTask::step(const Sensors& s) {
   if (o_.object_weight_N > 0.0 && hands_[kRight].closed() && hands_[kLeft].closed() && t_next > t_plan0_)
     lift_.step(filtered_[kRight].z() + filtered_[kLeft].z());  // the hands' upward force on the object
   step_admittance_.step(steps_.pause() >= 0, {filtered_[kRight].z(), filtered_[kLeft].z()});
+  // The hands' share, on the plan's sample nearest at or after the period's end.
+  if (share_enabled_) {
+    const auto& ts = plan_.t_s;
+    const double tau = std::clamp(timeline_.plan_time(t_next), 0.0, ts.back());
+    const std::size_t k = std::min(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tau) - ts.begin()), ts.size() - 1);
+    const bool holding = hands_[kRight].closed() && hands_[kLeft].closed() && t_next > t_plan0_ && steps_.pause() < 0;
+    share_.step(holding, share_on_vertex_[k] != 0, share_N_[k], plan_.R_WO[k].col(0), filtered_);
+  }
   const IkTargets tg = targets_at(t_next);
   kin_.solve(tg, o_.ik_iterations_per_tick);
   p_W_hand_ref_ = {tg.p_WRH, tg.p_WLH};

@@ -64,8 +64,7 @@ std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& o) {
   const Body::Rigid body(box_mass_properties(o.box));
   MobilizedBody::Free box(matter.Ground(), Transform(), body, Transform());
   auto* contact = new ContactForce(matter, {o.material});
-  constexpr double kCornerRadius_m = 0.002;  // a rounded corner of a cardboard or wooden box
-  add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0, kCornerRadius_m);
+  add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0, o.box.corner_radius_m);
   Force::Custom contact_force(forces, contact);
   Force::ConstantForce push(forces, box, simtk(o.push_point_O), simtk(o.push_N));
   system.realizeTopology();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace pivotal::sim {
 
@@ -148,7 +149,7 @@ World::World(const RobotModel& r, const Scenario& sc, const WorldOptions& o)
   Force::Gravity(forces, matter, -ZAxis, kStandardGravity_mps2);
   contact = new ContactForce(matter, {o.sole_floor, o.box_floor, o.hand_box});
   if (o.with_robot) build_robot(o);
-  if (o.with_box) build_box(sc, o);
+  if (o.with_box) build_box(sc);
   Force::Custom(forces, contact);
   system.realizeTopology();
 }
@@ -249,11 +250,13 @@ void World::build_robot(const WorldOptions& o) {
       }
 }
 
-void World::build_box(const Scenario& sc, const WorldOptions& o) {
+void World::build_box(const Scenario& sc) {
   const Body::Rigid body(box_mass_properties(sc.object));
   MobilizedBody::Free b(matter.Ground(), Transform(), body, Transform());
   box = b.getMobilizedBodyIndex();
-  add_box_corners(*contact, box, sc.object, 1, kBoxFloor, o.box_corner_radius_m);
+  if (!(sc.object.corner_radius_m > 0.0) || !(sc.object.corner_radius_m < 0.5 * sc.object.size_m.minCoeff()))
+    throw std::invalid_argument("the simulated box's corners need a radius above 0 and below half its least side");
+  add_box_corners(*contact, box, sc.object, 1, kBoxFloor, sc.object.corner_radius_m);
   contact->set_box(box, simtk(sc.object.size_m));
 }
 

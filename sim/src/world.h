@@ -94,7 +94,6 @@ struct WorldOptions {
   bool with_box = true;
   ContactMaterial sole_floor, box_floor, hand_box;
   double sole_sphere_radius_m = 0.005;   // rubber sole pads at the sole's corners
-  double box_corner_radius_m = 0.002;
   double palm_sphere_radius_m = 0.01;    // palm pads, 4 on a 4 cm square
   double palm_pad_half_m = 0.02;
   RobotProfile profile = default_robot_profile();  // the servo gains
@@ -150,7 +149,7 @@ class World {
 
  private:
   void build_robot(const WorldOptions& o);
-  void build_box(const Scenario& sc, const WorldOptions& o);
+  void build_box(const Scenario& sc);
 };
 
 SimTK::Rotation rotation(const Eigen::Matrix3d& R);

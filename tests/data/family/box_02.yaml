@@ -6,8 +6,9 @@
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 31.9 N, 8.0 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.0905, -0.0114) m against the plan's (0.0906, -0.0119);
-#   exit 1: margins: floor friction at the object's contact (0.45 s in step 1).
+#   stays up; object displacement (0.0886, -0.0117) m against the plan's (0.0906, -0.0119);
+#   every check holds (before the hands carried their static share, control/pivot_task.h:
+#   exit 1, the floor's friction at its cone for 0.45 s in step 1).
 version: 1
 name: family-box_02
 object:

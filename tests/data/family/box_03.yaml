@@ -6,7 +6,7 @@
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 31.4 N, 7.8 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1033, -0.0129) m against the plan's (0.1035, -0.0136);
+#   stays up; object displacement (0.1004, -0.0130) m against the plan's (0.1035, -0.0136);
 #   every check holds.
 version: 1
 name: family-box_03

@@ -6,7 +6,7 @@
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 53.8 N, 13.5 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.0755, -0.0104) m against the plan's (0.0776, -0.0102);
+#   stays up; object displacement (0.0731, -0.0102) m against the plan's (0.0776, -0.0102);
 #   every check holds.
 version: 1
 name: family-box_05

@@ -7,7 +7,7 @@
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 76.1 N, 19.0 N needed per palm; both hands on eq. (1), which it derives
 #   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1164, -0.0133) m against the plan's (0.1165, -0.0153);
+#   stays up; object displacement (0.1126, -0.0137) m against the plan's (0.1165, -0.0153);
 #   every check holds.
 version: 1
 name: family-box_06

@@ -6,7 +6,7 @@
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 72.4 N, 18.1 N needed per palm), CVODE 1e-4; the robot
-#   stays up; object displacement (0.0889, -0.0108) m against the plan's (0.0906, -0.0119);
+#   stays up; object displacement (0.0852, -0.0109) m against the plan's (0.0906, -0.0119);
 #   every check holds.
 version: 1
 name: family-box_07

@@ -7,7 +7,7 @@
 # Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
 #   the preflight derives: 39.1 N, 9.8 N needed per palm; both hands on eq. (1), which it derives
 #   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1056, -0.0130) m against the plan's (0.1035, -0.0136);
+#   stays up; object displacement (0.1043, -0.0130) m against the plan's (0.1035, -0.0136);
 #   exit 1: object does not slip on the floor; margins: floor friction at the object's contact.
 version: 1
 name: family-box_08

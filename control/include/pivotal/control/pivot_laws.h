@@ -7,6 +7,7 @@
 //                  then eq. (1) (impedance) or held (position);
 //   LiftGuard      both hands lowered while they carry more than their share of the weight;
 //   StepAdmittance each hand vertically compliant while the robot steps;
+//   HandShare      each hand compliant towards what the plan's statics give it to carry;
 //   IkComIntegral  the integral of the CoM error the whole-body IK leaves;
 //   StepSequencer  the soles' and the CoM's targets through a step (the paper's Fig. 11);
 //   next_phase     the phase machine.
@@ -113,6 +114,40 @@ class StepAdmittance {
   StepAdmittanceOptions o_;
   std::array<double, 2> dz_m_{};
   std::array<double, 2> fz0_N_{};
+};
+
+/// The vertical force each hand [right, left] puts on the object in the plan's statics at
+/// one instant, the object on its pivot vertex alone and one hand on eq. (1): r_R, r_L,
+/// r_g the hands' points and the centre of mass from the vertex. The hands hold the moment
+/// m = -r_g x (0, 0, -weight) about the vertex (the floor's reaction there has none) by
+/// their net force, the least-norm one at their midpoint r, F = m x r / |r|^2, shared
+/// evenly: each hand F_z / 2 (analysis/preflight.h's one-hand floor model).
+std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
+                                         double weight_N);
+
+struct HandShareOptions {
+  double period_s = 0.005;
+  double vertical_gain_m_per_Ns = 2.0e-3;    // 0: the vertical part held
+  double tangential_gain_m_per_Ns = 5.0e-4;  // 0: the horizontal part held
+  double max_m = 0.03;
+};
+
+/// Each hand's [right, left] offset from its target, while active: with the object on its
+/// pivot vertex alone, vertical, dz' = -vertical_gain (f_z - wanted_z), its horizontal part
+/// held; with it on more (a face, an edge: the floor holds it), along the face's horizontal
+/// tangent t, dx' = -tangential_gain (f . t) t, its vertical part held; held while not
+/// active. f is the hand's force on the object; the vertical part within +-max_m, the
+/// horizontal part's length at most max_m.
+class HandShare {
+ public:
+  explicit HandShare(const HandShareOptions& o) : o_(o) {}
+  void step(bool active, bool on_vertex, const std::array<double, 2>& wanted_z_N, const Eigen::Vector3d& t_W,
+            const std::array<Eigen::Vector3d, 2>& f_W_N);
+  const std::array<Eigen::Vector3d, 2>& offset_m() const { return offset_m_; }
+
+ private:
+  HandShareOptions o_;
+  std::array<Eigen::Vector3d, 2> offset_m_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 /// The IK's CoM target for a wanted CoM: the wanted one plus the integral, over

@@ -9,8 +9,10 @@
 //   settle    both hands closed: held until the sequence starts, at
 //             approach_s + close_s + settle_s (a fixed time: close_s is the closing budget);
 //   sequence  the plan's hand trajectories, tracked by the whole-body IK (the impedance
-//             hands' depths along their faces' normals on top), with the CoM held over the
-//             soles' midpoint or, with balance, where balance.h puts it;
+//             hands' depths along their faces' normals on top, and, with one impedance
+//             hand, each hand's offset towards its static share: hand_share_m_per_Ns),
+//             with the CoM held over the soles' midpoint or, with balance, where balance.h
+//             puts it;
 //   step      at each of the plan's robot steps (models::RobotStepEvent: the object has
 //             moved D since the robot last stepped), with stepping on: the plan's clock
 //             stops (the hands stay on their contact points, the grip law runs on) and the
@@ -26,10 +28,11 @@
 //             loop): the CoM moves by the waypoints' offsets from where it stood;
 //   hold      the plan's last pose, for hold_after_s.
 // Each law is a value type of pivot_laws.h (the grip hand, the lift guard, the step
-// admittance, the IK CoM integral, the step sequencer, the phase machine) and balance.h's
+// admittance, the hands' vertical share, the IK CoM integral, the step sequencer, the phase machine) and balance.h's
 // BalanceLaw, tested alone there; PivotTask composes them over one state, in one order per
 // tick: filter the wrist forces, the grip, the phase, a step's start or end, the CoM
-// reference (the step sequencer's, or the balance's), the lift guard, the admittance, the IK.
+// reference (the step sequencer's, or the balance's), the lift guard, the admittances (the
+// step's, the hands' vertical share), the IK.
 // The scenario's keys become its options in one place, pivot_task_options().
 #pragma once
 
@@ -127,6 +130,33 @@ struct PivotTaskOptions {
   // tangential stiffness on the face (~1e4 N/m) times the gain, 10 /s, the lift guard's
   // margin against the filter's delay. 0: off.
   double close_admittance_m_per_Ns = 1.0e-3;
+  // Through the sequence each hand carries what the plan's statics give it (HandShare,
+  // pivot_laws.h), not what the arms' sag and the floor's and the palms' compliance leave.
+  // With one hand on eq. (1), while the object stands on its pivot vertex alone, each hand
+  // is compliant along the vertical towards its vertical force there (static_hand_lift_N:
+  // the preflight's one-hand floor model; hand_share_m_per_Ns). Measured without it on a
+  // 3 kg box (the family's box_02): the hand over the vertex carried 12.8 N against the
+  // model's 1.5 N, the floor's normal force 17 N of 29 N, at its friction cone for 0.45 s.
+  // Loop: the hands' vertical stiffness (~1e4 N/m) times the gain, 20 /s, against the
+  // 20-sample filter's 47.5 ms delay (0.95 rad there): phase margin ~35 deg; at 1e-3
+  // box_02's floor still reached its cone. Off with both hands on eq. (1): their vertical
+  // couple takes the roll moment (the preflight's both-hands model), and the same law
+  // towards that model's shares slid boxes 04 and 06 by 7-8 mm.
+  // In either mode, while the object stands on more than its vertex (a face, an edge: the
+  // floor holds it), each hand is compliant along its face's horizontal tangent towards no
+  // force (hand_share_tangential_m_per_Ns). Measured without it: an 11 kg box (box_13),
+  // back on its face after an incline, pushed forward by 29 N and tipped onto its far
+  // edge, its next pivot vertex starting 4 mm off. Its gain: 5e-4, 5 /s on the palms'
+  // ~1e4 N/m tangential stiffness, so that the plan's own motion of the hands while the box
+  // lands is mostly kept: at 2e-3 the family's boxes ended 3-12 mm short of the plan and
+  // box_13 still slid 1.2 mm; at 4e-3 the ripple check failed on 3 boxes (the filter's
+  // delay). The cost at 5e-4: the boxes end 1-15 mm from the plan's displacement (0.2-7 mm
+  // without; the check allows 3 cm), the paper box 0.1 mm.
+  // Both held while the robot steps (the step admittance's turn). object_size_m (the box's)
+  // gives the vertices; 0 there, or zero gains: off.
+  double hand_share_m_per_Ns = 2.0e-3;
+  double hand_share_tangential_m_per_Ns = 5.0e-4;
+  Eigen::Vector3d object_size_m = Eigen::Vector3d::Zero();
   /// Empty when valid, else what is wrong.
   std::string validate() const;
 };
@@ -180,6 +210,10 @@ class PivotTask : public Controller {
   IkComIntegral ik_com_;
   LiftGuard lift_;
   StepAdmittance step_admittance_;
+  HandShare share_;
+  bool share_enabled_ = false;
+  std::vector<std::array<double, 2>> share_N_;  // static_hand_lift_N at each plan sample
+  std::vector<char> share_on_vertex_;           // the object on its pivot vertex alone there                  // whether the share law acts there
   StepSequencer steps_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();  // the soles' midpoint, where the balance puts p_s
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();

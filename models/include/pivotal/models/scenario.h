@@ -62,6 +62,12 @@ struct BoxObject {
   double mass_kg = 0.0;
   Eigen::Vector3d p_OOcm_O = Eigen::Vector3d::Zero();   // centre of mass in O
   ObjectPlacement pose;
+  // Its corners are rounded: the simulation's contact spheres, inset by this radius so that
+  // the corners touch (a cardboard or wooden box). The box touches the floor at a rounded
+  // corner's centre projected down, which is what the simulated slip check follows (the
+  // sharp corner itself turns about it by r sqrt(2) per radian of yaw: 0.7 mm in a 15 deg
+  // rotation). Not a scenario key: the simulated box's, 0 for a sharp-cornered truth.
+  double corner_radius_m = 0.002;
 };
 
 struct FloorDescription {
