@@ -312,6 +312,8 @@ std::vector<Signal> PivotTask::outputs() const {
   const Eigen::Vector2d ps = p_s_.allFinite() ? p_s_ : com_ref_;
   constexpr std::string_view kPalmRef = "the palm point the IK is sent to";
   constexpr std::string_view kDepth = "how far the hand's target is pushed past its face along the face normal";
+  constexpr std::string_view kShare =
+      "the hand's target offset towards its static share (HandShare: vertical on the pivot vertex, along the face on more)";
   static const std::string kPhaseMeaning = [] {
     std::string m = "the task's phase code (models/phase.h):";
     for (std::size_t k = 0; k < models::kPhaseNames.size(); ++k)
@@ -332,6 +334,12 @@ std::vector<Signal> PivotTask::outputs() const {
           {"ps_ctrl_y", ps.y(), "m", "world", "the balancing point from the filtered wrist forces (the balance law's measurement)"},
           {"plan_t", std::max(0.0, timeline_.plan_time(t_next_s_)), "s", "-", "the plan's clock (stopped while the robot steps)"},
           {"hands_dz", lift_.dz_m(), "m", "world", "the lift guard's lowering of both hands' targets"},
+          {"rh_share_dx", share_.offset_m()[kRight].x(), "m", "world", kShare},
+          {"rh_share_dy", share_.offset_m()[kRight].y(), "m", "world", kShare},
+          {"rh_share_dz", share_.offset_m()[kRight].z(), "m", "world", kShare},
+          {"lh_share_dx", share_.offset_m()[kLeft].x(), "m", "world", kShare},
+          {"lh_share_dy", share_.offset_m()[kLeft].y(), "m", "world", kShare},
+          {"lh_share_dz", share_.offset_m()[kLeft].z(), "m", "world", kShare},
           {models::kPhaseColumn, static_cast<double>(static_cast<int>(phase_)), "1", "-", kPhaseMeaning}};
 }
 
