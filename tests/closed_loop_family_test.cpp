@@ -49,8 +49,8 @@ const std::string kSlip = "object does not slip on the floor", kFloorCone = "mar
 // held by a push across the faces that the floor must hold; the preflight puts both hands on
 // eq. (1) where that would use over 0.8 of the floor's friction: boxes 04 (floor 0.50, one
 // hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). 04 and 06 then hold; 08 slides
-// 4.4 mm (both hands' model 0.67: the hands push the box, back on its face after an
-// incline, forward by 12-16 N). The hands close without dragging
+// (both hands' model 0.67: the hands push the box, just landed on its face after an
+// incline, forward by 10-18 N). The hands close without dragging
 // their faces (close_admittance_m_per_Ns) and, with one impedance hand, carry their static
 // share (hand_share_m_per_Ns, control/pivot_task.h): box_02 (3 kg, floor 0.6), whose hand
 // over the vertex carried 12.8 N of its 29 N and its floor at its cone for 0.45 s, holds;

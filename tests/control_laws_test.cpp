@@ -191,7 +191,7 @@ TEST(HandShare, OnTheVertexEachHandSettlesAtItsShareOnASpringAndOnAFaceItGivesWa
     }
     return f;
   };
-  constexpr int n = 200;
+  constexpr int n = 20;  // short of settling: a wrong gain shows at the 1e-3 level
   for (int i = 0; i < n; ++i) s.step(true, true, want, t, forces(s));
   const double decay = std::pow(1.0 - o.vertical_gain_m_per_Ns * k * o.period_s, n);
   for (std::size_t h = 0; h < 2; ++h) {
@@ -206,6 +206,15 @@ TEST(HandShare, OnTheVertexEachHandSettlesAtItsShareOnASpringAndOnAFaceItGivesWa
     EXPECT_EQ(s.offset_m()[h].z(), before[h].z()) << h;  // vertical: held
     const Eigen::Vector3d& d = s.offset_m()[h];
     EXPECT_NEAR(Eigen::Vector3d(d.x(), d.y(), 0.0).cross(t).norm(), 0.0, kRounding) << h;  // only along t
+  }
+  // The face's tangent as the task passes it: the object's x axis, tilted with the object
+  // and of any length; the law moves along its horizontal direction only.
+  HandShare tilted(o);
+  const Eigen::Vector3d t_tilted(1.2, 1.6, 0.6), u(0.6, 0.8, 0.0);
+  for (int i = 0; i < n; ++i) tilted.step(true, false, want, t_tilted, {Eigen::Vector3d(0, 0, 3.0) + 5.0 * u, 5.0 * u});
+  const double moved = -o.tangential_gain_m_per_Ns * 5.0 * o.period_s * n;
+  for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_NEAR((tilted.offset_m()[h] - moved * u).norm(), 0.0, kRounding) << h;  // horizontal, along u, by the gain
   }
   // Not active: everything held, whatever the forces.
   const std::array<Eigen::Vector3d, 2> held = s.offset_m();

@@ -57,8 +57,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
     f.vertex_drift_m.assign(n, std::numeric_limits<double>::quiet_NaN());
     for (const auto& st : plan.steps) {
       const Eigen::Vector3d v_O = models::vertex_position_O(sc.object, st.step.vertex);
-      const double rc = sc.object.corner_radius_m;
-      const Eigen::Vector3d c_O = v_O + Eigen::Vector3d(v_O.x() > 0 ? -rc : rc, v_O.y() > 0 ? -rc : rc, rc);
+      const Eigen::Vector3d c_O = models::corner_centre_O(sc.object, v_O.x() > 0 ? 1 : -1, v_O.y() > 0 ? 1 : -1, false);
       const auto at = [&](std::size_t i) { return on_floor(*pose, i, c_O); };
       const models::PlanTimeline tl = r.timeline;
       const double a = tl.run_time(st.t_start_s, true), b = tl.run_time(st.t_end_s, false);
@@ -69,7 +68,7 @@ SimulateFigures simulate_figures(const models::Scenario& sc, const models::Plan&
         const double d = (at(k) - v0).norm();
         f.vertex_drift_m[k] = d;
         if (d > f.max_vertex_slip_m) f.max_vertex_slip_m = d, f.slip_step = st.index, f.t_max_slip_s = ts[k];
-        const double z = (pose->p_WO(k) + pose->R_WO(k) * v_O).z();
+        const double z = (pose->p_WO(k) + pose->R_WO(k) * v_O).z();  // the sharp corner's height
         if (z > f.max_vertex_lift_m) f.max_vertex_lift_m = z, f.lift_step = st.index, f.t_max_lift_s = ts[k];
       }
     }

@@ -452,6 +452,11 @@ Scenario load_scenario(const std::string& name_or_path, const ScenarioLimits& li
   return parse_scenario(text, name_or_path, p.parent_path().empty() ? "." : p.parent_path().string(), limits);
 }
 
+Eigen::Vector3d corner_centre_O(const BoxObject& box, int sx, int sy, bool top) {
+  const double r = box.corner_radius_m;
+  return {sx * (box.size_m[0] / 2 - r), sy * (box.size_m[1] / 2 - r), top ? box.size_m[2] - r : r};
+}
+
 Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v) {
   const double hx = box.size_m[0] / 2, hy = box.size_m[1] / 2;
   switch (v) {

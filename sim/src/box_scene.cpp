@@ -31,16 +31,14 @@ MassProperties box_mass_properties(const BoxObject& box) {
   return MassProperties(box.mass_kg, com, I_com.shiftFromMassCenter(com, box.mass_kg));
 }
 
-void add_box_corners(ContactForce& contact, MobilizedBodyIndex box, const BoxObject& b, int material, int group,
-                     double radius) {
+void add_box_corners(ContactForce& contact, MobilizedBodyIndex box, const BoxObject& b, int material, int group) {
   for (int ix = -1; ix <= 1; ix += 2)
     for (int iy = -1; iy <= 1; iy += 2)
       for (int iz = 0; iz <= 1; ++iz) {
         FloorPoint p;
         p.body = box;
-        p.station_B = Vec3(ix * (b.size_m[0] / 2 - radius), iy * (b.size_m[1] / 2 - radius),
-                           iz ? b.size_m[2] - radius : radius);
-        p.radius = radius;
+        p.station_B = simtk(models::corner_centre_O(b, ix, iy, iz == 1));
+        p.radius = b.corner_radius_m;
         p.material = material;
         p.group = group;
         contact.add_floor_point(p);
@@ -64,7 +62,7 @@ std::vector<BoxSceneSample> simulate_box(const BoxSceneOptions& o) {
   const Body::Rigid body(box_mass_properties(o.box));
   MobilizedBody::Free box(matter.Ground(), Transform(), body, Transform());
   auto* contact = new ContactForce(matter, {o.material});
-  add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0, o.box.corner_radius_m);
+  add_box_corners(*contact, box.getMobilizedBodyIndex(), o.box, 0, 0);
   Force::Custom contact_force(forces, contact);
   Force::ConstantForce push(forces, box, simtk(o.push_point_O), simtk(o.push_N));
   system.realizeTopology();

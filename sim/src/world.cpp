@@ -256,7 +256,7 @@ void World::build_box(const Scenario& sc) {
   box = b.getMobilizedBodyIndex();
   if (!(sc.object.corner_radius_m > 0.0) || !(sc.object.corner_radius_m < 0.5 * sc.object.size_m.minCoeff()))
     throw std::invalid_argument("the simulated box's corners need a radius above 0 and below half its least side");
-  add_box_corners(*contact, box, sc.object, 1, kBoxFloor, sc.object.corner_radius_m);
+  add_box_corners(*contact, box, sc.object, 1, kBoxFloor);
   contact->set_box(box, simtk(sc.object.size_m));
 }
 

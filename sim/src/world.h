@@ -155,7 +155,7 @@ class World {
 SimTK::Rotation rotation(const Eigen::Matrix3d& R);
 SimTK::Transform transform(const Eigen::Isometry3d& X);
 SimTK::MassProperties box_mass_properties(const BoxObject& box);
-void add_box_corners(ContactForce& contact, SimTK::MobilizedBodyIndex box, const BoxObject& b, int material, int group,
-                     double radius);
+/// The box's eight corner spheres: radius b.corner_radius_m at models::corner_centre_O.
+void add_box_corners(ContactForce& contact, SimTK::MobilizedBodyIndex box, const BoxObject& b, int material, int group);
 
 }  // namespace pivotal::sim

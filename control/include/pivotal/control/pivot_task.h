@@ -9,8 +9,9 @@
 //   settle    both hands closed: held until the sequence starts, at
 //             approach_s + close_s + settle_s (a fixed time: close_s is the closing budget);
 //   sequence  the plan's hand trajectories, tracked by the whole-body IK (the impedance
-//             hands' depths along their faces' normals on top, and, with one impedance
-//             hand, each hand's offset towards its static share: hand_share_m_per_Ns),
+//             hands' depths along their faces' normals on top, and each hand's offset
+//             towards its static share: hand_share_m_per_Ns, vertical, with one impedance
+//             hand; hand_share_tangential_m_per_Ns, along the faces, in either mode),
 //             with the CoM held over the soles' midpoint or, with balance, where balance.h
 //             puts it;
 //   step      at each of the plan's robot steps (models::RobotStepEvent: the object has
@@ -26,13 +27,14 @@
 //             hands and the posture pull it: 25-50 mm on the paper task), so the IK target
 //             carries an integral of the IK's own CoM error (kinematic, no dynamics in that
 //             loop): the CoM moves by the waypoints' offsets from where it stood;
-//   hold      the plan's last pose, for hold_after_s.
+//   hold      the plan's last pose, for hold_after_s (the hands still giving way along
+//             their faces: the box stands on its face there).
 // Each law is a value type of pivot_laws.h (the grip hand, the lift guard, the step
-// admittance, the hands' vertical share, the IK CoM integral, the step sequencer, the phase machine) and balance.h's
+// admittance, the hands' share, the IK CoM integral, the step sequencer, the phase machine) and balance.h's
 // BalanceLaw, tested alone there; PivotTask composes them over one state, in one order per
 // tick: filter the wrist forces, the grip, the phase, a step's start or end, the CoM
 // reference (the step sequencer's, or the balance's), the lift guard, the admittances (the
-// step's, the hands' vertical share), the IK.
+// step's, the hands' share), the IK.
 // The scenario's keys become its options in one place, pivot_task_options().
 #pragma once
 
@@ -130,7 +132,7 @@ struct PivotTaskOptions {
   // tangential stiffness on the face (~1e4 N/m) times the gain, 10 /s, the lift guard's
   // margin against the filter's delay. 0: off.
   double close_admittance_m_per_Ns = 1.0e-3;
-  // Through the sequence each hand carries what the plan's statics give it (HandShare,
+  // Through the sequence and the hold each hand carries what the plan's statics give it (HandShare,
   // pivot_laws.h), not what the arms' sag and the floor's and the palms' compliance leave.
   // With one hand on eq. (1), while the object stands on its pivot vertex alone, each hand
   // is compliant along the vertical towards its vertical force there (static_hand_lift_N:
@@ -141,7 +143,13 @@ struct PivotTaskOptions {
   // 20-sample filter's 47.5 ms delay (0.95 rad there): phase margin ~35 deg; at 1e-3
   // box_02's floor still reached its cone. Off with both hands on eq. (1): their vertical
   // couple takes the roll moment (the preflight's both-hands model), and the same law
-  // towards that model's shares slid boxes 04 and 06 by 7-8 mm.
+  // towards that model's shares slid boxes 04 and 06 by 7-8 mm. Each hand's own vertical
+  // force, the squeeze's vertical part on a tilted face included, goes to its share, so the
+  // law also takes out the squeeze's vertical couple (2.6 N a hand on box_02 at 5 deg).
+  // Measured instead: the squeeze's part kept (targets F_z / 2 + (f . n) n_z), 13 of 16
+  // boxes hold and the stepping run lifts the box for 25 ms; the mean alone regulated
+  // (the couple left to the arms), 14 of 16 hold and the stepping run's floor reaches its
+  // cone for 0.1 s.
   // In either mode, while the object stands on more than its vertex (a face, an edge: the
   // floor holds it), each hand is compliant along its face's horizontal tangent towards no
   // force (hand_share_tangential_m_per_Ns). Measured without it: an 11 kg box (box_13),
@@ -149,7 +157,7 @@ struct PivotTaskOptions {
   // edge, its next pivot vertex starting 4 mm off. Its gain: 5e-4, 5 /s on the palms'
   // ~1e4 N/m tangential stiffness, so that the plan's own motion of the hands while the box
   // lands is mostly kept: at 2e-3 the family's boxes ended 3-12 mm short of the plan and
-  // box_13 still slid 1.2 mm; at 4e-3 the ripple check failed on 3 boxes (the filter's
+  // box_13 still slid 1.2 mm; at 4e-3 (with 2e-3 vertical) the ripple check failed on 3 boxes (the filter's
   // delay). The cost at 5e-4: the boxes end 1-15 mm from the plan's displacement (0.2-7 mm
   // without; the check allows 3 cm), the paper box 0.1 mm.
   // Both held while the robot steps (the step admittance's turn). object_size_m (the box's)
@@ -213,7 +221,7 @@ class PivotTask : public Controller {
   HandShare share_;
   bool share_enabled_ = false;
   std::vector<std::array<double, 2>> share_N_;  // static_hand_lift_N at each plan sample
-  std::vector<char> share_on_vertex_;           // the object on its pivot vertex alone there                  // whether the share law acts there
+  std::vector<char> share_on_vertex_;           // the object on its pivot vertex alone there
   StepSequencer steps_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();  // the soles' midpoint, where the balance puts p_s
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();

@@ -66,9 +66,16 @@ struct BoxObject {
   // the corners touch (a cardboard or wooden box). The box touches the floor at a rounded
   // corner's centre projected down, which is what the simulated slip check follows (the
   // sharp corner itself turns about it by r sqrt(2) per radian of yaw: 0.7 mm in a 15 deg
-  // rotation). Not a scenario key: the simulated box's, 0 for a sharp-cornered truth.
+  // rotation). Not a scenario key: the simulated box's (which must be above 0); 0 describes
+  // a sharp-cornered truth to the analysis (a synthetic log of the plan's own motion).
   double corner_radius_m = 0.002;
 };
+
+/// The centre of a bottom (top false) or top corner's rounding in O, for the corner at
+/// (sx hx, sy hy, 0 or h), sx and sy +-1: inset by corner_radius_m along each of the
+/// corner's three faces. The simulation's corner spheres sit there, and the slip check
+/// follows the bottom ones.
+Eigen::Vector3d corner_centre_O(const BoxObject& box, int sx, int sy, bool top);
 
 struct FloorDescription {
   double friction = 0.0;  // Coulomb coefficient, object-floor and sole-floor
