@@ -74,13 +74,7 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
       const Eigen::Vector3d& p = plan.p_WO[k];
       // The pivot vertex, and whether it is alone on the floor.
       const Eigen::Vector3d v = p + R * models::vertex_position_O(sc.object, st.step.vertex);
-      bool alone = true;
-      for (int q = 0; q < 4; ++q) {
-        const auto vq = static_cast<models::Vertex>(q);
-        if (vq == st.step.vertex) continue;
-        if ((p + R * models::vertex_position_O(sc.object, vq)).z() - v.z() <= o.lifted_m) alone = false;
-      }
-      if (!alone) continue;
+      if (!models::on_vertex_alone(sc.object, R, p, st.step.vertex, o.lifted_m)) continue;
       ++out.vertex_samples;
       const Eigen::Vector3d nR = R.col(1), nL = -R.col(1);  // the right palm pushes +y_O, the left -y_O
       const Eigen::Vector3d rR = plan.p_WRH[k] - v, rL = plan.p_WLH[k] - v, rg = plan.p_WOcm[k] - v;

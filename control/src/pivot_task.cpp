@@ -126,15 +126,11 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
   share_on_vertex_.assign(plan_.t_s.size(), 0);
   if (share_enabled_) {
     constexpr double kAlone_m = 1.0e-3;  // = analysis::PreflightOptions::lifted_m
+    models::BoxObject box;
+    box.size_m = o_.object_size_m;
     for (const models::PlannedStep& st : plan_.steps) {
       for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan_.t_s.size(); ++k) {
-        std::array<double, 4> z{};
-        for (std::size_t q = 0; q < 4; ++q) {
-          const Eigen::Vector3d c_O(((q & 1) ? 0.5 : -0.5) * o_.object_size_m.x(), ((q & 2) ? 0.5 : -0.5) * o_.object_size_m.y(), 0.0);
-          z[q] = (plan_.p_WO[k] + plan_.R_WO[k] * c_O).z();
-        }
-        std::sort(z.begin(), z.end());
-        if (z[1] - z[0] <= kAlone_m) continue;
+        if (!models::on_vertex_alone(box, plan_.R_WO[k], plan_.p_WO[k], st.step.vertex, kAlone_m)) continue;
         share_on_vertex_[k] = 1;
         if (share_vertical(o_))
           share_N_[k] = static_hand_lift_N(plan_.p_WRH[k] - st.p_WV, plan_.p_WLH[k] - st.p_WV, plan_.p_WOcm[k] - st.p_WV, o_.object_weight_N);

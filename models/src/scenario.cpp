@@ -457,6 +457,15 @@ Eigen::Vector3d corner_centre_O(const BoxObject& box, int sx, int sy, bool top) 
   return {sx * (box.size_m[0] / 2 - r), sy * (box.size_m[1] / 2 - r), top ? box.size_m[2] - r : r};
 }
 
+bool on_vertex_alone(const BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO, Vertex v, double lifted_m) {
+  const double z_v = (p_WO + R_WO * vertex_position_O(box, v)).z();
+  for (int q = 0; q < 4; ++q) {
+    const auto vq = static_cast<Vertex>(q);
+    if (vq != v && (p_WO + R_WO * vertex_position_O(box, vq)).z() - z_v <= lifted_m) return false;
+  }
+  return true;
+}
+
 Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v) {
   const double hx = box.size_m[0] / 2, hy = box.size_m[1] / 2;
   switch (v) {

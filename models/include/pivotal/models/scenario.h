@@ -229,5 +229,8 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source, c
 
 /// Object-frame position of a bottom-face vertex.
 Eigen::Vector3d vertex_position_O(const BoxObject& box, Vertex v);
+/// Whether the box at pose (R_WO, p_WO) stands on bottom vertex v alone: every other bottom
+/// vertex more than lifted_m above it.
+bool on_vertex_alone(const BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO, Vertex v, double lifted_m);
 
 }  // namespace pivotal::models
