@@ -74,10 +74,13 @@ const std::vector<Verdict> kVerdicts = {
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
     {"box_12", false, {}, ""},
-    // Not the 40 mm yet: 78.1 mm measured (59.9 before the hands' static share), the
-    // 11 kg box held by a 148 N grip at 0.46 m pushing the balancing point beyond what the
-    // balance's CoM offset (at most 60 mm, control/balance.h) takes back.
-    {"box_13", false, {}, "", 0.080},
+    // Not the 40 mm yet: 60.4 mm measured (78.1 while the hands' vertical share was
+    // bounded only at 3 cm, pivot_task.h's hand_share_max_vertical_m; 59.9 before the
+    // share). The first incline reaches 3.3 deg of the plan's 4.2 (roll), the box lands
+    // about 0.3 s early and the hands, still on the plan, push it: p_s is past 40 mm as the
+    // hands take the box's moment at the first incline's start (t = 3.90-4.25 s, the
+    // balance's 1 s feed-forward behind them) and after that landing (8.2-8.8 s).
+    {"box_13", false, {}, "", 0.062},
     {"box_14", true, {"preflight: the grip is within the hands' strength"}, "to hold 12 kg at mu 0.6"},
     {"box_15", false, {}, ""},
     {"box_16", false, {}, ""},

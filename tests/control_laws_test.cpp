@@ -178,7 +178,7 @@ TEST(HandShare, OnTheVertexEachHandSettlesAtItsShareOnASpringAndOnAFaceItGivesWa
   // force along the face's tangent t by k per metre it moves along t. On the vertex the
   // vertical error decays by (1 - gain k dt) a period; on a face the tangential one does,
   // and the other part of the offset is held.
-  const HandShareOptions o{0.005, 2.0e-3, 5.0e-4, 0.03};
+  const HandShareOptions o{0.005, 2.0e-3, 5.0e-4, 0.03, 0.008};
   constexpr double k = 1.0e4;  // N/m: pivot_task.h's loop figure
   HandShare s(o);
   const Eigen::Vector3d t(0.6, 0.8, 0.0);
@@ -221,15 +221,15 @@ TEST(HandShare, OnTheVertexEachHandSettlesAtItsShareOnASpringAndOnAFaceItGivesWa
   s.step(false, true, {100.0, 100.0}, t, {Eigen::Vector3d::Constant(50.0), Eigen::Vector3d::Constant(-50.0)});
   EXPECT_EQ(s.offset_m()[0], held[0]);
   EXPECT_EQ(s.offset_m()[1], held[1]);
-  // Capped: the vertical part at +-max_m, the horizontal part's length at max_m.
+  // Capped: the vertical part at +-max_vertical_m, the horizontal part's length at max_m.
   HandShare c(o);
   for (int i = 0; i < 100000; ++i) c.step(true, true, {0.0, 0.0}, t, {Eigen::Vector3d(0, 0, -100.0), Eigen::Vector3d(0, 0, 100.0)});
-  EXPECT_EQ(c.offset_m()[0].z(), o.max_m);
-  EXPECT_EQ(c.offset_m()[1].z(), -o.max_m);
+  EXPECT_EQ(c.offset_m()[0].z(), o.max_vertical_m);
+  EXPECT_EQ(c.offset_m()[1].z(), -o.max_vertical_m);
   for (int i = 0; i < 100000; ++i) c.step(true, false, {0.0, 0.0}, t, {100.0 * t, -100.0 * t});
   EXPECT_NEAR(c.offset_m()[0].head<2>().norm(), o.max_m, kRounding);
   // A zero gain holds its part (both hands on eq. (1): the vertical part off).
-  HandShare off({0.005, 0.0, 5.0e-4, 0.03});
+  HandShare off({0.005, 0.0, 5.0e-4, 0.03, 0.008});
   for (int i = 0; i < 100; ++i) off.step(true, true, {0.0, 0.0}, t, {Eigen::Vector3d(0, 0, 10.0), Eigen::Vector3d(0, 0, -10.0)});
   EXPECT_EQ(off.offset_m()[0], Eigen::Vector3d::Zero());
 }

@@ -81,7 +81,8 @@ void HandShare::step(bool active, bool on_vertex, const std::array<double, 2>& w
   for (std::size_t h = 0; h < 2; ++h) {
     Eigen::Vector3d& d = offset_m_[h];
     if (on_vertex) {
-      d.z() = std::clamp(d.z() - o_.vertical_gain_m_per_Ns * (f_W_N[h].z() - wanted_z_N[h]) * o_.period_s, -o_.max_m, o_.max_m);
+      d.z() = std::clamp(d.z() - o_.vertical_gain_m_per_Ns * (f_W_N[h].z() - wanted_z_N[h]) * o_.period_s, -o_.max_vertical_m,
+                         o_.max_vertical_m);
     } else if (t_norm > 0.0) {
       const Eigen::Vector3d u = t / t_norm;
       Eigen::Vector3d xy(d.x(), d.y(), 0.0);

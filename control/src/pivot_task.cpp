@@ -52,7 +52,8 @@ bool share_vertical(const PivotTaskOptions& o) {
 }
 
 HandShareOptions hand_share_options(const PivotTaskOptions& o) {
-  return {o.period_s, share_vertical(o) ? o.hand_share_m_per_Ns : 0.0, o.hand_share_tangential_m_per_Ns, o.lift_guard_max_m};
+  return {o.period_s, share_vertical(o) ? o.hand_share_m_per_Ns : 0.0, o.hand_share_tangential_m_per_Ns, o.lift_guard_max_m,
+          o.hand_share_max_vertical_m};
 }
 
 BalanceOptions balance_options(const PivotTaskOptions& o, const WholeBodyKinematics& kin) {
@@ -84,6 +85,7 @@ std::string PivotTaskOptions::validate() const {
   if (!(hand_share_m_per_Ns >= 0.0) || !std::isfinite(hand_share_m_per_Ns) || !(hand_share_tangential_m_per_Ns >= 0.0) ||
       !std::isfinite(hand_share_tangential_m_per_Ns))
     return "the hands' share admittances must be 0 (off) or positive";
+  if (!positive(hand_share_max_vertical_m)) return "the hands' vertical share needs a positive bound";
   if (!object_size_m.allFinite() || !(object_size_m.minCoeff() >= 0.0)) return "the object's size must be non-negative";
   if (stepping) {
     if (!positive(step_length_m) || step_length_m > models::kMaxStepLength_m) {

@@ -129,15 +129,16 @@ struct HandShareOptions {
   double period_s = 0.005;
   double vertical_gain_m_per_Ns = 2.0e-3;    // 0: the vertical part held
   double tangential_gain_m_per_Ns = 5.0e-4;  // 0: the horizontal part held
-  double max_m = 0.03;
+  double max_m = 0.03;            // the horizontal part's length at most
+  double max_vertical_m = 0.008;  // the vertical part within +-max_vertical_m
 };
 
 /// Each hand's [right, left] offset from its target, while active: with the object on its
 /// pivot vertex alone, vertical, dz' = -vertical_gain (f_z - wanted_z), its horizontal part
 /// held; with it on more (a face, an edge: the floor holds it), along the face's horizontal
 /// tangent t, dx' = -tangential_gain (f . t) t, its vertical part held; held while not
-/// active. f is the hand's force on the object; the vertical part within +-max_m, the
-/// horizontal part's length at most max_m.
+/// active. f is the hand's force on the object; the vertical part within +-max_vertical_m,
+/// the horizontal part's length at most max_m.
 class HandShare {
  public:
   explicit HandShare(const HandShareOptions& o) : o_(o) {}

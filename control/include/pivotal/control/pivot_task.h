@@ -164,6 +164,18 @@ struct PivotTaskOptions {
   // gives the vertices; 0 there, or zero gains: off.
   double hand_share_m_per_Ns = 2.0e-3;
   double hand_share_tangential_m_per_Ns = 5.0e-4;
+  // The vertical part's bound. The law moves a few newtons from one hand to the other or
+  // to the floor, on the hands' ~1e4 N/m: a few millimetres (at most 6.6 mm on the family's
+  // one-hand boxes). A hand whose force does not follow its height winds the integral up:
+  // with the vertex fixed and the other hand held in position, the object turns about the
+  // line between them as the hand moves, and the moment of its weight about that line, not
+  // the hand's height, sets the hand's force. Measured on box_13 (11 kg, its left hand on
+  // eq. 1) at the old bound (the lift guard's 3 cm): the left hand went 23.7 mm down with
+  // its force unchanged, the object inclined 1.0 deg of the plan's 4.2 (roll), landed 0.5 s
+  // early and was pushed 46 N along the floor, p_s 79 mm from the soles' centre at the 99th
+  // percentile. 8 mm: 3.3 deg of 4.2, 60 mm; 6 mm: 60 mm; 12 mm: 66 mm; the family's 14
+  // of 16 and the stepping run unchanged at each.
+  double hand_share_max_vertical_m = 0.008;
   Eigen::Vector3d object_size_m = Eigen::Vector3d::Zero();
   /// Empty when valid, else what is wrong.
   std::string validate() const;
