@@ -42,34 +42,34 @@ struct Verdict {
   bool both_hands = false;
 };
 
-const std::string kSlip = "object does not slip on the floor", kFloorCone = "margins: floor friction at the object's contact",
-                  kRightCone = "margins: grip friction: right hand", kLeftCone = "margins: grip friction: left hand";
-
 // Measured 2026-12-22. With one impedance hand the roll moment about the corner vertex is
 // held by a push across the faces that the floor must hold; the preflight puts both hands on
 // eq. (1) where that would use over 0.8 of the floor's friction: boxes 04 (floor 0.50, one
-// hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). 04 and 06 then hold; 08 slides
-// (both hands' model 0.67: the hands push the box, just landed on its face after an
-// incline, forward by 10-18 N). The hands close without dragging
+// hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). With both hands the landings ask
+// the floor for about twice what the couple's statics do (analysis/preflight.h: 1.78-2.03
+// times over seven runs), so the preflight refuses 04 (the couple's model 0.53: it held,
+// its floor at 0.94 of its cone at a landing) and 08 (0.67: it slid 3.4 mm, pushed 10-18 N
+// forward just as it landed); 06 (0.48) holds. The hands close without dragging
 // their faces (close_admittance_m_per_Ns) and, with one impedance hand, carry their static
 // share (hand_share_m_per_Ns, control/pivot_task.h): box_02 (3 kg, floor 0.6), whose hand
 // over the vertex carried 12.8 N of its 29 N and its floor at its cone for 0.45 s, holds;
 // and the hands give way along the faces once the box is back on one
 // (hand_share_tangential_m_per_Ns): the 11 kg box 13 (floor 0.80), which slid 2.2 mm as it
-// was tipped onto its far edge by the hands' push, holds (0.8 mm). Box 08 still slides
-// 3.4 mm, its floor at its cone for 0.43 s. Box 14 (12 kg, mu 0.6) needs a grip of
-// 150.3 N, over a hand's 150. The vertex's drift is that of where
+// was tipped onto its far edge by the hands' push, holds (0.8 mm). Box 14 (12 kg, mu 0.6)
+// needs a grip of 150.3 N, over a hand's 150. The vertex's drift is that of where
 // the box touches, its rounded corner's centre (analysis/simulate_checks.cpp): the sharp
 // corner turned 0.7 mm about it in every rotation.
+const std::string kLandings = "preflight: the floor's friction holds the landings";
 const std::vector<Verdict> kVerdicts = {
     {"box_01", false, {}, ""},
     {"box_02", false, {}, ""},
     {"box_03", false, {}, ""},
-    {"box_04", false, {}, "", kBalancingPointBound_m, true},
+    {"box_04", true, {kLandings}, "with both hands on eq. (1) the plan's statics use 0.53 of the floor's friction (mu 0.5"},
     {"box_05", false, {}, ""},
     {"box_06", false, {}, "", kBalancingPointBound_m, true},
     {"box_07", false, {}, ""},
-    {"box_08", false, {kSlip, kFloorCone}, "", kBalancingPointBound_m, true},
+    {"box_08", true, {kLandings}, "use 0.67 of the floor's friction (mu 0.45, t = 0.24 s of the plan) and its landings 2 times that, "
+                                  "1.35: they need a floor of mu 0.61 or more"},
     {"box_09", false, {}, ""},
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
@@ -88,14 +88,14 @@ const std::vector<Verdict> kVerdicts = {
 
 std::ostream& operator<<(std::ostream& os, const Verdict& v) { return os << v.box; }
 
-// The three quarters, over the verdicts each box's own test pins: 14 of 16 hold
+// The three quarters, over the verdicts each box's own test pins: 13 of 16 hold
 // every check (a refusal is not a pass).
 TEST(ClosedLoopFamilyCount, AtLeastThreeQuartersHoldEveryCheck) {
   std::size_t held = 0;
   for (const Verdict& v : kVerdicts) held += !v.refused && v.failed.empty() ? 1 : 0;
   EXPECT_GE(kVerdicts.size(), 16u);
   EXPECT_GE(4 * held, 3 * kVerdicts.size()) << held << " of " << kVerdicts.size();
-  EXPECT_EQ(held, 14u);
+  EXPECT_EQ(held, 13u);
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -123,6 +123,16 @@ TEST_P(ClosedLoopFamily, HoldsOrIsRefusedAndNeverChatters) {
     EXPECT_FALSE(s["simulated"].get<bool>());
     EXPECT_NE(r.err.find("the task cannot be done: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(w.why), std::string::npos) << r.err;
+    // The floor's refusal names the couple's statics times the landing factor, and the
+    // friction that would give it: mu times that (the model's use goes as 1 / mu).
+    if (w.failed.count(kLandings) > 0) {
+      ASSERT_TRUE(s["preflight"]["grip_mode"]["both_hands"].get<bool>());
+      const double use = s["preflight"]["grip_mode"]["floor_use_both_hands"].get<double>();
+      for (const auto& c : s["checks"])
+        if (c["name"] == kLandings) {
+          EXPECT_NEAR(c["value"].get<double>(), 2.0 * use, 1e-12);
+        }
+    }
     return;
   }
   EXPECT_FALSE(s["robot"]["fell"].get<bool>());

@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "pivotal/analysis/preflight.h"
 #include "pivotal/mechanics/grip_loop.h"
+#include "pivotal/models/constants.h"
 #include "pivotal/models/planner.h"
 #include "pivotal/models/scenario.h"
 #include "support.h"
@@ -104,6 +108,62 @@ TEST(PreflightFloor, TheGripsModeFollowsTheFloorsFrictionWhereTheScenarioSetsNon
   EXPECT_NEAR(f.floor_use_one_hand, 1.02, 0.005);
   EXPECT_NEAR(f.floor_use_both_hands, 0.53, 0.005);
   EXPECT_TRUE(f.both_hands);
+}
+
+// The landings (analysis/preflight.h): the chosen mode's statics times its landing factor
+// within the floor's friction. Box_08 (3.5 kg, floor 0.45, both hands derived): the couple's
+// use computed here by a second algorithm (the hands' least-norm net force from the SVD
+// pseudo-inverse of r's cross-product matrix, not the closed form m x r / |r|^2), the
+// refusal's figure twice that, the friction it names mu times that; and the boundary where
+// the model puts it, the use going as 1 / mu: a floor 1 % above that friction passes, 1 %
+// below is refused.
+TEST(PreflightFloor, TheLandingsNeedTwiceTheCouplesStaticsWithBothHands) {
+  const models::Scenario b8 = models::load_scenario(testing::source_path("tests/data/family/box_08.yaml"));
+  const models::Plan plan = models::plan_pivot(b8);
+  const Preflight p = preflight(b8, plan);
+  ASSERT_TRUE(p.both_hands) << p.mode_why;
+  double use = 0.0;
+  const double W = b8.object.mass_kg * kStandardGravity_mps2;
+  for (const models::PlannedStep& st : plan.steps)
+    for (std::size_t k = st.first_sample; k <= st.last_sample; ++k) {
+      const Eigen::Matrix3d& R = plan.R_WO[k];
+      if (!models::on_vertex_alone(b8.object, R, plan.p_WO[k], st.step.vertex, PreflightOptions{}.lifted_m)) continue;
+      const Eigen::Vector3d v = plan.p_WO[k] + R * models::vertex_position_O(b8.object, st.step.vertex);
+      const Eigen::Vector3d r = 0.5 * (plan.p_WRH[k] + plan.p_WLH[k]) - v, rg = plan.p_WOcm[k] - v;
+      Eigen::Vector3d m = -rg.cross(Eigen::Vector3d(0.0, 0.0, -W));
+      m -= m.dot(R.col(0)) * R.col(0);  // the couple of the vertical forces takes the moment about the faces' normal
+      Eigen::Matrix3d S;
+      S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;  // S f = r x f
+      const Eigen::Vector3d F = S.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV).solve(m);
+      const Eigen::Vector3d Rf = Eigen::Vector3d(0.0, 0.0, W) - F;
+      use = std::max(use, std::hypot(Rf.x(), Rf.y()) / (b8.floor.friction * Rf.z()));
+    }
+  constexpr double kSvdRounding = 1e-9;
+  EXPECT_NEAR(p.floor_use_both_hands, use, kSvdRounding);
+  EXPECT_NEAR(p.floor_use_both_hands, 0.673, 0.0005);  // as summary.json has it
+  EXPECT_NEAR(p.floor_landing_use, 2.0 * use, 2.0 * kSvdRounding);
+  EXPECT_FALSE(p.feasible);
+  char mu[32];
+  std::snprintf(mu, sizeof mu, "a floor of mu %.2f or more", b8.floor.friction * 2.0 * use);
+  EXPECT_NE(p.headline.find(mu), std::string::npos) << p.headline;
+  EXPECT_EQ(std::string(mu), "a floor of mu 0.61 or more");
+  models::Scenario b = b8;
+  b.floor.friction = 1.01 * 0.45 * p.floor_landing_use;
+  const Preflight above = preflight(b, plan);
+  EXPECT_TRUE(above.both_hands);  // the one-hand push still over 0.8 there
+  EXPECT_TRUE(above.feasible) << above.headline;
+  EXPECT_NEAR(above.floor_landing_use, 1.0 / 1.01, 1e-9);
+  b.floor.friction = 0.99 * 0.45 * p.floor_landing_use;
+  EXPECT_FALSE(preflight(b, plan).feasible);
+  // With one impedance hand, as a scenario sets it: the push's model times 1.2.
+  models::Scenario one = b8;
+  one.key_lines["grasp.impedance.hand"] = 1;
+  one.grasp.impedance.both_hands = false;
+  const Preflight q = preflight(one, plan);
+  EXPECT_FALSE(q.both_hands);
+  EXPECT_NEAR(q.floor_landing_use, 1.2 * q.floor_use_one_hand, 1e-12);
+  EXPECT_FALSE(q.feasible);
+  EXPECT_NE(q.headline.find("with one impedance hand the plan's statics use 1.18"), std::string::npos) << q.headline;
 }
 
 TEST(Preflight, RefusesWithTheFigureAndTheCapacityItNames) {

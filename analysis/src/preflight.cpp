@@ -27,6 +27,9 @@ std::string PreflightOptions::validate() const {
     return "the grip's bounds must be positive, the largest at least the least";
   if (!(lifted_m > 0.0 && std::isfinite(lifted_m))) return "the lifted tolerance must be positive";
   if (!(min_palm_friction >= 0.0 && std::isfinite(min_palm_friction))) return "the least palm friction must be 0 or more";
+  if (!(landing_factor_one_hand >= 1.0 && std::isfinite(landing_factor_one_hand)) ||
+      !(landing_factor_both_hands >= 1.0 && std::isfinite(landing_factor_both_hands)))
+    return "the landing factors must be at least 1 (the statics are the least the floor holds)";
   return {};
 }
 
@@ -89,7 +92,7 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
       const double one = floor_use(m, r_mid, M * g, mu_f);
       const double both = floor_use(m - m.dot(x_O) * x_O, r_mid, M * g, mu_f);
       if (one > out.floor_use_one_hand) out.floor_use_one_hand = one, out.t_floor_use_s = plan.t_s[k];
-      out.floor_use_both_hands = std::max(out.floor_use_both_hands, both);
+      if (both > out.floor_use_both_hands) out.floor_use_both_hands = both, out.t_floor_use_both_hands_s = plan.t_s[k];
     }
   }
   // The grip's mode: the scenario's, or derived from the floor's friction.
@@ -107,9 +110,6 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
     out.mode_why = (out.both_hands ? "both hands on eq. (1): " : "one impedance hand (the paper's): ") + use_text + "; both hands above " +
                    fmt("%g", o.max_floor_use);
   }
-  const double use = out.both_hands ? out.floor_use_both_hands : out.floor_use_one_hand;
-  if (use > 1.0)
-    out.warnings.push_back("the floor's friction is short: " + use_text + " (analysis/preflight.h): expect the pivot vertex to slide");
   // The grip: the scenario's, or derived from the need.
   const bool set = sc.key_lines.count("grasp.impedance.force_N") > 0;
   const std::string need_text = fmt("%.0f", out.required_squeeze_N) + " N to hold " + fmt("%g", M) + " kg at mu " +
@@ -164,6 +164,26 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
       out.headline = set ? "the grip is set to " + fmt("%.0f", out.grip_N) + " N; a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N"
                          : "each palm must squeeze " + need_text + " (" + fmt("%.0f", out.grip_N) + " N with the safety factor " +
                                fmt("%g", o.grip_safety_factor) + "); a hand squeezes at most " + fmt("%.0f", o.max_grip_N) + " N";
+    }
+  }
+  {
+    // The floor at the landings: the chosen mode's model times its landing factor.
+    const double use = out.both_hands ? out.floor_use_both_hands : out.floor_use_one_hand;
+    const double factor = out.both_hands ? o.landing_factor_both_hands : o.landing_factor_one_hand;
+    const double t_use = out.both_hands ? out.t_floor_use_both_hands_s : out.t_floor_use_s;
+    out.floor_landing_use = factor * use;
+    const std::string mode = out.both_hands ? "both hands on eq. (1)" : "one impedance hand";
+    const std::string what = "with " + mode + " the plan's statics use " + fmt("%.2f", use) + " of the floor's friction (mu " + fmt("%g", mu_f) +
+                             ", t = " + fmt("%.2f", t_use) + " s of the plan) and its landings " + fmt("%g", factor) + " times that, " +
+                             fmt("%.2f", out.floor_landing_use);
+    Check c = make_check("the floor's friction holds the landings", out.floor_landing_use, Check::Relation::AtMost, 1.0, "",
+                         what + " (analysis/preflight.h: the closed loop's largest use measured 1.78-2.03 times the model with "
+                                "both hands, 0.96-1.16 with one)");
+    out.checks.push_back(c);
+    if (!c.passed && out.feasible) {
+      out.feasible = false;
+      out.headline = what + (std::isfinite(use) ? ": they need a floor of mu " + fmt("%.2f", mu_f * out.floor_landing_use) + " or more"
+                                                : ": the floor would have to pull");
     }
   }
   // The grip loop, on the palm the contact gives at that grip.

@@ -4,11 +4,12 @@
 #   (origin at the centre of the bottom face; z = 0.60 of the 0.90 m height);
 #   size 0.35 x 0.45 x 0.90 m, floor friction 0.50, hand friction 1.0.
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
-# Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
-#   the preflight derives: 55.6 N, 13.9 N needed per palm; both hands on eq. (1), which it derives
-#   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1123, -0.0133) m against the plan's (0.1165, -0.0153);
-#   every check holds.
+# Checked 2026-12-22: `pivotal simulate` refuses it (exit 1, nothing simulated): with both
+#   hands on eq. (1), which the preflight derives where one impedance hand would lean on the
+#   floor's friction, the plan's statics use 0.53 of the floor's friction and the landings
+#   twice that (analysis/preflight.h); it needs mu 0.53 or more. Simulated before that check,
+#   every check held, the floor at 0.94 of its cone at a landing. The identification tests
+#   run it on a floor of 0.55 (family_test's scenario_of).
 version: 1
 name: family-box_04
 object:

@@ -4,11 +4,13 @@
 #   (origin at the centre of the bottom face; z = 0.35 of the 0.65 m height);
 #   size 0.40 x 0.40 x 0.65 m, floor friction 0.45, hand friction 1.0.
 # Every key left out (the pivot sequence: Table 2; control; simulation) is the paper's.
-# Checked 2026-12-22: `pivotal simulate`, the default controllers (balance on, the grip
-#   the preflight derives: 39.1 N, 9.8 N needed per palm; both hands on eq. (1), which it derives
-#   where one impedance hand would lean on the floor's friction), CVODE 1e-4; the robot
-#   stays up; object displacement (0.1043, -0.0130) m against the plan's (0.1035, -0.0136);
-#   exit 1: object does not slip on the floor; margins: floor friction at the object's contact.
+# Checked 2026-12-22: `pivotal simulate` refuses it (exit 1, nothing simulated): with both
+#   hands on eq. (1), which the preflight derives where one impedance hand would lean on the
+#   floor's friction (mu 0.45: 1.18 of it), the plan's statics use 0.67 of the floor's
+#   friction and the landings twice that, 1.35 (analysis/preflight.h); it needs mu 0.61 or
+#   more. Simulated before that check it slid 3.4 mm, the floor at its cone for 0.43 s as the
+#   hands pushed it forward 10-18 N just as it landed. The identification tests run it on a
+#   floor of 0.65 (family_test's scenario_of), where every check holds.
 version: 1
 name: family-box_08
 object:

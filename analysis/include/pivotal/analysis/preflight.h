@@ -40,8 +40,21 @@
 // couple costs the palms' friction and holds the landings less stiffly: measured on the
 // family, both hands on every box held 9 of 16, one hand 10). Measured: the boxes the
 // one-hand model puts above 0.8 slid with one hand (04: 1.02, 06: 1.11, 08: 1.18) and the
-// highest below held (02: 0.71); 04 and 06 hold with both hands (0.53, 0.48 by the
-// couple's model). A mode whose model puts the floor beyond its friction is warned about.
+// highest below held (02: 0.71); 04 and 06 held with both hands (0.53, 0.48 by the
+// couple's model; 04 is refused for its landings, below).
+//
+// The landings. The closed loop asks more of the floor than these statics where the object
+// comes back onto its face: the hands, on the plan, still turn it as it lands. Measured
+// (2026-12-22, the default controllers, three of the family's boxes on floors from 0.30 to
+// 0.65 and the twelve one-hand boxes as they are): the floor's largest |R_t| / (mu R_n)
+// over the sequence, always at a landing, is 1.78-2.03 times the couple's model with both
+// hands on eq. (1) (the seven runs that stayed inside the cone), 0.96-1.16 times the push's
+// with one. So the mode's model times landing_factor must be within the floor's friction;
+// a task beyond it is refused with the friction that would do (the model's use scales as
+// 1 / mu). With both hands: at 0.43-0.48 of the friction (times 2: 0.86-0.97) the boxes
+// held; at 0.50 and 0.55-0.75 the floor reached its cone at a landing on every box, box_08
+// (0.67) sliding 3.4 mm; 0.51 and 0.53 held, at 0.999 and 0.94 of the cone (refused: the
+// margin the factor keeps).
 //
 // The grip loop. Eq. (1)'s hand settles on its face only while the face is softer than
 // the loop's stiffness limit (mechanics/grip_loop.h): the palm's contact stiffness at the
@@ -76,6 +89,9 @@ struct PreflightOptions {
   // Both hands on eq. (1) where one would use more of the floor's friction than this (the
   // header: between the family's 0.71 that held and 1.02 that slid).
   double max_floor_use = 0.8;
+  // The closed loop's landings over each mode's model of the floor's friction (the header).
+  double landing_factor_one_hand = 1.2;
+  double landing_factor_both_hands = 2.0;
   // A vertex "alone on the floor": the other bottom vertices above it by more than this.
   double lifted_m = 1.0e-3;
   std::string validate() const;
@@ -101,7 +117,10 @@ struct Preflight {
   std::string mode_source;
   std::string mode_why;
   double floor_use_one_hand = 0.0, floor_use_both_hands = 0.0;
-  double t_floor_use_s = 0.0;
+  double t_floor_use_s = 0.0;             // where the one-hand model's is largest
+  double t_floor_use_both_hands_s = 0.0;  // where the couple's is
+  // The chosen mode's model times its landing factor: at most 1 or refused.
+  double floor_landing_use = 0.0;
   // The grip loop: the palm's stiffness at the grip, the loop's limit, its spectral radius
   // there (the impedance hand's; none when no hand is on eq. 1).
   double palm_stiffness_N_per_m = 0.0;
