@@ -34,8 +34,7 @@ struct Verdict {
   bool refused;                  // by the preflight: nothing simulated
   std::set<std::string> failed;  // the failed checks (of the simulation, or the preflight's)
   const char* why;               // a phrase of the refusal's sentence
-  // p_s's bound for 99 % of the sequence: the 40 mm, except where it is not met yet
-  // (pinned as measured, so that a change either way shows).
+  // p_s's bound for 99 % of the sequence: the 40 mm.
   double ps_bound_m = kBalancingPointBound_m;
   // The grip's mode the preflight derives (analysis/preflight.h): both hands on eq. (1)
   // where one would use over 0.8 of the floor's friction.
@@ -74,13 +73,11 @@ const std::vector<Verdict> kVerdicts = {
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
     {"box_12", false, {}, ""},
-    // Not the 40 mm yet: 60.4 mm measured (78.1 while the hands' vertical share was
-    // bounded only at 3 cm, pivot_task.h's hand_share_max_vertical_m; 59.9 before the
-    // share). The first incline reaches 3.3 deg of the plan's 4.2 (roll), the box lands
-    // about 0.3 s early and the hands, still on the plan, push it: p_s is past 40 mm as the
-    // hands take the box's moment at the first incline's start (t = 3.90-4.25 s, the
-    // balance's 1 s feed-forward behind them) and after that landing (8.2-8.8 s).
-    {"box_13", false, {}, "", 0.062},
+    // 38.5 mm, the family's farthest: 78 mm while the hands' vertical share wound up to
+    // 3 cm, 60 mm at 8 mm (hand_share_max_vertical_m), 43 mm once the position hand closed
+    // on to the grip through the settle (settle_admittance_m_per_Ns), 38.5 mm with the
+    // plan's statics fed forward to the balance (balance_planned_feedforward_s).
+    {"box_13", false, {}, ""},
     {"box_14", true, {"preflight: the grip is within the hands' strength"}, "to hold 12 kg at mu 0.6"},
     {"box_15", false, {}, ""},
     {"box_16", false, {}, ""},

@@ -77,6 +77,50 @@ TEST(GripHand, AHandThatFeelsNoFaceStopsAtItsLargestSqueeze) {
   EXPECT_LT(hand.depth_m() - o.close_speed_mps * o.period_s, o.max_squeeze_m);
 }
 
+TEST(GripHand, APositionHandShortOfTheGripAtItsLargestSqueezeClosesOnUntilTheSequence) {
+  // A spring face of k = 3000 N/m and a 60 N grip: the closing stops at max_squeeze_m
+  // (10 mm, 30 N), short of it; then depth' = g (grip - f): the error decays by
+  // (1 - g k T) a period until settle_until_s, and the depth is held after.
+  GripHandOptions o = hand_options(false);
+  o.grip_force_N = 60.0;
+  o.settle_admittance_m_per_Ns = 1.0e-3;
+  o.settle_until_s = 5.0;
+  constexpr double k = 3000.0;
+  GripHand hand(o);
+  double t = o.approach_s;
+  hand.step(t, 0.0, 0.0);  // the approach's end: 5 mm outside
+  while (!hand.closed()) {
+    t += o.period_s;
+    hand.step(t, k * std::max(hand.depth_m(), 0.0), 0.0);
+  }
+  const double f0 = k * hand.depth_m();
+  ASSERT_LT(f0, o.grip_force_N);  // closed by its depth
+  int n = 0;
+  while (t + o.period_s <= o.settle_until_s) {
+    t += o.period_s;
+    hand.step(t, k * hand.depth_m(), 0.0);
+    ++n;
+  }
+  const double predicted = o.grip_force_N - (o.grip_force_N - f0) * std::pow(1.0 - o.settle_admittance_m_per_Ns * k * o.period_s, n);
+  EXPECT_NEAR(k * hand.depth_m(), predicted, 1e-9);
+  EXPECT_NEAR(k * hand.depth_m(), o.grip_force_N, 0.05);  // 30 N e^(-3 /s x 2.5 s) = 0.017 N left
+  const double held = hand.depth_m();
+  for (int i = 0; i < 100; ++i) hand.step(t += o.period_s, 0.0, 0.0);  // the sequence: held
+  EXPECT_EQ(hand.depth_m(), held);
+  // A hand that closed at the grip force is not moved, whatever it feels before the sequence.
+  o.grip_force_N = 20.0;
+  GripHand firm(o);
+  t = o.approach_s;
+  firm.step(t, 0.0, 0.0);
+  while (!firm.closed()) {
+    t += o.period_s;
+    firm.step(t, k * std::max(firm.depth_m(), 0.0), 0.0);
+  }
+  const double closed_at = firm.depth_m();
+  for (int i = 0; i < 100; ++i) firm.step(t += o.period_s, 5.0, 0.0);
+  EXPECT_EQ(firm.depth_m(), closed_at);
+}
+
 TEST(GripHand, TheImpedanceHandSettlesAtTheGripForceOnASpringFace) {
   // Eq. (1) has no spring: on a face of stiffness k (below the loop's limit, unfiltered
   // here) it settles where k x = f_d, whatever depth it closed at.

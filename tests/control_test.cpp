@@ -363,6 +363,48 @@ TEST(BalanceLaw, KeepsItsReferenceWithinTheLargestOffsetWhateverTheForces) {
   EXPECT_THROW(BalanceLaw{o}, InputError);
 }
 
+TEST(BalanceLaw, APlannedShiftThatPredictsTheForcesMovesTheCoMAtOnceAndAZeroOneIsThePapersLaw) {
+  // The robot holds the CoM where the law asks (an ideal IK). At t = 0 the hands start
+  // pushing: D, the forces' shift of the balancing point, steps from 0 to D1. Without a
+  // plan the reference follows through the feed-forward's low-pass (1 - e^(-t / 1 s) of
+  // the way after t, less the integral's part); told D_p = D1 it is at c - D1 from the
+  // first period, and p_s at the centre throughout. D_p = 0 is the law without a plan, bit
+  // for bit.
+  BalanceOptions o;
+  const std::array<HandReading, 2> none{};
+  const std::array<HandReading, 2> push{HandReading{{0.45, -0.2, 0.62}, {-10.0, 20.0, 6.0}}, HandReading{{0.45, 0.2, 0.62}, {-8.0, -26.0, 4.0}}};
+  const Eigen::Vector2d c(0.0, 0.0);
+  BalanceLaw probe(o);
+  const Eigen::Vector2d D1 = probe.balancing_point_of(Eigen::Vector3d(0.0, 0.0, 0.7), push);  // D at a CoM over c (0)
+  ASSERT_GT(D1.norm(), 0.01);
+  BalanceLaw plain(o), zero(o), told(o);
+  Eigen::Vector2d x_plain = c, x_zero = c, x_told = c;
+  x_plain = plain.step(Eigen::Vector3d(0, 0, 0.7), none, c);
+  x_zero = zero.step(Eigen::Vector3d(0, 0, 0.7), none, c, Eigen::Vector2d::Zero());
+  x_told = told.step(Eigen::Vector3d(0, 0, 0.7), none, c, Eigen::Vector2d::Zero());
+  const int half_s = static_cast<int>(0.5 / o.period_s);
+  double worst_told = 0.0;
+  for (int i = 0; i < half_s; ++i) {
+    x_plain = plain.step(Eigen::Vector3d(x_plain.x(), x_plain.y(), 0.7), push, c);
+    x_zero = zero.step(Eigen::Vector3d(x_zero.x(), x_zero.y(), 0.7), push, c, Eigen::Vector2d::Zero());
+    ASSERT_EQ(x_zero, x_plain) << i;
+    // The model exact: D_p is the forces' shift at the CoM where it stands.
+    const Eigen::Vector3d at(x_told.x(), x_told.y(), 0.7);
+    x_told = told.step(at, push, c, probe.balancing_point_of(at, push) - at.head<2>());
+    if (i > 0) worst_told = std::max(worst_told, (told.balancing_point() - c).norm());  // the push's own tick: the CoM still over c
+  }
+  // Not zero: the forces act at last period's CoM, and D moves with the CoM through the
+  // hands' vertical forces by F_z / (M g + F_z) of its step (the lever rule's denominator),
+  // on the first step the most.
+  const double fz = push[0].f_W.z() + push[1].f_W.z();
+  const double share = fz / (o.robot_mass_kg * kStandardGravity_mps2 + fz);
+  EXPECT_LT(worst_told, 1.01 * share * D1.norm());
+  EXPECT_LT((x_told - (c - D1)).norm(), 0.2 * D1.norm());  // about c - D (D varies with the CoM through the hands' f_z)
+  // Without the plan, half a second after the push p_s is still some 0.44 of D1 off the
+  // centre (e^-0.5 of it through the low-pass, less the integral's share).
+  EXPECT_GT((plain.balancing_point() - c).norm(), 0.3 * D1.norm());
+}
+
 // An ideal whole-body IK: it puts every target where it is asked; the CoM is the CoM target.
 class IdealKinematics : public WholeBodyKinematics {
  public:

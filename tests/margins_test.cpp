@@ -471,7 +471,7 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   const auto& fc = check_named(s, "floor friction at the object's contact");
   EXPECT_EQ(fc["unit"], "s");
   EXPECT_EQ(fc["value"], floor["at_cone_s"]);
-  // The least margins stay in the summary: the floor's 9.78 N at t = 9.045 s (outside the
+  // The least margins stay in the summary: the floor's 9.87 N at t = 9.045 s (outside the
   // 1 N at which a contact counts as at its cone), and the right grip's least once it
   // presses, 3.46 N. Pinned to 0.06 N, the run's own integration error in a grip (0.055 N
   // between accuracies 1e-4 and 1e-5): a change of the integration within it moves these
@@ -482,10 +482,11 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
   // 1.13 N at 9.09 s became 4.89 N, the grip's 4.81 N 2.87 N, the hands now where the plan
   // puts them rather than where the IK's compromise with the CoM left them; later that day,
   // the hands closing without dragging their faces, control/pivot_task.h: 5.48 N and 3.46 N;
-  // the hands carrying their static share, pivot_task.h: the floor's 9.78 N at 9.045 s).
+  // the hands carrying their static share, pivot_task.h: the floor's 9.78 N at 9.045 s;
+  // the balance's feed-forward from the plan's statics, pivot_task.h: 9.87 N).
   constexpr double kMarginPin_N = 0.06;
   constexpr double kTimePin_s = 0.010;  // two control periods
-  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 9.78, kMarginPin_N);
+  EXPECT_NEAR(floor["min_margin_N"].get<double>(), 9.87, kMarginPin_N);
   EXPECT_NEAR(floor["t_min_s"].get<double>(), 9.045, kTimePin_s);
   EXPECT_NEAR(s["friction"]["grip_right"]["min_judged_margin_N"].get<double>(), 3.46, kMarginPin_N);
   for (const char* k : {"min_margin_m", "t_min_margin_s", "samples", "samples_outside"}) EXPECT_TRUE(s.contains(k)) << k;

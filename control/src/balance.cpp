@@ -37,11 +37,11 @@ Eigen::Vector2d BalanceLaw::balancing_point_of(const Eigen::Vector3d& p_WCom, co
 }
 
 Eigen::Vector2d BalanceLaw::step(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands,
-                                 const Eigen::Vector2d& c) {
+                                 const Eigen::Vector2d& c, const Eigen::Vector2d& planned_shift_W) {
   p_s_ = balancing_point_of(p_WCom, hands);
   // The feet would have to pull: no balancing point to centre; hold the reference.
   if (!p_s_.allFinite()) return ref_;
-  const Eigen::Vector2d D = p_s_ - p_WCom.head<2>();
+  const Eigen::Vector2d D = p_s_ - p_WCom.head<2>() - planned_shift_W;
   if (!started_) {
     shift_ = D;
     started_ = true;
@@ -49,13 +49,13 @@ Eigen::Vector2d BalanceLaw::step(const Eigen::Vector3d& p_WCom, const std::array
     shift_ = ff_decay_ * shift_ + (1.0 - ff_decay_) * D;
   }
   integral_ -= (o_.period_s / o_.integral_s) * (p_s_ - c);
-  Eigen::Vector2d ref = c - shift_ + integral_;
+  Eigen::Vector2d ref = c - shift_ - planned_shift_W + integral_;
   for (int k = 0; k < 2; ++k) {
     const double lo = c[k] - o_.max_offset_m, hi = c[k] + o_.max_offset_m;
     if (ref[k] < lo || ref[k] > hi) {
       ref[k] = std::clamp(ref[k], lo, hi);
       // Anti-windup: the integral keeps only what the clamp lets through.
-      integral_[k] = ref[k] - c[k] + shift_[k];
+      integral_[k] = ref[k] - c[k] + shift_[k] + planned_shift_W[k];
     }
   }
   ref_ = ref;

@@ -46,6 +46,7 @@ double GripHand::step(double t_next, double f_start_N, double f_now_N, double f_
   } else if (!closed_) {
     if (f_start_N >= o_.grip_force_N || depth_m_ >= o_.max_squeeze_m) {
       closed_ = true;
+      short_ = f_start_N < o_.grip_force_N;
       closed_depth_m_ = depth_m_;
     } else {
       depth_m_ += o_.close_speed_mps * o_.period_s;
@@ -53,6 +54,9 @@ double GripHand::step(double t_next, double f_start_N, double f_now_N, double f_
   } else if (o_.impedance) {
     // Eq. (1) on the filtered normal force: the hand's offset from where it closed.
     depth_m_ = closed_depth_m_ + law_.step(f_now_N);
+  } else if (short_ && t_next <= o_.settle_until_s) {
+    depth_m_ = std::clamp(depth_m_ + o_.settle_admittance_m_per_Ns * (o_.grip_force_N - f_start_N) * o_.period_s, o_.max_squeeze_m,
+                          o_.max_settle_depth_m);
   }
   return depth_m_;
 }
@@ -65,11 +69,15 @@ double LiftGuard::step(double carried_N) {
   return dz_m_;
 }
 
-std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
-                                         double weight_N) {
+Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N) {
   const Eigen::Vector3d m = -r_g.cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
   const Eigen::Vector3d r = 0.5 * (r_R + r_L);
-  const double F_z = r.squaredNorm() > 0.0 ? m.cross(r).z() / r.squaredNorm() : 0.0;
+  return r.squaredNorm() > 0.0 ? Eigen::Vector3d(m.cross(r) / r.squaredNorm()) : Eigen::Vector3d::Zero();
+}
+
+std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
+                                         double weight_N) {
+  const double F_z = static_hand_force_N(r_R, r_L, r_g, weight_N).z();
   return {0.5 * F_z, 0.5 * F_z};
 }
 

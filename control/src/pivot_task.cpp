@@ -43,6 +43,8 @@ GripHandOptions grip_hand_options(const PivotTaskOptions& o, std::size_t hand) {
   g.impedance_law = o.impedance;
   g.close_admittance_m_per_Ns = o.close_admittance_m_per_Ns;
   g.max_dz_m = o.lift_guard_max_m;
+  g.settle_admittance_m_per_Ns = o.settle_admittance_m_per_Ns;
+  g.settle_until_s = o.approach_s + o.close_s + o.settle_s;
   return g;
 }
 
@@ -82,6 +84,10 @@ std::string PivotTaskOptions::validate() const {
     return "the lift guard needs a floor share from 0 to 1 and positive gains";
   if (!(close_admittance_m_per_Ns >= 0.0) || !std::isfinite(close_admittance_m_per_Ns))
     return "the closing's vertical admittance must be 0 (off) or positive";
+  if (!(settle_admittance_m_per_Ns >= 0.0) || !std::isfinite(settle_admittance_m_per_Ns))
+    return "the settle's admittance must be 0 (off) or positive";
+  if (!(balance_planned_feedforward_s >= 0.0) || !std::isfinite(balance_planned_feedforward_s))
+    return "the balance's planned feed-forward time constant must be 0 (off) or positive";
   if (!(hand_share_m_per_Ns >= 0.0) || !std::isfinite(hand_share_m_per_Ns) || !(hand_share_tangential_m_per_Ns >= 0.0) ||
       !std::isfinite(hand_share_tangential_m_per_Ns))
     return "the hands' share admittances must be 0 (off) or positive";
@@ -126,7 +132,8 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
   share_enabled_ = (share_vertical(o_) || o_.hand_share_tangential_m_per_Ns > 0.0) && o_.object_size_m.minCoeff() > 0.0;
   share_N_.assign(plan_.t_s.size(), {0.0, 0.0});
   share_on_vertex_.assign(plan_.t_s.size(), 0);
-  if (share_enabled_) {
+  plan_F_N_.assign(plan_.t_s.size(), Eigen::Vector3d::Zero());
+  if (o_.object_size_m.minCoeff() > 0.0) {
     constexpr double kAlone_m = 1.0e-3;  // = analysis::PreflightOptions::lifted_m
     models::BoxObject box;
     box.size_m = o_.object_size_m;
@@ -134,8 +141,8 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
       for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan_.t_s.size(); ++k) {
         if (!models::on_vertex_alone(box, plan_.R_WO[k], plan_.p_WO[k], st.step.vertex, kAlone_m)) continue;
         share_on_vertex_[k] = 1;
-        if (share_vertical(o_))
-          share_N_[k] = static_hand_lift_N(plan_.p_WRH[k] - st.p_WV, plan_.p_WLH[k] - st.p_WV, plan_.p_WOcm[k] - st.p_WV, o_.object_weight_N);
+        plan_F_N_[k] = static_hand_force_N(plan_.p_WRH[k] - st.p_WV, plan_.p_WLH[k] - st.p_WV, plan_.p_WOcm[k] - st.p_WV, o_.object_weight_N);
+        if (share_vertical(o_)) share_N_[k] = {0.5 * plan_F_N_[k].z(), 0.5 * plan_F_N_[k].z()};
       }
     }
   }
@@ -261,7 +268,19 @@ JointCommands PivotTask::step(const Sensors& s) {
   } else {
     Eigen::Vector2d nominal;
     if (o_.balance) {
-      nominal = balance_.step(kin_.com_W(), hands, centre_);
+      // The plan's statics as the balance's feed-forward (pivot_task.h).
+      if (o_.balance_planned_feedforward_s > 0.0) {
+        const auto& ts = plan_.t_s;
+        const double tau = std::clamp(timeline_.plan_time(t_next), 0.0, ts.back());
+        const std::size_t k = std::min(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tau) - ts.begin()), ts.size() - 1);
+        const Eigen::Vector3d half = 0.5 * plan_F_N_[k];
+        const Eigen::Vector3d com = kin_.com_W();
+        const Eigen::Vector2d p = balance_.balancing_point_of(com, {HandReading{p_W_hand_ref_[kRight], half}, HandReading{p_W_hand_ref_[kLeft], half}});
+        const Eigen::Vector2d D_p = p.allFinite() ? Eigen::Vector2d(p - com.head<2>()) : Eigen::Vector2d::Zero();
+        const double a = std::exp(-o_.period_s / o_.balance_planned_feedforward_s);
+        planned_shift_ = a * planned_shift_ + (1.0 - a) * D_p;
+      }
+      nominal = balance_.step(kin_.com_W(), hands, centre_, planned_shift_);
       p_s_ = balance_.balancing_point();
       // The IK leaves its CoM 25-50 mm from its target (the hands and the posture pull it):
       // the balance asks for a CoM, so the target carries the integral of what the IK leaves.

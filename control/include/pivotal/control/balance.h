@@ -5,9 +5,13 @@
 // The law, per control period T, from the robot's estimate of its CoM x (its kinematic
 // model) and the filtered wrist forces:
 //   D  = p_s(x, f) - x                   the hand forces' shift of the balancing point
-//   D~ = low-pass(D, feedforward_s)      (first order, exact for a held input)
+//   D~ = D_p + low-pass(D - D_p, feedforward_s)   (first order, exact for a held input)
 //   I += -(T / integral_s) (p_s - c)     integral of the error
 //   x_ref = c - D~ + I                   clamped to within max_offset_m of c
+// D_p is the shift a model of the hand forces predicts (the task's: the plan's statics,
+// control/pivot_task.h), 0 without one (the paper's law): what the model foresees the CoM
+// takes at once, only its error goes through the low-pass. It is fed forward, not back:
+// the loop below is the same with it.
 // The feed-forward is the lever rule: with the hand forces steady, x = c - D puts p_s at c
 // in one step. The integral removes what the feed-forward cannot see: the whole-body IK
 // trades the CoM task against the hands (the CoM sits some 25-50 mm from its target on the
@@ -61,8 +65,12 @@ class BalanceLaw {
   /// Throws InputError for invalid options.
   explicit BalanceLaw(const BalanceOptions& options);
   /// One control period: the CoM reference (floor, world) for the next one.
+  /// planned_shift_W: the shift D_p that a model of the hand forces predicts for this
+  /// period (the plan's statics); the feed-forward passes it at once and low-passes only
+  /// what the measured shift differs from it, D~ = D_p + low-pass(D - D_p). Zero: the
+  /// paper's law.
   Eigen::Vector2d step(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands,
-                       const Eigen::Vector2d& support_centre_W);
+                       const Eigen::Vector2d& support_centre_W, const Eigen::Vector2d& planned_shift_W = Eigen::Vector2d::Zero());
   /// The static balancing point from the CoM and the hand readings (the law's measurement,
   /// no state changed); NaN when the feet would have to pull.
   Eigen::Vector2d balancing_point_of(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands) const;
@@ -78,7 +86,7 @@ class BalanceLaw {
   BalanceOptions o_;
   double ff_decay_ = 0.0;
   bool started_ = false;
-  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();     // D~
+  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();     // low-pass(D - D_p)
   Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();  // I
   Eigen::Vector2d ref_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d p_s_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());

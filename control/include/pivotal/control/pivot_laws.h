@@ -46,6 +46,13 @@ struct GripHandOptions {
   // face: dz' = -close_admittance f_z, dz within +-max_dz_m, kept once it holds (0: off).
   double close_admittance_m_per_Ns = 0.0;
   double max_dz_m = 0.03;
+  // A position hand that stopped at max_squeeze_m short of the grip force (the arm softer
+  // than the closing assumes) keeps closing until settle_until_s, along its normal towards
+  // the grip: depth' = settle_admittance (grip - f), within max_settle_depth_m; then holds
+  // that depth (0: off).
+  double settle_admittance_m_per_Ns = 0.0;
+  double settle_until_s = 0.0;
+  double max_settle_depth_m = 0.06;
 };
 
 class GripHand {
@@ -69,6 +76,7 @@ class GripHand {
   double closed_depth_m_ = 0.0;  // where the hand stopped closing
   double dz_m_ = 0.0;
   bool closed_ = false;
+  bool short_ = false;  // closed at max_squeeze_m below the grip force
 };
 
 struct LiftGuardOptions {
@@ -122,6 +130,9 @@ class StepAdmittance {
 /// m = -r_g x (0, 0, -weight) about the vertex (the floor's reaction there has none) by
 /// their net force, the least-norm one at their midpoint r, F = m x r / |r|^2, shared
 /// evenly: each hand F_z / 2 (analysis/preflight.h's one-hand floor model).
+/// That net force F itself (world; the hands' force on the object), which the balance
+/// takes as its feed-forward (BalanceLaw::step's planned shift).
+Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N);
 std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
                                          double weight_N);
 

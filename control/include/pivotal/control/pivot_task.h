@@ -65,6 +65,19 @@ struct PivotTaskOptions {
   double approach_end_m = 0.005;
   double close_speed_mps = 0.01;
   double max_squeeze_m = 0.01;    // a hand that has not felt its face by then stops here
+  // A position hand that stops at max_squeeze_m short of the grip (its arm and the palm,
+  // ~6e3 N/m along the face's normal in the simulation: 62 N at 10 mm, need more depth for
+  // a larger grip: the family's six boxes over 60 N) keeps closing
+  // through the settle, along its normal towards the grip force, and holds that depth from
+  // the sequence's start (GripHand). Measured without it on box_13 (a 148 N grip): the
+  // position hand stopped at 10 mm with 62 N, the impedance hand pushed on to 148 N, and the
+  // box stood pushed sideways by 33 N onto the floor's friction until the incline turned the
+  // imbalance round (-29 N): p_s swung 46 mm across in 0.3 s, 60 mm from the soles' centre
+  // at the 99th percentile; with it, 1.4 N at the sequence's start and 43 mm (5e-4: 46 mm;
+  // 2e-3: 41 mm). Loop: the ~6e3 N/m times the gain, 6 /s, against the filter's 47.5 ms
+  // (0.29 rad): settled within the 1 s settle. A hand that closes at the grip (every grip
+  // up to ~60 N: the paper's) is not moved. 0: off.
+  double settle_admittance_m_per_Ns = 1.0e-3;
   double hold_after_s = 1.0;
   // One damped Gauss-Newton step of the IK per control tick: its damping persists across
   // ticks and the targets move under 1 mm per tick, so it tracks them; measured on the paper
@@ -100,6 +113,20 @@ struct PivotTaskOptions {
   // Measured on the paper task: 3 s holds p_s within 13.5 mm of the centre; without it
   // (the balance's integral alone) 25 mm.
   double balance_ik_com_integral_s = 3.0;
+  // The balance's feed-forward from the plan (BalanceLaw::step's planned shift): the
+  // balancing point's shift by the hands' net force in the plan's statics where the object
+  // stands on its pivot vertex alone (static_hand_force_N, the preflight's one-hand model,
+  // shared by the hands at their targets; 0 on more than the vertex), low-passed over
+  // balance_planned_feedforward_s so that the CoM's reference moves no faster than the
+  // robot's slow modes allow. Why: the balance's own feed-forward (1 s) lags the forces an
+  // incline brings in 0.3 s. Measured on box_13 (11 kg, one hand on eq. 1): the hands' net
+  // push across the faces goes from 1 to -35 N as the box leaves its face, p_s was 43 mm
+  // from the soles' centre at the 99th percentile (the bound: 40 mm), 38.5 mm with
+  // it. 0.5-2 s hold the family's 13 of 16 (box_13 37-39 mm); at 0.2 and 0.35 s box_06 slid
+  // 1.1-1.9 mm (the CoM's faster motion through the arms). The stepping run, which touches
+  // its floor and palm cones at the feet's weight shifts whatever the setting (a few
+  // samples), holds at 0.5, 1.5 and 2 s and not at 0.7 and 1 s. 0: off.
+  double balance_planned_feedforward_s = 1.5;
   // The floor carries the object (its weight on the pivot vertex, as the plan and eqs. 2-3
   // assume): when the wrist sensors say the hands carry more than (1 - min_floor_share) of
   // its weight (object_weight_N, the scenario's), both hands are lowered together at
@@ -234,6 +261,8 @@ class PivotTask : public Controller {
   bool share_enabled_ = false;
   std::vector<std::array<double, 2>> share_N_;  // static_hand_lift_N at each plan sample
   std::vector<char> share_on_vertex_;           // the object on its pivot vertex alone there
+  std::vector<Eigen::Vector3d> plan_F_N_;       // static_hand_force_N at each plan sample (0 on more than the vertex)
+  Eigen::Vector2d planned_shift_ = Eigen::Vector2d::Zero();  // the balance's planned feed-forward D_p
   StepSequencer steps_;
   Eigen::Vector2d centre_ = Eigen::Vector2d::Zero();  // the soles' midpoint, where the balance puts p_s
   Eigen::Vector2d com_ref_ = Eigen::Vector2d::Zero();
