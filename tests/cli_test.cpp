@@ -755,12 +755,14 @@ TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
 // Issue 11, acceptance 6, and issue 26, acceptance 2: two cycles with D = 50 mm. The robot
 // steps by D after each half cycle (the plan's four robot steps: 8 foot steps), stays up,
 // lands each sole where it was sent, keeps its hands on their faces, and every check holds.
-// Measured 2026-12-22 (the paper's balance on between the steps; the hands' static share,
-// control/pivot_task.h): placement within 5.0 mm, hands within 5.0 mm, the pivot vertex
-// 0.09 mm; exit 0 (narrowly: the floor's friction at the vertex and the left palm touch their
-// cones for less than the checks' 20 ms) (before the share: the floor's friction at the vertex at its cone for
-// 45 ms; before that, the palms at their cones for 2.2 s, the box off the floor for 0.49 s,
-// its vertex drifting 17 mm).
+// Measured 2026-12-22 (the paper's balance on between the steps, with the plan's statics fed
+// forward; the hands' static share, control/pivot_task.h): placement within 5.2 mm, hands
+// within 5.6 mm, the pivot vertex 0.09 mm; exit 0, narrowly: the floor's friction at the
+// vertex (t = 38.3 s) and the left palm (47.6 s) reach their cones for less than the
+// checks' 20 ms, at the feet's weight shifts, and the balance's planned feed-forward at
+// 0.7 or 1 s instead of 1.5 s tips a palm and the floor over it for 25 ms (before the
+// share: the floor's friction at the vertex at its cone for 45 ms; before that, the palms
+// at their cones for 2.2 s, the box off the floor for 0.49 s, its vertex drifting 17 mm).
 TEST(CliSimulate, TwoCyclesWalkTheBoxWithTheHandsOnIt) {
   constexpr double kFootPlacement_m = 0.01;   // the check's own limit (simulate_checks.h)
   constexpr double kHandsOnFaces_m = 0.01;    // the issue's figure
