@@ -760,7 +760,7 @@ TEST(CliSimulate, IntegratorFailureIsExitThreeWithTheOutputsSoFar) {
 // within 5.6 mm, the pivot vertex 0.09 mm; exit 0, narrowly: the floor's friction at the
 // vertex (t = 38.3 s) and the left palm (47.6 s) reach their cones for less than the
 // checks' 20 ms, at the feet's weight shifts, and the balance's planned feed-forward at
-// 0.7 or 1 s instead of 1.5 s tips a palm and the floor over it for 25 ms (before the
+// 0.2, 0.35, 0.7 or 1 s instead of 1.5 s tips a palm or the floor over it (before the
 // share: the floor's friction at the vertex at its cone for 45 ms; before that, the palms
 // at their cones for 2.2 s, the box off the floor for 0.49 s, its vertex drifting 17 mm).
 TEST(CliSimulate, TwoCyclesWalkTheBoxWithTheHandsOnIt) {

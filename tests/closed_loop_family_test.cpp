@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "pivotal/models/phase.h"
+#include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
 #include "pivotal/models/trace_schema.h"
 #include "support.h"
@@ -46,7 +48,7 @@ struct Verdict {
 // eq. (1) where that would use over 0.8 of the floor's friction: boxes 04 (floor 0.50, one
 // hand's model 1.02), 06 (0.40, 1.11) and 08 (0.45, 1.18). With both hands the landings ask
 // the floor for about twice what the couple's statics do (analysis/preflight.h: 1.78-2.03
-// times over seven runs), so the preflight refuses 04 (the couple's model 0.53: it held,
+// times over seven runs; the factor 2.05), so the preflight refuses 04 (the couple's model 0.53: it held,
 // its floor at 0.94 of its cone at a landing) and 08 (0.67: it slid 3.4 mm, pushed 10-18 N
 // forward just as it landed); 06 (0.48) holds. The hands close without dragging
 // their faces (close_admittance_m_per_Ns) and, with one impedance hand, carry their static
@@ -63,12 +65,14 @@ const std::vector<Verdict> kVerdicts = {
     {"box_01", false, {}, ""},
     {"box_02", false, {}, ""},
     {"box_03", false, {}, ""},
-    {"box_04", true, {kLandings}, "with both hands on eq. (1) the plan's statics use 0.53 of the floor's friction (mu 0.5"},
+    {"box_04", true, {kLandings}, "with both hands on eq. (1) the plan's statics use at most 0.53 of the floor's friction (mu 0.5, "
+                                  "t = 0.26 s of the plan); the closed loop's landings were measured to ask up to 2.05 times that: "
+                                  "1.08; it needs a floor of mu 0.54 or more"},
     {"box_05", false, {}, ""},
     {"box_06", false, {}, "", kBalancingPointBound_m, true},
     {"box_07", false, {}, ""},
-    {"box_08", true, {kLandings}, "use 0.67 of the floor's friction (mu 0.45, t = 0.24 s of the plan) and its landings 2 times that, "
-                                  "1.35: they need a floor of mu 0.61 or more"},
+    {"box_08", true, {kLandings}, "use at most 0.67 of the floor's friction (mu 0.45, t = 0.24 s of the plan); the closed loop's "
+                                  "landings were measured to ask up to 2.05 times that: 1.38; it needs a floor of mu 0.63 or more"},
     {"box_09", false, {}, ""},
     {"box_10", false, {}, ""},
     {"box_11", false, {}, ""},
@@ -120,15 +124,20 @@ TEST_P(ClosedLoopFamily, HoldsOrIsRefusedAndNeverChatters) {
     EXPECT_FALSE(s["simulated"].get<bool>());
     EXPECT_NE(r.err.find("the task cannot be done: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(w.why), std::string::npos) << r.err;
-    // The floor's refusal names the couple's statics times the landing factor, and the
-    // friction that would give it: mu times that (the model's use goes as 1 / mu).
+    // The floor's refusal: its check's figure is the couple's statics (summary.json's,
+    // which preflight_test computes by a second algorithm) times the landing factor, and
+    // the friction it names the box's own mu times that, rounded up (the use goes as 1 / mu).
     if (w.failed.count(kLandings) > 0) {
       ASSERT_TRUE(s["preflight"]["grip_mode"]["both_hands"].get<bool>());
       const double use = s["preflight"]["grip_mode"]["floor_use_both_hands"].get<double>();
       for (const auto& c : s["checks"])
         if (c["name"] == kLandings) {
-          EXPECT_NEAR(c["value"].get<double>(), 2.0 * use, 1e-12);
+          EXPECT_NEAR(c["value"].get<double>(), 2.05 * use, 1e-12);
         }
+      const double mu = models::load_scenario(testing::source_path(std::string("tests/data/family/") + w.box + ".yaml")).floor.friction;
+      char needed[64];
+      std::snprintf(needed, sizeof needed, "it needs a floor of mu %.2f or more", std::ceil(100.0 * 2.05 * use * mu) / 100.0);
+      EXPECT_NE(r.err.find(needed), std::string::npos) << r.err;
     }
     return;
   }

@@ -119,6 +119,15 @@ TEST(GripHand, APositionHandShortOfTheGripAtItsLargestSqueezeClosesOnUntilTheSeq
   const double closed_at = firm.depth_m();
   for (int i = 0; i < 100; ++i) firm.step(t += o.period_s, 5.0, 0.0);
   EXPECT_EQ(firm.depth_m(), closed_at);
+  // Nor is one that felt no face (under settle_min_force_N at its largest squeeze: the box
+  // smaller or elsewhere): it stays where it stopped.
+  GripHand lost(o);
+  t = o.approach_s;
+  lost.step(t, 0.0, 0.0);
+  while (!lost.closed()) lost.step(t += o.period_s, 0.5 * o.settle_min_force_N, 0.0);
+  const double stopped = lost.depth_m();
+  for (int i = 0; i < 100; ++i) lost.step(t += o.period_s, 0.5 * o.settle_min_force_N, 0.0);
+  EXPECT_EQ(lost.depth_m(), stopped);
 }
 
 TEST(GripHand, TheImpedanceHandSettlesAtTheGripForceOnASpringFace) {

@@ -399,10 +399,19 @@ TEST(BalanceLaw, APlannedShiftThatPredictsTheForcesMovesTheCoMAtOnceAndAZeroOneI
   const double fz = push[0].f_W.z() + push[1].f_W.z();
   const double share = fz / (o.robot_mass_kg * kStandardGravity_mps2 + fz);
   EXPECT_LT(worst_told, 1.01 * share * D1.norm());
-  EXPECT_LT((x_told - (c - D1)).norm(), 0.2 * D1.norm());  // about c - D (D varies with the CoM through the hands' f_z)
-  // Without the plan, half a second after the push p_s is still some 0.44 of D1 off the
-  // centre (e^-0.5 of it through the low-pass, less the integral's share).
-  EXPECT_GT((plain.balancing_point() - c).norm(), 0.3 * D1.norm());
+  // And the CoM is where the lever rule puts p_s at the centre (the fixed point of the law
+  // above), but for the integral's kick on the push's own tick, T / integral_s of D1.
+  Eigen::Vector2d lever;
+  for (int k = 0; k < 2; ++k) {
+    double num = c[k] * (o.robot_mass_kg * kStandardGravity_mps2 + fz);
+    for (const auto& h : push) num += h.p_W.z() * h.f_W[k] - h.p_W[k] * h.f_W.z();
+    lever[k] = num / (o.robot_mass_kg * kStandardGravity_mps2);
+  }
+  EXPECT_LT((x_told - lever).norm(), 1.01 * o.period_s / o.integral_s * D1.norm());
+  // Without the plan, half a second after the push p_s is off the centre by e^(-0.5) = 0.61
+  // of D1 through the low-pass, less the integral's at most 0.5 s x D1 / 2 s = 0.25 of it
+  // (the lever rule's share aside): over 0.35 of D1.
+  EXPECT_GT((plain.balancing_point() - c).norm(), (std::exp(-0.5) - 0.25 - share) * D1.norm());
 }
 
 // An ideal whole-body IK: it puts every target where it is asked; the CoM is the CoM target.

@@ -70,8 +70,8 @@ struct Estimate {
 // The scenario a box is simulated and identified with: its own, except where the preflight
 // refuses it for its floor at the landings (box_04, box_08 with both hands on eq. (1):
 // analysis/preflight.h), which makes no log: identification is of the object, so those two
-// stand on a floor the preflight accepts (the friction above what the refusal names: 0.53
-// and 0.61), the object and everything else the same.
+// stand on a floor the preflight accepts (the friction above what the refusal names: 0.54
+// and 0.63), the object and everything else the same.
 fs::path scenario_of(const std::string& box) {
   const std::string own = testing::source_path("tests/data/family/" + box + ".yaml");
   const std::map<std::string, std::string> floor = {{"box_04", "0.55"}, {"box_08", "0.65"}};
@@ -293,7 +293,7 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
   // What the logs report, the counts of expected_reported (each box's own test pins which):
   // the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16, the
-  // hardware logs the mass in 1 of 8 and the horizontal CoM in 16 of 16.
+  // hardware logs the mass in 2 of 8 and the horizontal CoM in 16 of 16.
   EXPECT_EQ(fused_mass, 7);
   EXPECT_EQ(hw_mass, 2);
   EXPECT_EQ(hw_horizontal, 16);

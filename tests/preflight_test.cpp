@@ -114,10 +114,10 @@ TEST(PreflightFloor, TheGripsModeFollowsTheFloorsFrictionWhereTheScenarioSetsNon
 // within the floor's friction. Box_08 (3.5 kg, floor 0.45, both hands derived): the couple's
 // use computed here by a second algorithm (the hands' least-norm net force from the SVD
 // pseudo-inverse of r's cross-product matrix, not the closed form m x r / |r|^2), the
-// refusal's figure twice that, the friction it names mu times that; and the boundary where
+// refusal's figure 2.05 times that, the friction it names mu times that (rounded up); and the boundary where
 // the model puts it, the use going as 1 / mu: a floor 1 % above that friction passes, 1 %
 // below is refused.
-TEST(PreflightFloor, TheLandingsNeedTwiceTheCouplesStaticsWithBothHands) {
+TEST(PreflightFloor, TheLandingsNeedTwiceTheCouplesStaticsWithBothHandsAndMore) {
   const models::Scenario b8 = models::load_scenario(testing::source_path("tests/data/family/box_08.yaml"));
   const models::Plan plan = models::plan_pivot(b8);
   const Preflight p = preflight(b8, plan);
@@ -141,12 +141,12 @@ TEST(PreflightFloor, TheLandingsNeedTwiceTheCouplesStaticsWithBothHands) {
   constexpr double kSvdRounding = 1e-9;
   EXPECT_NEAR(p.floor_use_both_hands, use, kSvdRounding);
   EXPECT_NEAR(p.floor_use_both_hands, 0.673, 0.0005);  // as summary.json has it
-  EXPECT_NEAR(p.floor_landing_use, 2.0 * use, 2.0 * kSvdRounding);
+  EXPECT_NEAR(p.floor_landing_use, 2.05 * use, 2.05 * kSvdRounding);
   EXPECT_FALSE(p.feasible);
   char mu[32];
-  std::snprintf(mu, sizeof mu, "a floor of mu %.2f or more", b8.floor.friction * 2.0 * use);
+  std::snprintf(mu, sizeof mu, "a floor of mu %.2f or more", std::ceil(100.0 * b8.floor.friction * 2.05 * use) / 100.0);
   EXPECT_NE(p.headline.find(mu), std::string::npos) << p.headline;
-  EXPECT_EQ(std::string(mu), "a floor of mu 0.61 or more");
+  EXPECT_EQ(std::string(mu), "a floor of mu 0.63 or more");  // 0.6209, rounded up: 0.62 would be refused
   models::Scenario b = b8;
   b.floor.friction = 1.01 * 0.45 * p.floor_landing_use;
   const Preflight above = preflight(b, plan);
@@ -163,7 +163,13 @@ TEST(PreflightFloor, TheLandingsNeedTwiceTheCouplesStaticsWithBothHands) {
   EXPECT_FALSE(q.both_hands);
   EXPECT_NEAR(q.floor_landing_use, 1.2 * q.floor_use_one_hand, 1e-12);
   EXPECT_FALSE(q.feasible);
-  EXPECT_NE(q.headline.find("with one impedance hand the plan's statics use 1.18"), std::string::npos) << q.headline;
+  EXPECT_NE(q.headline.find("with one impedance hand the plan's statics use at most 1.18"), std::string::npos) << q.headline;
+  // A floor without friction: nothing holds the vertex, said as such.
+  models::Scenario ice = b8;
+  ice.floor.friction = 0.0;
+  const Preflight z = preflight(ice, plan);
+  EXPECT_FALSE(z.feasible);
+  EXPECT_EQ(z.headline, "the floor has no friction (mu 0): nothing holds the pivot vertex");
 }
 
 TEST(Preflight, RefusesWithTheFigureAndTheCapacityItNames) {

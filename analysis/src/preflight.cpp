@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pivotal/mechanics/grip_loop.h"
+#include "pivotal/mechanics/pivot_statics.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/error.h"
 
@@ -46,7 +47,7 @@ double least_norm_squeeze_N(const Eigen::Vector3d& rR, const Eigen::Vector3d& rL
   Eigen::Matrix<double, 3, 6> A;
   A.block<3, 3>(0, 0) = skew(rR);
   A.block<3, 3>(0, 3) = skew(rL);
-  const Eigen::Vector3d b = -rg.cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
+  const Eigen::Vector3d b = mechanics::weight_moment_Nm(rg, weight_N);
   const Eigen::Matrix<double, 6, 1> x = A.completeOrthogonalDecomposition().solve(b);
   double need = 0.0;
   for (const auto& [f, n] : {std::pair{Eigen::Vector3d(x.head<3>()), nR}, std::pair{Eigen::Vector3d(x.tail<3>()), nL}}) {
@@ -57,7 +58,7 @@ double least_norm_squeeze_N(const Eigen::Vector3d& rR, const Eigen::Vector3d& rL
 }
 
 double floor_use(const Eigen::Vector3d& m, const Eigen::Vector3d& r, double weight_N, double mu) {
-  const Eigen::Vector3d F = m.cross(r) / r.squaredNorm();
+  const Eigen::Vector3d F = mechanics::net_hand_force_N(m, r);
   const Eigen::Vector3d R = Eigen::Vector3d(0.0, 0.0, weight_N) - F;
   if (!(R.z() > 0.0) || !(mu > 0.0)) return std::numeric_limits<double>::infinity();
   return std::hypot(R.x(), R.y()) / (mu * R.z());
@@ -67,7 +68,6 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
   if (const std::string why = o.validate(); !why.empty()) throw InputError("preflight options", 0, 0, why);
   Preflight out;
   const double M = sc.object.mass_kg, g = kStandardGravity_mps2, mu_p = sc.grasp.friction, mu_f = sc.floor.friction;
-  const Eigen::Vector3d Mg(0.0, 0.0, -M * g);
   // The squeeze the plan needs (the header's least-norm palm forces); palms without
   // friction hold nothing whatever the squeeze (refused below by the friction range).
   for (const models::PlannedStep& st : plan.steps) {
@@ -87,10 +87,9 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
         out.t_required_s = plan.t_s[k];
       }
       // The floor's friction each grip mode uses (the header's models).
-      const Eigen::Vector3d m = -rg.cross(Mg), r_mid = 0.5 * (rR + rL);
-      const Eigen::Vector3d x_O = R.col(0);
+      const Eigen::Vector3d m = mechanics::weight_moment_Nm(rg, M * g), r_mid = 0.5 * (rR + rL);
       const double one = floor_use(m, r_mid, M * g, mu_f);
-      const double both = floor_use(m - m.dot(x_O) * x_O, r_mid, M * g, mu_f);
+      const double both = floor_use(mechanics::both_hands_net_moment_Nm(m, R.col(0)), r_mid, M * g, mu_f);
       if (one > out.floor_use_one_hand) out.floor_use_one_hand = one, out.t_floor_use_s = plan.t_s[k];
       if (both > out.floor_use_both_hands) out.floor_use_both_hands = both, out.t_floor_use_both_hands_s = plan.t_s[k];
     }
@@ -98,8 +97,8 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
   // The grip's mode: the scenario's, or derived from the floor's friction.
   const bool mode_set = sc.key_lines.count("grasp.impedance.hand") > 0 || sc.key_lines.count("grasp.impedance.both_hands") > 0;
   const std::string use_text = "the floor's friction (mu " + fmt("%g", mu_f) + ") " + fmt("%.2f", out.floor_use_one_hand) +
-                               " used with one impedance hand, " + fmt("%.2f", out.floor_use_both_hands) + " with both (t = " +
-                               fmt("%.2f", out.t_floor_use_s) + " s of the plan)";
+                               " used with one impedance hand (t = " + fmt("%.2f", out.t_floor_use_s) + " s of the plan), " +
+                               fmt("%.2f", out.floor_use_both_hands) + " with both (t = " + fmt("%.2f", out.t_floor_use_both_hands_s) + " s)";
   if (mode_set) {
     out.both_hands = sc.grasp.impedance.both_hands;
     out.mode_source = "scenario";
@@ -173,17 +172,23 @@ Preflight preflight(const models::Scenario& sc, const models::Plan& plan, const 
     const double t_use = out.both_hands ? out.t_floor_use_both_hands_s : out.t_floor_use_s;
     out.floor_landing_use = factor * use;
     const std::string mode = out.both_hands ? "both hands on eq. (1)" : "one impedance hand";
-    const std::string what = "with " + mode + " the plan's statics use " + fmt("%.2f", use) + " of the floor's friction (mu " + fmt("%g", mu_f) +
-                             ", t = " + fmt("%.2f", t_use) + " s of the plan) and its landings " + fmt("%g", factor) + " times that, " +
-                             fmt("%.2f", out.floor_landing_use);
+    const std::string what = "with " + mode + " the plan's statics use at most " + fmt("%.2f", use) + " of the floor's friction (mu " +
+                             fmt("%g", mu_f) + ", t = " + fmt("%.2f", t_use) + " s of the plan); the closed loop's landings were measured to ask up to " +
+                             fmt("%g", factor) + " times that: " + fmt("%.2f", out.floor_landing_use);
     Check c = make_check("the floor's friction holds the landings", out.floor_landing_use, Check::Relation::AtMost, 1.0, "",
-                         what + " (analysis/preflight.h: the closed loop's largest use measured 1.78-2.03 times the model with "
-                                "both hands, 0.96-1.16 with one)");
+                         what + " (analysis/preflight.h: 1.78-2.03 times the model with both hands, 0.96-1.16 with one)");
     out.checks.push_back(c);
     if (!c.passed && out.feasible) {
       out.feasible = false;
-      out.headline = what + (std::isfinite(use) ? ": they need a floor of mu " + fmt("%.2f", mu_f * out.floor_landing_use) + " or more"
-                                                : ": the floor would have to pull");
+      // The friction that would do, rounded up: the use goes as 1 / mu, and a figure rounded
+      // down would name a floor this check refuses.
+      const double needed = std::ceil(100.0 * mu_f * out.floor_landing_use - 1e-9) / 100.0;
+      if (!(mu_f > 0.0))
+        out.headline = "the floor has no friction (mu " + fmt("%g", mu_f) + "): nothing holds the pivot vertex";
+      else if (!std::isfinite(use))
+        out.headline = "with " + mode + " the plan's statics have the floor pull on the pivot vertex (the hands would carry more than the weight)";
+      else
+        out.headline = what + "; it needs a floor of mu " + fmt("%.2f", needed) + " or more";
     }
   }
   // The grip loop, on the palm the contact gives at that grip.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "pivotal/mechanics/balance.h"
+#include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
 
 namespace pivotal::control {
@@ -38,6 +39,7 @@ Eigen::Vector2d BalanceLaw::balancing_point_of(const Eigen::Vector3d& p_WCom, co
 
 Eigen::Vector2d BalanceLaw::step(const Eigen::Vector3d& p_WCom, const std::array<HandReading, 2>& hands,
                                  const Eigen::Vector2d& c, const Eigen::Vector2d& planned_shift_W) {
+  PIVOTAL_DEMAND_MSG(planned_shift_W.allFinite(), "the balance's planned shift must be finite");
   p_s_ = balancing_point_of(p_WCom, hands);
   // The feet would have to pull: no balancing point to centre; hold the reference.
   if (!p_s_.allFinite()) return ref_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pivotal/control/sensors.h"
+#include "pivotal/mechanics/pivot_statics.h"
 #include "pivotal/models/phase.h"
 
 namespace pivotal::control {
@@ -46,7 +47,7 @@ double GripHand::step(double t_next, double f_start_N, double f_now_N, double f_
   } else if (!closed_) {
     if (f_start_N >= o_.grip_force_N || depth_m_ >= o_.max_squeeze_m) {
       closed_ = true;
-      short_ = f_start_N < o_.grip_force_N;
+      short_ = f_start_N < o_.grip_force_N && f_start_N >= o_.settle_min_force_N;
       closed_depth_m_ = depth_m_;
     } else {
       depth_m_ += o_.close_speed_mps * o_.period_s;
@@ -55,8 +56,8 @@ double GripHand::step(double t_next, double f_start_N, double f_now_N, double f_
     // Eq. (1) on the filtered normal force: the hand's offset from where it closed.
     depth_m_ = closed_depth_m_ + law_.step(f_now_N);
   } else if (short_ && t_next <= o_.settle_until_s) {
-    depth_m_ = std::clamp(depth_m_ + o_.settle_admittance_m_per_Ns * (o_.grip_force_N - f_start_N) * o_.period_s, o_.max_squeeze_m,
-                          o_.max_settle_depth_m);
+    depth_m_ = std::clamp(depth_m_ + o_.settle_admittance_m_per_Ns * (o_.grip_force_N - f_start_N) * o_.period_s, closed_depth_m_,
+                          std::max(closed_depth_m_, o_.max_settle_depth_m));
   }
   return depth_m_;
 }
@@ -69,10 +70,11 @@ double LiftGuard::step(double carried_N) {
   return dz_m_;
 }
 
-Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N) {
-  const Eigen::Vector3d m = -r_g.cross(Eigen::Vector3d(0.0, 0.0, -weight_N));
-  const Eigen::Vector3d r = 0.5 * (r_R + r_L);
-  return r.squaredNorm() > 0.0 ? Eigen::Vector3d(m.cross(r) / r.squaredNorm()) : Eigen::Vector3d::Zero();
+Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N,
+                                    const Eigen::Vector3d* couple_axis) {
+  Eigen::Vector3d m = mechanics::weight_moment_Nm(r_g, weight_N);
+  if (couple_axis != nullptr) m = mechanics::both_hands_net_moment_Nm(m, *couple_axis);
+  return mechanics::net_hand_force_N(m, 0.5 * (r_R + r_L));
 }
 
 std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,

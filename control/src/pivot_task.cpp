@@ -141,8 +141,13 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
       for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan_.t_s.size(); ++k) {
         if (!models::on_vertex_alone(box, plan_.R_WO[k], plan_.p_WO[k], st.step.vertex, kAlone_m)) continue;
         share_on_vertex_[k] = 1;
-        plan_F_N_[k] = static_hand_force_N(plan_.p_WRH[k] - st.p_WV, plan_.p_WLH[k] - st.p_WV, plan_.p_WOcm[k] - st.p_WV, o_.object_weight_N);
-        if (share_vertical(o_)) share_N_[k] = {0.5 * plan_F_N_[k].z(), 0.5 * plan_F_N_[k].z()};
+        const Eigen::Vector3d r_R = plan_.p_WRH[k] - st.p_WV, r_L = plan_.p_WLH[k] - st.p_WV, r_g = plan_.p_WOcm[k] - st.p_WV;
+        // The hands' net force in the grip mode's statics: with both on eq. (1) their
+        // vertical couple takes the moment about the object's x axis (analysis/preflight.h).
+        const Eigen::Vector3d x_O = plan_.R_WO[k].col(0);
+        const bool both = o_.impedance_hand[kRight] && o_.impedance_hand[kLeft];
+        plan_F_N_[k] = static_hand_force_N(r_R, r_L, r_g, o_.object_weight_N, both ? &x_O : nullptr);
+        if (share_vertical(o_)) share_N_[k] = static_hand_lift_N(r_R, r_L, r_g, o_.object_weight_N);
       }
     }
   }

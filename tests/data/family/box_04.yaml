@@ -7,7 +7,7 @@
 # Checked 2026-12-22: `pivotal simulate` refuses it (exit 1, nothing simulated): with both
 #   hands on eq. (1), which the preflight derives where one impedance hand would lean on the
 #   floor's friction, the plan's statics use 0.53 of the floor's friction and the landings
-#   twice that (analysis/preflight.h); it needs mu 0.53 or more. Simulated before that check,
+#   up to 2.05 times that (analysis/preflight.h); it needs mu 0.54 or more. Simulated before that check,
 #   every check held, the floor at 0.94 of its cone at a landing. The identification tests
 #   run it on a floor of 0.55 (family_test's scenario_of).
 version: 1

@@ -7,8 +7,8 @@
 # Checked 2026-12-22: `pivotal simulate` refuses it (exit 1, nothing simulated): with both
 #   hands on eq. (1), which the preflight derives where one impedance hand would lean on the
 #   floor's friction (mu 0.45: 1.18 of it), the plan's statics use 0.67 of the floor's
-#   friction and the landings twice that, 1.35 (analysis/preflight.h); it needs mu 0.61 or
-#   more. Simulated before that check it slid 3.4 mm, the floor at its cone for 0.43 s as the
+#   friction and the landings up to 2.05 times that, 1.38 (analysis/preflight.h); it needs
+#   mu 0.63 or more. Simulated before that check it slid 3.4 mm, the floor at its cone for 0.43 s as the
 #   hands pushed it forward 10-18 N just as it landed. The identification tests run it on a
 #   floor of 0.65 (family_test's scenario_of), where every check holds.
 version: 1

@@ -45,16 +45,16 @@
 //
 // The landings. The closed loop asks more of the floor than these statics where the object
 // comes back onto its face: the hands, on the plan, still turn it as it lands. Measured
-// (2026-12-22, the default controllers, three of the family's boxes on floors from 0.30 to
-// 0.65 and the twelve one-hand boxes as they are): the floor's largest |R_t| / (mu R_n)
-// over the sequence, always at a landing, is 1.78-2.03 times the couple's model with both
-// hands on eq. (1) (the seven runs that stayed inside the cone), 0.96-1.16 times the push's
-// with one. So the mode's model times landing_factor must be within the floor's friction;
-// a task beyond it is refused with the friction that would do (the model's use scales as
-// 1 / mu). With both hands: at 0.43-0.48 of the friction (times 2: 0.86-0.97) the boxes
-// held; at 0.50 and 0.55-0.75 the floor reached its cone at a landing on every box, box_08
-// (0.67) sliding 3.4 mm; 0.51 and 0.53 held, at 0.999 and 0.94 of the cone (refused: the
-// margin the factor keeps).
+// (2026-12-22, the default controllers, three of the family's boxes in sixteen runs on
+// floors from 0.30 to 0.65, and the twelve one-hand boxes as they are): the floor's largest
+// |R_t| / (mu R_n) over the sequence, always at a landing, is 1.78-2.03 times the couple's
+// model with both hands on eq. (1) (the seven runs, on floors from 0.38, that stayed inside
+// the cone), 0.96-1.16 times the push's with one. So the mode's model times landing_factor must be within the floor's friction;
+// a task beyond it is refused with the friction it needs (the model's use goes as 1 / mu;
+// factors 2.05 and 1.2, above the largest measured). With both hands: at 0.43-0.48 of the
+// friction the boxes held; at 0.50 and 0.55-0.75 the floor reached its cone at a landing on
+// every box, box_08 (0.67) sliding 3.4 mm; 0.51 and 0.53 held, at 0.999 and 0.94 of the cone
+// (refused: the margin the factor keeps).
 //
 // The grip loop. Eq. (1)'s hand settles on its face only while the face is softer than
 // the loop's stiffness limit (mechanics/grip_loop.h): the palm's contact stiffness at the
@@ -91,7 +91,7 @@ struct PreflightOptions {
   double max_floor_use = 0.8;
   // The closed loop's landings over each mode's model of the floor's friction (the header).
   double landing_factor_one_hand = 1.2;
-  double landing_factor_both_hands = 2.0;
+  double landing_factor_both_hands = 2.05;  // above the largest measured, 2.03
   // A vertex "alone on the floor": the other bottom vertices above it by more than this.
   double lifted_m = 1.0e-3;
   std::string validate() const;

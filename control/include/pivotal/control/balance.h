@@ -10,8 +10,12 @@
 //   x_ref = c - D~ + I                   clamped to within max_offset_m of c
 // D_p is the shift a model of the hand forces predicts (the task's: the plan's statics,
 // control/pivot_task.h), 0 without one (the paper's law): what the model foresees the CoM
-// takes at once, only its error goes through the low-pass. It is fed forward, not back:
-// the loop below is the same with it.
+// takes at once, only the rest goes through the low-pass. The task passes its prediction
+// low-passed over 1.5 s (D_s): for a step of forces its model foresees exactly, D~ = D_s +
+// low-pass(D - D_s) = 1 + 2 e^(-t / 1.5 s) - 3 e^(-t / 1 s) of the step, a lead over the
+// plain low-pass's 1 - e^(-t / 1 s) (0.42 of the way at 0.3 s against 0.26) that overshoots
+// by 13 % at 2.4 s. It is fed forward: the loop below is the same with it, but for the
+// model's own dependence on the CoM (through the hands' F_z / (M g + F_z), a few percent).
 // The feed-forward is the lever rule: with the hand forces steady, x = c - D puts p_s at c
 // in one step. The integral removes what the feed-forward cannot see: the whole-body IK
 // trades the CoM task against the hands (the CoM sits some 25-50 mm from its target on the

@@ -38,7 +38,7 @@ struct GripHandOptions {
   double pre_grasp_m = 0.03;     // where the hand starts, outside its face
   double approach_end_m = 0.005; // where the approach leaves it
   double close_speed_mps = 0.01;
-  double max_squeeze_m = 0.01;   // a hand that has not felt its face by then stops here
+  double max_squeeze_m = 0.01;   // a hand that has not reached the grip by then stops here
   double grip_force_N = 25.0;    // the closing stops at this normal force
   bool impedance = false;        // once closed: eq. (1) (true) or held in position
   ImpedanceGripOptions impedance_law;  // its force_N is grip_force_N, its period_s period_s
@@ -46,12 +46,14 @@ struct GripHandOptions {
   // face: dz' = -close_admittance f_z, dz within +-max_dz_m, kept once it holds (0: off).
   double close_admittance_m_per_Ns = 0.0;
   double max_dz_m = 0.03;
-  // A position hand that stopped at max_squeeze_m short of the grip force (the arm softer
-  // than the closing assumes) keeps closing until settle_until_s, along its normal towards
-  // the grip: depth' = settle_admittance (grip - f), within max_settle_depth_m; then holds
-  // that depth (0: off).
+  // A position hand that stopped at max_squeeze_m short of the grip force but on its face
+  // (at least settle_min_force_N: ten times the 0.5 N wrist noise the family's logs carry;
+  // a hand that felt no face stays where it stopped) keeps closing until settle_until_s,
+  // along its normal towards the grip: depth' = settle_admittance (grip - f), at most
+  // max_settle_depth_m deep; then holds that depth (0: off).
   double settle_admittance_m_per_Ns = 0.0;
   double settle_until_s = 0.0;
+  double settle_min_force_N = 5.0;
   double max_settle_depth_m = 0.06;
 };
 
@@ -76,7 +78,7 @@ class GripHand {
   double closed_depth_m_ = 0.0;  // where the hand stopped closing
   double dz_m_ = 0.0;
   bool closed_ = false;
-  bool short_ = false;  // closed at max_squeeze_m below the grip force
+  bool short_ = false;  // closed at max_squeeze_m on its face, below the grip force
 };
 
 struct LiftGuardOptions {
@@ -131,8 +133,11 @@ class StepAdmittance {
 /// their net force, the least-norm one at their midpoint r, F = m x r / |r|^2, shared
 /// evenly: each hand F_z / 2 (analysis/preflight.h's one-hand floor model).
 /// That net force F itself (world; the hands' force on the object), which the balance
-/// takes as its feed-forward (BalanceLaw::step's planned shift).
-Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N);
+/// takes as its feed-forward (BalanceLaw::step's planned shift). With couple_axis (the
+/// object's x axis, unit: both hands on eq. 1) the hands' vertical couple takes the moment
+/// about it and F only the rest (the preflight's both-hands model, mechanics/pivot_statics.h).
+Eigen::Vector3d static_hand_force_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g, double weight_N,
+                                    const Eigen::Vector3d* couple_axis = nullptr);
 std::array<double, 2> static_hand_lift_N(const Eigen::Vector3d& r_R, const Eigen::Vector3d& r_L, const Eigen::Vector3d& r_g,
                                          double weight_N);
 

@@ -5,7 +5,8 @@
 //             force along its pushing direction reaches the grip force (or it is
 //             max_squeeze_m deep); from then on an impedance hand (impedance_hand) holds
 //             the grip force by eq. (1), its offset added to that depth, and a position
-//             hand holds the depth;
+//             hand holds the depth (one that stopped at max_squeeze_m on its face short of
+//             the grip closes on towards it until the sequence: settle_admittance_m_per_Ns);
 //   settle    both hands closed: held until the sequence starts, at
 //             approach_s + close_s + settle_s (a fixed time: close_s is the closing budget);
 //   sequence  the plan's hand trajectories, tracked by the whole-body IK (the impedance
@@ -64,7 +65,7 @@ struct PivotTaskOptions {
   double pre_grasp_m = 0.03;
   double approach_end_m = 0.005;
   double close_speed_mps = 0.01;
-  double max_squeeze_m = 0.01;    // a hand that has not felt its face by then stops here
+  double max_squeeze_m = 0.01;    // a hand that has not reached the grip by then stops here
   // A position hand that stops at max_squeeze_m short of the grip (its arm and the palm,
   // ~6e3 N/m along the face's normal in the simulation: 62 N at 10 mm, need more depth for
   // a larger grip: the family's six boxes over 60 N) keeps closing
@@ -114,18 +115,16 @@ struct PivotTaskOptions {
   // (the balance's integral alone) 25 mm.
   double balance_ik_com_integral_s = 3.0;
   // The balance's feed-forward from the plan (BalanceLaw::step's planned shift): the
-  // balancing point's shift by the hands' net force in the plan's statics where the object
-  // stands on its pivot vertex alone (static_hand_force_N, the preflight's one-hand model,
-  // shared by the hands at their targets; 0 on more than the vertex), low-passed over
-  // balance_planned_feedforward_s so that the CoM's reference moves no faster than the
-  // robot's slow modes allow. Why: the balance's own feed-forward (1 s) lags the forces an
-  // incline brings in 0.3 s. Measured on box_13 (11 kg, one hand on eq. 1): the hands' net
-  // push across the faces goes from 1 to -35 N as the box leaves its face, p_s was 43 mm
-  // from the soles' centre at the 99th percentile (the bound: 40 mm), 38.5 mm with
-  // it. 0.5-2 s hold the family's 13 of 16 (box_13 37-39 mm); at 0.2 and 0.35 s box_06 slid
-  // 1.1-1.9 mm (the CoM's faster motion through the arms). The stepping run, which touches
-  // its floor and palm cones at the feet's weight shifts whatever the setting (a few
-  // samples), holds at 0.5, 1.5 and 2 s and not at 0.7 and 1 s. 0: off.
+  // balancing point's shift by the hands' net force in the grip mode's statics where the
+  // object stands on its pivot vertex alone (static_hand_force_N: the preflight's models;
+  // 0 on more than the vertex), at the hands' targets, low-passed over this time (balance.h
+  // gives the response it makes). Why: the balance's own 1 s low-pass lags the push an
+  // incline brings in 0.3 s. Measured on box_13 (one hand on eq. 1; its push across the
+  // faces 1 -> -35 N as it leaves its face): p_s 43 -> 38.5 mm from the soles' centre at
+  // the 99th percentile. 0.5-2 s: the family's verdicts the same, box_13 37-39 mm; 0.35 s:
+  // 40.4 mm; 0.2 s: boxes 06 and 13 slid 1.1-1.4 mm. The stepping run (at its cones for a
+  // few samples whatever the setting) holds at 0.5, 1.5 and 2 s, not at 0.2, 0.35, 0.7 or
+  // 1 s. 0: off.
   double balance_planned_feedforward_s = 1.5;
   // The floor carries the object (its weight on the pivot vertex, as the plan and eqs. 2-3
   // assume): when the wrist sensors say the hands carry more than (1 - min_floor_share) of
@@ -199,7 +198,7 @@ struct PivotTaskOptions {
   // the hand's height, sets the hand's force. Measured on box_13 (11 kg, its left hand on
   // eq. 1) at the old bound (the lift guard's 3 cm): the left hand went 23.7 mm down with
   // its force unchanged, the object inclined 1.0 deg of the plan's 4.2 (roll), landed 0.5 s
-  // early and was pushed 46 N along the floor, p_s 79 mm from the soles' centre at the 99th
+  // early and was pushed 46 N along the floor, p_s 78 mm from the soles' centre at the 99th
   // percentile. 8 mm: 3.3 deg of 4.2, 60 mm; 6 mm: 60 mm; 12 mm: 66 mm; the family's 14
   // of 16 and the stepping run unchanged at each.
   double hand_share_max_vertical_m = 0.008;
