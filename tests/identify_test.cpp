@@ -386,8 +386,12 @@ TEST(Identify, TooFewUsableSamplesIsNullNotAnInputError) {
   for (const char* c : {"obj_qx", "obj_qy", "obj_qz", "obj_z"})
     for (auto& x : tr.columns[static_cast<std::size_t>(tr.find(c))]) x = 0.0;
   for (auto& x : qw) x = 1.0;
-  // Not an input error: nothing is identifiable, and a failed check says why.
-  const IdentifySummary r = identify_object(tr, sc, quasi());
+  // Not an input error: nothing is identifiable, and a failed check says why. (The hands
+  // keep the plan's inclined contact points, up to 5 cm off the flat box: the contact check,
+  // which refuses such a log, IdentifyCli.AHandPushingOffTheScenariosBox, is off here.)
+  IdentifyOptions o = quasi();
+  o.contact_check_force_N = 0.0;
+  const IdentifySummary r = identify_object(tr, sc, o);
   EXPECT_FALSE(r.robust.mass.identifiable);
   EXPECT_FALSE(r.robust.mass.value.has_value());
   EXPECT_FALSE(r.robust.com.identifiable);
@@ -446,6 +450,45 @@ TEST(IdentifyCli, UnidentifiableMassIsNullNotANumber) {
   const auto sp = nlohmann::json::parse(testing::read_file(d.path() / "p" / "summary.json"));
   EXPECT_TRUE(sp["mass_kg"]["identifiable"].get<bool>());
   EXPECT_FALSE(sp["com_m"]["value"][0].is_null());
+}
+
+// The scenario's box 10 cm narrower than the logged one (0.25 m against 0.35): the hands,
+// which push on the logged side faces at y = +-0.175 m, are 0.05 m outside it the moment
+// they push. Exit 2 at the first row where a hand pushes 10 N (found here from the log's own
+// columns), naming the hand, the distance and the scenario's box.
+TEST(IdentifyCli, AHandPushingOffTheScenariosBox) {
+  testing::ScratchDir d;
+  const std::string text = log_text({});
+  const auto log = d.write("log.csv", text);
+  const models::Trace tr = models::read_trace_file(log);
+  std::size_t first = tr.rows();
+  for (std::size_t i = 0; i < tr.rows() && first == tr.rows(); ++i)
+    for (const char* h : {"rh", "lh"}) {
+      const double f = std::sqrt(std::pow(tr.column(std::string(h) + "_fx")[i], 2) + std::pow(tr.column(std::string(h) + "_fy")[i], 2) +
+                                 std::pow(tr.column(std::string(h) + "_fz")[i], 2));
+      if (f >= 10.0) first = i;
+    }
+  ASSERT_LT(first, tr.rows());
+  const auto sc = d.write("narrow.yaml", "version: 1\nname: narrow\nobject: {size_m: [0.20, 0.25, 1.20]}\n");
+  const auto r = testing::run_pivotal({"identify", log.string(), "--scenario", sc.string(), "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  // The line named: the first row that pushes, or the next (the generator's first row, 25 N
+  // against its neighbours' 21.5 N, is one the spike filter takes out).
+  const std::string at = log.string() + ":";
+  const std::size_t pos = r.err.find(at);
+  ASSERT_NE(pos, std::string::npos) << r.err;
+  const int line = std::stoi(r.err.substr(pos + at.size()));
+  EXPECT_GE(line, static_cast<int>(first) + 2) << r.err;
+  EXPECT_LE(line, static_cast<int>(first) + 3) << r.err;
+  EXPECT_NE(r.err.find(" hand pushes "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" N at a point 0.05 m from the surface of the scenario's box (0.2 x 0.25 x 1.2 m"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
+  EXPECT_FALSE(s["passed"].get<bool>());
+  // The logged box itself: no such error.
+  const auto ok = testing::run_pivotal({"identify", log.string(), "--out", (d.path() / "p").string(), "--no-dynamics"});
+  EXPECT_NE(ok.exit_code, 2) << ok.err;
+  EXPECT_EQ(ok.err.find("from the surface of the scenario's box"), std::string::npos) << ok.err;
 }
 
 struct BadCli {

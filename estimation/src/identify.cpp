@@ -384,6 +384,8 @@ std::string IdentifyOptions::validate() const {
     return "the reporting precision limits must be 0 (off) or positive";
   if (!(contact_offset_sigma_m > 0.0)) return "the contact offset prior must be positive";
   if (!(tare_clearance_m > 0.0)) return "the tare clearance must be positive";
+  if (!(contact_check_force_N >= 0.0) || !std::isfinite(contact_check_force_N) || !(contact_check_m > 0.0) || !std::isfinite(contact_check_m))
+    return "the contact check needs a force of 0 (off) or more and a positive distance";
   if (!(com_margin_m >= 0.0)) return "the CoM margin must be 0 or positive";
   if (threads < 1) return "threads must be at least 1";
   if (!(max_angular_acceleration_radps2 >= 0.0)) return "the angular acceleration limit must be 0 (off) or positive";
@@ -506,6 +508,7 @@ class FrontEnd {
 
   // ---- pass 1, the tare: the sensor offset of a hand clear of the object ----
   void tare_segment(const models::Trace& seg, const Analysis& a, std::size_t lo, std::size_t hi) {
+    check_contact_points(seg, a, lo, hi);
     if (!opt_.tare) return;
     const Hands hands(seg);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -727,6 +730,34 @@ class FrontEnd {
     Eigen::Vector3d force(int h, std::size_t i) const { return {c[6 + 3 * h][i], c[7 + 3 * h][i], c[8 + 3 * h][i]}; }
     const double* c[12];
   };
+  // The log against the scenario's box (IdentifyOptions::contact_check_force_N): a hand that
+  // pushes must touch the box where the log says it does.
+  void check_contact_points(const models::Trace& seg, const Analysis& a, std::size_t lo, std::size_t hi) const {
+    if (!(opt_.contact_check_force_N > 0.0)) return;
+    const Hands hands(seg);
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (a.spike[i]) continue;
+      for (int h = 0; h < 2; ++h) {
+        const double f = hands.force(h, i).norm();
+        if (!(f >= opt_.contact_check_force_N)) continue;
+        const double off = surface_distance_m(a, hands.point(h, i), i);
+        if (off <= opt_.contact_check_m) continue;
+        const std::string who = h == 0 ? "right" : "left";
+        throw InputError(seg.source, seg.line_of_row(i), seg.find(models::kHandPointColumns[static_cast<std::size_t>(3 * h)]) + 1,
+                         "the " + who + " hand pushes " + fmt(f) + " N at a point " + fmt(off) +
+                             " m from the surface of the scenario's box (" + fmt(box_.size_m.x()) + " x " + fmt(box_.size_m.y()) +
+                             " x " + fmt(box_.size_m.z()) + " m at the logged pose): expected its contact point within " +
+                             fmt(opt_.contact_check_m) + " m of it (is object.size_m the logged object's?)");
+      }
+    }
+  }
+  // Distance of a world point from the object box's surface, inside or out.
+  double surface_distance_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
+    const Eigen::Vector3d half(0.5 * box_.size_m.x(), 0.5 * box_.size_m.y(), 0.5 * box_.size_m.z());
+    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
+    const Eigen::Vector3d d = p_O.cwiseAbs() - half;  // per axis: > 0 outside that slab
+    return d.maxCoeff() > 0.0 ? d.cwiseMax(0.0).norm() : -d.maxCoeff();
+  }
   // Distance of a world point outside the object's box (0 inside).
   double outside_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
     const Eigen::Vector3d half(0.5 * box_.size_m.x(), 0.5 * box_.size_m.y(), 0.5 * box_.size_m.z());

@@ -88,6 +88,14 @@ struct IdentifyOptions {
   // median is subtracted from every sample of that hand.
   bool tare = true;
   double tare_clearance_m = 0.02;
+  // The log against the scenario's box: a hand that pushes with at least
+  // contact_check_force_N (20 times the family's 0.5 N wrist noise, over any sensor bias
+  // the tare would remove) must have its logged contact point within contact_check_m of the
+  // box's surface (the tare's clearance: a hand further off is not touching); otherwise
+  // the scenario's object is not the logged one, and the log is refused (exit 2) at the
+  // first such sample. 0: off.
+  double contact_check_force_N = 10.0;
+  double contact_check_m = 0.02;
   std::size_t tare_min_samples = 20;
   // Prior on the floor reaction's offset from the geometric vertex when no contact point
   // is logged: rounded corners and the floor's sink, a few mm.
