@@ -72,7 +72,7 @@ struct Estimate {
 // analysis/preflight.h), which makes no log: identification is of the object, so those two
 // stand on a floor the preflight accepts (the friction above what the refusal names: 0.54
 // and 0.63), the object and everything else the same.
-fs::path scenario_of(const std::string& box) {
+fs::path written_scenario_of(const std::string& box) {
   const std::string own = testing::source_path("tests/data/family/" + box + ".yaml");
   const std::map<std::string, std::string> floor = {{"box_04", "0.55"}, {"box_08", "0.65"}};
   const auto it = floor.find(box);
@@ -86,6 +86,12 @@ fs::path scenario_of(const std::string& box) {
   fs::create_directories(work_dir());
   std::ofstream(p) << text;
   return p;
+}
+// Written once per box and process: every identification of a box reads the same file.
+fs::path scenario_of(const std::string& box) {
+  static std::map<std::string, fs::path> written;
+  const auto it = written.find(box);
+  return it != written.end() ? it->second : written.emplace(box, written_scenario_of(box)).first->second;
 }
 
 Estimate identify(const fs::path& log, const std::string& box, const fs::path& out) {

@@ -137,6 +137,7 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
     constexpr double kAlone_m = 1.0e-3;  // = analysis::PreflightOptions::lifted_m
     models::BoxObject box;
     box.size_m = o_.object_size_m;
+    const bool both = o_.impedance_hand[kRight] && o_.impedance_hand[kLeft];
     for (const models::PlannedStep& st : plan_.steps) {
       for (std::size_t k = st.first_sample; k <= st.last_sample && k < plan_.t_s.size(); ++k) {
         if (!models::on_vertex_alone(box, plan_.R_WO[k], plan_.p_WO[k], st.step.vertex, kAlone_m)) continue;
@@ -145,9 +146,10 @@ PivotTask::PivotTask(const models::Plan& plan, const Eigen::Isometry3d& X_WLS, c
         // The hands' net force in the grip mode's statics: with both on eq. (1) their
         // vertical couple takes the moment about the object's x axis (analysis/preflight.h).
         const Eigen::Vector3d x_O = plan_.R_WO[k].col(0);
-        const bool both = o_.impedance_hand[kRight] && o_.impedance_hand[kLeft];
         plan_F_N_[k] = static_hand_force_N(r_R, r_L, r_g, o_.object_weight_N, both ? &x_O : nullptr);
-        if (share_vertical(o_)) share_N_[k] = static_hand_lift_N(r_R, r_L, r_g, o_.object_weight_N);
+        // The vertical share needs one hand on eq. (1): F is then the one-hand model's, and
+        // each hand's share its F_z / 2 (static_hand_lift_N).
+        if (share_vertical(o_)) share_N_[k] = {0.5 * plan_F_N_[k].z(), 0.5 * plan_F_N_[k].z()};
       }
     }
   }
@@ -206,6 +208,13 @@ void PivotTask::planned(double tau, std::size_t hand, Eigen::Vector3d& p_W, Eige
   p_W = (1 - a) * P[k - 1] + a * P[k];
   const Eigen::Vector3d y = ((1 - a) * plan_.R_WO[k - 1].col(1) + a * plan_.R_WO[k].col(1)).normalized();
   n_W = unit(hand == kRight ? y : Eigen::Vector3d(-y));
+}
+
+std::size_t PivotTask::plan_sample_at(double t) const {
+  // The plan's sample nearest at or after the plan time of run time t.
+  const auto& ts = plan_.t_s;
+  const double tau = std::clamp(timeline_.plan_time(t), 0.0, ts.back());
+  return std::min(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tau) - ts.begin()), ts.size() - 1);
 }
 
 IkTargets PivotTask::targets_at(double t) const {
@@ -274,18 +283,15 @@ JointCommands PivotTask::step(const Sensors& s) {
     Eigen::Vector2d nominal;
     if (o_.balance) {
       // The plan's statics as the balance's feed-forward (pivot_task.h).
+      const Eigen::Vector3d com = kin_.com_W();
       if (o_.balance_planned_feedforward_s > 0.0) {
-        const auto& ts = plan_.t_s;
-        const double tau = std::clamp(timeline_.plan_time(t_next), 0.0, ts.back());
-        const std::size_t k = std::min(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tau) - ts.begin()), ts.size() - 1);
-        const Eigen::Vector3d half = 0.5 * plan_F_N_[k];
-        const Eigen::Vector3d com = kin_.com_W();
+        const Eigen::Vector3d half = 0.5 * plan_F_N_[plan_sample_at(t_next)];
         const Eigen::Vector2d p = balance_.balancing_point_of(com, {HandReading{p_W_hand_ref_[kRight], half}, HandReading{p_W_hand_ref_[kLeft], half}});
         const Eigen::Vector2d D_p = p.allFinite() ? Eigen::Vector2d(p - com.head<2>()) : Eigen::Vector2d::Zero();
         const double a = std::exp(-o_.period_s / o_.balance_planned_feedforward_s);
         planned_shift_ = a * planned_shift_ + (1.0 - a) * D_p;
       }
-      nominal = balance_.step(kin_.com_W(), hands, centre_, planned_shift_);
+      nominal = balance_.step(com, hands, centre_, planned_shift_);
       p_s_ = balance_.balancing_point();
       // The IK leaves its CoM 25-50 mm from its target (the hands and the posture pull it):
       // the balance asks for a CoM, so the target carries the integral of what the IK leaves.
@@ -311,9 +317,7 @@ JointCommands PivotTask::step(const Sensors& s) {
   step_admittance_.step(steps_.pause() >= 0, {filtered_[kRight].z(), filtered_[kLeft].z()});
   // The hands' share, on the plan's sample nearest at or after the period's end.
   if (share_enabled_) {
-    const auto& ts = plan_.t_s;
-    const double tau = std::clamp(timeline_.plan_time(t_next), 0.0, ts.back());
-    const std::size_t k = std::min(static_cast<std::size_t>(std::lower_bound(ts.begin(), ts.end(), tau) - ts.begin()), ts.size() - 1);
+    const std::size_t k = plan_sample_at(t_next);
     const bool holding = hands_[kRight].closed() && hands_[kLeft].closed() && t_next > t_plan0_ && steps_.pause() < 0;
     share_.step(holding, share_on_vertex_[k] != 0, share_N_[k], plan_.R_WO[k].col(0), filtered_);
   }

@@ -751,18 +751,21 @@ class FrontEnd {
       }
     }
   }
+  // A world point against the object's box at sample i, per object axis: |p_O| less the
+  // half-size (> 0 outside that slab).
+  Eigen::Vector3d box_excess_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
+    const Eigen::Vector3d half = 0.5 * box_.size_m;
+    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
+    return p_O.cwiseAbs() - half;
+  }
   // Distance of a world point from the object box's surface, inside or out.
   double surface_distance_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
-    const Eigen::Vector3d half(0.5 * box_.size_m.x(), 0.5 * box_.size_m.y(), 0.5 * box_.size_m.z());
-    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
-    const Eigen::Vector3d d = p_O.cwiseAbs() - half;  // per axis: > 0 outside that slab
+    const Eigen::Vector3d d = box_excess_m(a, p_W, i);
     return d.maxCoeff() > 0.0 ? d.cwiseMax(0.0).norm() : -d.maxCoeff();
   }
   // Distance of a world point outside the object's box (0 inside).
   double outside_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
-    const Eigen::Vector3d half(0.5 * box_.size_m.x(), 0.5 * box_.size_m.y(), 0.5 * box_.size_m.z());
-    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
-    return (p_O.cwiseAbs() - half).cwiseMax(0.0).norm();
+    return box_excess_m(a, p_W, i).cwiseMax(0.0).norm();
   }
   struct Tare {
     std::size_t stride = 1;

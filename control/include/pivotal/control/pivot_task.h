@@ -239,6 +239,7 @@ class PivotTask : public Controller {
 
  private:
   void planned(double tau, std::size_t hand, Eigen::Vector3d& p_W, Eigen::Vector3d& n_W) const;
+  std::size_t plan_sample_at(double t) const;
   IkTargets targets_at(double t) const;
 
   const models::Plan& plan_;
