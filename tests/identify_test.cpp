@@ -485,10 +485,14 @@ TEST(IdentifyCli, AHandPushingOffTheScenariosBox) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
   EXPECT_FALSE(s["passed"].get<bool>());
-  // The logged box itself: no such error.
+  // The logged box itself: identified, every check held, the mass that of the log's truth.
   const auto ok = testing::run_pivotal({"identify", log.string(), "--out", (d.path() / "p").string(), "--no-dynamics"});
-  EXPECT_NE(ok.exit_code, 2) << ok.err;
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(ok.err.find("from the surface of the scenario's box"), std::string::npos) << ok.err;
+  const auto sp = nlohmann::json::parse(testing::read_file(d.path() / "p" / "summary.json"));
+  const double M = models::paper_scenario().object.mass_kg;  // the generator's object without options
+  constexpr double kNoiseFreeMassRel = 1e-3;  // a noise-free log, the dynamics left out: 6e-5 measured
+  EXPECT_NEAR(sp["mass_kg"]["value"].get<double>(), M, kNoiseFreeMassRel * M);
 }
 
 struct BadCli {
