@@ -127,6 +127,11 @@ int cli_main(int argc, char** argv) {
   identify->add_option("--scenario", scenario_opt, "object geometry (default: paper)");
   identify->add_option("--mass-prior", mass_prior, "prior on the mass, KG:SIGMA (e.g. 3.0:0.2)");
   identify->add_flag("--hand-bias", hand_bias, "also estimate a constant bias per hand force sensor (world frame)");
+  std::string precision;
+  identify->add_option("--precision", precision,
+                       "what a precise value needs: sigma at most MASS_SHARE of the mass, H_M (m) for the horizontal CoM, "
+                       "V_M (m) for its height, MASS_SHARE:H_M:V_M (default 0.02:0.006:0.012; 0 turns a limit off); "
+                       "coarser values are reported with precise: false");
   identify->add_flag("--no-dynamics", no_dynamics,
                      "the quasi-static balance of eqs. 2-3 without the object's inertia (for logs made without it)");
   identify->add_option("--quasi-static", quasi_static,
@@ -223,7 +228,8 @@ int cli_main(int argc, char** argv) {
     if (*inspect) return inspect_command(trace, require);
     if (*simulate) return simulate_command(scenario, limits, *out);
     if (*margins) return margins_command(trace, scenario_opt, *out);
-    if (*identify) return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, *out);
+    if (*identify)
+      return identify_command(trace, scenario_opt, mass_prior, hand_bias, quasi_static, !no_dynamics, precision, *out);
     if (*validate) return validate_command(trace, reference, scenario_opt, *out);
   } catch (const OutputError& e) {
     // Nothing more can be written: the previous set stays as it was.

@@ -472,18 +472,41 @@ estimation::MassPrior parse_mass_prior(const std::string& text) {
   return p;
 }
 
+// "MASS_SHARE:H_M:V_M", each finite and 0 (off) or positive: the reporting limits.
+void parse_precision(const std::string& text, estimation::IdentifyOptions& opt) {
+  const auto bad = [&] {
+    return InputError("--precision", 0, 0,
+                      "expected MASS_SHARE:H_M:V_M, three numbers 0 (off) or positive, found '" + text + "'");
+  };
+  double v[3] = {};
+  std::size_t from = 0;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t to = k < 2 ? text.find(':', from) : text.size();
+    if (to == std::string::npos) throw bad();
+    const std::string_view s = std::string_view(text).substr(from, to - from);
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v[k]);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v[k]) || v[k] < 0.0) throw bad();
+    from = to + 1;
+  }
+  opt.max_sigma_mass_share = v[0];
+  opt.max_sigma_com_horizontal_m = v[1];
+  opt.max_sigma_com_vertical_m = v[2];
+}
+
 }  // namespace
 
 int identify_command(const std::string& log_path, const std::string& scenario_arg, const std::string& mass_prior,
-                     bool hand_bias, double max_angular_acceleration_radps2, bool dynamics, OutputSet& out) {
+                     bool hand_bias, double max_angular_acceleration_radps2, bool dynamics, const std::string& precision,
+                     OutputSet& out) {
   const auto t0 = Clock::now();
   estimation::IdentifyOptions opt;
   opt.max_angular_acceleration_radps2 = max_angular_acceleration_radps2;
   opt.dynamics = dynamics;
   if (!mass_prior.empty()) opt.mass_prior = parse_mass_prior(mass_prior);
   opt.estimate_hand_bias = hand_bias;
+  if (!precision.empty()) parse_precision(precision, opt);
   if (const std::string why = opt.validate(); !why.empty())
-    throw InputError("identify options (--mass-prior, --quasi-static)", 0, 0, why);
+    throw InputError("identify options (--mass-prior, --quasi-static, --precision)", 0, 0, why);
   const models::Scenario sc = models::load_scenario(scenario_arg.empty() ? "paper" : scenario_arg);
   models::TraceReadOptions ropt;
   ropt.required = estimation::identify_required_columns();
@@ -512,13 +535,17 @@ int identify_command(const std::string& log_path, const std::string& scenario_ar
   if (r.fit_stride > 1)  // a long log: the counts are of the rows fitted
     line << " (" << r.samples_used << " of " << r.t_s.size() << " rows fitted: one in " << r.fit_stride << ")";
   line << ", mass ";
-  if (r.robust.mass.value) line << *r.robust.mass.value << " +- " << r.robust.mass.std << " kg";
+  if (r.robust.mass.value)
+    line << *r.robust.mass.value << " +- " << r.robust.mass.std << " kg" << (r.robust.mass.precise ? "" : " (coarse)");
   else line << "not identifiable";
   line << ", CoM ";
   for (std::size_t k = 0; k < 3; ++k)
-    line << (k ? ", " : "(") << (r.robust.com.value[k] ? std::to_string(*r.robust.com.value[k]) : std::string("null"));
+    line << (k ? ", " : "(")
+         << (r.robust.com.value[k] ? std::to_string(*r.robust.com.value[k]) + (r.robust.com.component_precise[k] ? "" : " (coarse)")
+                                   : std::string("null"));
   line << ") m";
   std::cerr << line.str() << "; wrote " << (out.dir() / "summary.json").string() << ", residuals.csv, report.html\n";
+  if (!r.couples.warning.empty()) std::cerr << "pivotal identify: warning: " << r.couples.warning << "\n";
   report_failed_checks("identify", r.checks);
   return code;
 }

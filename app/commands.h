@@ -20,7 +20,7 @@ int simulate_command(const std::string& scenario, const models::ScenarioLimits& 
 int run_command(const std::string& scenario, const models::ScenarioLimits& limits, OutputSet& out);
 int margins_command(const std::string& trace, const std::string& scenario, OutputSet& out);
 int identify_command(const std::string& log, const std::string& scenario, const std::string& mass_prior, bool hand_bias,
-                     double max_angular_acceleration_radps2, bool dynamics, OutputSet& out);
+                     double max_angular_acceleration_radps2, bool dynamics, const std::string& precision, OutputSet& out);
 int validate_command(const std::string& trace, const std::string& reference, const std::string& scenario,
                      OutputSet& out);
 int inspect_command(const std::string& trace, const std::vector<std::string>& require);

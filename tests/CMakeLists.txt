@@ -219,3 +219,12 @@ endif()
 
 # The reports in a real browser (Debian chromium, headless): tests/browser/README.md.
 add_subdirectory(browser)
+
+# Identification on robot-like logs (issue 27): the Family tests' simulations (their
+# fixture) and four chattering runs simulated here, each degraded as a robot logs.
+add_executable(identify_robot_logs_test identify_robot_logs_test.cpp)
+target_link_libraries(identify_robot_logs_test PRIVATE pivotal::estimation pivotal::sim pivotal_test_support GTest::gtest_main)
+target_compile_definitions(identify_robot_logs_test PRIVATE PIVOTAL_FAMILY_WORK="${CMAKE_CURRENT_BINARY_DIR}/family-work")
+pivotal_warnings(identify_robot_logs_test)
+add_test(NAME IdentifyRobotLogs COMMAND identify_robot_logs_test)
+set_tests_properties(IdentifyRobotLogs PROPERTIES LABELS "family;sim" FIXTURES_REQUIRED family_scores TIMEOUT 300 COST 10)

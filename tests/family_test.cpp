@@ -63,6 +63,7 @@ struct Estimate {
   int exit_code = -1;
   std::array<std::optional<double>, 4> value;
   std::array<double, 4> sigma{};
+  std::array<bool, 4> precise{};
   std::string mass_reason, com_reason;
   json summary;
 };
@@ -107,10 +108,12 @@ Estimate identify(const fs::path& log, const std::string& box, const fs::path& o
   const json& c = e.summary["com_m"];
   if (!m["value"].is_null()) e.value[0] = m["value"].get<double>();
   if (m["std"].is_number()) e.sigma[0] = m["std"].get<double>();
+  e.precise[0] = m["precise"].get<bool>();
   for (int k = 0; k < 3; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     if (!c["value"][kk].is_null()) e.value[kk + 1] = c["value"][kk].get<double>();
     if (c["std"][kk].is_number()) e.sigma[kk + 1] = c["std"][kk].get<double>();
+    e.precise[kk + 1] = c["components_precise"][kk].get<bool>();
   }
   e.mass_reason = m.value("reason", "");
   e.com_reason = c.value("reason", "");
@@ -122,55 +125,53 @@ std::array<double, 4> truth_array(const Truth& t) { return {t.mass_kg, t.com_O.x
 // Errors and |error| / sigma of the reported quantities (null where not reported).
 json score(const Estimate& e, const Truth& t) {
   const auto tr = truth_array(t);
-  json s = {{"exit", e.exit_code}, {"error", json::array()}, {"sigma", json::array()}};
+  json s = {{"exit", e.exit_code}, {"error", json::array()}, {"sigma", json::array()}, {"precise", json::array()}};
   for (std::size_t k = 0; k < 4; ++k) {
     s["error"].push_back(e.value[k] ? json(*e.value[k] - tr[k]) : json());
     s["sigma"].push_back(e.sigma[k]);
+    s["precise"].push_back(e.precise[k]);
   }
   return s;
 }
 
-// Which of (M, c_x, c_y, c_z) a log of each box reports, measured 2026-12-22 (the family's
-// simulations, with the default controllers, and tests/degrade.h's seeded degradations are
-// deterministic): the CoM height never (its sigma 3-11 cm without a force plate and a
-// contact point, above the 12 mm a reported height needs); the horizontal CoM always; the
-// mass where its sigma is within 2 % of it: on the hardware logs (0.5 deg orientation
-// noise, the instruments' wider sigma) in boxes 03 and 08 (08 on the floor scenario_of
-// gives it: 1.7 %, 3.511 kg against 3.5; 2.5 % on its own floor, where it slid; 06 too while
-// the family ran without the balance), on the fused-pose and spiked logs in all but box_01.
-struct Reported {
+// Every quantity is determined on these logs (two pivot vertices, calm runs) and reported
+// with its sigma; which are precise (sigma within the reporting limits), measured
+// 2026-12-22 (the family's simulations, with the default controllers, and tests/degrade.h's
+// seeded degradations are deterministic): the CoM height never (its sigma 3-11 cm without a
+// force plate and a contact point, above the 12 mm a precise height needs: coarse); the
+// horizontal CoM always; the mass where its sigma is within 2 % of it: on the hardware logs
+// (0.5 deg orientation noise, the instruments' wider sigma) in boxes 03 and 08 (08 on the
+// floor scenario_of gives it), on the fused-pose and spiked logs in all but box_01.
+struct Precise {
   bool mass, horizontal, height;
 };
-Reported expected_reported(const std::string& box, const std::string& log) {
+Precise expected_precise(const std::string& box, const std::string& log) {
   const bool hw_mass = box == "box_03" || box == "box_08";
   return {log == "hardware log" ? hw_mass : box != "box_01", true, false};
 }
 
-// Each quantity reported or null as expected_reported says: a reported one within the
-// accuracy and within kMaxSigmas of the truth, a null one with the one reason it has here
-// (too coarse: its sigma above what a reported value needs).
+// Each quantity reported, within kMaxSigmas of the truth; a precise one (as
+// expected_precise says) within the accuracy too, a coarse one with the reason it has here.
 void expect_reported_as_measured(const Estimate& e, const Truth& t, const std::string& box, double mass_share,
                                  double horizontal_m, double vertical_m, const std::string& what) {
   const auto tr = truth_array(t);
-  const Reported want = expected_reported(box, what);
-  const bool reported[4] = {want.mass, want.horizontal, want.horizontal, want.height};
+  const Precise want = expected_precise(box, what);
+  const bool precise[4] = {want.mass, want.horizontal, want.horizontal, want.height};
   const double limit[4] = {mass_share * t.mass_kg, horizontal_m, horizontal_m, vertical_m};
   const char* names[4] = {"M", "c_x", "c_y", "c_z"};
   for (std::size_t k = 0; k < 4; ++k) {
-    if (!reported[k]) {
-      EXPECT_FALSE(e.value[k]) << what << ": " << names[k] << " reported, " << *e.value[k] << " (sigma " << e.sigma[k] << ")";
-      if (k == 0)
-        EXPECT_NE(e.mass_reason.find("(2 %) a reported mass needs"), std::string::npos) << what << ": " << e.mass_reason;
-      else
-        EXPECT_NE(e.com_reason.find(std::string("too coarse to report: ") + names[k] + " to sigma"), std::string::npos)
-            << what << ": " << e.com_reason;
-      continue;
-    }
     ASSERT_TRUE(e.value[k]) << what << ": " << names[k] << " null: " << (k == 0 ? e.mass_reason : e.com_reason);
     const double err = *e.value[k] - tr[k];
-    EXPECT_LE(std::abs(err), limit[k]) << what << ": " << names[k] << " off by " << err << " (sigma " << e.sigma[k] << ")";
     EXPECT_LE(std::abs(err), kMaxSigmas * e.sigma[k])
         << what << ": " << names[k] << " off by " << err << " = " << err / e.sigma[k] << " sigma";
+    EXPECT_EQ(e.precise[k], precise[k]) << what << ": " << names[k] << " (sigma " << e.sigma[k] << ")";
+    if (!precise[k]) {
+      const std::string& why = k == 0 ? e.mass_reason : e.com_reason;
+      EXPECT_NE(why.find(k == 0 ? std::string("coarser than the") : std::string(names[k]) + " to sigma"), std::string::npos)
+          << what << ": " << why;
+      continue;
+    }
+    EXPECT_LE(std::abs(err), limit[k]) << what << ": " << names[k] << " off by " << err << " (sigma " << e.sigma[k] << ")";
   }
 }
 
@@ -278,6 +279,7 @@ json scores_of(const std::string& box) {
 
 TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
   int covered = 0, components = 0, fused_mass = 0, fused_horizontal = 0, hw_mass = 0, hw_horizontal = 0, boxes = 0;
+  int heights_precise = 0;
   for (const char* box : kBoxes) {
     const json s = scores_of(box);
     ASSERT_FALSE(s.is_null()) << box << ": no scores (its Family ctest failed or did not run)";
@@ -287,19 +289,23 @@ TEST(FamilyAggregate, IntervalsCoverAndValuesAreReported) {
       ++components;
       if (std::abs(s["full"]["error"][k].get<double>()) <= kZ95 * s["full"]["sigma"][k].get<double>()) ++covered;
     }
-    if (!s["fused"]["error"][0].is_null()) ++fused_mass;
-    for (std::size_t k = 1; k < 3; ++k)
-      if (!s["fused"]["error"][k].is_null()) ++fused_horizontal;
-    if (!s["hardware"]["error"][0].is_null()) ++hw_mass;
-    for (std::size_t k = 1; k < 3; ++k)
-      if (!s["hardware"]["error"][k].is_null()) ++hw_horizontal;
+    for (const char* log : {"fused", "hardware"})
+      for (std::size_t k = 0; k < 4; ++k) {
+        EXPECT_FALSE(s[log]["error"][k].is_null()) << box << " " << log << " " << k << ": every quantity reported";
+        if (!s[log]["precise"][k].get<bool>()) continue;
+        const bool fused = std::string(log) == "fused";
+        if (k == 0) ++(fused ? fused_mass : hw_mass);
+        else if (k < 3) ++(fused ? fused_horizontal : hw_horizontal);
+        else ++heights_precise;
+      }
   }
-  std::cout << "reported: fused mass " << fused_mass << "/8, horizontal CoM " << fused_horizontal
+  std::cout << "precise: fused mass " << fused_mass << "/8, horizontal CoM " << fused_horizontal
             << "/16; hardware mass " << hw_mass << "/8, horizontal CoM " << hw_horizontal << "/16\n";
   EXPECT_GE(covered, std::ceil(kMinCoverage * components)) << covered << " of " << components << " intervals cover";
-  // What the logs report, the counts of expected_reported (each box's own test pins which):
-  // the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16, the
-  // hardware logs the mass in 2 of 8 and the horizontal CoM in 16 of 16.
+  // What the logs give precisely, the counts of expected_precise (each box's own test pins
+  // which): the fused-pose logs the mass in 7 of 8 boxes and the horizontal CoM in 16 of 16,
+  // the hardware logs the mass in 2 of 8 and the horizontal CoM in 16 of 16.
+  EXPECT_EQ(heights_precise, 0);
   EXPECT_EQ(fused_mass, 7);
   EXPECT_EQ(hw_mass, 2);
   EXPECT_EQ(hw_horizontal, 16);
@@ -312,23 +318,24 @@ TEST(FamilyAggregate, OneEdgeOnlyLeavesTheAlongEdgeComponentNull) {
   // every box settle flat: tests/data/family/README.md). Identify on only that, from a log
   // with the force plate's force but not its centre of pressure (vtx_*, which would fix the
   // point along the edge): the far edge runs along the object's y axis, so no moment about
-  // it involves c_y. It is null with its reason, the mass (the plate's vertical balance) is
-  // reported, never exit 3. c_x is confounded with the edge's contact offset; only the box's
-  // small rocking, over a 1 s tail, speaks to it: null, too coarse.
+  // it involves c_y; never exit 3. The box rocks on the edge: five impacts in its 1 s
+  // (13.86-14.36 s), whose samples sit 6-22 noise scales off the fit, 27 % of those used.
+  // That is a motion the model does not describe (issue 27: a contact transient), so the
+  // identification withholds every value with that reason and fails its check (exit 1),
+  // where it reported the plate's mass before; c_y is null either way.
   const fs::path dir = work_dir() / "one_edge";
   fs::create_directories(dir);
   const Estimate e = identify(testing::source_path("tests/data/family/box_04_far_edge_tail.csv"), "box_04", dir / "id");
-  EXPECT_EQ(e.exit_code, 0) << e.summary.dump().substr(0, 2000);
+  EXPECT_EQ(e.exit_code, 1) << e.summary.dump().substr(0, 2000);
   EXPECT_EQ(e.summary["samples"]["edge_contact"].get<double>(), e.summary["samples"]["used"].get<double>());
-  ASSERT_TRUE(e.value[0]) << e.mass_reason;
-  EXPECT_NEAR(*e.value[0], truth_of("box_04").mass_kg, kMaxSigmas * e.sigma[0]);
+  bool share_failed = false;
+  for (const auto& c : e.summary["checks"])
+    if (c["name"].get<std::string>() == "identify: the residuals are the sensors' noise (share of outliers)")
+      share_failed = !c["passed"].get<bool>() && c["value"].get<double>() > 0.2;
+  EXPECT_TRUE(share_failed) << e.summary["checks"].dump();
   EXPECT_FALSE(e.value[2]) << "c_y along the edge";
-  // Only the floor plate's dynamic rows and the priors touch c_y: null as undetermined (no
-  // moment involves it, its sigma above half the object's size); c_x, and so the whole CoM,
-  // as too coarse.
-  EXPECT_NE(e.com_reason.find("a component leaves no moment in this log"), std::string::npos) << e.com_reason;
-  EXPECT_NE(e.com_reason.find("c_x to sigma"), std::string::npos) << e.com_reason;
-  for (std::size_t k = 1; k < 4; ++k) EXPECT_FALSE(e.value[k]) << k;
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_FALSE(e.value[k]) << k;
+  EXPECT_NE(e.mass_reason.find("noise scales of the fit"), std::string::npos) << e.mass_reason;
 }
 
 }  // namespace

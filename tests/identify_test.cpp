@@ -109,14 +109,17 @@ TEST(Identify, DynamicLogNeedsTheInertia) {
   expect_exact(with.robust);
   // The inertia's share on this slow sequence (measured: CoM height +1.3 mm, mass +1.3 g):
   // the quasi-static fit is off by more than three times the smoothing's own error.
-  ASSERT_TRUE(without.robust.com.value[2]);
+  ASSERT_TRUE(without.robust.com.value[2]) << without.robust.com.reason;
   EXPECT_GT(std::abs(*without.robust.com.value[2] - kTrueCom_O.z()), 3 * kSmoothedExactCom_m);
 }
 
 TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   // Palms exert couples besides their forces: 0.15 N m each about the face normal, as the
-  // simulated palms do. Logged, the identification is exact again; left out, the CoM
-  // moves by more than the tolerance (so the columns are not decoration).
+  // simulated palms do. Logged, the identification is exact; unlogged, the moment about the
+  // palms' normals is left out (a palm's torsion is unknown), so the couples bias nothing,
+  // c_x (which that moment carries) is coarser, and a warning says so with the sigma the
+  // couples would bring. Put into the balance as if zero (the estimator before), the same
+  // couples moved the CoM by more than the tolerance (0.3 N m / (3 kg g) = 10 mm).
   testing::SyntheticOptions o;
   o.true_mass_kg = kTrueMass_kg;
   o.true_com_O = kTrueCom_O;
@@ -127,11 +130,30 @@ TEST(Identify, PalmCouplesInTheLogAreUsedAndMatter) {
   const IdentifySummary with = identify_object(paper_log(o), sc, quasi());
   EXPECT_TRUE(with.hand_couples_logged);
   expect_exact(with.robust);
+  EXPECT_TRUE(with.couples.warning.empty());
   o.log_couples = false;
   const IdentifySummary without = identify_object(paper_log(o), sc, quasi());
   EXPECT_FALSE(without.hand_couples_logged);
-  EXPECT_GT(tolerance_miss(without.robust), 1.0)
-      << "x " << *without.robust.com.value[0] << " z " << *without.robust.com.value[2];
+  ASSERT_TRUE(without.robust.com.value[0]) << without.robust.com.reason;
+  EXPECT_LE(tolerance_miss(without.robust), 1.0)
+      << "x " << *without.robust.com.value[0] << " z " << without.robust.com.value[2].value_or(NAN);
+  EXPECT_NE(without.couples.warning.find("palm couples (rh_t*, lh_t*) are not logged"), std::string::npos)
+      << without.couples.warning;
+  EXPECT_GT(without.couples.samples_left_out, 0u);
+  // The cost, on a log with sensor noise (0.3 N, no spikes): c_x's sigma grows, and the
+  // warning predicts the sigma the logged run has within 30 % (issue 27, acceptance 3's
+  // tolerance for a prediction from the information matrix).
+  constexpr double kPrediction = 0.3;
+  testing::SyntheticOptions n = noisy(31);
+  n.spike_fraction = 0.0;
+  n.couple_right_O = n.couple_left_O = o.couple_right_O;
+  const IdentifySummary logged = identify_object(paper_log(n), sc, quasi());
+  n.log_couples = false;
+  const IdentifySummary unlogged = identify_object(paper_log(n), sc, quasi());
+  ASSERT_TRUE(logged.robust.com.value[0] && unlogged.robust.com.value[0]) << unlogged.robust.com.reason;
+  EXPECT_GT(unlogged.robust.com.std[0], 2.0 * logged.robust.com.std[0]);
+  EXPECT_LT(std::abs(*unlogged.robust.com.value[0] - kTrueCom_O.x()), 4.0 * unlogged.robust.com.std[0]);
+  EXPECT_NEAR(unlogged.couples.sigma_if_logged[1], logged.robust.com.std[0], kPrediction * logged.robust.com.std[0]);
 }
 
 TEST(Identify, LoggedFloorContactPointIsTheMomentPoint) {
@@ -235,12 +257,15 @@ TEST(Identify, OneVertexWithForcePlateDeterminesTheMass) {
   EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, kMassRel * kTrueMass_kg);
   EXPECT_NE(r.robust.mass.reason.find("force plate"), std::string::npos);
   // One 5 deg incline leaves the CoM height poorly determined (sigma ~2 cm): the
-  // horizontal components are reported, the height is null as too coarse to act on.
-  ASSERT_TRUE(r.robust.com.component_identifiable[0] && r.robust.com.component_identifiable[1]) << r.robust.com.reason;
+  // horizontal components are precise, the height reported as coarse (not precise, with
+  // its sigma and why), within 4 of its sigma of the truth.
+  ASSERT_TRUE(r.robust.com.component_precise[0] && r.robust.com.component_precise[1]) << r.robust.com.reason;
   EXPECT_LT(horiz(r.robust), kComHorizontal_m);
   EXPECT_GT(r.robust.com.std[2], IdentifyOptions{}.max_sigma_com_vertical_m);
-  EXPECT_FALSE(r.robust.com.value[2].has_value());
-  EXPECT_NE(r.robust.com.reason.find("too coarse"), std::string::npos) << r.robust.com.reason;
+  ASSERT_TRUE(r.robust.com.value[2].has_value()) << r.robust.com.reason;
+  EXPECT_FALSE(r.robust.com.component_precise[2]);
+  EXPECT_LT(std::abs(*r.robust.com.value[2] - kTrueCom_O.z()), 4.0 * r.robust.com.std[2]);
+  EXPECT_NE(r.robust.com.reason.find("coarser than the 12 mm a precise vertical CoM needs"), std::string::npos) << r.robust.com.reason;
 }
 
 TEST(Identify, OneVertexWithMassPriorTheComFollows) {
@@ -283,6 +308,61 @@ TEST(Identify, IntervalsAreHonestOverFiftySeeds) {
   const auto in_range = [](int c) { return c >= 0.85 * kSeeds && c <= kSeeds; };
   EXPECT_TRUE(in_range(covered_mass)) << covered_mass << " of " << kSeeds;
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(in_range(covered_com[k])) << "com " << k << ": " << covered_com[k];
+}
+
+TEST(Identify, FaceContactWithAPlateUsesItsForceRowsOnly) {
+  // The box on its face the whole log (a rotate step of 1e-4 deg), a force plate logged and
+  // no contact point: no moment holds about a point the log gives (the face's reaction acts
+  // anywhere on it), so those samples enter through the plate's force balance alone: the
+  // mass is the plate's (noise-free: within 1e-3), the CoM undetermined.
+  constexpr double kNoiseFreeMassRel = 1e-3;
+  const models::Scenario sc = models::parse_scenario(
+      "version: 1\npivot:\n  steps:\n    - {type: rotate, vertex: near-right, angle_deg: 0.0001, duration_s: 1}\n", "f.yaml");
+  testing::SyntheticOptions o;
+  o.true_mass_kg = kTrueMass_kg;
+  o.true_com_O = kTrueCom_O;
+  o.floor_force = true;
+  IdentifyOptions opt = quasi();
+  opt.contact_check_force_N = 0.0;  // the plan's hands stay at the inclined points, off this box's faces
+  const IdentifySummary r = identify_object(paper_log(o, sc), sc, opt);
+  EXPECT_GT(r.samples_face, 0u);
+  EXPECT_EQ(r.samples_vertex + r.samples_edge, 0u);
+  ASSERT_TRUE(r.robust.mass.value) << r.robust.mass.reason;
+  EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, kNoiseFreeMassRel * kTrueMass_kg);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_FALSE(r.robust.com.value[k]) << k;
+}
+
+TEST(Identify, ACleanPoseKeepsThePlainFitsPrecision) {
+  // The instruments cost precision (the half-rate pose fits are noisier) and buy nothing
+  // where the pose is clean: with the default options a log whose orientation scatters by
+  // less than max_orientation_noise_plain_rad is fitted by plain least squares, its sigma
+  // that of errors_in_variables off (within 10 %: the issue's; here identical), and the
+  // same log with 0.5 deg of pose noise by the instruments.
+  constexpr double kSameSigma = 0.10;
+  testing::SyntheticOptions o = noisy(41);
+  o.spike_fraction = 0.0;
+  const models::Trace clean = paper_log(o);
+  IdentifyOptions plain = quasi();
+  plain.errors_in_variables = false;
+  const IdentifySummary d = identify_object(clean, models::paper_scenario(), quasi());
+  const IdentifySummary p = identify_object(clean, models::paper_scenario(), plain);
+  EXPECT_FALSE(d.instruments);
+  EXPECT_LT(d.orientation_noise_rad, IdentifyOptions{}.max_orientation_noise_plain_rad);
+  ASSERT_TRUE(d.robust.mass.value && p.robust.mass.value);
+  EXPECT_NEAR(d.robust.mass.std, p.robust.mass.std, kSameSigma * p.robust.mass.std);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(d.robust.com.std[k], p.robust.com.std[k], kSameSigma * p.robust.com.std[k]) << k;
+  testing::DegradeOptions g;
+  g.drop_simulator_columns = false;
+  g.rate_hz = 0.0;
+  g.drop_fraction = 0.0;
+  g.position_noise_m = 0.0;
+  g.force_noise_N = 0.0;
+  g.bias_right_N.setZero();
+  g.time_jitter_s = 0.0;
+  g.orientation_noise_deg = 0.5;
+  const IdentifySummary n = identify_object(testing::degrade_to_hardware_log(clean, g), models::paper_scenario(), quasi());
+  EXPECT_TRUE(n.instruments);
+  EXPECT_GT(n.orientation_noise_rad, IdentifyOptions{}.max_orientation_noise_plain_rad);
 }
 
 TEST(Identify, VerticalHandBiasesAreIndistinguishableFromMass) {
@@ -351,6 +431,7 @@ TEST(Identify, OrientationNoiseIsErrorsInVariablesAndTheInstrumentsRemoveTheBias
   plain.max_sigma_mass_share = plain.max_sigma_com_horizontal_m = plain.max_sigma_com_vertical_m = 0.0;
   IdentifyOptions iv = plain;
   iv.errors_in_variables = true;
+  iv.max_orientation_noise_plain_rad = IdentifyOptions{}.max_orientation_noise_plain_rad;  // 1 deg is above it
   const IdentifySummary a = identify_object(log, models::paper_scenario(), plain);
   const IdentifySummary b = identify_object(log, models::paper_scenario(), iv);
   ASSERT_TRUE(a.robust.mass.value && b.robust.mass.value);
@@ -495,6 +576,57 @@ TEST(IdentifyCli, AHandPushingOffTheScenariosBox) {
   EXPECT_NEAR(sp["mass_kg"]["value"].get<double>(), M, kNoiseFreeMassRel * M);
 }
 
+// --hand-bias on a clean two-vertex log (the case that gave 3.165 +- 0.019 kg against 3.000,
+// 8.5 sigma, as identifiable): a constant vertical bias at a grasp point is mass at that
+// point, so without a prior the mass is null with that reason (and the CoM, which needs
+// it), exit 0; with --mass-prior the mass is the prior's and the rest follows.
+TEST(IdentifyCli, HandBiasWithoutAPriorLeavesTheMassNull) {
+  testing::ScratchDir d;
+  testing::SyntheticOptions o = noisy(23);
+  o.spike_fraction = 0.0;
+  const auto log = d.write("log.csv", log_text(o));
+  const auto r = testing::run_pivotal({"identify", log.string(), "--hand-bias", "--no-dynamics", "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("mass not identifiable"), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
+  EXPECT_TRUE(s["mass_kg"]["value"].is_null());
+  EXPECT_FALSE(s["mass_kg"]["identifiable"].get<bool>());
+  EXPECT_NE(s["mass_kg"]["reason"].get<std::string>().find("indistinguishable from mass at that point: the mass needs a prior (--mass-prior)"),
+            std::string::npos)
+      << s["mass_kg"]["reason"];
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_TRUE(s["com_m"]["value"][k].is_null()) << k;
+  const auto p = testing::run_pivotal(
+      {"identify", log.string(), "--hand-bias", "--no-dynamics", "--mass-prior", std::to_string(kTrueMass_kg) + ":0.01", "--out", (d.path() / "p").string()});
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  const auto sp = nlohmann::json::parse(testing::read_file(d.path() / "p" / "summary.json"));
+  ASSERT_TRUE(sp["mass_kg"]["identifiable"].get<bool>()) << sp["mass_kg"]["reason"];
+  EXPECT_NEAR(sp["mass_kg"]["value"].get<double>(), kTrueMass_kg, 4 * 0.01);
+}
+
+// A log without the palm couples: exit 0, one warning on stderr and in summary.json, saying
+// what is left out and what logging the couples would bring.
+TEST(IdentifyCli, UnloggedPalmCouplesWarnWithTheirCostInSigma) {
+  testing::ScratchDir d;
+  testing::SyntheticOptions o = noisy(24);
+  o.spike_fraction = 0.0;
+  o.couple_right_O = o.couple_left_O = Eigen::Vector3d(0.0, -0.15, 0.0);
+  o.log_couples = false;
+  const auto log = d.write("log.csv", log_text(o));
+  const auto r = testing::run_pivotal({"identify", log.string(), "--no-dynamics", "--out", (d.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string says = "pivotal identify: warning: the palm couples (rh_t*, lh_t*) are not logged: a palm's torsion about its "
+                           "face's normal";
+  EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("logged, they would bring sigma(M) "), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(testing::read_file(d.path() / "o" / "summary.json"));
+  ASSERT_EQ(s["warnings"].size(), 1u);
+  EXPECT_FALSE(s["palm_couples"]["logged"].get<bool>());
+  EXPECT_GT(s["palm_couples"]["samples_left_out"].get<double>(), 0.0);
+  // c_x carries the moment left out: logging the couples would narrow it.
+  EXPECT_LT(s["palm_couples"]["sigma_if_logged"]["com_m"][0].get<double>(), s["palm_couples"]["sigma"]["com_m"][0].get<double>());
+  EXPECT_NEAR(s["com_m"]["value"][0].get<double>(), kTrueCom_O.x(), 4 * s["com_m"]["std"][0].get<double>());
+}
+
 struct BadCli {
   const char* label;
   std::vector<std::string> extra;
@@ -529,7 +661,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCli{"prior_negative_sigma", {"--mass-prior", "3.0:-1"}, false, "expected KG:SIGMA"},
                       BadCli{"prior_not_a_number", {"--mass-prior", "three:0.1"}, false, "expected KG:SIGMA"},
                       BadCli{"quasi_static_negative", {"--quasi-static", "-1"}, false, "expected a positive angular acceleration"},
-                      BadCli{"quasi_static_not_a_number", {"--quasi-static", "fast"}, false, "expected a positive angular acceleration"}),
+                      BadCli{"quasi_static_not_a_number", {"--quasi-static", "fast"}, false, "expected a positive angular acceleration"},
+                      BadCli{"precision_two_numbers", {"--precision", "0.02:0.006"}, false, "expected MASS_SHARE:H_M:V_M"},
+                      BadCli{"precision_four_numbers", {"--precision", "0.02:0.006:0.012:1"}, false, "expected MASS_SHARE:H_M:V_M"},
+                      BadCli{"precision_negative", {"--precision", "0.02:-0.006:0.012"}, false, "expected MASS_SHARE:H_M:V_M"}),
     [](const ::testing::TestParamInfo<BadCli>& i) { return std::string(i.param.label); });
 
 

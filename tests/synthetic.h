@@ -34,9 +34,11 @@ struct SyntheticOptions {
   // Constant sensor biases added to the logged hand forces (right, left).
   Eigen::Vector3d bias_right_N = Eigen::Vector3d::Zero(), bias_left_N = Eigen::Vector3d::Zero();
   // Couples the palms exert besides their forces (object frame, N m), in the true
-  // equilibrium; logged as rh_t*, lh_t* (world) when log_couples.
+  // equilibrium; logged as rh_t*, lh_t* (world) when log_couples: a robot with 6-axis wrist
+  // sensors logs them, and without them identify leaves out the moment about the palms'
+  // normals (a palm's torsion is unknown), a cost the tests of that case measure.
   Eigen::Vector3d couple_right_O = Eigen::Vector3d::Zero(), couple_left_O = Eigen::Vector3d::Zero();
-  bool log_couples = false;
+  bool log_couples = true;
   // A rounded corner: on a single vertex the floor's reaction acts this far from the
   // geometric vertex (world, horizontal); logged as vtx_* when log_contact_point.
   Eigen::Vector2d contact_offset_W = Eigen::Vector2d::Zero();

@@ -52,6 +52,10 @@ constexpr double kWeakBiasPrior_N = 50.0;
 // IRLS: Huber passes from the cleaned least squares, then Tukey passes; converged when
 // theta changes by less than this relative to its physical scale.
 constexpr int kHuberPasses = 4, kTukeyPasses = 4, kMaxExtraPasses = 16;
+// Closed form: passes until the linearisation settles (three sufficed before the damping;
+// a damped flip needs more). A step reversing the last one (cosine below -kReversal) is halved.
+constexpr int kMaxClosedFormPasses = 12;
+constexpr double kReversal = 0.5;
 constexpr double kConvergence = 1e-5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
 // Autocorrelation of the residuals: summed over the initial positive sequence, at most
 // this many lags (samples).
@@ -145,6 +149,12 @@ struct Sample {
   double t = 0.0;
   int rows = 0;                       // moment rows: 3 (point), 2 (horizontal about a CoP), 1 (edge line), 0
   Eigen::Matrix3d P = Eigen::Matrix3d::Identity();  // first `rows` rows: the projection of the moment
+  // Which rows hold before the palms' unlogged torsions are left out: the moment about a
+  // point (3), its horizontal part (about a CoP on an edge or face: 2), the edge line's (1).
+  enum class Rows { Point, Horizontal, EdgeLine, None } base = Rows::Point;
+  // Object axes about which a palm's torsion acts unlogged (bit k: axis k, the normal of the
+  // face a touching hand is on), left out of the moment rows (set_geometry).
+  unsigned torsion_axes = 0;
   int feature = -1;                   // contact feature with an offset parameter, or -1
   int vertex = -1;                    // Vertex mode: which (first moments)
   Eigen::Matrix3d R;
@@ -343,13 +353,70 @@ int global_col(int j, int feature, const Layout& L) {
 // The geometry that follows from the pose: the moment point, an edge's direction, the levers.
 void set_geometry(Sample& s) {
   if (s.v_in_O) s.v = s.p_WO + s.R * s.v_O;
-  if (s.rows == 1) s.P.row(0) = (s.R * s.e_O).transpose();
+  // The moment rows, less the directions an unlogged palm torsion enters (R n_O for each
+  // touching palm's face normal n_O, an object axis): what remains holds whatever the
+  // torsions are. Built from the object's axes, so that the halves' poses (the instruments)
+  // give the same rows, continuously.
+  const unsigned tx = s.torsion_axes;
+  switch (s.base) {
+    case Sample::Rows::Point:
+      if (tx == 0) {
+        s.rows = 3;
+        s.P.setIdentity();
+        break;
+      }
+      s.rows = 0;
+      for (int k = 0; k < 3; ++k)
+        if (!(tx >> k & 1u)) s.P.row(s.rows++) = s.R.col(k).transpose();
+      break;
+    case Sample::Rows::Horizontal: {
+      s.rows = 2;
+      s.P.topRows(2) << 1, 0, 0, 0, 1, 0;
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();  // the horizontal direction normal to the torsions
+      for (int k = 0; k < 3 && s.rows > 0; ++k) {
+        if (!(tx >> k & 1u)) continue;
+        const Eigen::Vector3d n(s.R(0, k), s.R(1, k), 0.0);
+        if (n.norm() < 1e-6) continue;  // a vertical torsion has no horizontal moment
+        const Eigen::Vector3d dk = Eigen::Vector3d::UnitZ().cross(n).normalized();
+        if (s.rows == 2) {
+          d = dk;
+          s.rows = 1;
+        } else if (std::abs(d.dot(n.normalized())) > 1e-6) {
+          s.rows = 0;  // two torsions with different horizontal parts: nothing horizontal holds
+        }
+      }
+      if (s.rows == 1) s.P.row(0) = d.transpose();
+      break;
+    }
+    case Sample::Rows::None:  // a face without a logged centre of pressure: the force plate's rows only
+      s.rows = 0;
+      break;
+    case Sample::Rows::EdgeLine:
+      s.rows = 1;
+      for (int k = 0; k < 3; ++k)
+        if ((tx >> k & 1u) && std::abs(s.e_O(k)) > 1e-9) s.rows = 0;  // the edge along a palm's normal
+      s.P.row(0) = (s.R * s.e_O).transpose();
+      break;
+  }
   s.u_r = s.p_r - s.v;
   s.u_l = s.p_l - s.v;
   if (s.rigid) {
     const Eigen::Vector3d r0 = s.p_WO - s.v;
     s.a = s.al.cross(r0) + s.w.cross(s.w.cross(r0));
   }
+}
+
+// Whitening: hand-force noise of covariance s^2 I gives the moment the covariance s^2 C,
+// C = sum_i [u_i]x [u_i]x^T; projected, P C P^T = L L^T, W = L^-1.
+void whiten(Sample& s) {
+  if (s.rows <= 0) return;
+  const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
+                            kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
+  const int k = s.rows;
+  // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
+  const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
+  const Mat3Max Lc = Cp.llt().matrixL();
+  s.W.topLeftCorner(k, k) = Lc.inverse();
 }
 
 // The physically bounded answer: the Mahalanobis-nearest point of (M, c) to the
@@ -378,6 +445,9 @@ std::string IdentifyOptions::validate() const {
     return "tolerances must be positive";
   if (hampel_half_window < 1) return "the spike filter needs a half window of at least 1 sample";
   if (!(block_s > 0.0)) return "the sandwich block length must be positive";
+  if (!(max_outlier_share > 0.0 && max_outlier_share <= 1.0)) return "the largest share of outliers must be in (0, 1]";
+  if (!(outlier_floor_N >= 0.0) || !std::isfinite(outlier_floor_N)) return "the outliers' force floor must be 0 or positive";
+  if (!(max_residual_noise_ratio > 0.0)) return "the residuals' largest spread against the sensors' noise must be positive";
   if (!(max_orientation_noise_rad > 0.0) || !(max_orientation_noise_plain_rad > 0.0))
     return "the orientation noise limits must be positive";
   if (!(max_sigma_mass_share >= 0.0) || !(max_sigma_com_horizontal_m >= 0.0) || !(max_sigma_com_vertical_m >= 0.0))
@@ -509,6 +579,8 @@ class FrontEnd {
   // ---- pass 1, the tare: the sensor offset of a hand clear of the object ----
   void tare_segment(const models::Trace& seg, const Analysis& a, std::size_t lo, std::size_t hi) {
     check_contact_points(seg, a, lo, hi);
+    tare_noise_sum_ += a.motion.orientation_noise_rad * static_cast<double>(hi - lo);
+    tare_noise_rows_ += hi - lo;
     if (!opt_.tare) return;
     const Hands hands(seg);
     for (std::size_t i = lo; i < hi; ++i) {
@@ -531,6 +603,13 @@ class FrontEnd {
   }
 
   void finish_tare() {
+    // Errors in variables, as the log's noise calls for them: the split-sample instruments
+    // remove the bias the orientation's noise gives plain least squares, at the price of a
+    // wider sigma (the half-rate fits are noisier); below max_orientation_noise_plain_rad
+    // that bias is under a quarter of sigma (it grows with the noise's square: 2 sigma at
+    // 0.87 mrad on the family), and the plain fit's precision is kept.
+    const double noise = tare_noise_rows_ ? tare_noise_sum_ / static_cast<double>(tare_noise_rows_) : 0.0;
+    out.instruments = opt_.errors_in_variables && noise > opt_.max_orientation_noise_plain_rad;
     for (int h = 0; h < 2; ++h) {
       IdentifySummary::Tare& tare = h == 0 ? out.tare_right : out.tare_left;
       const Tare& tv = tare_[static_cast<std::size_t>(h)];
@@ -568,7 +647,6 @@ class FrontEnd {
     const double *cpx = out.contact_point_logged ? col(contact[0]) : nullptr,
                  *cpy = out.contact_point_logged ? col(contact[1]) : nullptr,
                  *cpz = out.contact_point_logged ? col(contact[2]) : nullptr;
-    const Eigen::Matrix3d horizontal = (Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0).finished();
     noise_sum_ += motion.orientation_noise_rad * static_cast<double>(hi - lo);
     noise_rows_ += hi - lo;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -620,18 +698,16 @@ class FrontEnd {
         // About the logged centre of pressure: a point contact transmits no moment; on an
         // edge or a face the friction's moment about it is vertical only.
         s.v = {cpx[i], cpy[i], cpz[i]};
-        s.rows = cs.mode == ContactMode::Vertex ? 3 : 2;
-        if (s.rows == 2) s.P = horizontal;
+        s.base = cs.mode == ContactMode::Vertex ? Sample::Rows::Point : Sample::Rows::Horizontal;
       } else if (cs.mode == ContactMode::Vertex) {
         s.v_in_O = true;
         s.v_O = vertex_O(cs.vertex);
-        s.rows = 3;
         s.feature = cs.vertex;
       } else if (cs.mode == ContactMode::Edge) {
         s.v_in_O = true;
         s.v_O = vertex_O(cs.edge[0]);
         s.e_O = (vertex_O(cs.edge[1]) - s.v_O).normalized();
-        s.rows = 1;
+        s.base = Sample::Rows::EdgeLine;
         s.feature = edge_feature(cs.edge);
       } else if (cs.mode == ContactMode::Airborne) {
         // No floor force: the balance holds about any point; the lowest vertex.
@@ -640,40 +716,59 @@ class FrontEnd {
           if (cs.height_m[static_cast<std::size_t>(k)] < cs.height_m[static_cast<std::size_t>(low)]) low = k;
         s.v_in_O = true;
         s.v_O = vertex_O(low);
-        s.rows = 3;
       } else {
         moments = false;  // a face without a logged centre of pressure
+        s.base = Sample::Rows::None;
       }
       if (!moments && !s.plate) {
         (cs.mode == ContactMode::Face ? out.excluded_face : out.excluded_airborne)++;
         continue;
       }
       if (s.feature >= 0 && out.contact_point_logged) s.feature = -1;
-      if (cs.mode == ContactMode::Vertex) {
-        s.vertex = cs.vertex;
-        ++vertex_samples[cs.vertex];
-      }
       // On the floor the contact does not move (slip is judged elsewhere): the origin's
       // acceleration follows from the rotation about it, free of the position's noise (its
       // second derivative is the noisiest regressor of a hardware log).
       s.rigid = moments && cs.mode != ContactMode::Airborne;
       s.p_r = hands.point(0, i);
       s.p_l = hands.point(1, i);
+      // Unlogged palm couples: a palm pressed on a face transmits, besides its force at its
+      // centre of pressure, a torsion about the face's normal (its friction's moment, up to
+      // mu f_n times the palm's radius: 2.6 N m measured on the family's 8 kg box, 0.016 m
+      // per newton of grip). Unlogged, it is left out: the moment rows about that normal go.
+      if (!out.hand_couples_logged && moments)
+        for (int h = 0; h < 2; ++h) {
+          const Eigen::Vector3d p_h = h == 0 ? s.p_r : s.p_l;
+          if (outside_m(an, p_h, i) > opt_.tare_clearance_m) continue;  // not touching (the tare's test)
+          int k = 0;
+          box_excess_m(an, p_h, i).maxCoeff(&k);
+          s.torsion_axes |= 1u << k;
+        }
       set_geometry(s);
       s.f_r = hands.force(0, i) - out.tare_right.offset_N;
       s.f_l = hands.force(1, i) - out.tare_left.offset_N;
-      if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
-      if (s.rows > 0) {
-        // Whitening: hand-force noise of covariance s^2 I gives the moment the covariance
-        // s^2 C, C = sum_i [u_i]x [u_i]x^T; projected, P C P^T = L L^T, W = L^-1.
-        const Eigen::Matrix3d C = skew(s.u_r) * skew(s.u_r).transpose() + skew(s.u_l) * skew(s.u_l).transpose() +
-                                  kLeverRegularisation_m2 * Eigen::Matrix3d::Identity();
-        const int k = s.rows;
-        // Dynamic sizes bounded by 3: the same algorithms as MatrixXd, without the heap.
-        const Mat3Max Cp = s.P.topRows(k) * C * s.P.topRows(k).transpose();
-        const Mat3Max Lc = Cp.llt().matrixL();
-        s.W.topLeftCorner(k, k) = Lc.inverse();
+      // What the rows left out would have brought, were the couples logged: the moment rows
+      // of the sample in full, for the prediction the warning gives (information of (M, h)).
+      Eigen::Matrix4d info_full = Eigen::Matrix4d::Zero();
+      if (s.torsion_axes != 0) {
+        Sample sf = s;
+        sf.torsion_axes = 0;
+        set_geometry(sf);
+        whiten(sf);
+        const Fit ff = fit_of(sf, g_, opt_.dynamics, nullptr);
+        info_full = ff.WA.topRows(sf.rows).transpose() * ff.WA.topRows(sf.rows);
+        if (sf.rows > s.rows) ++out.couples.samples_left_out;
       }
+      if (moments && s.rows == 0 && !s.plate) {
+        ++out.excluded_unlogged_couples;
+        out.couples.info_full += info_full;
+        continue;
+      }
+      if (cs.mode == ContactMode::Vertex) {
+        s.vertex = cs.vertex;
+        ++vertex_samples[cs.vertex];
+      }
+      if (out.hand_couples_logged) s.tau = Eigen::Vector3d(tq[0][i] + tq[3][i], tq[1][i] + tq[4][i], tq[2][i] + tq[5][i]);
+      whiten(s);
       switch (cs.mode) {
         case ContactMode::Vertex: ++out.samples_vertex; break;
         case ContactMode::Edge: ++out.samples_edge; break;
@@ -685,6 +780,12 @@ class FrontEnd {
       BiasCols* bc = nullptr;
       if (opt_.estimate_hand_bias) bc = &bias_cols.emplace_back();
       samples.push_back(fit_of(s, g_, opt_.dynamics, bc));
+      if (!out.hand_couples_logged) {
+        const Fit& f = samples.back();
+        const Eigen::Matrix4d info = f.WA.topRows(f.rows).transpose() * f.WA.topRows(f.rows);
+        out.couples.info_kept += info;
+        out.couples.info_full += s.torsion_axes != 0 ? info_full : info;
+      }
       if (out.instruments) {
         // The same sample with the pose of each half: its regressors carry independent noise.
         for (int h = 0; h < 2; ++h) {
@@ -695,6 +796,13 @@ class FrontEnd {
           sh.al = split[h].alpha_W[i];
           sh.a = split[h].a_WO[i];
           set_geometry(sh);
+          // The instruments pair each of the sample's rows with the same row of the halves:
+          // where a half's pose would count the rows differently (a torsion's horizontal part
+          // near zero), it takes the sample's.
+          if (sh.rows != s.rows) {
+            sh.rows = s.rows;
+            sh.P = s.P;
+          }
           BiasCols* hb = opt_.estimate_hand_bias ? &half_bias[h].emplace_back() : nullptr;
           halves[h].push_back(fit_of(sh, g_, opt_.dynamics, hb));
         }
@@ -778,8 +886,8 @@ class FrontEnd {
   const Eigen::Vector3d g_;
   std::size_t stride_ = 1;
   std::array<Tare, 2> tare_;
-  double noise_sum_ = 0.0;
-  std::size_t noise_rows_ = 0;
+  double noise_sum_ = 0.0, tare_noise_sum_ = 0.0;
+  std::size_t noise_rows_ = 0, tare_noise_rows_ = 0;
 };
 
 IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const IdentifyOptions& opt,
@@ -1101,16 +1209,31 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
     return out;
   }
 
-  // ---- closed form: weighted least squares on the cleaned samples, two passes for the scales ----
+  // ---- closed form: weighted least squares on the cleaned samples, passes for the scales and the linearisation ----
   Eigen::VectorXd bvec(p);
   std::vector<double> mom, frc;
-  for (int pass = 0; pass < 3; ++pass) {
+  // Each pass re-linearises (the inertia about the origin, the offsets' floor force, the
+  // noise scales): a fixed-point iteration. On a tall heavy box its map can flip the
+  // estimate between two states about the answer (box_12 of the family: M 8.6 <-> 11.0 kg
+  // about 10); where a step reverses the one before, half of it is taken.
+  Eigen::VectorXd last_step;
+  const auto damped = [&](const Eigen::VectorXd& next) {
+    Eigen::VectorXd step = next - theta;
+    const Eigen::Vector4d sc = step.head<4>().cwiseQuotient(scale.head<4>());
+    if (last_step.size() == 4 && sc.dot(last_step) < -kReversal * sc.norm() * last_step.norm()) step *= 0.5;
+    last_step = step.head<4>().cwiseQuotient(scale.head<4>());
+    return Eigen::VectorXd(theta + step);
+  };
+  for (int pass = 0; pass < kMaxClosedFormPasses; ++pass) {
     accumulate(H, bvec, false);
-    theta = solve(H, bvec);
+    const Eigen::VectorXd next = damped(solve(H, bvec));
+    const double change = ((next - theta).head<4>().cwiseQuotient(scale.head<4>())).cwiseAbs().maxCoeff();
+    theta = next;
     update_lin(theta);
     residuals(theta, mom, frc, nullptr, nullptr);
     sigma_m = std::max(mad_sigma(mom), kMinNoise_N);
     sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
+    if (pass >= 2 && change < kConvergence) break;
   }
   accumulate(H, bvec, false);
   theta = solve(H, bvec);
@@ -1123,6 +1246,7 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
   out.timing.closed_form_s = lap();
 
   // ---- robust: IRLS, Huber then Tukey ----
+  last_step.resize(0);
   int passes = 0;
   bool converged = false;
   for (int it = 0; it < kHuberPasses + kTukeyPasses + kMaxExtraPasses; ++it) {
@@ -1136,7 +1260,7 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
       sigma_f = frc.empty() ? 1.0 : std::max(mad_sigma(frc), kMinNoise_N);
     }
     reweigh_accumulate(theta, tukey, H, bvec);
-    const Eigen::VectorXd next = solve(H, bvec);
+    const Eigen::VectorXd next = damped(solve(H, bvec));
     // Convergence on the quantities reported (M, h); the contact offsets converge
     // linearly through the fixed point and need not be known to a micrometre.
     const double change = ((next - theta).head<4>().cwiseQuotient(scale.head<4>())).cwiseAbs().maxCoeff();
@@ -1165,6 +1289,10 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
   mom.clear();
   frc.clear();
   Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(p, p);  // the data's blocks (the prior is added below)
+  // Outliers are judged against the noise scales floored at outlier_floor_N.
+  std::vector<double> floored(out.used.size(), kNaN);
+  const double floor_m = sigma_m / std::max(sigma_m, opt.outlier_floor_N);
+  const double floor_f = sigma_f / std::max(sigma_f, opt.outlier_floor_N);
   std::vector<double> series;  // the weighted whitened residual, first moment row of each sample (time order)
   series.reserve(samples.size());
   double chi2 = 0.0;
@@ -1207,6 +1335,12 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
       for (int j = 0; j < r.m; ++j) mom.push_back(res(j) * sigma_m);
       for (int j = 0; j < r.f; ++j) frc.push_back(res(r.m + j) * sigma_f);
       out.residual[s.index] = std::sqrt(res.squaredNorm() / std::max(1, k));
+      {
+        // The same in units of the noise scales floored at outlier_floor_N (the outliers').
+        double f2 = 0.0;
+        for (int j = 0; j < k; ++j) f2 += std::pow(res(j) * (j < r.m ? floor_m : floor_f), 2);
+        floored[s.index] = std::sqrt(f2 / std::max(1, k));
+      }
       series.push_back(std::sqrt(s.weight) * res(0));
       chi2 += s.weight * res.squaredNorm();
       nrows += static_cast<std::size_t>(k);
@@ -1278,7 +1412,7 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
     for (double r : mom) ss += r * r;
     out.residual_rms = mom.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(mom.size()));
     for (std::size_t i = 0; i < out.used.size(); ++i)  // the fitted rows
-      if (out.used[i] && out.residual[i] > opt.outlier_sigma) {
+      if (out.used[i] && floored[i] > opt.outlier_sigma) {
         out.outlier[i] = true;
         ++out.outliers;
       }
@@ -1322,26 +1456,29 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
     Eigen::VectorXd gm = Eigen::VectorXd::Zero(p);
     gm(0) = 1.0;
     sol.mass.std = std::sqrt(std::max(0.0, variance(gm, C_plain)));
-    const bool mass_determined = sol.mass.std < opt.undetermined_share * M_ref && th(0) > 0.0;
+    // With the hand-sensor biases estimated, a constant vertical bias at a grasp point is
+    // mass at that point (in the moment and in a force plate's balance alike): the mass
+    // is then the prior's, never the log's.
+    const bool bias_confounds = opt.estimate_hand_bias && !opt.mass_prior;
+    const bool mass_determined = sol.mass.std < opt.undetermined_share * M_ref && th(0) > 0.0 && !bias_confounds;
     sol.mass.identifiable = mass_determined;
     sol.mass_fit_kg = mass_determined ? th(0) : kNaN;
-    // Determined but too coarse to report (the CoM below still needs only a determined mass).
+    // Determined: reported with its sigma, and precise or not (coarse is not unknown).
     const double mass_limit = opt.max_sigma_mass_share * std::abs(th(0));
-    const bool mass_precise = !(opt.max_sigma_mass_share > 0.0) || sol.mass.std <= mass_limit;
-    if (sol.mass.identifiable && mass_precise) {
+    sol.mass.precise = !(opt.max_sigma_mass_share > 0.0) || sol.mass.std <= mass_limit;
+    if (mass_determined) {
       sol.mass.value = th(0);
       sol.mass.reason = "determined by " + mass_sources;
-    } else if (sol.mass.identifiable) {
-      sol.mass.identifiable = false;
-      sol.mass.reason = "determined by " + mass_sources + ", but to sigma " + fmt(sol.mass.std) + " kg, above the " +
-                        fmt(mass_limit) + " kg (" + fmt(100.0 * opt.max_sigma_mass_share) +
-                        " %) a reported mass needs (max_sigma_mass_share)";
+      if (!sol.mass.precise)
+        sol.mass.reason += ", to sigma " + fmt(sol.mass.std) + " kg: coarser than the " + fmt(mass_limit) + " kg (" +
+                           fmt(100.0 * opt.max_sigma_mass_share) + " %) a precise mass needs (max_sigma_mass_share)";
     } else {
-      sol.mass.reason = th(0) > 0.0 ? mass_missing + " (sigma " + fmt(sol.mass.std) + " kg)"
-                                    : "the fit's mass is not positive: the model does not fit this log";
+      sol.mass.precise = false;
+      sol.mass.reason = bias_confounds || th(0) > 0.0 ? mass_missing + " (sigma " + fmt(sol.mass.std) + " kg)"
+                                                      : "the fit's mass is not positive: the model does not fit this log";
     }
     sol.com.identifiable = true;
-    std::vector<int> coarse;  // determined components too coarse to report
+    std::vector<int> coarse;  // determined components coarser than the precision limits
     for (int k = 0; k < 3; ++k) {
       const auto kk = static_cast<std::size_t>(k);
       Eigen::VectorXd gc = Eigen::VectorXd::Zero(p);
@@ -1350,28 +1487,24 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
       sol.com.std[kk] = std::sqrt(std::max(0.0, variance(gc, C_plain)));
       const bool determined = mass_determined && sol.com.std[kk] < opt.undetermined_share * L_ref;
       const double limit = k < 2 ? opt.max_sigma_com_horizontal_m : opt.max_sigma_com_vertical_m;
-      const bool precise = !(limit > 0.0) || sol.com.std[kk] <= limit;
-      const bool ok = determined && precise;
+      const bool precise = determined && (!(limit > 0.0) || sol.com.std[kk] <= limit);
       if (determined && !precise) coarse.push_back(k);
-      sol.com.component_identifiable[kk] = ok;
-      if (ok) sol.com.value[kk] = th(1 + k) / th(0);
-      sol.com.identifiable = sol.com.identifiable && ok;
+      sol.com.component_identifiable[kk] = determined;
+      sol.com.component_precise[kk] = precise;
+      if (determined) sol.com.value[kk] = th(1 + k) / th(0);
+      sol.com.identifiable = sol.com.identifiable && determined;
     }
     std::string coarse_why;
     for (int k : coarse) {
       const double limit = k < 2 ? opt.max_sigma_com_horizontal_m : opt.max_sigma_com_vertical_m;
       coarse_why += std::string(coarse_why.empty() ? "" : "; ") + "c_" + "xyz"[k] + " to sigma " +
-                    fmt(1e3 * sol.com.std[static_cast<std::size_t>(k)]) + " mm, above the " + fmt(1e3 * limit) +
-                    " mm a reported " + (k < 2 ? "horizontal" : "vertical") + " CoM needs";
+                    fmt(1e3 * sol.com.std[static_cast<std::size_t>(k)]) + " mm, coarser than the " + fmt(1e3 * limit) +
+                    " mm a precise " + (k < 2 ? "horizontal" : "vertical") + " CoM needs";
     }
-    sol.com.reason = sol.com.identifiable ? "c = (M c) / M, both determined"
-                     : !mass_determined
-                         ? "needs the mass: " + sol.mass.reason
-                     : !coarse.empty() && coarse.size() == static_cast<std::size_t>(
-                                              std::count(sol.com.component_identifiable.begin(),
-                                                         sol.com.component_identifiable.end(), false))
-                         ? "determined, but too coarse to report: " + coarse_why +
-                               " (max_sigma_com_horizontal_m, max_sigma_com_vertical_m)"
+    if (!coarse_why.empty()) coarse_why += " (max_sigma_com_horizontal_m, max_sigma_com_vertical_m)";
+    sol.com.reason = !mass_determined ? "needs the mass: " + sol.mass.reason
+                     : sol.com.identifiable
+                         ? "c = (M c) / M, both determined" + (coarse.empty() ? std::string() : "; " + coarse_why)
                          : "a component leaves no moment in this log (the object was not turned about an axis that "
                            "moves it): its sigma exceeds half the object's size" +
                                (coarse.empty() ? std::string() : "; " + coarse_why);
@@ -1389,7 +1522,7 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
         gf(1 + k) = 1.0;
         fm.value.std[kk] = std::sqrt(std::max(0.0, variance(gf, C_plain)));
         const bool ok = fm.value.std[kk] < opt.undetermined_share * M_ref * L_ref;
-        fm.value.component_identifiable[kk] = ok;
+        fm.value.component_identifiable[kk] = fm.value.component_precise[kk] = ok;
         if (ok) fm.value.value[kk] = th(1 + k) - th(0) * v_O(k);
         fm.value.identifiable = fm.value.identifiable && ok;
       }
@@ -1438,6 +1571,48 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
   };
   fill(out.closed_form, theta_cf, &cov_cf);
   fill(out.robust, theta, nullptr);
+  if (!out.hand_couples_logged && out.couples.samples_left_out > 0) {
+    // The cost of the rows left out, from this log's information of (M, h): sigma of each
+    // quantity with them put back, the reported sigma times the least-squares ratio.
+    IdentifySummary::Couples& cp = out.couples;
+    const Eigen::Vector4d prior4 = prior_prec.head<4>();
+    const Eigen::Vector4d sc4 = scale.head<4>();
+    const auto cov4 = [&](const Eigen::Matrix4d& info) {
+      const Eigen::Matrix4d Hs = sc4.asDiagonal() * (info / (sigma_m * sigma_m) + Eigen::Matrix4d(prior4.asDiagonal())) * sc4.asDiagonal();
+      return Eigen::Matrix4d(sc4.asDiagonal() * Hs.ldlt().solve(Eigen::Matrix4d::Identity()) * sc4.asDiagonal());
+    };
+    const Eigen::Matrix4d Ck = cov4(cp.info_kept), Cf = cov4(cp.info_full);
+    const std::array<double, 4> now = {out.robust.mass.std, out.robust.com.std[0], out.robust.com.std[1], out.robust.com.std[2]};
+    std::string effect;
+    for (int q = 0; q < 4; ++q) {
+      Eigen::Vector4d gq = Eigen::Vector4d::Zero();
+      if (q == 0) {
+        gq(0) = 1.0;
+      } else {
+        gq(0) = -theta(q) / (theta(0) * theta(0));
+        gq(q) = 1.0 / theta(0);
+      }
+      // Predicted only where the fit's mass is determined (the CoM's gradient needs it);
+      // a quantity undetermined either way says so.
+      const bool mass_known = std::isfinite(out.robust.mass_fit_kg) && theta(0) > 0.0;
+      const double vk = gq.dot(Ck * gq), vf = gq.dot(Cf * gq);
+      const bool known = q == 0 ? out.robust.mass.value.has_value() : out.robust.com.value[static_cast<std::size_t>(q - 1)].has_value();
+      const auto qq = static_cast<std::size_t>(q);
+      cp.sigma[qq] = known ? now[qq] : kNaN;
+      cp.sigma_if_logged[qq] = mass_known && vk > 0 && vf >= 0 ? now[qq] * std::sqrt(vf / vk) : kNaN;
+      const double scale_q = q == 0 ? M_ref : L_ref;
+      if (!(cp.sigma_if_logged[qq] < opt.undetermined_share * scale_q)) cp.sigma_if_logged[qq] = kNaN;
+      static const char* names[4] = {"M", "c_x", "c_y", "c_z"};
+      const double u = q == 0 ? 1.0 : 1e3;
+      const auto say = [&](double v) { return std::isfinite(v) ? fmt(u * v) + (q == 0 ? " kg" : " mm") : std::string("undetermined"); };
+      effect += std::string(q ? ", " : "") + "sigma(" + names[q] + ") " + say(cp.sigma[qq]) + " -> " + say(cp.sigma_if_logged[qq]);
+    }
+    cp.warning = "the palm couples (rh_t*, lh_t*) are not logged: a palm's torsion about its face's normal (its "
+                 "friction's moment, up to mu f_n times the palm's radius) is unknown, so the moment about the touching "
+                 "palms' normals is left out of " + std::to_string(cp.samples_left_out) +
+                 " samples' balance; logged, they would bring " + effect +
+                 " (predicted from this log's information)";
+  }
   out.sigma_inflation = inflation;
 
   // The correlation of x = (M, c) (delta method on the sandwich), for the bounds.
@@ -1464,7 +1639,7 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
   Solution& sol = out.robust;
   const double M_ref = box.mass_kg;
   const Eigen::Vector3d half(0.5 * box.size_m.x(), 0.5 * box.size_m.y(), 0.5 * box.size_m.z());
-  // The mass is bounded whenever the fit determined it, reported or not (too coarse).
+  // The mass is bounded whenever the fit determined it.
   if (sol.mass.value || std::isfinite(sol.mass_fit_kg)) {
     Eigen::Vector4d sd(sol.mass.std, sol.com.std[0], sol.com.std[1], sol.com.std[2]);
     sd = sd.cwiseMax(1e-300);
@@ -1523,12 +1698,13 @@ void apply_constraints(IdentifySummary& out, const Eigen::Matrix4d& corr_x, cons
                                 " sigma outside the physical bounds: the model does not fit this log";
         if (worst_k == 0) {
           sol.mass.value.reset();
-          sol.mass.identifiable = false;
+          sol.mass.identifiable = sol.mass.precise = false;
           sol.mass.reason = why;
         }
         for (int k = 0; k < 3; ++k) {
           sol.com.value[static_cast<std::size_t>(k)].reset();
           sol.com.component_identifiable[static_cast<std::size_t>(k)] = false;
+          sol.com.component_precise[static_cast<std::size_t>(k)] = false;
         }
         sol.com.identifiable = false;
         sol.com.reason = why;
@@ -1547,6 +1723,25 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// What a failed check withholds: every value of the solution, with the reason.
+void withhold(Solution& sol, const std::string& why) {
+  sol.mass_fit_kg = kNaN;
+  sol.mass.value.reset();
+  sol.mass.identifiable = sol.mass.precise = false;
+  sol.mass.reason = why;
+  const auto clear = [&](VectorEstimate& v) {
+    for (auto& x : v.value) x.reset();
+    v.component_identifiable = v.component_precise = {false, false, false};
+    v.identifiable = false;
+    v.reason = why;
+  };
+  clear(sol.com);
+  for (auto& fm : sol.first_moments) clear(fm.value);
+  for (auto* b : {&sol.bias_right, &sol.bias_left})
+    if (*b) clear(**b);
+  sol.contact_offsets.clear();
 }
 
 // The fit and its checks, from the front end's samples.
@@ -1568,27 +1763,76 @@ IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const Id
                             " mrad this fit tolerates): the errors in variables bias the mass and CoM beyond their "
                             "sigma. A smoother or faster pose log (or a fused estimate) is needed" +
                             std::string(out.instruments ? "" : "; errors_in_variables (the instruments) is off");
-    for (Solution* sol : {&out.robust, &out.closed_form}) {
-      sol->mass_fit_kg = kNaN;
-      sol->mass.value.reset();
-      sol->mass.identifiable = false;
-      sol->mass.reason = why;
-      for (auto& v : sol->com.value) v.reset();
-      sol->com.component_identifiable = {false, false, false};
-      sol->com.identifiable = false;
-      sol->com.reason = why;
-      for (auto& fm : sol->first_moments) {
-        for (auto& v : fm.value.value) v.reset();
-        fm.value.component_identifiable = {false, false, false};
-        fm.value.identifiable = false;
-        fm.value.reason = why;
-      }
-    }
+    withhold(out.robust, why);
+    withhold(out.closed_form, why);
     out.checks.push_back(make_check("identify: orientation noise of the log within what the fit tolerates",
                                     out.orientation_noise_rad, Check::Relation::AtMost, orientation_limit,
                                     "rad", why));
   }
+  // A check of the fit against the log: failed, it withholds every value (the closed
+  // form's too), with what it found and what that means.
+  const auto gate = [&](const std::string& name, double value, double limit, const std::string& unit,
+                        const std::string& detail, const std::string& meaning) {
+    if (value > limit) {
+      withhold(out.robust, detail + ": " + meaning);
+      withhold(out.closed_form, detail + ": " + meaning);
+    }
+    out.checks.push_back(make_check(name, value, Check::Relation::AtMost, limit, unit, detail));
+  };
+  // Structured residuals: a fit that leaves many samples far off is fitting part of the
+  // log (a redescending loss keeps a subset) while the rest moves otherwise: its sigma,
+  // from the kept samples, does not cover its error (the robot-like family's chattering
+  // logs: 4-25 sigma off at 6-41 % outliers).
+  if (out.samples_used >= opt.min_samples) {
+    const double share = static_cast<double>(out.outliers) / static_cast<double>(out.samples_used);
+    gate("identify: the residuals are the sensors' noise (share of outliers)", share, opt.max_outlier_share, "share",
+         fmt(100.0 * share) + " % of the " + std::to_string(out.samples_used) + " samples used lie beyond " +
+             fmt(opt.outlier_sigma) + " noise scales of the fit (expected: a few in 10^4 for sensor noise, spikes already removed)",
+         "the log holds a motion the model does not describe (a limit cycle, a hand slipping, a contact transient), and "
+         "the sigma of what fits does not cover the rest");
+  }
+  // The residuals' spread against the wrist sensors' own noise (the tare's samples, where
+  // the hands touch nothing): a fit whose residuals are many times the sensors' noise is
+  // fitting a log whose forces hold what the model does not describe, though no sample
+  // stands out (a limit cycle as wide as the noise scale it sets).
+  {
+    double sensor = 0.0;
+    int hands = 0;
+    for (const auto* t : {&out.tare_right, &out.tare_left})
+      if (t->applied) sensor += t->noise_N, ++hands;
+    if (hands > 0 && out.samples_used >= opt.min_samples) {
+      sensor = std::max(sensor / hands, opt.outlier_floor_N);
+      const double ratio = out.noise_hand_force_N / sensor;
+      gate("identify: the residuals are the sensors' noise (spread against the tare's)", ratio, opt.max_residual_noise_ratio,
+           "",
+           "the fit's residuals spread " + fmt(out.noise_hand_force_N) + " N (MAD), " + fmt(ratio) +
+               " times the wrist sensors' noise (" + fmt(sensor) +
+               " N: on the samples where the hands touch nothing, at least outlier_floor_N)",
+           "the log's forces hold a motion the model does not describe (a limit cycle, a hand slipping), and the sigma "
+           "does not cover what it does to the fit");
+    }
+  }
+  // A robust fit that did not converge: nothing that depends on it is given.
+  if (!out.converged && out.samples_used >= opt.min_samples)
+    withhold(out.robust, out.solver_message + ": the robust estimate depends on where the iterations stopped");
   apply_constraints(out, corr, sc.object, opt);
+  // The closed form (plain weighted least squares, no robust loss, its sigma uncorrected for
+  // correlated residuals) is a diagnostic beside the robust fit, never an estimate to use:
+  // on robot-like logs it is 5-35 sigma off.
+  out.closed_form.diagnostic = true;
+  const std::string cf_why = "diagnostic only: plain least squares, no robust loss, its sigma uncorrected for "
+                             "correlated residuals; use the robust estimate";
+  out.closed_form.mass.identifiable = out.closed_form.mass.precise = false;
+  out.closed_form.mass.reason = cf_why;
+  const auto diag = [&](VectorEstimate& v) {
+    v.identifiable = false;
+    v.component_identifiable = v.component_precise = {false, false, false};
+    v.reason = cf_why;
+  };
+  diag(out.closed_form.com);
+  for (auto& fm : out.closed_form.first_moments) diag(fm.value);
+  for (auto* b : {&out.closed_form.bias_right, &out.closed_form.bias_left})
+    if (*b) diag(**b);
   return out;
 }
 

@@ -16,23 +16,26 @@ nlohmann::json opt(const std::optional<double>& v) { return v ? num(*v) : nlohma
 
 nlohmann::json scalar(const estimation::ScalarEstimate& e) {
   nlohmann::json j = {{"value", opt(e.value)},
-                      {"std", e.identifiable ? num(e.std) : nlohmann::json(nullptr)},
+                      {"std", e.value ? num(e.std) : nlohmann::json(nullptr)},
                       {"identifiable", e.identifiable},
+                      {"precise", e.precise},
                       {"reason", e.reason}};
   j["interval_95"] = e.value ? nlohmann::json{*e.value - kZ95 * e.std, *e.value + kZ95 * e.std} : nlohmann::json(nullptr);
   return j;
 }
 
 nlohmann::json vector(const estimation::VectorEstimate& e) {
-  nlohmann::json v = nlohmann::json::array(), s = v, ok = v, lo = v, hi = v;
+  nlohmann::json v = nlohmann::json::array(), s = v, ok = v, pr = v, lo = v, hi = v;
   for (std::size_t k = 0; k < 3; ++k) {
     v.push_back(opt(e.value[k]));
-    s.push_back(e.component_identifiable[k] ? num(e.std[k]) : nlohmann::json(nullptr));
+    s.push_back(e.value[k] ? num(e.std[k]) : nlohmann::json(nullptr));
     ok.push_back(e.component_identifiable[k]);
+    pr.push_back(e.component_precise[k]);
     lo.push_back(e.value[k] ? num(*e.value[k] - kZ95 * e.std[k]) : nlohmann::json(nullptr));
     hi.push_back(e.value[k] ? num(*e.value[k] + kZ95 * e.std[k]) : nlohmann::json(nullptr));
   }
   return {{"value", v},         {"std", s},          {"identifiable", e.identifiable}, {"components_identifiable", ok},
+          {"components_precise", pr},
           {"interval_95_low", lo}, {"interval_95_high", hi}, {"reason", e.reason}};
 }
 
@@ -46,6 +49,7 @@ nlohmann::json solution(const estimation::Solution& s) {
   }
   nlohmann::json j = {{"mass_kg", scalar(s.mass)}, {"com_m", vector(s.com)}, {"first_moment_kgm", fm}};
   if (s.bias_right) j["hand_bias_N"] = {{"right", vector(*s.bias_right)}, {"left", vector(*s.bias_left)}};
+  if (s.diagnostic) j["diagnostic"] = true;
   return j;
 }
 
@@ -71,7 +75,8 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                   {"excluded_accelerating", r.excluded_dynamic}, {"outliers", r.outliers},
                   {"face_contact", r.samples_face}, {"airborne", r.samples_airborne},
                   {"excluded_contact_changing", r.excluded_transition}, {"excluded_log_ends_or_gaps", r.excluded_motion},
-                  {"excluded_spikes", r.excluded_spikes}, {"fit_stride", r.fit_stride},
+                  {"excluded_spikes", r.excluded_spikes}, {"excluded_unlogged_couples", r.excluded_unlogged_couples},
+                  {"fit_stride", r.fit_stride},
                   {"fitted", r.t_s.size()}};
   const auto tare = [](const estimation::IdentifySummary::Tare& t) {
     return nlohmann::json{{"applied", t.applied}, {"samples", t.samples},
@@ -83,8 +88,14 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                 {"orientation_noise_rad", num(r.orientation_noise_rad)},
                 {"max_orientation_noise_rad", num(r.instruments ? options.max_orientation_noise_rad
                                                                 : options.max_orientation_noise_plain_rad)},
-                {"errors_in_variables", r.instruments ? "split-sample instruments (even / odd rows' pose fits)"
-                                                      : "none (plain least squares)"},
+                {"errors_in_variables", r.instruments ? "split-sample instruments (even / odd rows' pose fits): the log's "
+                                                        "orientation noise is above max_orientation_noise_plain_rad"
+                                                      : options.errors_in_variables
+                                                            ? "none (plain least squares): the log's orientation noise is "
+                                                              "below max_orientation_noise_plain_rad, where its bias is "
+                                                              "under a quarter of sigma"
+                                                            : "none (plain least squares): errors_in_variables off"},
+                {"max_orientation_noise_plain_rad", num(options.max_orientation_noise_plain_rad)},
                 {"motion_half_window_s", options.motion.half_window_s},
                 {"rate_half_window_s", options.motion.rate_half_window_s}};
   s["fit"] = {{"chi2_per_dof", num(r.chi2_per_dof)},
@@ -104,6 +115,24 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                     {"value_m", {num(c.value_m.x()), num(c.value_m.y()), num(c.value_m.z())}},
                     {"std_m", {num(c.std_m.x()), num(c.std_m.y()), num(c.std_m.z())}}});
     s["contact_offsets"] = co;
+  }
+  {
+    const auto arr4 = [](const std::array<double, 4>& a) {
+      return nlohmann::json{{"mass_kg", num(a[0])}, {"com_m", {num(a[1]), num(a[2]), num(a[3])}}};
+    };
+    nlohmann::json cp = {{"logged", r.hand_couples_logged}};
+    if (!r.hand_couples_logged) {
+      cp["samples_left_out"] = r.couples.samples_left_out;
+      cp["excluded_samples"] = r.excluded_unlogged_couples;
+      if (!r.couples.warning.empty()) {
+        cp["sigma"] = arr4(r.couples.sigma);
+        cp["sigma_if_logged"] = arr4(r.couples.sigma_if_logged);
+      }
+    }
+    s["palm_couples"] = cp;
+    nlohmann::json w = nlohmann::json::array();
+    if (!r.couples.warning.empty()) w.push_back(r.couples.warning);
+    s["warnings"] = w;
   }
   s["noise_hand_force_N"] = r.noise_hand_force_N;
   if (r.floor_force_logged) s["noise_floor_force_N"] = r.noise_force_N;

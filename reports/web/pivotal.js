@@ -1177,9 +1177,10 @@
     const ci = (lo, hi, u) => (!isNum(lo) || !isNum(hi)) ? "—" : `[${qty(lo, u, 4)}, ${qty(hi, u, 4)}]`;
     const val = (v, u) => v === null || v === undefined ? "not identifiable" : qty(v, u, 4);
     section(ctx, "Estimates", s => {
-      const rows = [["mass", val(get(S, "mass_kg", "value"), "kg"), val(get(S, "mass_kg", "std"), "kg"), S.mass_kg && S.mass_kg.interval_95 ? ci(...S.mass_kg.interval_95, "kg") : "—",
+      const coarse = (v, precise) => v === null || v === undefined || precise ? "" : " (coarse)";
+      const rows = [["mass", val(get(S, "mass_kg", "value"), "kg") + coarse(get(S, "mass_kg", "value"), get(S, "mass_kg", "precise")), val(get(S, "mass_kg", "std"), "kg"), S.mass_kg && S.mass_kg.interval_95 ? ci(...S.mass_kg.interval_95, "kg") : "—",
         val(get(cf, "mass_kg", "value"), "kg"), qty(nom.mass_kg, "kg", 4)]];
-      ["x", "y", "z"].forEach((a, k) => rows.push([`CoM ${a} (object frame)`, val(get(S, "com_m", "value", k), "m"), val(get(S, "com_m", "std", k), "m"),
+      ["x", "y", "z"].forEach((a, k) => rows.push([`CoM ${a} (object frame)`, val(get(S, "com_m", "value", k), "m") + coarse(get(S, "com_m", "value", k), get(S, "com_m", "components_precise", k)), val(get(S, "com_m", "std", k), "m"),
         ci(get(S, "com_m", "interval_95_low", k), get(S, "com_m", "interval_95_high", k), "m"), val(get(cf, "com_m", "value", k), "m"), qty(get(nom, "com_m", k), "m")]));
       (S.first_moment_kgm || []).forEach((f, i) => ["x", "y", "z"].forEach((a, k) => rows.push([`M (c − v) ${a} about ${f.vertex}`,
         val(f.value[k], "kg m"), val(f.std[k], "kg m"), ci(f.interval_95_low[k], f.interval_95_high[k], "kg m"), val(get(cf, "first_moment_kgm", i, "value", k), "kg m"), "—"])));
@@ -1187,7 +1188,8 @@
         val(S.hand_bias_N[h].value[k], "N"), val(S.hand_bias_N[h].std[k], "N"), ci(S.hand_bias_N[h].interval_95_low[k], S.hand_bias_N[h].interval_95_high[k], "N"),
         val(get(cf, "hand_bias_N", h, "value", k), "N"), "0"])));
       s.append(el("p", { class: "note" }, "The object's Newton-Euler balance about its floor contact (the logged contact point, a single vertex or the edge line), with its motion from a smoothing differentiator of the pose and its inertia from the nominal shape; wrist-force spikes removed by a Hampel filter, sensor offsets tared where a hand is clear of the object, then fitted by iteratively reweighted least squares (Huber, then Tukey). Sigma is the larger of the least-squares sigma inflated by the residuals' autocorrelation time and a block sandwich; the bounds (M > 0, the CoM inside the object) are applied with Ceres. Face-contact samples are used only through a logged contact point or force plate."),
-        table(["quantity", "robust (Ceres)", "std", "95 % interval", "closed form (plain LS)", "scenario's nominal"], rows));
+        ...(S.warnings || []).map(w => el("p", { class: "note" }, `Warning: ${prose(w)}`)),
+        table(["quantity", "robust (IRLS)", "std", "95 % interval", "closed form (plain LS: a diagnostic, not an estimate)", "scenario's nominal"], rows));
     });
     section(ctx, "What this log determines", s => {
       const I = S.identifiability || {};

@@ -72,7 +72,10 @@ struct IdentifyOptions {
   // beyond its sigma (measured on the family: 0.5 deg per sample, mass -5 % at -6 sigma,
   // CoM height -5 sigma). With split-sample instruments the normal equations pair the rows
   // built from the even rows' pose fit with those from the odd rows' (independent noise):
-  // E[A_odd^T A_even] = A^T A, so the noise no longer biases. Off: plain least squares.
+  // E[A_odd^T A_even] = A^T A, so the noise no longer biases. On: the instruments where the
+  // log's orientation noise is above max_orientation_noise_plain_rad (below it the plain
+  // fit's bias is under a quarter of its sigma, and its precision is kept); off: plain
+  // least squares always.
   bool errors_in_variables = true;
   // Above this orientation noise of the log (rad per sample, estimated from the scatter
   // about the pose fits) the mass and CoM are null. With the instruments: 2 deg (0.035 rad),
@@ -111,14 +114,33 @@ struct IdentifyOptions {
   double huber_k = 1.345;                // noise scales (95 % efficiency at Gaussian noise)
   double tukey_c = 4.685;                // noise scales (95 % efficiency; zero weight beyond)
   double outlier_sigma = 4.0;            // a sample is reported as an outlier beyond this many noise scales
+  // ... of at least this force (N): a residual under outlier_sigma x 0.5 N (2 N) is no
+  // outlier whatever the noise scale. 0.5 N is a humanoid wrist sensor's noise (the
+  // family's); a log cleaner than that (a simulated trace: its MAD a few hundredths of a
+  // newton) shows its contact transients beyond 4 of its own scales in 10-16 % of its
+  // samples while its estimates hold within 2.4 sigma, and beyond 2 N in at most 2.1 %.
+  double outlier_floor_N = 0.5;
+  // The fit's residual scale (MAD) against the wrist sensors' noise (the tare's samples; at
+  // least outlier_floor_N): above this ratio what the fit gives is withheld. Measured on the
+  // robot-like family: calm logs 1.1-2.8 (the palms' compliance and the pose fit's error
+  // add to the sensor's noise), chattering ones whose limit cycle sets the noise scale
+  // itself 10-24 (one of them, within the outlier share, 4.35 sigma off on a first moment).
+  double max_residual_noise_ratio = 5.0;
   double block_s = 1.0;                  // sandwich blocks: the phases of a pivot last 1-3 s
   // Not identifiable: sigma above this share of the physical scale (nominal mass; the
   // object's largest size).
   double undetermined_share = 0.5;
-  // A determined quantity is reported only when it is precise enough to act on: 2.5 sigma
-  // within the accuracy a user plans a grasp and a balance with (5 % of the mass, 15 mm
-  // horizontally and 30 mm vertically for the CoM: issue 9). Coarser, it is null with its
-  // sigma and this reason, not a value whose interval spans a different object. 0 = off.
+  // Structured residuals: a fit that leaves more than this share of its samples beyond
+  // outlier_sigma noise scales does not describe the log (a limit cycle, a hand slipping,
+  // a contact transient): what it gives is withheld. Measured on the robot-like family:
+  // calm logs 0-0.4 % (spikes the filter let through among them); chattering ones 6-7 %
+  // (one of them 4.4 sigma off: the redescending weights drop the limit cycle's peaks on
+  // one side) and 23-41 % (5-25 sigma off). Gaussian noise puts 6e-5 of the samples there.
+  double max_outlier_share = 0.05;
+  // A determined quantity is precise when it is precise enough to act on: 2.5 sigma within
+  // the accuracy a user plans a grasp and a balance with (5 % of the mass, 15 mm
+  // horizontally and 30 mm vertically for the CoM: issue 9). Coarser, it is still reported
+  // with its sigma, `precise: false` and this reason (coarse is not unknown). 0 = off.
   double max_sigma_mass_share = 0.02;
   double max_sigma_com_horizontal_m = 0.006;
   double max_sigma_com_vertical_m = 0.012;
@@ -130,10 +152,15 @@ struct IdentifyOptions {
   std::string validate() const;
 };
 
+// A quantity the log determines is reported (value, std), whatever its precision;
+// `precise` says whether its sigma meets the reporting limits (IdentifyOptions::max_sigma_*),
+// the reason says why not. `value` is empty only for what the log cannot determine (sigma
+// above half the physical scale, a null space) or what a failed check withholds.
 struct ScalarEstimate {
   std::optional<double> value;  // empty when not identifiable
   double std = 0.0;
   bool identifiable = false;
+  bool precise = false;
   std::string reason;
 };
 
@@ -141,6 +168,7 @@ struct VectorEstimate {
   std::array<std::optional<double>, 3> value;
   std::array<double, 3> std{};
   std::array<bool, 3> component_identifiable{};
+  std::array<bool, 3> component_precise{};
   bool identifiable = false;  // all three components
   std::string reason;
 };
@@ -164,6 +192,7 @@ struct Solution {  // one estimator's answer
   std::vector<FirstMoment> first_moments;
   std::optional<VectorEstimate> bias_right, bias_left;
   std::vector<ContactOffset> contact_offsets;
+  bool diagnostic = false;  // shown beside the estimate, never one: every `identifiable` false
   // The fit's mass whether or not it is reported (the CoM needs a determined mass, not a
   // reported one); NaN when not positive. Not in summary.json: mass.value is the answer.
   double mass_fit_kg = std::numeric_limits<double>::quiet_NaN();
@@ -179,9 +208,21 @@ struct IdentifySummary {
   std::size_t excluded_transition = 0;  // contact mode changing (minimum dwell)
   std::size_t excluded_motion = 0;      // no full differentiator window (log ends, gaps)
   std::size_t excluded_spikes = 0;      // Hampel filter on the hand forces
+  std::size_t excluded_unlogged_couples = 0;  // every moment row along an unlogged palm torsion (no force plate)
   std::size_t outliers = 0;
   bool floor_force_logged = false;
   bool hand_couples_logged = false;  // rh_tx..lh_tz: the palms' couples, used in the moment balance
+  // Unlogged palm couples: a palm on a face exerts, besides its force at its centre of
+  // pressure, a torsion about the face's normal that the log does not give; the moment rows
+  // along the touching palms' normals are left out, and this says what that costs.
+  struct Couples {
+    std::size_t samples_left_out = 0;  // samples with a row left out (a palm touching)
+    // sigma of M, c_x, c_y, c_z as reported, and as predicted from this log's information
+    // with the rows left out put back (the couples logged); NaN where not determined.
+    std::array<double, 4> sigma{}, sigma_if_logged{};
+    std::string warning;  // empty when the couples are logged or no palm touched
+    Eigen::Matrix4d info_kept = Eigen::Matrix4d::Zero(), info_full = Eigen::Matrix4d::Zero();  // of (M, h), unit noise
+  } couples;
   bool contact_point_logged = false;  // vtx_*: moments about the logged floor contact point
   bool dynamics = true;
   struct Tare {
