@@ -8,7 +8,8 @@
 // compliant floor), with and without the palm couples: 24 logs. On every one, no value
 // identify reports (the mass, a CoM component, a first moment) is more than 4 of its sigma
 // from the truth, the closed form is a diagnostic only, and the counts of what is reported
-// are pinned as measured (2026-12-22).
+// are pinned as measured (2026-12-22); and margins finds no friction failure on the calm
+// runs' logs that their full traces do not have.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,10 +17,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "degrade.h"
+#include "pivotal/analysis/margins.h"
 #include "pivotal/estimation/identify.h"
 #include "pivotal/models/scenario.h"
 #include "pivotal/models/trace.h"
@@ -113,6 +116,7 @@ TEST(IdentifyRobotLogs, NoReportedValueIsConfidentlyWrong) {
     chattering.push_back({std::string(box) + " chattering", sc, r.trace});
   }
   std::vector<Score> scores;
+  std::vector<Source> calm_logs;  // the calm runs' robot-like logs, for the margins below
   std::uint64_t seed = 0;
   const fs::path logs = fs::path(PIVOTAL_FAMILY_WORK) / "robot_logs";
   fs::create_directories(logs);
@@ -133,6 +137,7 @@ TEST(IdentifyRobotLogs, NoReportedValueIsConfidentlyWrong) {
         models::write_trace_file(logs / (file + ".csv"), log);
         index << file << ".csv," << src.scenario.source << "\n";
         const IdentifySummary r = estimation::identify_object(log, src.scenario);
+        if (set == &calm) calm_logs.push_back({log.source, src.scenario, log});
         EXPECT_EQ(r.hand_couples_logged, couples);
         EXPECT_EQ(r.couples.warning.empty(), couples) << log.source << ": " << r.couples.warning;
         scores.push_back(score(log.source, r, src.scenario.object));
@@ -167,6 +172,26 @@ TEST(IdentifyRobotLogs, NoReportedValueIsConfidentlyWrong) {
   EXPECT_EQ(calm_mass, 16);
   EXPECT_EQ(calm_horizontal, 16);
   EXPECT_EQ(chattering_withheld, 5);
+
+  // Margins on the calm runs' logs (issue 27, acceptance 4): no friction check fails that
+  // the full trace passes (before the shared tare and the contact hysteresis, a free hand's
+  // 1.5 N wrist bias read as a slide in 7 of 8), each against the scenario it ran (04 and
+  // 08 on the Family tests' floors).
+  const auto friction_failures = [](const analysis::MarginsSummary& m) {
+    std::set<std::string> f;
+    for (const Check& c : m.checks)
+      if (!c.passed && c.name.find("friction") != std::string::npos) f.insert(c.name);
+    return f;
+  };
+  for (std::size_t b = 0; b < calm.size(); ++b) {
+    const fs::path floor = fs::path(PIVOTAL_FAMILY_WORK) / (calm[b].name + "_floor.yaml");
+    const models::Scenario sc = fs::exists(floor) ? models::load_scenario(floor.string()) : calm[b].scenario;
+    const std::set<std::string> full = friction_failures(analysis::compute_margins(calm[b].trace, sc));
+    EXPECT_TRUE(full.empty()) << calm[b].name << ": " << *full.begin();
+    for (std::size_t k = 2 * b; k < 2 * b + 2; ++k)
+      for (const std::string& f : friction_failures(analysis::compute_margins(calm_logs[k].trace, sc)))
+        EXPECT_TRUE(full.count(f)) << calm_logs[k].name << ": " << f << " fails where the full trace's holds";
+  }
 }
 
 }  // namespace

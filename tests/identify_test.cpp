@@ -310,6 +310,29 @@ TEST(Identify, IntervalsAreHonestOverFiftySeeds) {
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(in_range(covered_com[k])) << "com " << k << ": " << covered_com[k];
 }
 
+TEST(Identify, ACleanTwoVertexLogGivesTheMassAndTheHeight) {
+  // Issue 27, acceptance 2: the paper's two-vertex sequence logged cleanly as a robot logs
+  // it (no force plate, no contact point; the object's own dynamics in the forces, 0.5 N of
+  // wrist noise, 2 % force spikes): the mass within 2 %, and the CoM height reported
+  // (precise or coarse) within 2.5 of its sigma. Over five seeds.
+  constexpr double kMassShare = 0.02, kHeightSigmas = 2.5;
+  for (std::uint64_t seed = 51; seed <= 55; ++seed) {
+    testing::SyntheticOptions o = noisy(seed);
+    o.dynamics = true;
+    o.force_noise_N = 0.5;
+    const IdentifySummary r = identify_object(paper_log(o), models::paper_scenario());
+    ASSERT_TRUE(r.robust.mass.value) << seed << ": " << r.robust.mass.reason;
+    EXPECT_NEAR(*r.robust.mass.value, kTrueMass_kg, kMassShare * kTrueMass_kg) << seed << ": sigma " << r.robust.mass.std;
+    ASSERT_TRUE(r.robust.com.value[2]) << seed << ": " << r.robust.com.reason;
+    EXPECT_LE(std::abs(*r.robust.com.value[2] - kTrueCom_O.z()), kHeightSigmas * r.robust.com.std[2])
+        << seed << ": " << *r.robust.com.value[2] << " +- " << r.robust.com.std[2];
+    std::printf("seed %d: mass %.4f +- %.4f (%+.2f %%), height %.4f +- %.4f (%+.2f sigma), %s\n", static_cast<int>(seed),
+                *r.robust.mass.value, r.robust.mass.std, 100.0 * (*r.robust.mass.value / kTrueMass_kg - 1.0),
+                *r.robust.com.value[2], r.robust.com.std[2], (*r.robust.com.value[2] - kTrueCom_O.z()) / r.robust.com.std[2],
+                r.instruments ? "instruments" : "plain");
+  }
+}
+
 TEST(Identify, FaceContactWithAPlateUsesItsForceRowsOnly) {
   // The box on its face the whole log (a rotate step of 1e-4 deg), a force plate logged and
   // no contact point: no moment holds about a point the log gives (the face's reaction acts

@@ -2,6 +2,9 @@
 // their first-failure times, the measured CoP, and bad input through `pivotal margins`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <optional>
+
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <map>
@@ -101,6 +104,45 @@ TEST(Margins, CoMOverASoleEdgeWithNoHandForceHasMarginZero) {
   const MarginsSummary m = compute_margins(tr, sc);
   EXPECT_NEAR(m.margin.value, 0.0, kTol_m);
   EXPECT_EQ(m.series.support[0], Support::Left);
+}
+
+TEST(Margins, HandForcesLostForAWhileWhileTheBoxLeansFailTheWindowCheck) {
+  // Issue 27: the equilibrium's median passed a log whose hand forces are zero for 2 s while
+  // the box leans on its vertex (the median sample still balances). The window check fails
+  // that stretch and names it; the whole log, with its forces, passes both.
+  const models::Scenario& sc = models::paper_scenario();
+  const models::Trace full = testing::synthetic_trace(sc, models::plan_pivot(sc), {});
+  const auto window_check = [](const MarginsSummary& m) {
+    for (const Check& c : m.checks)
+      if (c.name == "object equilibrium: no window the logged forces cannot hold") return std::optional<Check>(c);
+    return std::optional<Check>();
+  };
+  const MarginsSummary ok = compute_margins(full, sc);
+  ASSERT_TRUE(window_check(ok));
+  EXPECT_TRUE(window_check(ok)->passed) << window_check(ok)->detail;
+  // The first 2 s of the box leaning over 2 deg (the check's least tilt).
+  models::Trace cut = full;
+  const auto& t = full.column("t");
+  const auto tilt = [&](std::size_t i) {
+    const double qx = full.column("obj_qx")[i], qy = full.column("obj_qy")[i];
+    return std::acos(std::clamp(1.0 - 2.0 * (qx * qx + qy * qy), -1.0, 1.0));
+  };
+  double t0 = NAN;
+  for (std::size_t i = 0; i < full.rows() && std::isnan(t0); ++i)
+    if (tilt(i) > 2.0 * M_PI / 180.0) t0 = t[i];
+  ASSERT_FALSE(std::isnan(t0));
+  for (const char* f : {"rh_fx", "rh_fy", "rh_fz", "lh_fx", "lh_fy", "lh_fz"}) {
+    auto& col = cut.columns[static_cast<std::size_t>(cut.find(f))];
+    for (std::size_t i = 0; i < cut.rows(); ++i)
+      if (t[i] >= t0 && t[i] < t0 + 2.0) col[i] = 0.0;
+  }
+  const MarginsSummary m = compute_margins(cut, sc);
+  const auto w = window_check(m);
+  ASSERT_TRUE(w);
+  EXPECT_FALSE(w->passed) << w->detail;
+  EXPECT_EQ(w->value, 1.0);
+  EXPECT_GE(m.worst_window_t0_s, t0 - 1e-9);
+  EXPECT_LE(m.worst_window_t1_s, t0 + 2.0 + 1e-9);
 }
 
 TEST(Margins, PsOutsideTheSolesFailsAndNamesTheFirstTime) {
@@ -463,7 +505,8 @@ TEST(MarginsPaperTrace, EveryContactStaysInsideItsConeAndNoiseMovesItsMarginByNo
       {"grip friction: right hand", true},
       {"grip friction: left hand", true},
       {"floor friction at the object's contact", true},
-      {"object equilibrium: the logged forces hold the object", true}};
+      {"object equilibrium: the logged forces hold the object", true},
+      {"object equilibrium: no window the logged forces cannot hold", true}};
   EXPECT_EQ(verdicts(s), expected);
   const auto& floor = s["friction"]["floor"];
   EXPECT_EQ(floor["intervals"].size(), 0u) << floor.dump();
@@ -590,9 +633,10 @@ TEST(MarginsEquilibrium, ForcesThatCannotHoldTheObjectFailIt) {
         << r.err;
     EXPECT_FALSE(summary_at(d.path() / "o")["passed"].get<bool>());
   }
-  // The other checks still pass: only this one sees that nothing holds the box.
+  // The other checks still pass: only the equilibrium's (its median and its window) see
+  // that nothing holds the box.
   for (const Check& k : none.checks) {
-    if (k.name != name) {
+    if (k.name != name && k.name != "object equilibrium: no window the logged forces cannot hold") {
       EXPECT_TRUE(k.passed) << k.name;
     }
   }

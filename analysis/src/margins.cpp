@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <deque>
 #include <cassert>
 #include <cmath>
 #include <optional>
@@ -154,6 +155,13 @@ std::string MarginsOptions::validate() const {
   if (!(min_equilibrium_lever_m > 0.0 && std::isfinite(min_equilibrium_lever_m)))
     return "the equilibrium check's least lever must be positive";
   if (!(max_hand_force_ripple_N > 0.0 && std::isfinite(max_hand_force_ripple_N))) return "the hand-force ripple limit must be positive";
+  if (!(equilibrium_window_s > 0.0 && std::isfinite(equilibrium_window_s))) return "the equilibrium window must be positive";
+  if (!(max_window_unbalanced_share > 0.0 && max_window_unbalanced_share <= 1.0))
+    return "the equilibrium window's limit must be a share in (0, 1]";
+  if (!(contact_on_sigmas > 0.0 && std::isfinite(contact_on_sigmas))) return "the contact threshold must be positive";
+  if (!(equilibrium_window_min_tilt_deg >= 0.0 && equilibrium_window_min_tilt_deg < 90.0))
+    return "the equilibrium window's least tilt must be in [0, 90) deg";
+  if (const std::string e = tare.validate(); !e.empty()) return e;
   if (!(max_balancing_point_cop_disagreement_m > 0.0 && std::isfinite(max_balancing_point_cop_disagreement_m)))
     return "the balancing point's disagreement limit must be positive";
   return friction.validate();
@@ -389,6 +397,16 @@ struct MarginsStream::Impl {
   std::array<ShareMedian, 2> ripple_hist;
   ShareMedian pdyn_cop_hist;
   std::optional<FrictionVerdictBuilder> cone_right, cone_left, cone_floor;
+  // The tare (analysis/tare.h) from the clear samples so far: recomputed each time their
+  // count doubles from its least; each hand's contact state (hysteresis).
+  std::array<HandTare, 2> tares;
+  std::array<Eigen::Vector3d, 2> offset{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<double, 2> tare_noise{0.0, 0.0};
+  std::array<std::size_t, 2> next_tare{0, 0};
+  std::array<bool, 2> in_contact{false, false};
+  // The equilibrium's window: each sample's time and whether it left over the limit unbalanced.
+  std::deque<std::pair<double, bool>> eq_window;
+  std::size_t eq_over = 0;
   double t_first = kNaN, t_last = kNaN;
 
   Impl(const models::Scenario& scenario, const MarginsOptions& o, std::vector<std::string> header, std::string src,
@@ -468,6 +486,26 @@ struct MarginsStream::Impl {
     return {v[static_cast<std::size_t>(k[0])], v[static_cast<std::size_t>(k[1])], v[static_cast<std::size_t>(k[2])]};
   }
 
+  // One sample's unbalanced share into the equilibrium's window (NaN: none defined).
+  void equilibrium_window(double t, double share) {
+    if (std::isnan(share)) return;
+    const bool over = share > opt.max_median_equilibrium_share;
+    eq_window.emplace_back(t, over);
+    eq_over += over;
+    while (t - eq_window.front().first > opt.equilibrium_window_s) {
+      eq_over -= eq_window.front().second;
+      eq_window.pop_front();
+    }
+    // A full window (its span within a sample of the length: 0.9 of it).
+    if (t - eq_window.front().first < 0.9 * opt.equilibrium_window_s) return;
+    const double frac = static_cast<double>(eq_over) / static_cast<double>(eq_window.size());
+    if (std::isnan(out.worst_window_unbalanced_share) || frac > out.worst_window_unbalanced_share) {
+      out.worst_window_unbalanced_share = frac;
+      out.worst_window_t0_s = eq_window.front().first;
+      out.worst_window_t1_s = t;
+    }
+  }
+
   // The sample at buffer position p.
   void compute(std::size_t p) {
     const Row v{buf, p};
@@ -499,7 +537,24 @@ struct MarginsStream::Impl {
     x.support_front_x_m = poly_front_x;
     x.support = feet[0].in_contact ? (feet[1].in_contact ? Support::Double : Support::Left)
                                    : (feet[1].in_contact ? Support::Right : Support::None);
-    const std::array<HandForce, 2> hands = {HandForce{vec(v, c.rh), vec(v, c.rhf)}, HandForce{vec(v, c.lh), vec(v, c.lhf)}};
+    const std::array<Eigen::Vector3d, 2> point = {vec(v, c.rh), vec(v, c.lh)};
+    std::array<bool, 2> clear{false, false};  // a hand clear of the object touches nothing
+    const std::array<Eigen::Vector3d, 2> f_raw = {vec(v, c.rhf), vec(v, c.lhf)};
+    if (out.has_pose) {
+      const Eigen::Matrix3d R = Eigen::Quaterniond(at_(c.pose[3]), at_(c.pose[4]), at_(c.pose[5]), at_(c.pose[6]))
+                                    .normalized()
+                                    .toRotationMatrix();
+      const Eigen::Vector3d pO(at_(c.pose[0]), at_(c.pose[1]), at_(c.pose[2]));
+      for (std::size_t h = 0; h < 2; ++h) {
+        clear[h] = tares[h].add(i, outside_box_m(sc.object, R, pO, point[h]), f_raw[h], opt.tare);
+        if (!clear[h]) continue;
+        if (tares[h].clear_samples() < std::max(next_tare[h], opt.tare.min_samples)) continue;
+        const TareResult r = tares[h].result(opt.tare);
+        if (r.applied) offset[h] = r.offset_N, tare_noise[h] = r.noise_N;
+        next_tare[h] = 2 * tares[h].clear_samples();
+      }
+    }
+    const std::array<HandForce, 2> hands = {HandForce{point[0], f_raw[0] - offset[0]}, HandForce{point[1], f_raw[1] - offset[1]}};
     const Eigen::Vector3d com = vec(v, c.com);
     x.com_xy = com.head<2>();
     const BalancePoint bp = static_balancing_point(com, M_R, hands, g);
@@ -563,9 +618,21 @@ struct MarginsStream::Impl {
       x.force_residual_N = st.force_residual_N;
       x.printed_eq3_residual_Nm = st.printed_eq3_residual_Nm;
       x.tipping_margin_m = st.tipping_margin_m;
-      if (!std::isnan(st.force_residual_N)) force_share.add(st.force_residual_N / (M * g));
-      if (!std::isnan(st.moment_residual_Nm))
-        moment_share.add(st.moment_residual_Nm / std::max(st.weight_moment_Nm, M * g * opt.min_equilibrium_lever_m));
+      double share = kNaN;
+      if (!std::isnan(st.force_residual_N)) {
+        share = st.force_residual_N / (M * g);
+        force_share.add(share);
+      }
+      if (!std::isnan(st.moment_residual_Nm)) {
+        const double ms = st.moment_residual_Nm / std::max(st.weight_moment_Nm, M * g * opt.min_equilibrium_lever_m);
+        moment_share.add(ms);
+        share = std::isnan(share) ? ms : std::max(share, ms);
+      }
+      // The window judges the object inclined on its contact, not resting on its face: a
+      // logged pose's noise tilts a resting box by a fraction of a degree onto a vertex it
+      // does not stand on (and leaves the weight's moment "unbalanced" by free hands).
+      if (std::acos(std::clamp(R(2, 2), -1.0, 1.0)) >= opt.equilibrium_window_min_tilt_deg * (M_PI / 180.0))
+        equilibrium_window(t, share);
       for (std::size_t h = 0; h < 2; ++h) {
         x.grip_margin_N[h] = st.grip_friction_margin_N[h];
         x.grip_normal_N[h] = st.grip_normal_N[h];
@@ -597,6 +664,7 @@ struct MarginsStream::Impl {
       if (f_floor) {
         x.force_residual_N = force_balance_residual_N(*f_floor, applied);
         force_share.add(x.force_residual_N / (M * g));
+        equilibrium_window(t, x.force_residual_N / (M * g));
       }
       std::array<double, 2> normal{};
       const auto m = grip_friction_margins_without_pose(hands, sc.grasp.friction, &normal);
@@ -615,7 +683,12 @@ struct MarginsStream::Impl {
         out.worst_widened_polygon = widened_here ? wide : Polygon{};
       }
     }
-    for (std::size_t h = 0; h < 2; ++h) x.grip_force_N[h] = hands[h].f_W.norm();
+    for (std::size_t h = 0; h < 2; ++h) {
+      x.grip_force_N[h] = hands[h].f_W.norm();
+      // In contact from the on threshold until below half of it (the tare's noise sets it).
+      const double on = std::max(opt.friction.min_measured_force_N, opt.contact_on_sigmas * tare_noise[h]);
+      in_contact[h] = !clear[h] && x.grip_force_N[h] >= (in_contact[h] ? 0.5 * on : on);
+    }
     // The ripple: the largest component change since the last sample, both pressing.
     for (std::size_t h = 0; h < 2; ++h) {
       const bool pressed = x.grip_normal_N[h] >= opt.friction.min_grip_normal_N;
@@ -642,8 +715,9 @@ struct MarginsStream::Impl {
     maxin(out.max_force_residual_N, x.force_residual_N);
     maxin(out.max_moment_residual_Nm, x.moment_residual_Nm);
     maxin(out.max_printed_eq3_residual_Nm, x.printed_eq3_residual_Nm);
-    cone_right->add(i, t, x.grip_margin_N[0], x.grip_normal_N[0], x.grip_force_N[0]);
-    cone_left->add(i, t, x.grip_margin_N[1], x.grip_normal_N[1], x.grip_force_N[1]);
+    // A hand's friction is judged while it is in contact: a free hand's force is its noise.
+    cone_right->add(i, t, x.grip_margin_N[0], x.grip_normal_N[0], in_contact[0] ? x.grip_force_N[0] : 0.0);
+    cone_left->add(i, t, x.grip_margin_N[1], x.grip_normal_N[1], in_contact[1] ? x.grip_force_N[1] : 0.0);
     cone_floor->add(i, t, x.floor_margin_N, x.floor_normal_N, x.floor_force_N);
     if (sink) {
       raw.resize(names.size());
@@ -674,7 +748,7 @@ struct MarginsStream::Impl {
     if (out.has_angular_momentum) L = fit(c.L);
     if (!(a.valid && (!L || L->valid) && fr.valid && fl.valid)) return;
     const Row v{buf, p};
-    const std::array<HandForce, 2> hands_w = {HandForce{vec(v, c.rh), fr.p}, HandForce{vec(v, c.lh), fl.p}};
+    const std::array<HandForce, 2> hands_w = {HandForce{vec(v, c.rh), fr.p - offset[0]}, HandForce{vec(v, c.lh), fl.p - offset[1]}};
     const BalancePoint dyn = dynamic_balancing_point(com, a.a, L ? L->v : Eigen::Vector3d::Zero(), M_R, hands_w, g);
     if (!dyn.valid) return;
     x.p_dyn = dyn.p_W;
@@ -712,7 +786,24 @@ struct MarginsStream::Impl {
                                     static_cast<double>(out.samples_without_support), Check::Relation::AtMost, 0.0,
                                     "samples", d));
   }
-  if (auto c = equilibrium_check(out, force_share, moment_share, opt)) out.checks.push_back(*c);
+  if (auto c = equilibrium_check(out, force_share, moment_share, opt)) {
+    out.checks.push_back(*c);
+    if (!std::isnan(out.worst_window_unbalanced_share)) {
+      Check w = make_check("object equilibrium: no window the logged forces cannot hold", out.worst_window_unbalanced_share,
+                           Check::Relation::AtMost, opt.max_window_unbalanced_share, "share",
+                           "the largest share, over a window of " + num(opt.equilibrium_window_s) +
+                               " s, of the samples leaving over " + num(opt.max_median_equilibrium_share) +
+                               " of what they balance unbalanced: from t = " + num(out.worst_window_t0_s) + " to " +
+                               num(out.worst_window_t1_s) + " s");
+      w.signal = c->signal;
+      w.t_s = out.worst_window_t0_s;
+      out.checks.push_back(w);
+    }
+  }
+  for (std::size_t h = 0; h < 2; ++h) {
+    out.tare[h] = tares[h].result(opt.tare);
+    out.contact_on_N[h] = std::max(opt.friction.min_measured_force_N, opt.contact_on_sigmas * tare_noise[h]);
+  }
   const FrictionOptions& fr = opt.friction;
   out.friction_options = fr;
   out.grip_right_cone = cone_right->finish();

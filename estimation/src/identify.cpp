@@ -18,6 +18,7 @@
 #include <optional>
 #include <sstream>
 
+#include "pivotal/analysis/tare.h"
 #include "pivotal/models/check_macros.h"
 #include "pivotal/models/error.h"
 #include "pivotal/models/interrupt.h"
@@ -101,13 +102,6 @@ double mad_sigma(std::vector<double> v) {
   for (double& x : v) x = std::abs(x - med);
   std::nth_element(v.begin(), mid, v.end());
   return 1.4826 * *mid;  // Gaussian consistency factor
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<long>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 std::string join(const std::vector<std::string>& v) {
@@ -583,22 +577,11 @@ class FrontEnd {
     tare_noise_rows_ += hi - lo;
     if (!opt_.tare) return;
     const Hands hands(seg);
+    const analysis::TareOptions to = tare_options();
     for (std::size_t i = lo; i < hi; ++i) {
       if (a.spike[i]) continue;
-      const std::size_t row = seg.first_row + i;
-      for (int h = 0; h < 2; ++h) {
-        Tare& tv = tare_[static_cast<std::size_t>(h)];
-        if (row % tv.stride != 0 || outside_m(a, hands.point(h, i), i) < opt_.tare_clearance_m) continue;
-        tv.rows.push_back(row);
-        tv.f.push_back(hands.force(h, i));
-        if (tv.rows.size() <= kMaxTareValues) continue;
-        tv.stride *= 2;
-        std::size_t k = 0;
-        for (std::size_t j = 0; j < tv.rows.size(); ++j)
-          if (tv.rows[j] % tv.stride == 0) tv.rows[k] = tv.rows[j], tv.f[k++] = tv.f[j];
-        tv.rows.resize(k);
-        tv.f.resize(k);
-      }
+      for (int h = 0; h < 2; ++h)
+        tare_[static_cast<std::size_t>(h)].add(seg.first_row + i, outside_m(a, hands.point(h, i), i), hands.force(h, i), to);
     }
   }
 
@@ -610,23 +593,8 @@ class FrontEnd {
     // 0.87 mrad on the family), and the plain fit's precision is kept.
     const double noise = tare_noise_rows_ ? tare_noise_sum_ / static_cast<double>(tare_noise_rows_) : 0.0;
     out.instruments = opt_.errors_in_variables && noise > opt_.max_orientation_noise_plain_rad;
-    for (int h = 0; h < 2; ++h) {
-      IdentifySummary::Tare& tare = h == 0 ? out.tare_right : out.tare_left;
-      const Tare& tv = tare_[static_cast<std::size_t>(h)];
-      if (!opt_.tare) continue;
-      std::array<std::vector<double>, 3> v;
-      for (const Eigen::Vector3d& f : tv.f)
-        for (int k = 0; k < 3; ++k) v[static_cast<std::size_t>(k)].push_back(f[k]);
-      tare.samples = v[0].size();
-      if (tare.samples < opt_.tare_min_samples) continue;
-      tare.applied = true;
-      double noise = 0.0;
-      for (int k = 0; k < 3; ++k) {
-        tare.offset_N[k] = median(v[static_cast<std::size_t>(k)]);
-        noise += mad_sigma(v[static_cast<std::size_t>(k)]);
-      }
-      tare.noise_N = noise / 3.0;
-    }
+    out.tare_right = tare_[0].result(tare_options());
+    out.tare_left = tare_[1].result(tare_options());
   }
 
   // ---- pass 2: which samples the equations hold for ----
@@ -871,21 +839,23 @@ class FrontEnd {
     const Eigen::Vector3d d = box_excess_m(a, p_W, i);
     return d.maxCoeff() > 0.0 ? d.cwiseMax(0.0).norm() : -d.maxCoeff();
   }
-  // Distance of a world point outside the object's box (0 inside).
+  // Distance of a world point outside the object's box (0 inside): the tare's test.
   double outside_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
-    return box_excess_m(a, p_W, i).cwiseMax(0.0).norm();
+    return analysis::outside_box_m(box_, a.motion.R_WO[i], a.motion.p_WO[i], p_W);
   }
-  struct Tare {
-    std::size_t stride = 1;
-    std::vector<std::size_t> rows;
-    std::vector<Eigen::Vector3d> f;
-  };
+  analysis::TareOptions tare_options() const {
+    analysis::TareOptions t;
+    t.enabled = opt_.tare;
+    t.clearance_m = opt_.tare_clearance_m;
+    t.min_samples = opt_.tare_min_samples;
+    return t;
+  }
   const models::Scenario& sc_;
   const IdentifyOptions& opt_;
   const models::BoxObject& box_;
   const Eigen::Vector3d g_;
   std::size_t stride_ = 1;
-  std::array<Tare, 2> tare_;
+  std::array<analysis::HandTare, 2> tare_{analysis::HandTare(kMaxTareValues), analysis::HandTare(kMaxTareValues)};
   double noise_sum_ = 0.0, tare_noise_sum_ = 0.0;
   std::size_t noise_rows_ = 0, tare_noise_rows_ = 0;
 };

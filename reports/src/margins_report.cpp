@@ -81,9 +81,24 @@ nlohmann::json margins_summary(const models::Scenario& sc, const analysis::Margi
       {"median_force_residual_share", num(m.median_force_residual_share)},
       {"median_moment_residual_share", num(m.median_moment_residual_share)},
       {"not_judged", m.equilibrium_not_judged.empty() ? nlohmann::json() : nlohmann::json(m.equilibrium_not_judged)},
+      {"worst_window", {{"unbalanced_share", num(m.worst_window_unbalanced_share)},
+                        {"t0_s", num(m.worst_window_t0_s)},
+                        {"t1_s", num(m.worst_window_t1_s)}}},
       {"note",
        "Eq. (3) as printed omits the floor reaction's moment, so it holds only about the contact vertex; "
        "about the world origin it leaves a residual (the largest is in the table above)."}};
+  {
+    const auto tare = [&](std::size_t h) {
+      const analysis::TareResult& t = m.tare[h];
+      return nlohmann::json{{"applied", t.applied}, {"samples", t.samples},
+                            {"offset_N", {num(t.offset_N.x()), num(t.offset_N.y()), num(t.offset_N.z())}},
+                            {"noise_N", num(t.noise_N)}, {"contact_on_N", num(m.contact_on_N[h])}};
+    };
+    s["tare"] = {{"right", tare(0)}, {"left", tare(1)},
+                 {"note", "the wrist sensors' offsets, the median of the samples where a hand is clear of the object "
+                          "(identify's rule, analysis/tare.h), from the clear samples seen so far; a hand's friction is "
+                          "judged while it is in contact: from contact_on_N of tared force until below half of it"}};
+  }
   s["balancing_point"] = {
       {"printed_eq4_5_max_difference_m", m.max_printed_ps_difference_m},
       {"printed_eq4_5_t_max_difference_s", m.t_max_printed_ps_difference_s},

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pivotal/analysis/statics.h"
+#include "pivotal/analysis/tare.h"
 #include "pivotal/analysis/support.h"
 #include "pivotal/models/check.h"
 #include "pivotal/models/scenario.h"
@@ -81,6 +82,25 @@ struct MarginsOptions {
   // leave more than half of the weight or of its moment unbalanced at most samples.
   double max_median_equilibrium_share = 0.5;
   double min_equilibrium_lever_m = 0.01;
+  // ... and window by window: a stretch of equilibrium_window_s in which more than
+  // max_window_unbalanced_share of the samples leave over max_median_equilibrium_share
+  // unbalanced is one the logged forces cannot hold (hand forces lost for a while, a
+  // sensor that stopped), whatever the median. 0.5 s is longer than any transient of the
+  // paper run (the grasp's impact: 45 % of M g for a few samples) and shorter than a step.
+  double equilibrium_window_s = 0.5;
+  double max_window_unbalanced_share = 0.8;
+  // The window counts the samples where the object is inclined at least this much (a pivot
+  // inclines it 5 deg in the paper's sequence; 2 deg is four times a motion-capture pose's
+  // 0.5 deg of noise, which would otherwise tilt a box resting on its face onto a vertex).
+  double equilibrium_window_min_tilt_deg = 2.0;
+  // The wrist sensors' offsets, tared where a hand touches nothing (analysis/tare.h, the
+  // rule identify uses; here from the clear samples seen so far, so that the approach tares
+  // the grasp). A hand is in contact once its tared force reaches contact_on_sigmas times
+  // the tare's noise (at least friction.min_measured_force_N) and until it falls below half
+  // that: only then is its friction judged. 6 sigma: a free hand's |f| (three components of
+  // noise) crosses it once in 10^7 samples.
+  TareOptions tare;
+  double contact_on_sigmas = 6.0;
   // A limit cycle at the control rate (sim/src/ik.h: the IK's flip; any loop whose gain
   // outruns its delay) shows first in the hand forces: the 95th percentile, over the
   // samples where a hand presses (f_n >= friction.min_grip_normal_N) and the one before
@@ -224,6 +244,14 @@ struct MarginsSummary {
   double median_moment_residual_share = std::numeric_limits<double>::quiet_NaN();
   std::size_t force_residual_samples = 0, moment_residual_samples = 0;
   std::string equilibrium_not_judged;  // why there is no equilibrium check; empty when there is one
+  // The worst window of MarginsOptions::equilibrium_window_s: the share of its samples
+  // left over max_median_equilibrium_share unbalanced, and when (NaN: no window judged).
+  double worst_window_unbalanced_share = std::numeric_limits<double>::quiet_NaN();
+  double worst_window_t0_s = std::numeric_limits<double>::quiet_NaN(), worst_window_t1_s = std::numeric_limits<double>::quiet_NaN();
+  // The tare each hand's forces had at the end of the log (analysis/tare.h), and the
+  // contact threshold it gave (N).
+  std::array<TareResult, 2> tare{};
+  std::array<double, 2> contact_on_N{};
   double max_printed_ps_difference_m = 0.0;  // |p_s(printed) - p_s(derived)|
   double t_max_printed_ps_difference_s = 0.0;
   double max_ps_minus_cop_m = std::numeric_limits<double>::quiet_NaN();

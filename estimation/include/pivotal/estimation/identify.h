@@ -49,6 +49,7 @@
 
 #include "pivotal/analysis/contact.h"
 #include "pivotal/analysis/motion.h"
+#include "pivotal/analysis/tare.h"
 #include "pivotal/models/check.h"
 #include "pivotal/models/constants.h"
 #include "pivotal/models/scenario.h"
@@ -225,12 +226,8 @@ struct IdentifySummary {
   } couples;
   bool contact_point_logged = false;  // vtx_*: moments about the logged floor contact point
   bool dynamics = true;
-  struct Tare {
-    bool applied = false;
-    std::size_t samples = 0;
-    Eigen::Vector3d offset_N = Eigen::Vector3d::Zero();
-    double noise_N = 0.0;  // MAD sigma of the free samples
-  } tare_right, tare_left;
+  using Tare = analysis::TareResult;  // analysis/tare.h: the rule margins shares
+  Tare tare_right, tare_left;
   double noise_hand_force_N = 0.0;  // hand-force noise, MAD of the lever-whitened moment residuals
   double noise_force_N = 0.0;    // MAD scale of the force residuals (force plate)
   double residual_rms = 0.0;     // of the whitened moment residuals at the robust solution (N)
