@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -172,6 +173,37 @@ TEST(IdentifyRobotLogs, NoReportedValueIsConfidentlyWrong) {
   EXPECT_EQ(calm_mass, 16);
   EXPECT_EQ(calm_horizontal, 16);
   EXPECT_EQ(chattering_withheld, 5);
+
+  // Advice (issue 27, acceptance 3): box_01's log gives its mass coarse (sigma 3 % of it);
+  // the force plate's predicted sigma against that of the same run logged with one (its
+  // fo_* kept, with 0.5 N of noise like the wrists'), within 30 %.
+  {
+    constexpr double kPrediction = 0.3;
+    testing::DegradeOptions o;
+    o.seed = 1;
+    const IdentifySummary without = estimation::identify_object(testing::degrade_to_hardware_log(calm[0].trace, o), calm[0].scenario);
+    ASSERT_FALSE(without.robust.mass.precise) << without.robust.mass.reason;
+    const auto plate = std::find_if(without.advice.begin(), without.advice.end(),
+                                    [](const IdentifySummary::Advice& a) { return a.addition.find("force plate") != std::string::npos; });
+    ASSERT_NE(plate, without.advice.end());
+    o.drop_simulator_columns = false;
+    models::Trace with = testing::degrade_to_hardware_log(calm[0].trace, o);
+    for (std::size_t c = with.names.size(); c-- > 0;)
+      if (with.names[c].rfind("vtx_", 0) == 0 || with.names[c].find("_true_") != std::string::npos) {
+        with.names.erase(with.names.begin() + static_cast<long>(c));
+        with.columns.erase(with.columns.begin() + static_cast<long>(c));
+      }
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, o.force_noise_N);
+    for (const char* f : {"fo_fx", "fo_fy", "fo_fz"})
+      for (double& v : with.columns[static_cast<std::size_t>(with.find(f))]) v += noise(rng);
+    const IdentifySummary r = estimation::identify_object(with, calm[0].scenario);
+    ASSERT_TRUE(r.floor_force_logged);
+    ASSERT_TRUE(r.robust.mass.value) << r.robust.mass.reason;
+    std::printf("box_01: sigma(M) %.4f kg without a plate; predicted with one %.4f, achieved %.4f\n", without.robust.mass.std,
+                plate->sigma[0], r.robust.mass.std);
+    EXPECT_NEAR(plate->sigma[0], r.robust.mass.std, kPrediction * r.robust.mass.std);
+  }
 
   // Margins on the calm runs' logs (issue 27, acceptance 4): no friction check fails that
   // the full trace passes (before the shared tare and the contact hysteresis, a free hand's

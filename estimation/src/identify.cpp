@@ -57,7 +57,9 @@ constexpr int kHuberPasses = 4, kTukeyPasses = 4, kMaxExtraPasses = 16;
 // a damped flip needs more). A step reversing the last one (cosine below -kReversal) is halved.
 constexpr int kMaxClosedFormPasses = 12;
 constexpr double kReversal = 0.5;
-constexpr double kConvergence = 1e-5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
+constexpr double kConvergence = 1e-5;
+// The lift the advice proposes: half a second, a few hundred samples at a logger's rate.
+constexpr double kLiftAdvice_s = 0.5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
 // Autocorrelation of the residuals: summed over the initial positive sequence, at most
 // this many lags (samples).
 constexpr std::size_t kMaxAutocorrelationLag = 2000;
@@ -748,11 +750,20 @@ class FrontEnd {
       BiasCols* bc = nullptr;
       if (opt_.estimate_hand_bias) bc = &bias_cols.emplace_back();
       samples.push_back(fit_of(s, g_, opt_.dynamics, bc));
-      if (!out.hand_couples_logged) {
+      {
+        // This log's information of (M, h) at unit noise, and what a force plate would add.
         const Fit& f = samples.back();
         const Eigen::Matrix4d info = f.WA.topRows(f.rows).transpose() * f.WA.topRows(f.rows);
-        out.couples.info_kept += info;
-        out.couples.info_full += s.torsion_axes != 0 ? info_full : info;
+        info_log += info;
+        if (!out.hand_couples_logged) {
+          out.couples.info_kept += info;
+          out.couples.info_full += s.torsion_axes != 0 ? info_full : info;
+        }
+        if (!s.plate) {
+          Eigen::Matrix<double, 3, 4> Af;
+          Af << f.agg, f.KK;
+          info_plate += Af.transpose() * Af;
+        }
       }
       if (out.instruments) {
         // The same sample with the pose of each half: its regressors carry independent noise.
@@ -789,6 +800,7 @@ class FrontEnd {
   std::vector<BiasCols> half_bias[2];
   std::map<int, std::size_t> vertex_samples;
   std::array<std::size_t, kFeatures> feature_samples{};
+  Eigen::Matrix4d info_log = Eigen::Matrix4d::Zero(), info_plate = Eigen::Matrix4d::Zero();  // of (M, h), unit noise
   double select_s = 0.0;
 
  private:
@@ -1541,47 +1553,102 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
   };
   fill(out.closed_form, theta_cf, &cov_cf);
   fill(out.robust, theta, nullptr);
-  if (!out.hand_couples_logged && out.couples.samples_left_out > 0) {
-    // The cost of the rows left out, from this log's information of (M, h): sigma of each
-    // quantity with them put back, the reported sigma times the least-squares ratio.
-    IdentifySummary::Couples& cp = out.couples;
-    const Eigen::Vector4d prior4 = prior_prec.head<4>();
-    const Eigen::Vector4d sc4 = scale.head<4>();
-    const auto cov4 = [&](const Eigen::Matrix4d& info) {
-      const Eigen::Matrix4d Hs = sc4.asDiagonal() * (info / (sigma_m * sigma_m) + Eigen::Matrix4d(prior4.asDiagonal())) * sc4.asDiagonal();
-      return Eigen::Matrix4d(sc4.asDiagonal() * Hs.ldlt().solve(Eigen::Matrix4d::Identity()) * sc4.asDiagonal());
-    };
-    const Eigen::Matrix4d Ck = cov4(cp.info_kept), Cf = cov4(cp.info_full);
-    const std::array<double, 4> now = {out.robust.mass.std, out.robust.com.std[0], out.robust.com.std[1], out.robust.com.std[2]};
-    std::string effect;
+  // What an addition to the log would bring, from this log's information of (M, h) (its
+  // moment rows at unit noise, fe.info_log): each quantity's reported sigma times the
+  // least-squares ratio with the addition's information (already in 1 / noise^2) added.
+  // The CoM's gradient at the fit's mass, or the nominal one where the fit has none.
+  const Eigen::Vector4d prior4 = prior_prec.head<4>();
+  const Eigen::Vector4d sc4 = scale.head<4>();
+  const auto cov4 = [&](const Eigen::Matrix4d& info) {
+    const Eigen::Matrix4d Hs = sc4.asDiagonal() * (info + Eigen::Matrix4d(prior4.asDiagonal())) * sc4.asDiagonal();
+    return Eigen::Matrix4d(sc4.asDiagonal() * Hs.ldlt().solve(Eigen::Matrix4d::Identity()) * sc4.asDiagonal());
+  };
+  const Eigen::Matrix4d info_now = fe.info_log / (sigma_m * sigma_m);
+  const Eigen::Matrix4d C_now = cov4(info_now);
+  const std::array<double, 4> sigma_now = {out.robust.mass.std, out.robust.com.std[0], out.robust.com.std[1], out.robust.com.std[2]};
+  const double M_grad = theta(0) > 0.05 * M_ref ? theta(0) : M_ref;
+  const Eigen::Vector3d h_grad = theta(0) > 0.05 * M_ref ? Eigen::Vector3d(theta.segment<3>(1)) : Eigen::Vector3d(M_ref * box.p_OOcm_O);
+  // The log's own rows count with the inflation their sigma has (correlated residuals: the
+  // reported sigma over the least-squares one, per quantity); an addition's rows as white
+  // noise (a plate's or a lift's forces: the sensors' noise alone).
+  const auto predict = [&](const Eigen::Matrix4d& info_add, bool white) {
+    std::array<double, 4> sg{};
     for (int q = 0; q < 4; ++q) {
       Eigen::Vector4d gq = Eigen::Vector4d::Zero();
       if (q == 0) {
         gq(0) = 1.0;
       } else {
-        gq(0) = -theta(q) / (theta(0) * theta(0));
-        gq(q) = 1.0 / theta(0);
+        gq(0) = -h_grad(q - 1) / (M_grad * M_grad);
+        gq(q) = 1.0 / M_grad;
       }
-      // Predicted only where the fit's mass is determined (the CoM's gradient needs it);
-      // a quantity undetermined either way says so.
-      const bool mass_known = std::isfinite(out.robust.mass_fit_kg) && theta(0) > 0.0;
-      const double vk = gq.dot(Ck * gq), vf = gq.dot(Cf * gq);
-      const bool known = q == 0 ? out.robust.mass.value.has_value() : out.robust.com.value[static_cast<std::size_t>(q - 1)].has_value();
       const auto qq = static_cast<std::size_t>(q);
-      cp.sigma[qq] = known ? now[qq] : kNaN;
-      cp.sigma_if_logged[qq] = mass_known && vk > 0 && vf >= 0 ? now[qq] * std::sqrt(vf / vk) : kNaN;
-      const double scale_q = q == 0 ? M_ref : L_ref;
-      if (!(cp.sigma_if_logged[qq] < opt.undetermined_share * scale_q)) cp.sigma_if_logged[qq] = kNaN;
-      static const char* names[4] = {"M", "c_x", "c_y", "c_z"};
-      const double u = q == 0 ? 1.0 : 1e3;
-      const auto say = [&](double v) { return std::isfinite(v) ? fmt(u * v) + (q == 0 ? " kg" : " mm") : std::string("undetermined"); };
-      effect += std::string(q ? ", " : "") + "sigma(" + names[q] + ") " + say(cp.sigma[qq]) + " -> " + say(cp.sigma_if_logged[qq]);
+      const double vk = gq.dot(C_now * gq);
+      const double infl2 = vk > 0 ? std::max(1.0, sigma_now[qq] * sigma_now[qq] / vk) : 1.0;
+      const double vf = gq.dot(cov4((info_now + (white ? Eigen::Matrix4d::Zero() : info_add)) / infl2 +
+                                    (white ? info_add : Eigen::Matrix4d::Zero())) * gq);
+      sg[qq] = vk > 0 && vf >= 0 ? std::sqrt(vf) : kNaN;
+      // Undetermined with the addition too: NaN.
+      if (!(sg[qq] < opt.undetermined_share * (q == 0 ? M_ref : L_ref))) sg[qq] = kNaN;
+    }
+    return sg;
+  };
+  static const char* kNames[4] = {"M", "c_x", "c_y", "c_z"};
+  const auto say = [&](int q, double v) {
+    return std::isfinite(v) ? fmt(q == 0 ? v : 1e3 * v) + (q == 0 ? " kg" : " mm") : std::string("undetermined");
+  };
+  const auto reported_sigma = [&](int q) {
+    const bool known = q == 0 ? out.robust.mass.value.has_value() : out.robust.com.value[static_cast<std::size_t>(q - 1)].has_value();
+    return known ? sigma_now[static_cast<std::size_t>(q)] : kNaN;
+  };
+  if (!out.hand_couples_logged && out.couples.samples_left_out > 0) {
+    // The cost of the rows left out: sigma of each quantity with them put back.
+    IdentifySummary::Couples& cp = out.couples;
+    cp.sigma_if_logged = predict((cp.info_full - cp.info_kept) / (sigma_m * sigma_m), false);
+    std::string effect;
+    for (int q = 0; q < 4; ++q) {
+      cp.sigma[static_cast<std::size_t>(q)] = reported_sigma(q);
+      effect += std::string(q ? ", " : "") + "sigma(" + kNames[q] + ") " + say(q, cp.sigma[static_cast<std::size_t>(q)]) +
+                " -> " + say(q, cp.sigma_if_logged[static_cast<std::size_t>(q)]);
     }
     cp.warning = "the palm couples (rh_t*, lh_t*) are not logged: a palm's torsion about its face's normal (its "
                  "friction's moment, up to mu f_n times the palm's radius) is unknown, so the moment about the touching "
                  "palms' normals is left out of " + std::to_string(cp.samples_left_out) +
                  " samples' balance; logged, they would bring " + effect +
                  " (predicted from this log's information)";
+  }
+  // Advice, where the mass or a CoM component is undetermined or coarse: the sigma each
+  // addition to the log would bring, predicted from this log's information.
+  const bool all_precise = out.robust.mass.precise && out.robust.com.component_precise[0] &&
+                           out.robust.com.component_precise[1] && out.robust.com.component_precise[2];
+  if (!all_precise) {
+    const double g2 = opt.gravity_mps2 * opt.gravity_mps2;
+    const auto add_advice = [&](const std::string& what, const Eigen::Matrix4d& info_add, bool white) {
+      IdentifySummary::Advice a;
+      a.addition = what;
+      a.sigma = predict(info_add, white);
+      for (int q = 0; q < 4; ++q) a.sigma_now[static_cast<std::size_t>(q)] = reported_sigma(q);
+      out.advice.push_back(a);
+    };
+    if (!out.floor_force_logged) {
+      // A force plate under the object: its balance f_o + f_r + f_l = M (a - g) + K h on
+      // every sample used (their regressors, fe.info_plate) and on those resting on a face
+      // (static: M g alone), at the noise of three sensors like the wrists' (the plate's and
+      // the two hands'): 3 sigma^2.
+      Eigen::Matrix4d info = fe.info_plate;
+      info(0, 0) += static_cast<double>(out.excluded_face) * g2;
+      add_advice("log a force plate under the object (fo_*, at the wrists' noise)", info / (3.0 * sigma_m * sigma_m), true);
+    }
+    if (!out.hand_couples_logged && out.couples.samples_left_out > 0)
+      add_advice("log the palm couples (rh_t*, lh_t*)", (out.couples.info_full - out.couples.info_kept) / (sigma_m * sigma_m),
+                 false);
+    if (out.t_s.size() > 1) {
+      // A 0.5 s lift by both hands, at the log's rate: the object's weight on the two
+      // wrists alone, M g = -(f_r + f_l) (noise 2 sigma^2), on every sample of it.
+      const double rate = static_cast<double>(out.t_s.size() - 1) / std::max(out.t_s.back() - out.t_s.front(), 1e-9);
+      Eigen::Matrix4d info = Eigen::Matrix4d::Zero();
+      info(0, 0) = kLiftAdvice_s * rate * g2 / (2.0 * sigma_m * sigma_m);
+      add_advice("lift the object clear of the floor with both hands for 0.5 s", info, true);
+    }
   }
   out.sigma_inflation = inflation;
 
@@ -1735,6 +1802,7 @@ IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const Id
                             std::string(out.instruments ? "" : "; errors_in_variables (the instruments) is off");
     withhold(out.robust, why);
     withhold(out.closed_form, why);
+    out.advice.clear();
     out.checks.push_back(make_check("identify: orientation noise of the log within what the fit tolerates",
                                     out.orientation_noise_rad, Check::Relation::AtMost, orientation_limit,
                                     "rad", why));
@@ -1746,6 +1814,7 @@ IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const Id
     if (value > limit) {
       withhold(out.robust, detail + ": " + meaning);
       withhold(out.closed_form, detail + ": " + meaning);
+      out.advice.clear();  // what more data would bring is moot where the model does not fit
     }
     out.checks.push_back(make_check(name, value, Check::Relation::AtMost, limit, unit, detail));
   };
@@ -1783,8 +1852,10 @@ IdentifySummary identify_from(FrontEnd& fe, const models::Scenario& sc, const Id
     }
   }
   // A robust fit that did not converge: nothing that depends on it is given.
-  if (!out.converged && out.samples_used >= opt.min_samples)
+  if (!out.converged && out.samples_used >= opt.min_samples) {
     withhold(out.robust, out.solver_message + ": the robust estimate depends on where the iterations stopped");
+    out.advice.clear();
+  }
   apply_constraints(out, corr, sc.object, opt);
   // The closed form (plain weighted least squares, no robust loss, its sigma uncorrected for
   // correlated residuals) is a diagnostic beside the robust fit, never an estimate to use:

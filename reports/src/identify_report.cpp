@@ -130,6 +130,10 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
       }
     }
     s["palm_couples"] = cp;
+    nlohmann::json adv = nlohmann::json::array();
+    for (const auto& a : r.advice)
+      adv.push_back({{"addition", a.addition}, {"sigma_now", arr4(a.sigma_now)}, {"sigma_with_it", arr4(a.sigma)}});
+    s["advice"] = adv;
     nlohmann::json w = nlohmann::json::array();
     if (!r.couples.warning.empty()) w.push_back(r.couples.warning);
     s["warnings"] = w;

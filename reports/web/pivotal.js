@@ -1199,6 +1199,10 @@
         ["centre of mass", get(S, "com_m", "identifiable") ? "yes" : ((get(S, "com_m", "components_identifiable") || []).some(x => x) ? "partly" : "no"), prose(get(S, "com_m", "reason"))],
         ...(S.first_moment_kgm || []).map(f => [`first moment about ${f.vertex}`, f.identifiable ? "yes" : "partly", prose(f.reason)])]),
       el("p", { class: "note" }, `Jacobian (columns scaled): singular values ${(I.singular_values || []).map(v => num(v, 3)).join(", ")}; ${prose(I.null_space || "")}. Force plate logged: ${yes(I.floor_force_logged)}; palm couples logged (used in the moment balance): ${yes(I.hand_couples_logged)}; floor contact point logged (moments about it on a vertex): ${yes(I.contact_point_logged)}; mass prior: ${I.mass_prior ? `${qty(I.mass_prior[0], "kg")} ± ${qty(I.mass_prior[1], "kg")}` : "none"}; hand-sensor biases estimated: ${yes(I.hand_bias_estimated)}; quasi-static samples only: ${I.max_angular_acceleration_radps2 > 0 ? `below ${num(I.max_angular_acceleration_radps2)} rad/s² of angular acceleration` : "no, every sample"}.`),
+      ...((S.advice || []).length ? [el("p", { class: "note" }, "What more this log would need: the standard deviation each addition would bring, predicted from this log's information (— : undetermined with it too)."),
+        table(["addition", "σ mass", "σ CoM x", "σ CoM y", "σ CoM z"], S.advice.map(a => [prose(a.addition),
+          isNum(a.sigma_with_it.mass_kg) ? qty(a.sigma_with_it.mass_kg, "kg", 3) : "—",
+          ...[0, 1, 2].map(k => isNum(a.sigma_with_it.com_m[k]) ? qty(a.sigma_with_it.com_m[k], "m", 3) : "—")]))] : []),
       table(["samples", "count"], Object.entries(S.samples || {}).map(([k, v]) => [k.replaceAll("_", " "), v])),
       el("p", { class: "note" }, `Hand-force noise estimated from the data (MAD of the lever-whitened moment residuals): ${qty(S.noise_hand_force_N, "N")}. Residual rms: ${num(S.residual_rms, 3)} ${prose(S.residual_rms_unit || "")}.`));
     });

@@ -224,6 +224,14 @@ struct IdentifySummary {
     std::string warning;  // empty when the couples are logged or no palm touched
     Eigen::Matrix4d info_kept = Eigen::Matrix4d::Zero(), info_full = Eigen::Matrix4d::Zero();  // of (M, h), unit noise
   } couples;
+  // Where the mass or a CoM component is undetermined or coarse: what an addition to the log
+  // would bring, sigma of M, c_x, c_y, c_z predicted from this log's information (NaN:
+  // undetermined with it too; sigma_now NaN: not reported now).
+  struct Advice {
+    std::string addition;
+    std::array<double, 4> sigma_now{}, sigma{};
+  };
+  std::vector<Advice> advice;
   bool contact_point_logged = false;  // vtx_*: moments about the logged floor contact point
   bool dynamics = true;
   using Tare = analysis::TareResult;  // analysis/tare.h: the rule margins shares
