@@ -4,7 +4,7 @@
 // measured in the same run), the IRLS passes, the covariance (wall clock, as identify
 // reports them: under other load compare ratios within a run); the samples per second of
 // the whole identification per CPU second and per wall second, and its time over the
-// closed form's; with the instruments (the default) and without. BM_Motion times the smoothing differentiator alone (part of the selection).
+// closed form's; with the default options, plain least squares, and the instruments forced. BM_Motion times the smoothing differentiator alone (part of the selection).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -33,10 +33,12 @@ const pivotal::models::Trace& log_of(int samples) {
 
 void BM_Identify(benchmark::State& state) {
   const auto& log = log_of(static_cast<int>(state.range(0)));
-  // Second argument: the split-sample instruments (errors in variables, the default) on
-  // or off (plain least squares: what they cost).
+  // Second argument: 1 the default options (the instruments where the log's orientation
+  // noise calls for them: not on this clean pose), 0 plain least squares always, 2 the
+  // instruments always (the default before issue 27: the baseline of its speed-up).
   pivotal::estimation::IdentifyOptions options;
   options.errors_in_variables = state.range(1) != 0;
+  if (state.range(1) == 2) options.max_orientation_noise_plain_rad = 1e-12;
   double cf = 0, irls = 0, cov = 0, select = 0, total = 0;
   std::size_t used = 0;
   int passes = 0;
@@ -45,7 +47,7 @@ void BM_Identify(benchmark::State& state) {
     const auto r = pivotal::estimation::identify_object(log, pivotal::models::paper_scenario(), options);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     cf += r.timing.closed_form_s;
-    irls += r.timing.ceres_solve_s;  // the field's name is historical: the IRLS passes
+    irls += r.timing.robust_s;  // the IRLS passes
     cov += r.timing.covariance_s;
     select += r.timing.select_s;
     used = r.samples_used;
@@ -67,8 +69,8 @@ void BM_Identify(benchmark::State& state) {
   state.counters["total_over_closed_form"] = total / cf;
 }
 BENCHMARK(BM_Identify)
-    ->ArgNames({"samples", "instruments"})
-    ->ArgsProduct({{10000, 100000, 1000000}, {1, 0}})
+    ->ArgNames({"samples", "options"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 0, 2}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2);
 

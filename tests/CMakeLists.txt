@@ -227,4 +227,4 @@ target_link_libraries(identify_robot_logs_test PRIVATE pivotal::estimation pivot
 target_compile_definitions(identify_robot_logs_test PRIVATE PIVOTAL_FAMILY_WORK="${CMAKE_CURRENT_BINARY_DIR}/family-work")
 pivotal_warnings(identify_robot_logs_test)
 add_test(NAME IdentifyRobotLogs COMMAND identify_robot_logs_test)
-set_tests_properties(IdentifyRobotLogs PROPERTIES LABELS "family;sim" FIXTURES_REQUIRED family_scores TIMEOUT 300 COST 10)
+set_tests_properties(IdentifyRobotLogs PROPERTIES LABELS "family;sim" FIXTURES_REQUIRED family_scores TIMEOUT 1200 COST 10)

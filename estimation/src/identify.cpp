@@ -513,7 +513,7 @@ class FrontEnd {
         models::has_column_group(head, models::trace_schema::kHandCouples.columns, models::trace_schema::kHandCouples.name);
     out.contact_point_logged =
         models::has_column_group(head, models::trace_schema::kContactPoint.columns, models::trace_schema::kContactPoint.name);
-    out.instruments = opt.errors_in_variables;
+    out.instruments = false;  // decided with the tare, from the log's orientation noise (finish_tare)
   }
 
   /// The rows' context a segment needs on each side of its core: time and rows.
@@ -537,9 +537,7 @@ class FrontEnd {
     const auto& t = seg.column("t");
     a.motion = analysis::object_motion(seg, opt_.motion);
     if (samples) {
-      // Errors in variables: the pose from the even and from the odd rows (independent noise).
-      if (out.instruments)
-        for (int h = 0; h < 2; ++h) a.split[h] = analysis::object_motion_half(seg, h, opt_.motion);
+      if (out.instruments) add_halves(seg, a);
       a.contact = analysis::classify_contact_series(box_, t, a.motion.R_WO, a.motion.p_WO, opt_.contact);
     }
     // Wrist-force spikes: a Hampel filter on every hand-force channel (and the plate). The
@@ -570,6 +568,11 @@ class FrontEnd {
       }
     }
     return a;
+  }
+
+  /// Errors in variables: the pose from the even and from the odd rows (independent noise).
+  void add_halves(const models::Trace& seg, Analysis& a) const {
+    for (int h = 0; h < 2; ++h) a.split[h] = analysis::object_motion_half(seg, h, opt_.motion);
   }
 
   // ---- pass 1, the tare: the sensor offset of a hand clear of the object ----
@@ -1261,7 +1264,7 @@ IdentifySummary identify_core(FrontEnd& fe, const models::Scenario& sc, const Id
   update_lin(theta);
   out.noise_hand_force_N = sigma_m;
   out.noise_force_N = out.floor_force_logged ? sigma_f : 0.0;
-  out.timing.ceres_solve_s = lap();
+  out.timing.robust_s = lap();
 
   // ---- covariance: least squares inflated by the autocorrelation time, and a block sandwich ----
   // One pass over the samples at the final theta: the weighted normal equations, the
@@ -1888,10 +1891,12 @@ IdentifySummary identify_object(const models::Trace& log, const models::Scenario
   FrontEnd fe(sc, opt, log.names, log.source);
   fe.set_rows(log.rows());
   if (log.rows() > 0) {
-    // One segment, the whole log: its analysis serves both passes.
-    const FrontEnd::Analysis a = fe.analyse(log);
+    // One segment, the whole log: its analysis serves both passes (the instruments' half
+    // poses added once the tare's pass has found the log needs them).
+    FrontEnd::Analysis a = fe.analyse(log);
     fe.tare_segment(log, a, 0, log.rows());
     fe.finish_tare();
+    if (fe.out.instruments) fe.add_halves(log, a);
     fe.sample_segment(log, a, 0, log.rows());
   }
   fe.select_s = seconds_since(t0);

@@ -152,7 +152,7 @@ nlohmann::json identify_summary(const models::Scenario& sc, const estimation::Id
                           {"hand_bias_estimated", options.estimate_hand_bias},
                           {"max_angular_acceleration_radps2", options.max_angular_acceleration_radps2}};
   s["timing_s"] = {{"select", r.timing.select_s}, {"closed_form", r.timing.closed_form_s},
-                   {"robust", r.timing.ceres_solve_s}, {"covariance", r.timing.covariance_s}};
+                   {"robust", r.timing.robust_s}, {"covariance", r.timing.covariance_s}};
   s["solver"] = {{"iterations", r.iterations}, {"converged", r.converged}, {"message", r.solver_message},
                  {"loss", "Hampel spike filter, then IRLS: Huber (k = " + std::to_string(options.huber_k) +
                            "), then Tukey (c = " + std::to_string(options.tukey_c) + ") noise scales (MAD)"}};

@@ -252,7 +252,7 @@ struct IdentifySummary {
   int null_space_dimension = 0;        // directions determined only by the weak priors
   std::string null_space_note;
   struct Timing {  // wall seconds of each stage
-    double select_s = 0, closed_form_s = 0, ceres_solve_s = 0, covariance_s = 0;
+    double select_s = 0, closed_form_s = 0, robust_s = 0, covariance_s = 0;
   } timing;
   int iterations = 0;
   bool converged = false;
