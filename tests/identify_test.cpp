@@ -51,6 +51,22 @@ testing::SyntheticOptions noisy(std::uint64_t seed) {
 
 using testing::paper_log;
 
+// A log's only defect: motion-capture orientation noise (tests/degrade.h), every row kept.
+testing::DegradeOptions orientation_noise_only(double deg, std::uint64_t seed) {
+  testing::DegradeOptions d;
+  d.drop_simulator_columns = false;
+  d.rate_hz = 0.0;
+  d.drop_fraction = 0.0;
+  d.position_noise_m = 0.0;
+  d.force_noise_N = 0.0;
+  d.couple_noise_Nm = 0.0;
+  d.bias_right_N.setZero();
+  d.time_jitter_s = 0.0;
+  d.orientation_noise_deg = deg;
+  d.seed = seed;
+  return d;
+}
+
 double horiz(const Solution& s) {
   return std::hypot(s.com.value[0].value() - kTrueCom_O.x(), s.com.value[1].value() - kTrueCom_O.y());
 }
@@ -374,16 +390,8 @@ TEST(Identify, ACleanPoseKeepsThePlainFitsPrecision) {
   ASSERT_TRUE(d.robust.mass.value && p.robust.mass.value);
   EXPECT_NEAR(d.robust.mass.std, p.robust.mass.std, kSameSigma * p.robust.mass.std);
   for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(d.robust.com.std[k], p.robust.com.std[k], kSameSigma * p.robust.com.std[k]) << k;
-  testing::DegradeOptions g;
-  g.drop_simulator_columns = false;
-  g.rate_hz = 0.0;
-  g.drop_fraction = 0.0;
-  g.position_noise_m = 0.0;
-  g.force_noise_N = 0.0;
-  g.bias_right_N.setZero();
-  g.time_jitter_s = 0.0;
-  g.orientation_noise_deg = 0.5;
-  const IdentifySummary n = identify_object(testing::degrade_to_hardware_log(clean, g), models::paper_scenario(), quasi());
+  const IdentifySummary n =
+      identify_object(testing::degrade_to_hardware_log(clean, orientation_noise_only(0.5, 1)), models::paper_scenario(), quasi());
   EXPECT_TRUE(n.instruments);
   EXPECT_GT(n.orientation_noise_rad, IdentifyOptions{}.max_orientation_noise_plain_rad);
 }
@@ -436,18 +444,7 @@ TEST(Identify, OrientationNoiseIsErrorsInVariablesAndTheInstrumentsRemoveTheBias
   so.spike_fraction = 0.0;
   so.floor_force = false;
   const models::Trace clean = paper_log(so);
-  testing::DegradeOptions d;
-  d.drop_simulator_columns = false;
-  d.rate_hz = 0.0;
-  d.drop_fraction = 0.0;
-  d.position_noise_m = 0.0;
-  d.force_noise_N = 0.0;
-  d.couple_noise_Nm = 0.0;
-  d.bias_right_N.setZero();
-  d.time_jitter_s = 0.0;
-  d.orientation_noise_deg = 1.0;
-  d.seed = 23;
-  const models::Trace log = testing::degrade_to_hardware_log(clean, d);
+  const models::Trace log = testing::degrade_to_hardware_log(clean, orientation_noise_only(1.0, 23));
   IdentifyOptions plain = quasi();
   plain.errors_in_variables = false;
   plain.max_orientation_noise_plain_rad = 1.0;  // report it anyway, to measure the bias

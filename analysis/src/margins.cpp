@@ -540,11 +540,12 @@ struct MarginsStream::Impl {
     const std::array<Eigen::Vector3d, 2> point = {vec(v, c.rh), vec(v, c.lh)};
     std::array<bool, 2> clear{false, false};  // a hand clear of the object touches nothing
     const std::array<Eigen::Vector3d, 2> f_raw = {vec(v, c.rhf), vec(v, c.lhf)};
+    // The object's pose, where logged (the tare's clearance and the statics below).
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d pO = Eigen::Vector3d::Zero();
     if (out.has_pose) {
-      const Eigen::Matrix3d R = Eigen::Quaterniond(at_(c.pose[3]), at_(c.pose[4]), at_(c.pose[5]), at_(c.pose[6]))
-                                    .normalized()
-                                    .toRotationMatrix();
-      const Eigen::Vector3d pO(at_(c.pose[0]), at_(c.pose[1]), at_(c.pose[2]));
+      R = Eigen::Quaterniond(at_(c.pose[3]), at_(c.pose[4]), at_(c.pose[5]), at_(c.pose[6])).normalized().toRotationMatrix();
+      pO = Eigen::Vector3d(at_(c.pose[0]), at_(c.pose[1]), at_(c.pose[2]));
       for (std::size_t h = 0; h < 2; ++h) {
         clear[h] = tares[h].add(i, outside_box_m(sc.object, R, pO, point[h]), f_raw[h], opt.tare);
         if (!clear[h]) continue;
@@ -604,10 +605,6 @@ struct MarginsStream::Impl {
     bool widened_here = false;
     Polygon wide;
     if (out.has_pose) {
-      const Eigen::Matrix3d R = Eigen::Quaterniond(at_(c.pose[3]), at_(c.pose[4]), at_(c.pose[5]), at_(c.pose[6]))
-                                    .normalized()
-                                    .toRotationMatrix();
-      const Eigen::Vector3d pO(at_(c.pose[0]), at_(c.pose[1]), at_(c.pose[2]));
       const ObjectStatics st = object_statics(sc, R, pO, hands, f_floor, opt.statics);
       x.contact = st.contact.mode;
       x.floor_margin_N = st.floor_friction_margin_N;

@@ -22,12 +22,17 @@ std::string TareOptions::validate() const {
   return {};
 }
 
-double outside_box_m(const models::BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
-                     const Eigen::Vector3d& p_W) {
+Eigen::Vector3d box_excess_m(const models::BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
+                             const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d half = 0.5 * box.size_m;
   // The object frame's origin is the bottom face's centre: the box spans z in [0, size_z].
   const Eigen::Vector3d p_O = R_WO.transpose() * (p_W - p_WO) - Eigen::Vector3d(0, 0, half.z());
-  return (p_O.cwiseAbs() - half).cwiseMax(0.0).norm();
+  return p_O.cwiseAbs() - half;
+}
+
+double outside_box_m(const models::BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
+                     const Eigen::Vector3d& p_W) {
+  return box_excess_m(box, R_WO, p_WO, p_W).cwiseMax(0.0).norm();
 }
 
 bool HandTare::add(std::size_t row, double outside_m, const Eigen::Vector3d& f_N, const TareOptions& o) {

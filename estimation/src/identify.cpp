@@ -57,9 +57,9 @@ constexpr int kHuberPasses = 4, kTukeyPasses = 4, kMaxExtraPasses = 16;
 // a damped flip needs more). A step reversing the last one (cosine below -kReversal) is halved.
 constexpr int kMaxClosedFormPasses = 12;
 constexpr double kReversal = 0.5;
-constexpr double kConvergence = 1e-5;
+constexpr double kConvergence = 1e-5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
 // The lift the advice proposes: half a second, a few hundred samples at a logger's rate.
-constexpr double kLiftAdvice_s = 0.5;  // 30 mg mm on the paper box (3.6e-5 kg m): far below any sigma
+constexpr double kLiftAdvice_s = 0.5;
 // Autocorrelation of the residuals: summed over the initial positive sequence, at most
 // this many lags (samples).
 constexpr std::size_t kMaxAutocorrelationLag = 2000;
@@ -842,12 +842,9 @@ class FrontEnd {
       }
     }
   }
-  // A world point against the object's box at sample i, per object axis: |p_O| less the
-  // half-size (> 0 outside that slab).
+  // A world point against the object's box at sample i, per object axis (analysis/tare.h).
   Eigen::Vector3d box_excess_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {
-    const Eigen::Vector3d half = 0.5 * box_.size_m;
-    const Eigen::Vector3d p_O = a.motion.R_WO[i].transpose() * (p_W - a.motion.p_WO[i]) - Eigen::Vector3d(0, 0, half.z());
-    return p_O.cwiseAbs() - half;
+    return analysis::box_excess_m(box_, a.motion.R_WO[i], a.motion.p_WO[i], p_W);
   }
   // Distance of a world point from the object box's surface, inside or out.
   double surface_distance_m(const Analysis& a, const Eigen::Vector3d& p_W, std::size_t i) const {

@@ -29,6 +29,11 @@ struct TareOptions {
   std::string validate() const;  // empty when valid
 };
 
+/// A world point against the object's box at pose (R_WO, p_WO), per object axis: |p_O| less
+/// the half-size (> 0 outside that slab; the object frame's origin at the bottom face).
+Eigen::Vector3d box_excess_m(const models::BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
+                             const Eigen::Vector3d& p_W);
+
 /// Distance (m) of a world point outside the object's box at pose (R_WO, p_WO): 0 inside.
 double outside_box_m(const models::BoxObject& box, const Eigen::Matrix3d& R_WO, const Eigen::Vector3d& p_WO,
                      const Eigen::Vector3d& p_W);
